@@ -1,0 +1,12 @@
+# CMake generated Testfile for 
+# Source directory: /work/main/tutorials
+# Build directory: /work/main/build/tutorials
+# 
+# This file includes the relevant testing commands required for 
+# testing this directory and lists subdirectories to be tested as well.
+add_test(tutorial_ex1_tank "/usr/bin/cmake" "-DEXE=/work/main/build/tutorials/ex1_tank" "-DNP=1" "-DMPIEXEC=/usr/bin/mpiexec" "-DARGS=-rift_tank_nh 40 -ts_max_time 3" "-DEXPECTED=/work/main/tutorials/output/ex1_tank.out" "-DPETSCDIFF=/usr/lib/petscdir/petsc3.18/x86_64-linux-gnu-real/lib/petsc/bin/petscdiff" "-DOUT=/work/main/build/tutorials/ex1_tank.log" "-P" "/work/main/cmake/RunTutorial.cmake")
+set_tests_properties(tutorial_ex1_tank PROPERTIES  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1" LABELS "tutorial" PROCESSORS "1" _BACKTRACE_TRIPLES "/work/main/tutorials/CMakeLists.txt;14;add_test;/work/main/tutorials/CMakeLists.txt;22;rift_tutorial;/work/main/tutorials/CMakeLists.txt;0;")
+add_test(tutorial_ex2_dambreak "/usr/bin/cmake" "-DEXE=/work/main/build/tutorials/ex2_dambreak" "-DNP=1" "-DMPIEXEC=/usr/bin/mpiexec" "-DARGS=-rift_dambreak_nx 40" "-DEXPECTED=/work/main/tutorials/output/ex2_dambreak.out" "-DPETSCDIFF=/usr/lib/petscdir/petsc3.18/x86_64-linux-gnu-real/lib/petsc/bin/petscdiff" "-DOUT=/work/main/build/tutorials/ex2_dambreak.log" "-P" "/work/main/cmake/RunTutorial.cmake")
+set_tests_properties(tutorial_ex2_dambreak PROPERTIES  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1" LABELS "tutorial" PROCESSORS "1" _BACKTRACE_TRIPLES "/work/main/tutorials/CMakeLists.txt;14;add_test;/work/main/tutorials/CMakeLists.txt;23;rift_tutorial;/work/main/tutorials/CMakeLists.txt;0;")
+add_test(tutorial_ex3_embed "/usr/bin/cmake" "-DEXE=/work/main/build/tutorials/ex3_embed" "-DNP=1" "-DMPIEXEC=/usr/bin/mpiexec" "-DARGS=-ts_max_time 0.2" "-DEXPECTED=/work/main/tutorials/output/ex3_embed.out" "-DPETSCDIFF=/usr/lib/petscdir/petsc3.18/x86_64-linux-gnu-real/lib/petsc/bin/petscdiff" "-DOUT=/work/main/build/tutorials/ex3_embed.log" "-P" "/work/main/cmake/RunTutorial.cmake")
+set_tests_properties(tutorial_ex3_embed PROPERTIES  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1" LABELS "tutorial" PROCESSORS "1" _BACKTRACE_TRIPLES "/work/main/tutorials/CMakeLists.txt;14;add_test;/work/main/tutorials/CMakeLists.txt;24;rift_tutorial;/work/main/tutorials/CMakeLists.txt;0;")

@@ -1,0 +1,150 @@
+/* Rift: SPH rock fracture, contact and water inrush on PETSc.  Public API. */
+#ifndef RIFT_H
+#define RIFT_H
+
+#include <petscts.h>
+#include <petscdmswarm.h>
+
+#if defined(__cplusplus)
+extern "C" {
+#endif
+
+/*S
+  Rift - a particle simulation: one DMSwarm, one TS, the physics modules its scene calls for.
+S*/
+typedef struct _p_Rift *Rift;
+
+/*S
+  RiftPhysics - one physics module (water, wall, gravity, ...); a scene switches it on.
+S*/
+typedef struct _p_RiftPhysics *RiftPhysics;
+
+PETSC_EXTERN PetscClassId RIFT_CLASSID;
+PETSC_EXTERN PetscClassId RIFTPHYSICS_CLASSID;
+
+/* Particle phases.  The neighbour lists of every particle are split by phase. */
+typedef enum {
+  RIFT_PHASE_WATER = 0,
+  RIFT_PHASE_WALL  = 1, /* fixed boundary particles (Adami wall for water, fixed rock) */
+  RIFT_PHASE_ROCK  = 2,
+  RIFT_NUM_PHASES  = 3
+} RiftPhase;
+PETSC_EXTERN const char *const RiftPhases[];
+
+typedef const char *RiftSceneType;
+#define RIFTSCENETANK     "tank"
+#define RIFTSCENEDAMBREAK "dambreak"
+
+typedef const char *RiftKernelType;
+#define RIFTKERNELCUBIC    "cubic"
+#define RIFTKERNELWENDLAND "wendland"
+#define RIFTKERNELQUINTIC  "quintic"
+
+typedef const char *RiftPhysicsType;
+#define RIFTPHYSICSWATER   "water"
+#define RIFTPHYSICSWALL    "wall"
+#define RIFTPHYSICSGRAVITY "gravity"
+
+/* TS and TSAdapt types Rift registers */
+#define TSRIFTKDK    "riftkdk"
+#define TSADAPTRIFT  "rift"
+
+/* The kick-drift-kick TS needs to know which block components are positions and velocities. */
+PETSC_EXTERN PetscErrorCode TSRiftKDKSetBlockLayout(TS, PetscInt bs, PetscInt dim, PetscInt xoff, PetscInt voff);
+
+/* ---- package */
+PETSC_EXTERN PetscErrorCode RiftInitializePackage(void);
+PETSC_EXTERN PetscErrorCode RiftFinalizePackage(void);
+
+/* ---- the Rift object */
+PETSC_EXTERN PetscErrorCode RiftCreate(MPI_Comm, Rift *);
+PETSC_EXTERN PetscErrorCode RiftSetSceneType(Rift, RiftSceneType);
+PETSC_EXTERN PetscErrorCode RiftGetSceneType(Rift, RiftSceneType *);
+PETSC_EXTERN PetscErrorCode RiftSetKernelType(Rift, RiftKernelType);
+PETSC_EXTERN PetscErrorCode RiftSetFromOptions(Rift);
+PETSC_EXTERN PetscErrorCode RiftSetUp(Rift);
+PETSC_EXTERN PetscErrorCode RiftSolve(Rift);
+PETSC_EXTERN PetscErrorCode RiftView(Rift, PetscViewer);
+PETSC_EXTERN PetscErrorCode RiftDestroy(Rift *);
+PETSC_EXTERN PetscErrorCode RiftGetTS(Rift, TS *);
+PETSC_EXTERN PetscErrorCode RiftGetSwarm(Rift, DM *);
+PETSC_EXTERN PetscErrorCode RiftGetDimension(Rift, PetscInt *);
+PETSC_EXTERN PetscErrorCode RiftGetTime(Rift, PetscReal *);
+PETSC_EXTERN PetscErrorCode RiftGetStepNumber(Rift, PetscInt *);
+PETSC_EXTERN PetscErrorCode RiftHasPhysics(Rift, RiftPhysicsType, PetscBool *);
+
+/* ---- registries (users add their own) */
+PETSC_EXTERN PetscFunctionList RiftSceneList;
+PETSC_EXTERN PetscFunctionList RiftKernelList;
+PETSC_EXTERN PetscFunctionList RiftPhysicsList;
+PETSC_EXTERN PetscErrorCode    RiftSceneRegister(const char[], PetscErrorCode (*)(Rift));
+PETSC_EXTERN PetscErrorCode    RiftPhysicsRegister(const char[], PetscErrorCode (*)(RiftPhysics));
+
+/*S
+  RiftKernelFunctions - a user kernel: W(q) and dW/dq for q = r/h, normalised for dimension dim
+  and h = 1 (Rift scales by h^-dim and h^-(dim+1)); support is the radius in units of h.
+S*/
+typedef struct {
+  PetscReal support;
+  PetscReal (*W)(PetscReal q, PetscInt dim);
+  PetscReal (*dW)(PetscReal q, PetscInt dim);
+} RiftKernelFunctions;
+PETSC_EXTERN PetscErrorCode RiftKernelRegister(const char[], PetscErrorCode (*)(RiftKernelFunctions *));
+PETSC_EXTERN PetscErrorCode RiftKernelEvaluate(Rift, PetscReal r, PetscReal *W, PetscReal *dWdr);
+
+/* ---- scene building: called by a scene's setup function (or by a user program before RiftSetUp) */
+PETSC_EXTERN PetscErrorCode RiftSetDimension(Rift, PetscInt);
+PETSC_EXTERN PetscErrorCode RiftSetDomain(Rift, const PetscReal lo[], const PetscReal hi[]);
+PETSC_EXTERN PetscErrorCode RiftGetDomain(Rift, PetscReal lo[], PetscReal hi[]);
+PETSC_EXTERN PetscErrorCode RiftSetSpacing(Rift, PetscReal dp, PetscReal h_over_dp);
+PETSC_EXTERN PetscErrorCode RiftGetSpacing(Rift, PetscReal *dp, PetscReal *h);
+PETSC_EXTERN PetscErrorCode RiftSetGravity(Rift, const PetscReal g[]);
+PETSC_EXTERN PetscErrorCode RiftGetGravity(Rift, PetscReal g[]);
+PETSC_EXTERN PetscErrorCode RiftAddPhysics(Rift, RiftPhysicsType);
+PETSC_EXTERN PetscErrorCode RiftGetPhysics(Rift, RiftPhysicsType, RiftPhysics *);
+/* Adds particles (collective; every rank passes the same list; gid = order of addition).
+   v and p0 (initial pressure, used by the phase's equation of state) may be NULL. */
+PETSC_EXTERN PetscErrorCode RiftAddParticles(Rift, RiftPhase, PetscInt n, const PetscReal x[], const PetscReal v[], const PetscReal p0[]);
+/* Adds lattice particles with spacing dp at (lo + (i+1/2) dp) inside the box [lo, hi). */
+PETSC_EXTERN PetscErrorCode RiftAddLatticeBox(Rift, RiftPhase, const PetscReal lo[], const PetscReal hi[], PetscInt *nadded);
+/* Adds nlayers of wall particles outside the box [lo, hi] on the faces selected by the mask
+   (bit 2d: low face of dimension d, bit 2d+1: high face), corners included. */
+PETSC_EXTERN PetscErrorCode RiftAddWallLayers(Rift, const PetscReal lo[], const PetscReal hi[], PetscInt nlayers, PetscInt facemask, PetscInt *nadded);
+PETSC_EXTERN PetscErrorCode RiftGetNumLayers(Rift, PetscInt *);
+PETSC_EXTERN PetscErrorCode RiftSetDefaultFinalTime(Rift, PetscReal);
+
+/* Water (delta-WCSPH) parameters; defaults the scene sets, options override. */
+PETSC_EXTERN PetscErrorCode RiftWaterSetReference(Rift, PetscReal rho0, PetscReal c0);
+PETSC_EXTERN PetscErrorCode RiftWaterGetReference(Rift, PetscReal *rho0, PetscReal *c0);
+
+/* ---- particle access (owned particles; valid between steps) */
+PETSC_EXTERN PetscErrorCode RiftGetLocalSize(Rift, PetscInt *);
+PETSC_EXTERN PetscErrorCode RiftGetGlobalSize(Rift, PetscInt *);
+PETSC_EXTERN PetscErrorCode RiftGetStateLayout(Rift, PetscInt *bs, PetscInt *xoff, PetscInt *voff, PetscInt *rhooff);
+PETSC_EXTERN PetscErrorCode RiftGetState(Rift, const PetscReal **);
+PETSC_EXTERN PetscErrorCode RiftRestoreState(Rift, const PetscReal **);
+PETSC_EXTERN PetscErrorCode RiftGetPhases(Rift, const PetscInt **);
+PETSC_EXTERN PetscErrorCode RiftGetGlobalIds(Rift, const PetscInt64 **);
+PETSC_EXTERN PetscErrorCode RiftGetMasses(Rift, const PetscReal **);
+PETSC_EXTERN PetscErrorCode RiftGetPressures(Rift, const PetscReal **);
+/* Shepard-normalised SPH interpolation of the water pressure at a point (collective). */
+PETSC_EXTERN PetscErrorCode RiftProbePressure(Rift, const PetscReal x[], PetscReal *p);
+/* Kinetic and gravitational energy of all mobile particles (collective). */
+PETSC_EXTERN PetscErrorCode RiftComputeEnergy(Rift, PetscReal *kinetic, PetscReal *potential);
+/* Largest coordinate of any water particle in each direction (collective). */
+PETSC_EXTERN PetscErrorCode RiftComputeWaterExtent(Rift, PetscReal xmax[]);
+/* Largest stable time step for the current state (CFL, force and viscous limits; collective). */
+PETSC_EXTERN PetscErrorCode RiftComputeStableTimeStep(Rift, PetscReal *);
+
+/* ---- monitors: called after every accepted step (and at the initial state) */
+PETSC_EXTERN PetscErrorCode RiftMonitorSet(Rift, PetscErrorCode (*)(Rift, PetscInt, PetscReal, void *), void *, PetscErrorCode (*)(void **));
+/* Opens a CSV file on rank 0 that survives crashes line by line. */
+PETSC_EXTERN PetscErrorCode RiftCSVOpen(MPI_Comm, const char file[], const char header[], FILE **);
+
+/* ---- output: one HDF5 file per output step plus an XDMF index */
+PETSC_EXTERN PetscErrorCode RiftWriteOutput(Rift);
+
+#if defined(__cplusplus)
+}
+#endif
+#endif

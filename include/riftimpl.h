@@ -1,0 +1,301 @@
+/* Rift private implementation header: the Rift and RiftPhysics objects, the particle store,
+   the neighbour lists and the hooks a physics module fills. */
+#ifndef RIFTIMPL_H
+#define RIFTIMPL_H
+
+#include <rift.h>
+#include <riftio.h>
+#include <petsc/private/petscimpl.h>
+#include <petscdmda.h>
+#include <vector>
+#include <string>
+#include <cstdint>
+
+#define RIFT_MAX_DIM     3
+#define RIFT_MAX_PHYSICS 16
+#define RIFT_MAX_AUX     16
+#define RIFT_MAX_MONITORS 16
+
+/* Kernel kinds that get a compiled (inlined) pair loop; anything else goes through function pointers. */
+typedef enum { RIFT_KERNEL_CUBIC, RIFT_KERNEL_WENDLAND, RIFT_KERNEL_QUINTIC, RIFT_KERNEL_USER } RiftKernelKind;
+
+typedef struct {
+  RiftKernelKind      kind;
+  RiftKernelFunctions f;
+  char                name[64];
+} RiftKernel;
+
+/* ---- physics modules */
+typedef struct _RiftPhysicsOps *RiftPhysicsOps;
+struct _RiftPhysicsOps {
+  PetscErrorCode (*setfromoptions)(RiftPhysics, PetscOptionItems *);
+  PetscErrorCode (*setup)(RiftPhysics);      /* declare state components, swarm fields, aux arrays */
+  PetscErrorCode (*initialize)(RiftPhysics); /* set initial values after particles are inserted */
+  PetscErrorCode (*prepare)(RiftPhysics);    /* per-particle work before the pair loops (EOS, ...) */
+  PetscErrorCode (*prepare2)(RiftPhysics);   /* second pass that needs prepare of all modules (wall pressure) */
+  PetscErrorCode (*rhs)(RiftPhysics);        /* accumulate rates into the work arrays */
+  PetscErrorCode (*poststep)(RiftPhysics);   /* after an accepted step (checks, failure, ...) */
+  PetscErrorCode (*stabledt)(RiftPhysics, PetscReal *); /* local limit from the last rhs */
+  PetscErrorCode (*view)(RiftPhysics, PetscViewer);
+  PetscErrorCode (*destroy)(RiftPhysics);
+};
+
+struct _p_RiftPhysics {
+  PETSCHEADER(struct _RiftPhysicsOps);
+  Rift          rift;
+  void         *data;
+  PetscInt      priority; /* modules run in increasing priority */
+  PetscLogEvent event;
+};
+
+/* ---- scene hooks */
+typedef struct {
+  PetscErrorCode (*setup)(Rift); /* the registered function: declares everything, adds particles */
+} RiftSceneOps;
+
+/* A staged particle (added by the scene before the swarm exists). */
+typedef struct {
+  PetscInt64 gid;
+  PetscInt   phase;
+  PetscReal  x[RIFT_MAX_DIM], v[RIFT_MAX_DIM], p0;
+} RiftStagedParticle;
+
+/* Per-particle auxiliary arrays (not integrated): sized nall = owned + ghosts. */
+typedef struct {
+  char      name[64];
+  PetscInt  bs;
+  PetscBool output; /* written to HDF5 */
+} RiftAux;
+
+typedef struct {
+  PetscErrorCode (*fn)(Rift, PetscInt, PetscReal, void *);
+  void *ctx;
+  PetscErrorCode (*destroy)(void **);
+} RiftMonitor;
+
+/* Neighbour lists: for each owned particle i, the neighbours j (index into the owned+ghost
+   arrays) within support + skin, grouped by phase, each group in a decomposition-independent
+   order (cell order, then global id), so every sum over neighbours is bitwise reproducible. */
+typedef struct {
+  std::vector<PetscInt> off; /* size nlocal*RIFT_NUM_PHASES + 1: group (i,ph) is [off[i*NP+ph], off[i*NP+ph+1]) */
+  std::vector<PetscInt> nbr;
+  std::vector<PetscReal> xref; /* positions at the last build (owned, dim each) */
+  PetscReal             skin;
+  PetscInt              nbuilds;
+  /* cell list scratch */
+  std::vector<PetscInt> cellstart, cellof, order;
+} RiftNeighbors;
+
+/* C++ containers of a Rift, constructed in RiftCreate (the PETSc header is plain calloc'd memory). */
+struct RiftStore {
+  std::vector<RiftStagedParticle> staged;
+  std::vector<PetscInt64>         gid;   /* owned + ghosts */
+  std::vector<PetscInt>           phase; /* owned + ghosts */
+  std::vector<PetscReal>          mass;  /* owned + ghosts */
+  std::vector<PetscReal>          Yall;  /* state of owned + ghosts when there are ghosts */
+  std::vector<PetscReal>          aux[RIFT_MAX_AUX]; /* nall * bs each */
+  RiftNeighbors                   nb;
+};
+#define RiftAuxData(rift, id) ((rift)->st->aux[id].data())
+
+struct _RiftOps {
+  PetscErrorCode (*dummy)(Rift);
+};
+
+struct _p_Rift {
+  PETSCHEADER(struct _RiftOps);
+  PetscBool setupcalled;
+
+  /* scene */
+  char         scenetype[64];
+  RiftSceneOps scene;
+
+  /* geometry and discretisation */
+  PetscInt  dim;
+  PetscReal lo[RIFT_MAX_DIM], hi[RIFT_MAX_DIM];
+  PetscReal dp, hfac, h, rc; /* spacing, h/dp, smoothing length, support radius */
+  PetscReal g[RIFT_MAX_DIM];
+  PetscInt  nlayers; /* wall layers needed for a full support */
+  RiftKernel kernel;
+
+  /* water reference values (set by the scene, options override) */
+  PetscReal water_rho0, water_c0;
+
+  /* physics */
+  PetscInt    nphys;
+  RiftPhysics phys[RIFT_MAX_PHYSICS];
+
+  /* particles */
+  DM         swarm, celldm;
+  RiftStore *st;
+  PetscInt64 nstaged_global; /* next global id */
+  PetscInt   nlocal, nghost; /* owned and ghost particles */
+  PetscInt64 nglobal;
+  PetscInt64 nphase[RIFT_NUM_PHASES];
+  PetscBool  mobile[RIFT_NUM_PHASES]; /* integrated phases */
+  PetscBool  hasphase[RIFT_NUM_PHASES];
+  PetscReal  phase_rho0[RIFT_NUM_PHASES]; /* reference density: particle mass = rho0 dp^dim */
+  PetscBool  pairs[RIFT_NUM_PHASES][RIFT_NUM_PHASES]; /* neighbour groups the modules need */
+
+  /* packed state: bs values per particle: x[dim], v[dim], then module components */
+  PetscInt bs, xoff, voff, rhooff;
+  char     compname[32][32];
+  PetscInt compbs[32], compoff[32], ncomp;
+  Vec      X;                 /* TS solution, owned particles */
+  const PetscReal *Y; /* during rhs: state of owned + ghost particles */
+  PetscReal       *F; /* during rhs: rates of owned particles */
+  PetscReal        tnow;
+
+  /* auxiliary per-particle arrays */
+  PetscInt nAux;
+  RiftAux  aux[RIFT_MAX_AUX];
+  PetscInt aux_pressure; /* index or -1 */
+
+  /* statistics of the last rhs, for the time step limits */
+  PetscReal maxsignal; /* max_i (c_i + |v_i|) */
+  PetscReal maxacc;    /* max_i |a_i| */
+  PetscReal maxvisc;   /* max kinematic viscosity equivalent (m^2/s) */
+  PetscReal cfl, cforce, cvisc;
+  PetscReal dtstable;
+  PetscBool warned_clip;
+
+  /* time stepping */
+  TS ts;
+
+  /* output */
+  char         outdir[PETSC_MAX_PATH_LEN];
+  PetscReal    outinterval, nextout;
+  PetscBool    output;
+  RiftIOSeries series;
+
+  /* monitors */
+  PetscInt    nmon;
+  RiftMonitor mon[RIFT_MAX_MONITORS];
+
+  PetscBool view;
+  PetscInt  nswarmfields;
+  size_t    swarmbytes;
+  char      swarmfieldnames[512];
+  /* user overrides read in RiftSetFromOptions (0: scene default) */
+  PetscReal user_dp, user_hfac;
+  PetscReal default_tmax;
+  PetscInt  last_monitor_step;
+};
+
+/* log events */
+PETSC_EXTERN PetscLogEvent RIFT_SetUp, RIFT_Solve, RIFT_RHS, RIFT_Neighbors, RIFT_Ghosts, RIFT_Output, RIFT_Monitor, RIFT_Checks;
+
+/* ---- internal API */
+PETSC_INTERN PetscErrorCode RiftKernelSetType_Private(Rift, const char[]);
+PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Private(Rift, const char[], RiftPhysics *);
+PETSC_INTERN PetscErrorCode RiftPhysicsDestroy_Private(RiftPhysics *);
+PETSC_INTERN PetscErrorCode RiftStateAddComponent(Rift, const char[], PetscInt bs, PetscInt *off);
+PETSC_INTERN PetscErrorCode RiftAuxAdd(Rift, const char[], PetscInt bs, PetscBool output, PetscInt *id);
+PETSC_INTERN PetscErrorCode RiftParticlesSetUp(Rift);
+PETSC_INTERN PetscErrorCode RiftNeighborsBuild(Rift);
+PETSC_INTERN PetscErrorCode RiftNeighborsCheck(Rift, const PetscReal *X, PetscReal dt, PetscBool *rebuild);
+PETSC_INTERN PetscErrorCode RiftRHSFunction(TS, PetscReal, Vec, Vec, void *);
+PETSC_INTERN PetscErrorCode RiftTSRegisterAll(void);
+PETSC_INTERN PetscErrorCode RiftSceneRegisterAll(void);
+PETSC_INTERN PetscErrorCode RiftPhysicsRegisterAll(void);
+PETSC_INTERN PetscErrorCode RiftKernelRegisterAll(void);
+PETSC_INTERN PetscErrorCode RiftCheckState(Rift, PetscInt step);
+PETSC_INTERN PetscErrorCode RiftRunMonitors(Rift, PetscInt, PetscReal);
+PETSC_INTERN PetscErrorCode RiftOutputSetUp(Rift);
+PETSC_INTERN PetscErrorCode RiftSyncStateToSwarm(Rift);
+PETSC_INTERN PetscErrorCode RiftParticleError(Rift, PetscInt bad, const PetscReal *x, PetscErrorCode, const char what[], PetscInt step);
+PETSC_INTERN PetscErrorCode RiftMonitorSetFromOptions(Rift);
+
+/* ---- kernels for the hot loops (PHYSICS.md §1).  q = r/h; W, dW/dq normalised for h = 1. */
+template <int D>
+struct RiftCubic {
+  static constexpr PetscReal support = 2.0;
+  static constexpr PetscReal sigma() { return D == 2 ? 10.0 / (7.0 * M_PI) : 1.0 / M_PI; }
+  static inline PetscReal W(PetscReal q)
+  {
+    if (q < 1.0) return sigma() * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    if (q < 2.0) { const PetscReal t = 2.0 - q; return sigma() * 0.25 * t * t * t; }
+    return 0.0;
+  }
+  static inline PetscReal dW(PetscReal q)
+  {
+    if (q < 1.0) return sigma() * (-3.0 * q + 2.25 * q * q);
+    if (q < 2.0) { const PetscReal t = 2.0 - q; return -sigma() * 0.75 * t * t; }
+    return 0.0;
+  }
+};
+/* Wendland C2 (Wendland 1995), support 2h; dimension 2 or 3 */
+template <int D>
+struct RiftWendland {
+  static constexpr PetscReal support = 2.0;
+  static constexpr PetscReal sigma() { return D == 2 ? 7.0 / (4.0 * M_PI) : 21.0 / (16.0 * M_PI); }
+  static inline PetscReal W(PetscReal q)
+  {
+    if (q >= 2.0) return 0.0;
+    const PetscReal t = 1.0 - 0.5 * q, t2 = t * t;
+    return sigma() * t2 * t2 * (2.0 * q + 1.0);
+  }
+  static inline PetscReal dW(PetscReal q)
+  {
+    if (q >= 2.0) return 0.0;
+    const PetscReal t = 1.0 - 0.5 * q;
+    return -5.0 * sigma() * q * t * t * t;
+  }
+};
+/* quintic spline (Morris 1996), support 3h */
+template <int D>
+struct RiftQuintic {
+  static constexpr PetscReal support = 3.0;
+  static constexpr PetscReal sigma() { return D == 2 ? 7.0 / (478.0 * M_PI) : 3.0 / (359.0 * M_PI); }
+  static inline PetscReal W(PetscReal q)
+  {
+    if (q >= 3.0) return 0.0;
+    const PetscReal a = 3.0 - q, b = 2.0 - q, c = 1.0 - q;
+    PetscReal       w = a * a * a * a * a;
+    if (q < 2.0) w -= 6.0 * b * b * b * b * b;
+    if (q < 1.0) w += 15.0 * c * c * c * c * c;
+    return sigma() * w;
+  }
+  static inline PetscReal dW(PetscReal q)
+  {
+    if (q >= 3.0) return 0.0;
+    const PetscReal a = 3.0 - q, b = 2.0 - q, c = 1.0 - q;
+    PetscReal       w = -5.0 * a * a * a * a;
+    if (q < 2.0) w += 30.0 * b * b * b * b;
+    if (q < 1.0) w -= 75.0 * c * c * c * c;
+    return sigma() * w;
+  }
+};
+/* user kernel through function pointers */
+struct RiftUserKernelRef {
+  static thread_local const RiftKernelFunctions *f;
+  static thread_local PetscInt                   dim;
+};
+template <int D>
+struct RiftUserKernel {
+  static inline PetscReal W(PetscReal q) { return RiftUserKernelRef::f->W(q, D); }
+  static inline PetscReal dW(PetscReal q) { return RiftUserKernelRef::f->dW(q, D); }
+};
+
+/* Calls FUNC<D, Kernel>(args) for the run's dimension and kernel: one switch outside the hot loop. */
+#define RIFT_DISPATCH(rift, FUNC, ...) \
+  do { \
+    RiftUserKernelRef::f = &(rift)->kernel.f; \
+    if ((rift)->dim == 2) { \
+      switch ((rift)->kernel.kind) { \
+      case RIFT_KERNEL_CUBIC: PetscCall(FUNC<2, RiftCubic<2>>(__VA_ARGS__)); break; \
+      case RIFT_KERNEL_WENDLAND: PetscCall(FUNC<2, RiftWendland<2>>(__VA_ARGS__)); break; \
+      case RIFT_KERNEL_QUINTIC: PetscCall(FUNC<2, RiftQuintic<2>>(__VA_ARGS__)); break; \
+      default: PetscCall(FUNC<2, RiftUserKernel<2>>(__VA_ARGS__)); \
+      } \
+    } else if ((rift)->dim == 3) { \
+      switch ((rift)->kernel.kind) { \
+      case RIFT_KERNEL_CUBIC: PetscCall(FUNC<3, RiftCubic<3>>(__VA_ARGS__)); break; \
+      case RIFT_KERNEL_WENDLAND: PetscCall(FUNC<3, RiftWendland<3>>(__VA_ARGS__)); break; \
+      case RIFT_KERNEL_QUINTIC: PetscCall(FUNC<3, RiftQuintic<3>>(__VA_ARGS__)); break; \
+      default: PetscCall(FUNC<3, RiftUserKernel<3>>(__VA_ARGS__)); \
+      } \
+    } else SETERRQ(PetscObjectComm((PetscObject)(rift)), PETSC_ERR_SUP, "Rift supports dimension 2 or 3, not %" PetscInt_FMT, (rift)->dim); \
+  } while (0)
+
+#endif

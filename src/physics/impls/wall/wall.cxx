@@ -1,0 +1,130 @@
+/* Fixed wall particles for water: the generalised wall of Adami, Hu & Adams (2012), PHYSICS.md §4.
+   Each wall particle takes the pressure extrapolated from its water neighbours,
+     P_w = [sum_a P_a W_wa + (g - a_w) . sum_a rho_a x_wa W_wa] / sum_a W_wa,
+   its density from the inverse EOS, and (no-slip) the velocity 2 v_w - sum_a v_a W_wa / sum_a W_wa. */
+#include <riftimpl.h>
+#include <cmath>
+
+PETSC_INTERN PetscErrorCode RiftWaterDensityFromPressure(RiftPhysics, PetscReal, PetscReal *);
+
+typedef enum { WALL_FREESLIP, WALL_NOSLIP } WallSlip;
+static const char *const WallSlips[] = {"freeslip", "noslip", "WallSlip", "WALL_", NULL};
+
+typedef struct {
+  WallSlip    slip;
+  PetscBool   clamp; /* walls never pull water: P_w >= 0 */
+  PetscInt    aux_state, aux_p; /* [rho_w, v_w(dim), noslip flag]; pressure */
+  RiftPhysics water;
+} Wall;
+
+static PetscErrorCode SetFromOptions_Wall(RiftPhysics p, PetscOptionItems *PetscOptionsObject)
+{
+  Wall *w = (Wall *)p->data;
+
+  PetscFunctionBegin;
+  PetscOptionsHeadBegin(PetscOptionsObject, "Rift wall options");
+  PetscCall(PetscOptionsEnum("-rift_wall_slip", "Wall condition for the viscous term", "", WallSlips, (PetscEnum)w->slip, (PetscEnum *)&w->slip, NULL));
+  PetscCall(PetscOptionsBool("-rift_wall_clamp", "Clamp the wall pressure at zero (walls never pull water)", "", w->clamp, &w->clamp, NULL));
+  PetscOptionsHeadEnd();
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode SetUp_Wall(RiftPhysics p)
+{
+  Wall *w    = (Wall *)p->data;
+  Rift  rift = p->rift;
+
+  PetscFunctionBegin;
+  PetscCall(RiftGetPhysics(rift, RIFTPHYSICSWATER, &w->water));
+  PetscCheck(w->water, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_WRONGSTATE, "The wall module serves water: the scene must also add the water module");
+  PetscCall(RiftAuxAdd(rift, "wallstate", 1 + rift->dim + 1, PETSC_FALSE, &w->aux_state));
+  PetscCall(RiftAuxAdd(rift, "pressure", 1, PETSC_TRUE, &w->aux_p));
+  rift->mobile[RIFT_PHASE_WALL]                   = PETSC_FALSE;
+  rift->phase_rho0[RIFT_PHASE_WALL]               = rift->water_rho0 > 0 ? rift->water_rho0 : 1000.0;
+  rift->pairs[RIFT_PHASE_WATER][RIFT_PHASE_WALL]  = PETSC_TRUE;
+  rift->pairs[RIFT_PHASE_WALL][RIFT_PHASE_WATER]  = PETSC_TRUE;
+  PetscFunctionReturn(0);
+}
+
+template <int D, class K>
+static PetscErrorCode Prepare2_Wall_Loop(Rift rift, Wall *w)
+{
+  const PetscInt   bs = rift->bs, xo = rift->xoff, vo = rift->voff, ro = rift->rhooff, nl = rift->nlocal, NP = RIFT_NUM_PHASES;
+  const PetscReal *Y = rift->Y;
+  PetscReal       *P = RiftAuxData(rift, w->aux_p), *S = RiftAuxData(rift, w->aux_state);
+  const PetscInt  *ph = rift->st->phase.data(), *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data();
+  const PetscReal  h = rift->h, rc2 = rift->rc * rift->rc, f0 = 1.0 / std::pow(h, (PetscReal)D);
+  const PetscInt   sbs = 1 + D + 1;
+
+  PetscFunctionBegin;
+  for (PetscInt i = 0; i < nl; i++) {
+    if (ph[i] != RIFT_PHASE_WALL) continue;
+    const PetscReal *yi = Y + i * bs;
+    PetscReal        sw = 0, sp = 0, sv[D];
+    for (PetscInt d = 0; d < D; d++) sv[d] = 0;
+    for (PetscInt k = off[i * NP + RIFT_PHASE_WATER]; k < off[i * NP + RIFT_PHASE_WATER + 1]; k++) {
+      const PetscInt   a  = nbr[k];
+      const PetscReal *ya = Y + a * bs;
+      PetscReal        dx[D], r2 = 0, gx = 0;
+      for (PetscInt d = 0; d < D; d++) {
+        dx[d] = yi[xo + d] - ya[xo + d]; /* x_wa */
+        r2 += dx[d] * dx[d];
+        gx += rift->g[d] * dx[d]; /* fixed wall: a_w = 0 */
+      }
+      if (r2 >= rc2) continue;
+      const PetscReal W = K::W(std::sqrt(r2) / h) * f0;
+      sw += W;
+      sp += (P[a] + ya[ro] * gx) * W;
+      for (PetscInt d = 0; d < D; d++) sv[d] += ya[vo + d] * W;
+    }
+    PetscReal *si = S + i * sbs;
+    PetscReal  Pw = sw > 0 ? sp / sw : 0.0;
+    if (w->clamp) Pw = PetscMax(Pw, 0.0);
+    P[i] = Pw;
+    PetscCall(RiftWaterDensityFromPressure(w->water, Pw, &si[0]));
+    for (PetscInt d = 0; d < D; d++) si[1 + d] = sw > 0 ? 2.0 * yi[vo + d] - sv[d] / sw : 0.0;
+    si[1 + D] = (w->slip == WALL_NOSLIP && sw > 0) ? 1.0 : 0.0;
+  }
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode Prepare2_Wall(RiftPhysics p)
+{
+  PetscFunctionBegin;
+  RIFT_DISPATCH(p->rift, Prepare2_Wall_Loop, p->rift, (Wall *)p->data);
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode View_Wall(RiftPhysics p, PetscViewer viewer)
+{
+  Wall *w = (Wall *)p->data;
+
+  PetscFunctionBegin;
+  PetscCall(PetscViewerASCIIPrintf(viewer, "wall: Adami et al. 2012 generalised wall, %s, pressure %s\n", WallSlips[w->slip], w->clamp ? "clamped at 0" : "unclamped"));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode Destroy_Wall(RiftPhysics p)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscFree(p->data));
+  PetscFunctionReturn(0);
+}
+
+PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Wall(RiftPhysics p)
+{
+  Wall *w;
+
+  PetscFunctionBegin;
+  PetscCall(PetscNew(&w));
+  w->slip                = WALL_FREESLIP;
+  w->clamp               = PETSC_TRUE;
+  p->data                = w;
+  p->priority            = 20;
+  p->ops->setfromoptions = SetFromOptions_Wall;
+  p->ops->setup          = SetUp_Wall;
+  p->ops->prepare2       = Prepare2_Wall;
+  p->ops->view           = View_Wall;
+  p->ops->destroy        = Destroy_Wall;
+  PetscFunctionReturn(0);
+}

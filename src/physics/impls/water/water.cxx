@@ -1,0 +1,310 @@
+/* delta-WCSPH water (PHYSICS.md §4): Tait EOS, continuity with density diffusion
+   (Molteni & Colagrossi 2009, or Fourtakas et al. 2019), momentum with Monaghan artificial
+   viscosity, optional XSPH; the water-wall pairs use the wall pressure of the wall module. */
+#include <riftimpl.h>
+#include <cmath>
+
+typedef enum { WATER_DIFF_NONE, WATER_DIFF_MOLTENI, WATER_DIFF_FOURTAKAS } WaterDiffusion;
+static const char *const WaterDiffusions[] = {"none", "molteni", "fourtakas", "WaterDiffusion", "WATER_DIFF_", NULL};
+
+typedef struct {
+  PetscReal      rho0, c0, gamma, alpha, beta, delta, xsph;
+  WaterDiffusion diffusion;
+  PetscReal      rhomin, rhomax; /* admissible density range, in units of rho0 */
+  PetscInt       aux_p, aux_wall; /* pressure; wall state [rho_w, v_w] (or -1) */
+} Water;
+
+/* Tait EOS and its inverse (PHYSICS.md §4 and §5) */
+static inline PetscReal TaitP(const Water *w, PetscReal rho)
+{
+  const PetscReal r = rho / w->rho0;
+  return w->c0 * w->c0 * w->rho0 / w->gamma * (std::pow(r, w->gamma) - 1.0);
+}
+static inline PetscReal TaitRho(const Water *w, PetscReal p)
+{
+  const PetscReal base = 1.0 + w->gamma * p / (w->c0 * w->c0 * w->rho0);
+  return w->rho0 * std::pow(PetscMax(base, 1e-3), 1.0 / w->gamma);
+}
+
+PetscErrorCode RiftWaterSetReference(Rift rift, PetscReal rho0, PetscReal c0)
+{
+  PetscFunctionBegin;
+  PetscCheck(rho0 > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Water reference density %g must be positive", (double)rho0);
+  PetscCheck(c0 > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Water sound speed %g must be positive", (double)c0);
+  rift->water_rho0 = rho0;
+  rift->water_c0   = c0;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftWaterGetReference(Rift rift, PetscReal *rho0, PetscReal *c0)
+{
+  PetscFunctionBegin;
+  if (rho0) *rho0 = rift->water_rho0;
+  if (c0) *c0 = rift->water_c0;
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode SetFromOptions_Water(RiftPhysics p, PetscOptionItems *PetscOptionsObject)
+{
+  Water   *w    = (Water *)p->data;
+  Rift     rift = p->rift;
+  MPI_Comm comm = PetscObjectComm((PetscObject)rift);
+
+  PetscFunctionBegin;
+  w->rho0 = rift->water_rho0 > 0 ? rift->water_rho0 : 1000.0;
+  w->c0   = rift->water_c0 > 0 ? rift->water_c0 : 0;
+  PetscOptionsHeadBegin(PetscOptionsObject, "Rift water (delta-WCSPH) options");
+  PetscCall(PetscOptionsReal("-rift_water_rho0", "Reference density of water (kg/m^3)", "RiftWaterSetReference", w->rho0, &w->rho0, NULL));
+  PetscCheck(w->rho0 > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_water_rho0 %g must be positive: it is the water density in kg/m^3", (double)w->rho0);
+  PetscCall(PetscOptionsReal("-rift_water_c0", "Artificial sound speed (m/s); >= 10 x the largest expected speed", "RiftWaterSetReference", w->c0, &w->c0, NULL));
+  PetscCheck(w->c0 > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_water_c0 %g must be positive (choose >= 10 x the largest expected speed)", (double)w->c0);
+  PetscCall(PetscOptionsReal("-rift_water_gamma", "Tait exponent", "", w->gamma, &w->gamma, NULL));
+  PetscCheck(w->gamma >= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_water_gamma %g must be >= 1", (double)w->gamma);
+  PetscCall(PetscOptionsReal("-rift_water_alpha", "Artificial viscosity alpha (Monaghan 1992)", "", w->alpha, &w->alpha, NULL));
+  PetscCall(PetscOptionsReal("-rift_water_beta", "Artificial viscosity beta", "", w->beta, &w->beta, NULL));
+  PetscCheck(w->alpha >= 0 && w->beta >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "Artificial viscosity alpha %g and beta %g must be non-negative", (double)w->alpha, (double)w->beta);
+  PetscCall(PetscOptionsEnum("-rift_water_diffusion", "Density diffusion term", "", WaterDiffusions, (PetscEnum)w->diffusion, (PetscEnum *)&w->diffusion, NULL));
+  PetscCall(PetscOptionsReal("-rift_water_delta", "Density diffusion coefficient delta", "", w->delta, &w->delta, NULL));
+  PetscCheck(w->delta >= 0 && w->delta <= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_water_delta %g must lie in [0, 1] (0.1 is usual)", (double)w->delta);
+  PetscCall(PetscOptionsReal("-rift_water_xsph", "XSPH coefficient epsilon (0: off)", "", w->xsph, &w->xsph, NULL));
+  PetscCheck(w->xsph >= 0 && w->xsph <= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_water_xsph %g must lie in [0, 1]", (double)w->xsph);
+  PetscOptionsHeadEnd();
+  rift->water_rho0 = w->rho0;
+  rift->water_c0   = w->c0;
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode SetUp_Water(RiftPhysics p)
+{
+  Water *w    = (Water *)p->data;
+  Rift   rift = p->rift;
+
+  PetscFunctionBegin;
+  PetscCall(RiftStateAddComponent(rift, "density", 1, &rift->rhooff));
+  PetscCall(RiftAuxAdd(rift, "pressure", 1, PETSC_TRUE, &w->aux_p));
+  rift->aux_pressure                              = w->aux_p;
+  rift->mobile[RIFT_PHASE_WATER]                  = PETSC_TRUE;
+  rift->phase_rho0[RIFT_PHASE_WATER]              = w->rho0;
+  rift->pairs[RIFT_PHASE_WATER][RIFT_PHASE_WATER] = PETSC_TRUE;
+  w->aux_wall                                     = -1;
+  PetscFunctionReturn(0);
+}
+
+/* density from the staged initial pressure through the inverse EOS (PHYSICS.md §5) */
+static PetscErrorCode Initialize_Water(RiftPhysics p)
+{
+  Water     *w    = (Water *)p->data;
+  Rift       rift = p->rift;
+  PetscReal *x;
+
+  PetscFunctionBegin;
+  PetscCall(VecGetArray(rift->X, &x));
+  for (PetscInt i = 0; i < rift->nlocal; i++) x[i * rift->bs + rift->rhooff] = rift->st->phase[i] == RIFT_PHASE_WATER ? TaitRho(w, rift->st->staged[i].p0) : w->rho0;
+  PetscCall(VecRestoreArray(rift->X, &x));
+  for (PetscInt a = 0; a < rift->nAux; a++) {
+    PetscBool same;
+    PetscCall(PetscStrcmp(rift->aux[a].name, "wallstate", &same));
+    if (same) w->aux_wall = a;
+  }
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode Prepare_Water(RiftPhysics p)
+{
+  Water          *w    = (Water *)p->data;
+  Rift            rift = p->rift;
+  PetscReal      *P    = RiftAuxData(rift, w->aux_p);
+  const PetscInt  n    = rift->nlocal + rift->nghost, bs = rift->bs;
+  const PetscInt *ph   = rift->st->phase.data();
+
+  PetscFunctionBegin;
+  for (PetscInt i = 0; i < n; i++)
+    if (ph[i] == RIFT_PHASE_WATER) P[i] = TaitP(w, rift->Y[i * bs + rift->rhooff]);
+  PetscFunctionReturn(0);
+}
+
+template <int D, class K>
+static PetscErrorCode RHS_Water_Loop(Rift rift, const Water *w)
+{
+  const PetscInt   bs = rift->bs, xo = rift->xoff, vo = rift->voff, ro = rift->rhooff, nl = rift->nlocal;
+  const PetscReal *Y = rift->Y, *m = rift->st->mass.data(), *P = RiftAuxData(rift, w->aux_p);
+  const PetscReal *WS = w->aux_wall >= 0 ? RiftAuxData(rift, w->aux_wall) : NULL;
+  PetscReal       *F  = rift->F;
+  const PetscInt  *ph = rift->st->phase.data(), *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data();
+  const PetscReal  h = rift->h, rc2 = rift->rc * rift->rc, eta2 = 0.01 * h * h;
+  const PetscReal  f0 = 1.0 / std::pow(h, (PetscReal)D), f1 = f0 / h;
+  const PetscReal  alpha = w->alpha, beta = w->beta, c0 = w->c0, rho0 = w->rho0;
+  const PetscReal  dcoef = w->diffusion == WATER_DIFF_NONE ? 0.0 : 2.0 * w->delta * h * c0, eps = w->xsph;
+  const PetscBool  fourtakas = (PetscBool)(w->diffusion == WATER_DIFF_FOURTAKAS);
+  const PetscReal  hfac = rho0 / (c0 * c0);
+  PetscReal        g[3] = {0, 0, 0}, sigmax = 0;
+  const PetscInt   NP = RIFT_NUM_PHASES;
+
+  PetscFunctionBegin;
+  for (PetscInt d = 0; d < D; d++) g[d] = rift->g[d];
+  for (PetscInt a = 0; a < nl; a++) {
+    if (ph[a] != RIFT_PHASE_WATER) continue;
+    const PetscReal *ya = Y + a * bs;
+    const PetscReal  ra = ya[ro], Pa = P[a], pa = Pa / (ra * ra);
+    PetscReal        acc[D], xs[D], drho = 0, v2 = 0;
+    for (PetscInt d = 0; d < D; d++) acc[d] = xs[d] = 0, v2 += ya[vo + d] * ya[vo + d];
+    /* water - water */
+    for (PetscInt k = off[a * NP + RIFT_PHASE_WATER]; k < off[a * NP + RIFT_PHASE_WATER + 1]; k++) {
+      const PetscInt   b  = nbr[k];
+      const PetscReal *yb = Y + b * bs;
+      PetscReal        dx[D], dv[D], r2 = 0, vdx = 0;
+      for (PetscInt d = 0; d < D; d++) {
+        dx[d] = ya[xo + d] - yb[xo + d];
+        dv[d] = ya[vo + d] - yb[vo + d];
+        r2 += dx[d] * dx[d];
+        vdx += dv[d] * dx[d];
+      }
+      if (r2 >= rc2 || r2 <= 0) continue;
+      const PetscReal r = std::sqrt(r2), dWr = K::dW(r / h) * f1 / r; /* grad W = dWr * dx */
+      const PetscReal rb = yb[ro], mb = m[b];
+      PetscReal       pi = 0;
+      if (vdx < 0) {
+        const PetscReal mu = h * vdx / (r2 + eta2);
+        pi                 = (-alpha * c0 * mu + beta * mu * mu) / (0.5 * (ra + rb));
+      }
+      const PetscReal coef = mb * (pa + P[b] / (rb * rb) + pi) * dWr;
+      for (PetscInt d = 0; d < D; d++) acc[d] -= coef * dx[d];
+      drho += mb * vdx * dWr;
+      if (dcoef > 0) {
+        PetscReal dr = ra - rb;
+        if (fourtakas) { /* remove the hydrostatic part rho_a^H - rho_b^H = rho0 g.x_ab / c0^2 (linearised Tait) */
+          PetscReal gx = 0;
+          for (PetscInt d = 0; d < D; d++) gx += g[d] * dx[d];
+          dr -= hfac * gx;
+        }
+        drho += dcoef * (mb / rb) * dr * r2 * dWr / (r2 + eta2);
+      }
+      if (eps > 0) {
+        const PetscReal Wab = K::W(r / h) * f0 * eps * mb / (0.5 * (ra + rb));
+        for (PetscInt d = 0; d < D; d++) xs[d] -= Wab * dv[d];
+      }
+    }
+    /* water - wall: the wall carries the Adami pressure and (no-slip) velocity of the wall module */
+    if (WS)
+      for (PetscInt k = off[a * NP + RIFT_PHASE_WALL]; k < off[a * NP + RIFT_PHASE_WALL + 1]; k++) {
+        const PetscInt   b  = nbr[k];
+        const PetscReal *yb = Y + b * bs, *ws = WS + b * (1 + D + 1);
+        PetscReal        dx[D], r2 = 0, vdx = 0, vdxv = 0;
+        for (PetscInt d = 0; d < D; d++) {
+          dx[d] = ya[xo + d] - yb[xo + d];
+          r2 += dx[d] * dx[d];
+          vdx += (ya[vo + d] - yb[vo + d]) * dx[d];
+          vdxv += (ya[vo + d] - ws[1 + d]) * dx[d];
+        }
+        if (r2 >= rc2 || r2 <= 0) continue;
+        const PetscReal r = std::sqrt(r2), dWr = K::dW(r / h) * f1 / r;
+        const PetscReal rb = ws[0], mb = m[b];
+        PetscReal       pi = 0;
+        if (ws[1 + D] > 0 && vdxv < 0) { /* no-slip: viscosity with the extrapolated wall velocity */
+          const PetscReal mu = h * vdxv / (r2 + eta2);
+          pi                 = (-alpha * c0 * mu + beta * mu * mu) / (0.5 * (ra + rb));
+        }
+        const PetscReal coef = mb * (pa + P[b] / (rb * rb) + pi) * dWr;
+        for (PetscInt d = 0; d < D; d++) acc[d] -= coef * dx[d];
+        drho += mb * vdx * dWr;
+      }
+    PetscReal *fa = F + a * bs;
+    for (PetscInt d = 0; d < D; d++) {
+      fa[vo + d] += acc[d];
+      fa[xo + d] += xs[d];
+    }
+    fa[ro] += drho;
+    const PetscReal rr = ra / rho0, ca = c0 * std::sqrt(std::pow(rr, w->gamma - 1.0));
+    sigmax = PetscMax(sigmax, ca + std::sqrt(v2));
+  }
+  rift->maxsignal = PetscMax(rift->maxsignal, sigmax);
+  /* Monaghan's equivalent kinematic viscosity nu = alpha h c / (2 (D + 2)) */
+  rift->maxvisc = PetscMax(rift->maxvisc, alpha * h * c0 / (2.0 * (D + 2)));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode RHS_Water(RiftPhysics p)
+{
+  Water *w = (Water *)p->data;
+
+  PetscFunctionBegin;
+  RIFT_DISPATCH(p->rift, RHS_Water_Loop, p->rift, w);
+  PetscFunctionReturn(0);
+}
+
+/* PHYSICS.md §6: a water density outside [0.5, 2] rho0 stops the run */
+static PetscErrorCode PostStep_Water(RiftPhysics p)
+{
+  Water           *w    = (Water *)p->data;
+  Rift             rift = p->rift;
+  const PetscReal *x;
+  PetscInt         bad = -1, step;
+  char             msg[256];
+
+  PetscFunctionBegin;
+  PetscCall(VecGetArrayRead(rift->X, &x));
+  for (PetscInt i = 0; i < rift->nlocal && bad < 0; i++) {
+    if (rift->st->phase[i] != RIFT_PHASE_WATER) continue;
+    const PetscReal r = x[i * rift->bs + rift->rhooff] / w->rho0;
+    if (!(r >= w->rhomin && r <= w->rhomax)) bad = i;
+  }
+  PetscCall(RiftGetStepNumber(rift, &step));
+  PetscCall(PetscSNPrintf(msg, sizeof(msg), "has a density outside [%g, %g] rho0 (the flow is too fast for c0 = %g: raise -rift_water_c0 or lower -rift_cfl)", (double)w->rhomin, (double)w->rhomax, (double)w->c0));
+  PetscCall(RiftParticleError(rift, bad, bad >= 0 ? x + bad * rift->bs + rift->xoff : NULL, PETSC_ERR_NOT_CONVERGED, msg, step));
+  PetscCall(VecRestoreArrayRead(rift->X, &x));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode View_Water(RiftPhysics p, PetscViewer viewer)
+{
+  Water *w = (Water *)p->data;
+
+  PetscFunctionBegin;
+  PetscCall(PetscViewerASCIIPrintf(viewer, "water: rho0 %g, c0 %g, gamma %g, viscosity alpha %g beta %g, diffusion %s (delta %g), XSPH %g\n", (double)w->rho0, (double)w->c0, (double)w->gamma, (double)w->alpha, (double)w->beta, WaterDiffusions[w->diffusion], (double)w->delta, (double)w->xsph));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode Destroy_Water(RiftPhysics p)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscFree(p->data));
+  PetscFunctionReturn(0);
+}
+
+/* the wall module needs the EOS */
+PETSC_INTERN PetscErrorCode RiftWaterDensityFromPressure(RiftPhysics p, PetscReal P, PetscReal *rho)
+{
+  PetscFunctionBegin;
+  *rho = TaitRho((Water *)p->data, P);
+  PetscFunctionReturn(0);
+}
+
+PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Water(RiftPhysics p)
+{
+  Water *w;
+
+  PetscFunctionBegin;
+  PetscCall(PetscNew(&w));
+  w->rho0      = 1000;
+  w->gamma     = 7;
+  w->alpha     = 0.02;
+  w->beta      = 0;
+  w->delta     = 0.1;
+  w->diffusion = WATER_DIFF_FOURTAKAS;
+  w->xsph      = 0;
+  w->rhomin    = 0.5;
+  w->rhomax    = 2.0;
+  w->aux_p     = -1;
+  w->aux_wall  = -1;
+  p->data      = w;
+  p->priority  = 10;
+  p->ops->setfromoptions = SetFromOptions_Water;
+  p->ops->setup          = SetUp_Water;
+  p->ops->initialize     = Initialize_Water;
+  p->ops->prepare        = Prepare_Water;
+  p->ops->rhs            = RHS_Water;
+  p->ops->poststep       = PostStep_Water;
+  p->ops->view           = View_Water;
+  p->ops->destroy        = Destroy_Water;
+  PetscFunctionReturn(0);
+}

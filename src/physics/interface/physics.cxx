@@ -1,0 +1,58 @@
+/* RiftPhysics: the registry of physics modules and their life cycle.  An implementation
+   (src/physics/impls/<type>) only fills the ops table. */
+#include <riftimpl.h>
+
+PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Water(RiftPhysics);
+PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Wall(RiftPhysics);
+PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Gravity(RiftPhysics);
+
+/*@C
+  RiftPhysicsRegister - adds a physics module that scenes switch on with RiftAddPhysics().
+@*/
+PetscErrorCode RiftPhysicsRegister(const char name[], PetscErrorCode (*create)(RiftPhysics))
+{
+  PetscFunctionBegin;
+  PetscCall(RiftInitializePackage());
+  PetscCall(PetscFunctionListAdd(&RiftPhysicsList, name, create));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftPhysicsRegisterAll(void)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscFunctionListAdd(&RiftPhysicsList, RIFTPHYSICSWATER, RiftPhysicsCreate_Water));
+  PetscCall(PetscFunctionListAdd(&RiftPhysicsList, RIFTPHYSICSWALL, RiftPhysicsCreate_Wall));
+  PetscCall(PetscFunctionListAdd(&RiftPhysicsList, RIFTPHYSICSGRAVITY, RiftPhysicsCreate_Gravity));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftPhysicsCreate_Private(Rift rift, const char type[], RiftPhysics *out)
+{
+  RiftPhysics p;
+  PetscErrorCode (*create)(RiftPhysics);
+  char ename[64];
+
+  PetscFunctionBegin;
+  PetscCall(PetscFunctionListFind(RiftPhysicsList, type, &create));
+  PetscCheck(create, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_UNKNOWN_TYPE, "Unknown Rift physics module '%s': register it with RiftPhysicsRegister()", type);
+  PetscCall(PetscHeaderCreate(p, RIFTPHYSICS_CLASSID, "RiftPhysics", "Rift physics module", "Rift", PetscObjectComm((PetscObject)rift), NULL, NULL));
+  p->rift = rift;
+  PetscCall(PetscObjectChangeTypeName((PetscObject)p, type));
+  PetscCall(PetscObjectSetOptionsPrefix((PetscObject)p, ((PetscObject)rift)->prefix));
+  /* one log event per module type, named Rift<Type> ("RiftWater"); registered once */
+  PetscCall(PetscSNPrintf(ename, sizeof(ename), "Rift%c%s", type[0] >= 'a' && type[0] <= 'z' ? type[0] - 32 : type[0], type + 1));
+  PetscCall(PetscLogEventGetId(ename, &p->event));
+  if (p->event < 0) PetscCall(PetscLogEventRegister(ename, RIFTPHYSICS_CLASSID, &p->event));
+  PetscCall((*create)(p));
+  *out = p;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftPhysicsDestroy_Private(RiftPhysics *p)
+{
+  PetscFunctionBegin;
+  if (!*p) PetscFunctionReturn(0);
+  if ((*p)->ops->destroy) PetscCall((*(*p)->ops->destroy)(*p));
+  PetscCall(PetscHeaderDestroy(p));
+  PetscFunctionReturn(0);
+}

@@ -1,0 +1,136 @@
+/* O(N) cell list and Verlet neighbour lists over owned + ghost particles.
+
+   Lists hold every pair closer than support + skin, grouped by the neighbour's phase; inside a
+   group the order is (cell scan order, global id).  Both depend only on positions and ids, not
+   on the rank layout, so sums over neighbours are the same bit for bit on any number of ranks. */
+#include <riftimpl.h>
+#include <cmath>
+#include <algorithm>
+#include <numeric>
+
+PetscErrorCode RiftNeighborsBuild(Rift rift)
+{
+  RiftStore      *st = rift->st;
+  RiftNeighbors  &nb = st->nb;
+  const PetscInt  dim = rift->dim, bs = rift->bs, nl = rift->nlocal, nall = rift->nlocal + rift->nghost;
+  const PetscReal skin = nb.skin * rift->dp, cs = rift->rc + skin, cs2 = cs * cs;
+  PetscInt        nc[3] = {1, 1, 1}, ntot = 1;
+  const PetscReal *x;
+
+  PetscFunctionBegin;
+  PetscCall(PetscLogEventBegin(RIFT_Neighbors, rift, 0, 0, 0));
+  PetscCall(VecGetArrayRead(rift->X, &x));
+  const PetscReal *Y = rift->nghost ? st->Yall.data() : x;
+  if (rift->nghost) /* ghosts are appended after a copy of the owned state */
+    for (PetscInt k = 0; k < nl * bs; k++) st->Yall[k] = x[k];
+
+  /* cells of size >= support + skin, anchored at the domain's low corner (rank independent);
+     ghosts may lie one cell outside the domain */
+  PetscReal lo[3] = {0, 0, 0};
+  for (PetscInt d = 0; d < dim; d++) {
+    lo[d] = rift->lo[d] - cs;
+    nc[d] = (PetscInt)std::floor((rift->hi[d] - rift->lo[d] + 2 * cs) / cs) + 1;
+    ntot *= nc[d];
+  }
+  nb.cellstart.assign(ntot + 1, 0);
+  nb.cellof.resize(nall);
+  nb.order.resize(nall);
+  /* particles in global-id order, so the stable counting sort leaves each cell in id order */
+  std::vector<PetscInt> &ord = nb.order;
+  std::vector<PetscInt>  byid(nall);
+  std::iota(byid.begin(), byid.end(), 0);
+  {
+    PetscBool sorted = PETSC_TRUE;
+    for (PetscInt i = 1; i < nall && sorted; i++)
+      if (st->gid[i] < st->gid[i - 1]) sorted = PETSC_FALSE;
+    if (!sorted) std::sort(byid.begin(), byid.end(), [&](PetscInt a, PetscInt b) { return st->gid[a] < st->gid[b]; });
+  }
+  for (PetscInt i = 0; i < nall; i++) {
+    const PetscReal *xi = Y + i * bs + rift->xoff;
+    PetscInt         c = 0, stride = 1;
+    for (PetscInt d = 0; d < dim; d++) {
+      PetscInt ic = (PetscInt)std::floor((xi[d] - lo[d]) / cs);
+      ic          = PetscMin(PetscMax(ic, 0), nc[d] - 1);
+      c += ic * stride;
+      stride *= nc[d];
+    }
+    nb.cellof[i] = c;
+    nb.cellstart[c + 1]++;
+  }
+  for (PetscInt c = 0; c < ntot; c++) nb.cellstart[c + 1] += nb.cellstart[c];
+  {
+    std::vector<PetscInt> pos(nb.cellstart.begin(), nb.cellstart.end() - 1);
+    for (PetscInt k = 0; k < nall; k++) {
+      const PetscInt i = byid[k];
+      ord[pos[nb.cellof[i]]++] = i;
+    }
+  }
+
+  /* lists for owned particles */
+  nb.off.assign((size_t)nl * RIFT_NUM_PHASES + 1, 0);
+  nb.nbr.clear();
+  nb.nbr.reserve((size_t)nl * (dim == 2 ? 40 : 150));
+  std::vector<PetscInt> tmp[RIFT_NUM_PHASES];
+  for (PetscInt i = 0; i < nl; i++) {
+    const PetscInt   pi = st->phase[i];
+    const PetscReal *xi = Y + i * bs + rift->xoff;
+    PetscInt         ci[3] = {0, 0, 0}, rem = nb.cellof[i];
+    for (PetscInt d = 0; d < dim; d++) {
+      ci[d] = rem % nc[d];
+      rem /= nc[d];
+    }
+    for (PetscInt p = 0; p < RIFT_NUM_PHASES; p++) tmp[p].clear();
+    const PetscInt zlo = dim == 3 ? -1 : 0, zhi = dim == 3 ? 1 : 0;
+    for (PetscInt dz = zlo; dz <= zhi; dz++)
+      for (PetscInt dy = -1; dy <= 1; dy++)
+        for (PetscInt dx = -1; dx <= 1; dx++) {
+          const PetscInt cx = ci[0] + dx, cy = ci[1] + dy, cz = ci[2] + dz;
+          if (cx < 0 || cx >= nc[0] || cy < 0 || cy >= nc[1] || cz < 0 || cz >= nc[2]) continue;
+          const PetscInt c = cx + nc[0] * (cy + nc[1] * cz);
+          for (PetscInt k = nb.cellstart[c]; k < nb.cellstart[c + 1]; k++) {
+            const PetscInt j = ord[k];
+            if (j == i || !rift->pairs[pi][st->phase[j]]) continue;
+            const PetscReal *xj = Y + j * bs + rift->xoff;
+            PetscReal        r2 = 0;
+            for (PetscInt d = 0; d < dim; d++) r2 += (xi[d] - xj[d]) * (xi[d] - xj[d]);
+            if (r2 < cs2) tmp[st->phase[j]].push_back(j);
+          }
+        }
+    for (PetscInt p = 0; p < RIFT_NUM_PHASES; p++) {
+      nb.off[i * RIFT_NUM_PHASES + p] = (PetscInt)nb.nbr.size();
+      nb.nbr.insert(nb.nbr.end(), tmp[p].begin(), tmp[p].end());
+    }
+  }
+  nb.off[(size_t)nl * RIFT_NUM_PHASES] = (PetscInt)nb.nbr.size();
+  nb.xref.resize((size_t)nl * dim);
+  for (PetscInt i = 0; i < nl; i++)
+    for (PetscInt d = 0; d < dim; d++) nb.xref[i * dim + d] = x[i * bs + rift->xoff + d];
+  nb.nbuilds++;
+  PetscCall(VecRestoreArrayRead(rift->X, &x));
+  PetscCall(PetscLogEventEnd(RIFT_Neighbors, rift, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
+/* A rebuild is due once two particles may close the skin before the coming step ends:
+   2 max_i (|x_i - x_i^build| + 2 dt |v_i|) >= skin.  The decision is global (MPI_MAX), so every
+   rank layout rebuilds at the same steps. */
+PetscErrorCode RiftNeighborsCheck(Rift rift, const PetscReal *x, PetscReal dt, PetscBool *rebuild)
+{
+  const RiftNeighbors &nb = rift->st->nb;
+  const PetscInt       dim = rift->dim, bs = rift->bs;
+  PetscReal            m = 0, g;
+
+  PetscFunctionBegin;
+  for (PetscInt i = 0; i < rift->nlocal; i++) {
+    PetscReal r2 = 0, v2 = 0;
+    for (PetscInt d = 0; d < dim; d++) {
+      const PetscReal dd = x[i * bs + rift->xoff + d] - nb.xref[i * dim + d], v = x[i * bs + rift->voff + d];
+      r2 += dd * dd;
+      v2 += v * v;
+    }
+    m = PetscMax(m, std::sqrt(r2) + 2.0 * dt * std::sqrt(v2));
+  }
+  PetscCallMPI(MPI_Allreduce(&m, &g, 1, MPIU_REAL, MPI_MAX, PetscObjectComm((PetscObject)rift)));
+  *rebuild = (PetscBool)(2.0 * g >= nb.skin * rift->dp);
+  PetscFunctionReturn(0);
+}

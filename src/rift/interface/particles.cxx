@@ -1,0 +1,565 @@
+/* Scene building (staged particles), the DMSwarm, the packed state and particle access. */
+#include <riftimpl.h>
+#include <cmath>
+#include <algorithm>
+
+PetscErrorCode RiftSetDimension(Rift rift, PetscInt dim)
+{
+  PetscFunctionBegin;
+  PetscCheck(dim == 2 || dim == 3, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Dimension %" PetscInt_FMT " is not supported: use 2 or 3", dim);
+  PetscCheck(rift->st->staged.empty() && !rift->nstaged_global, PetscObjectComm((PetscObject)rift), PETSC_ERR_ORDER, "Set the dimension before adding particles");
+  rift->dim = dim;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftSetDomain(Rift rift, const PetscReal lo[], const PetscReal hi[])
+{
+  PetscFunctionBegin;
+  for (PetscInt d = 0; d < rift->dim; d++) {
+    PetscCheck(hi[d] > lo[d], PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_WRONG, "Domain is empty in direction %" PetscInt_FMT ": [%g, %g]; give lo < hi", d, (double)lo[d], (double)hi[d]);
+    rift->lo[d] = lo[d];
+    rift->hi[d] = hi[d];
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftGetDomain(Rift rift, PetscReal lo[], PetscReal hi[])
+{
+  PetscFunctionBegin;
+  for (PetscInt d = 0; d < rift->dim; d++) {
+    if (lo) lo[d] = rift->lo[d];
+    if (hi) hi[d] = rift->hi[d];
+  }
+  PetscFunctionReturn(0);
+}
+
+/*@
+  RiftSetSpacing - the scene's particle spacing dp and h/dp; -rift_dp and -rift_h_over_dp override both.
+@*/
+PetscErrorCode RiftSetSpacing(Rift rift, PetscReal dp, PetscReal hfac)
+{
+  MPI_Comm comm = PetscObjectComm((PetscObject)rift);
+
+  PetscFunctionBegin;
+  if (rift->user_dp > 0) dp = rift->user_dp;
+  if (rift->user_hfac > 0) hfac = rift->user_hfac;
+  PetscCheck(dp > 0 && std::isfinite(dp), comm, PETSC_ERR_ARG_OUTOFRANGE, "Particle spacing dp = %g must be positive (-rift_dp or the scene's resolution option)", (double)dp);
+  PetscCheck(hfac > 0 && std::isfinite(hfac), comm, PETSC_ERR_ARG_OUTOFRANGE, "Smoothing length h = %g dp must be positive (-rift_h_over_dp)", (double)hfac);
+  PetscCheck(hfac >= 0.5 && hfac <= 4, comm, PETSC_ERR_ARG_OUTOFRANGE, "h/dp = %g is outside [0.5, 4]: a kernel support must hold neighbours but not the whole domain", (double)hfac);
+  PetscCheck(rift->st->staged.empty() && !rift->nstaged_global, comm, PETSC_ERR_ORDER, "Set the spacing before adding particles");
+  rift->dp      = dp;
+  rift->hfac    = hfac;
+  rift->h       = hfac * dp;
+  rift->rc      = rift->kernel.f.support * rift->h;
+  rift->nlayers = (PetscInt)std::ceil(rift->rc / dp - 1e-9);
+  if (rift->st->nb.skin < 0) rift->st->nb.skin = 0.3;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftGetSpacing(Rift rift, PetscReal *dp, PetscReal *h)
+{
+  PetscFunctionBegin;
+  if (dp) *dp = rift->dp;
+  if (h) *h = rift->h;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftGetNumLayers(Rift rift, PetscInt *n)
+{
+  PetscFunctionBegin;
+  *n = rift->nlayers;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftSetGravity(Rift rift, const PetscReal g[])
+{
+  PetscFunctionBegin;
+  for (PetscInt d = 0; d < rift->dim; d++) rift->g[d] = g[d];
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftGetGravity(Rift rift, PetscReal g[])
+{
+  PetscFunctionBegin;
+  for (PetscInt d = 0; d < rift->dim; d++) g[d] = rift->g[d];
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftAddPhysics(Rift rift, RiftPhysicsType type)
+{
+  RiftPhysics p;
+  PetscBool   has;
+
+  PetscFunctionBegin;
+  PetscCheck(!rift->setupcalled, PetscObjectComm((PetscObject)rift), PETSC_ERR_ORDER, "Physics modules are chosen before RiftSetUp() completes");
+  PetscCall(RiftHasPhysics(rift, type, &has));
+  if (has) PetscFunctionReturn(0);
+  PetscCheck(rift->nphys < RIFT_MAX_PHYSICS, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "At most %d physics modules", RIFT_MAX_PHYSICS);
+  PetscCall(RiftPhysicsCreate_Private(rift, type, &p));
+  rift->phys[rift->nphys++] = p;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftHasPhysics(Rift rift, RiftPhysicsType type, PetscBool *has)
+{
+  PetscFunctionBegin;
+  *has = PETSC_FALSE;
+  for (PetscInt k = 0; k < rift->nphys; k++) {
+    PetscBool same;
+    PetscCall(PetscObjectTypeCompare((PetscObject)rift->phys[k], type, &same));
+    if (same) *has = PETSC_TRUE;
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftGetPhysics(Rift rift, RiftPhysicsType type, RiftPhysics *p)
+{
+  PetscFunctionBegin;
+  *p = NULL;
+  for (PetscInt k = 0; k < rift->nphys; k++) {
+    PetscBool same;
+    PetscCall(PetscObjectTypeCompare((PetscObject)rift->phys[k], type, &same));
+    if (same) *p = rift->phys[k];
+  }
+  PetscFunctionReturn(0);
+}
+
+/*@
+  RiftAddParticles - stages n particles of one phase (collective: every rank passes the same
+  list).  Global ids follow the order of addition, so they do not depend on the number of ranks;
+  each rank keeps a contiguous share until the first migration.
+@*/
+PetscErrorCode RiftAddParticles(Rift rift, RiftPhase phase, PetscInt n, const PetscReal x[], const PetscReal v[], const PetscReal p0[])
+{
+  PetscMPIInt rank, size;
+  MPI_Comm    comm = PetscObjectComm((PetscObject)rift);
+
+  PetscFunctionBegin;
+  PetscCheck(!rift->setupcalled, comm, PETSC_ERR_ORDER, "Particles are added by the scene, before RiftSetUp() completes");
+  PetscCheck(phase >= 0 && phase < RIFT_NUM_PHASES, comm, PETSC_ERR_ARG_OUTOFRANGE, "Unknown phase %d", (int)phase);
+  PetscCheck(rift->dp > 0, comm, PETSC_ERR_ORDER, "Call RiftSetSpacing() before adding particles");
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  PetscCallMPI(MPI_Comm_size(comm, &size));
+  const PetscInt64 start = (PetscInt64)n * rank / size, end = (PetscInt64)n * (rank + 1) / size;
+  for (PetscInt64 i = start; i < end; i++) {
+    RiftStagedParticle s;
+    PetscCall(PetscMemzero(&s, sizeof(s)));
+    s.gid   = rift->nstaged_global + i;
+    s.phase = phase;
+    for (PetscInt d = 0; d < rift->dim; d++) {
+      s.x[d] = x[i * rift->dim + d];
+      s.v[d] = v ? v[i * rift->dim + d] : 0.0;
+    }
+    s.p0 = p0 ? p0[i] : 0.0;
+    rift->st->staged.push_back(s);
+  }
+  rift->nstaged_global += n;
+  if (n) rift->hasphase[phase] = PETSC_TRUE;
+  PetscFunctionReturn(0);
+}
+
+/* lattice indices covering [lo, hi) with points at lo + (i + 1/2) dp */
+static PetscInt LatticeCount(PetscReal lo, PetscReal hi, PetscReal dp)
+{
+  return (PetscInt)std::floor((hi - lo) / dp + 1e-9);
+}
+
+PetscErrorCode RiftAddLatticeBox(Rift rift, RiftPhase phase, const PetscReal lo[], const PetscReal hi[], PetscInt *nadded)
+{
+  PetscInt               n[3] = {1, 1, 1};
+  std::vector<PetscReal> x;
+  const PetscInt         dim = rift->dim;
+
+  PetscFunctionBegin;
+  PetscCheck(rift->dp > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ORDER, "Call RiftSetSpacing() before adding particles");
+  for (PetscInt d = 0; d < dim; d++) n[d] = PetscMax(0, LatticeCount(lo[d], hi[d], rift->dp));
+  x.reserve((size_t)n[0] * n[1] * n[2] * dim);
+  for (PetscInt k = 0; k < n[2]; k++)
+    for (PetscInt j = 0; j < n[1]; j++)
+      for (PetscInt i = 0; i < n[0]; i++) {
+        const PetscInt ijk[3] = {i, j, k};
+        for (PetscInt d = 0; d < dim; d++) x.push_back(lo[d] + (ijk[d] + 0.5) * rift->dp);
+      }
+  const PetscInt np = (PetscInt)(x.size() / dim);
+  PetscCall(RiftAddParticles(rift, phase, np, x.data(), NULL, NULL));
+  if (nadded) *nadded = np;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftAddWallLayers(Rift rift, const PetscReal lo[], const PetscReal hi[], PetscInt nl, PetscInt mask, PetscInt *nadded)
+{
+  PetscInt               n[3] = {1, 1, 1}, a[3] = {0, 0, 0}, b[3] = {1, 1, 1};
+  std::vector<PetscReal> x;
+  const PetscInt         dim = rift->dim;
+
+  PetscFunctionBegin;
+  PetscCheck(rift->dp > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ORDER, "Call RiftSetSpacing() before adding particles");
+  PetscCheck(nl > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Number of wall layers %" PetscInt_FMT " must be positive", nl);
+  for (PetscInt d = 0; d < dim; d++) {
+    n[d] = LatticeCount(lo[d], hi[d], rift->dp);
+    a[d] = (mask & (1 << (2 * d))) ? -nl : 0;
+    b[d] = (mask & (1 << (2 * d + 1))) ? n[d] + nl : n[d];
+  }
+  for (PetscInt k = a[2]; k < b[2]; k++)
+    for (PetscInt j = a[1]; j < b[1]; j++)
+      for (PetscInt i = a[0]; i < b[0]; i++) {
+        const PetscInt ijk[3] = {i, j, k};
+        PetscBool      inside = PETSC_TRUE;
+        for (PetscInt d = 0; d < dim; d++)
+          if (ijk[d] < 0 || ijk[d] >= n[d]) inside = PETSC_FALSE;
+        if (inside) continue;
+        for (PetscInt d = 0; d < dim; d++) x.push_back(lo[d] + (ijk[d] + 0.5) * rift->dp);
+      }
+  const PetscInt np = (PetscInt)(x.size() / dim);
+  PetscCall(RiftAddParticles(rift, RIFT_PHASE_WALL, np, x.data(), NULL, NULL));
+  if (nadded) *nadded = np;
+  PetscFunctionReturn(0);
+}
+
+/* ---- packed state and auxiliary arrays */
+PetscErrorCode RiftStateAddComponent(Rift rift, const char name[], PetscInt bs, PetscInt *off)
+{
+  PetscFunctionBegin;
+  for (PetscInt c = 0; c < rift->ncomp; c++) {
+    PetscBool same;
+    PetscCall(PetscStrcmp(rift->compname[c], name, &same));
+    if (same) {
+      PetscCheck(rift->compbs[c] == bs, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_INCOMP, "State component %s registered with sizes %" PetscInt_FMT " and %" PetscInt_FMT, name, rift->compbs[c], bs);
+      *off = rift->compoff[c];
+      PetscFunctionReturn(0);
+    }
+  }
+  PetscCheck(rift->ncomp < 32, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Too many state components");
+  PetscCall(PetscStrncpy(rift->compname[rift->ncomp], name, sizeof(rift->compname[0])));
+  rift->compbs[rift->ncomp]  = bs;
+  rift->compoff[rift->ncomp] = rift->bs;
+  *off                       = rift->bs;
+  rift->bs += bs;
+  rift->ncomp++;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftAuxAdd(Rift rift, const char name[], PetscInt bs, PetscBool output, PetscInt *id)
+{
+  PetscFunctionBegin;
+  for (PetscInt a = 0; a < rift->nAux; a++) {
+    PetscBool same;
+    PetscCall(PetscStrcmp(rift->aux[a].name, name, &same));
+    if (same) {
+      *id = a;
+      PetscFunctionReturn(0);
+    }
+  }
+  PetscCheck(rift->nAux < RIFT_MAX_AUX, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Too many auxiliary arrays");
+  PetscCall(PetscStrncpy(rift->aux[rift->nAux].name, name, sizeof(rift->aux[0].name)));
+  rift->aux[rift->nAux].bs     = bs;
+  rift->aux[rift->nAux].output = output;
+  *id                          = rift->nAux++;
+  PetscFunctionReturn(0);
+}
+
+/* Stops every rank with the same message about the first (lowest gid) offending particle.
+   bad: this rank's offending local index or -1. */
+PetscErrorCode RiftParticleError(Rift rift, PetscInt bad, const PetscReal *x, PetscErrorCode code, const char what[], PetscInt step)
+{
+  MPI_Comm   comm = PetscObjectComm((PetscObject)rift);
+  PetscInt64 g    = bad >= 0 ? rift->st->gid[bad] : INT64_MAX, gmin;
+  PetscReal  pos[4] = {-PETSC_MAX_REAL, -PETSC_MAX_REAL, -PETSC_MAX_REAL, -PETSC_MAX_REAL}, gpos[4];
+
+  PetscFunctionBegin;
+  PetscCallMPI(MPI_Allreduce(&g, &gmin, 1, MPIU_INT64, MPI_MIN, comm));
+  if (gmin == INT64_MAX) PetscFunctionReturn(0);
+  if (bad >= 0 && g == gmin) {
+    for (PetscInt d = 0; d < rift->dim; d++) pos[d] = x[d];
+    pos[3] = rift->st->phase[bad];
+  }
+  PetscCallMPI(MPI_Allreduce(pos, gpos, 4, MPIU_REAL, MPI_MAX, comm));
+  SETERRQ(comm, code, "Particle %" PetscInt64_FMT " (%s) at (%g, %g%s%g) %s at step %" PetscInt_FMT, gmin, RiftPhases[(int)gpos[3]], (double)gpos[0], (double)gpos[1], rift->dim == 3 ? ", " : "", rift->dim == 3 ? (double)gpos[2] : 0.0, what, step);
+}
+
+PetscErrorCode RiftParticlesSetUp(Rift rift)
+{
+  MPI_Comm       comm = PetscObjectComm((PetscObject)rift);
+  const PetscInt dim  = rift->dim;
+  RiftStore     *st   = rift->st;
+  PetscInt       nl   = (PetscInt)st->staged.size();
+  PetscInt       ncell[3] = {1, 1, 1};
+
+  PetscFunctionBegin;
+  /* geometry must lie inside the domain */
+  {
+    PetscInt bad = -1;
+    for (PetscInt i = 0; i < nl && bad < 0; i++)
+      for (PetscInt d = 0; d < dim; d++)
+        if (!(st->staged[i].x[d] >= rift->lo[d] && st->staged[i].x[d] <= rift->hi[d])) bad = i;
+    st->gid.resize(nl);
+    st->phase.resize(nl);
+    for (PetscInt i = 0; i < nl; i++) {
+      st->gid[i]   = st->staged[i].gid;
+      st->phase[i] = st->staged[i].phase;
+    }
+    char msg[512];
+    PetscCall(PetscSNPrintf(msg, sizeof(msg), "lies outside the domain [%g, %g] x [%g, %g]%s: the scene's geometry does not fit; enlarge the domain or shrink the geometry", (double)rift->lo[0], (double)rift->hi[0], (double)rift->lo[1], (double)rift->hi[1], dim == 3 ? " x [...]" : ""));
+    PetscCall(RiftParticleError(rift, bad, bad >= 0 ? st->staged[bad].x : NULL, PETSC_ERR_ARG_OUTOFRANGE, msg, 0));
+  }
+
+  /* cell DM: a uniform vertex DMDA with cells of one support radius */
+  for (PetscInt d = 0; d < dim; d++) ncell[d] = PetscMax(1, (PetscInt)std::ceil((rift->hi[d] - rift->lo[d]) / rift->rc));
+  if (dim == 2) {
+    PetscCall(DMDACreate2d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, ncell[0] + 1, ncell[1] + 1, PETSC_DECIDE, PETSC_DECIDE, 1, 1, NULL, NULL, &rift->celldm));
+  } else {
+    PetscCall(DMDACreate3d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, ncell[0] + 1, ncell[1] + 1, ncell[2] + 1, PETSC_DECIDE, PETSC_DECIDE, PETSC_DECIDE, 1, 1, NULL, NULL, NULL, &rift->celldm));
+  }
+  PetscCall(DMSetUp(rift->celldm));
+  PetscCall(DMDASetUniformCoordinates(rift->celldm, rift->lo[0], rift->hi[0], rift->lo[1], rift->hi[1], dim == 3 ? rift->lo[2] : 0, dim == 3 ? rift->hi[2] : 0));
+
+  /* the swarm: only the fields of the active modules (state components other than position) */
+  PetscCall(DMCreate(comm, &rift->swarm));
+  PetscCall(PetscObjectSetName((PetscObject)rift->swarm, "rift_particles"));
+  PetscCall(DMSetType(rift->swarm, DMSWARM));
+  PetscCall(DMSetDimension(rift->swarm, dim));
+  PetscCall(DMSwarmSetType(rift->swarm, DMSWARM_PIC));
+  PetscCall(DMSwarmSetCellDM(rift->swarm, rift->celldm));
+  PetscCall(DMSwarmInitializeFieldRegister(rift->swarm));
+  PetscCall(DMSwarmRegisterPetscDatatypeField(rift->swarm, "phase", 1, PETSC_INT));
+  PetscCall(DMSwarmRegisterPetscDatatypeField(rift->swarm, "mass", 1, PETSC_REAL));
+  for (PetscInt c = 0; c < rift->ncomp; c++) {
+    if (rift->compoff[c] == rift->xoff) continue; /* positions live in DMSwarmPIC_coor */
+    PetscCall(DMSwarmRegisterPetscDatatypeField(rift->swarm, rift->compname[c], rift->compbs[c], PETSC_REAL));
+  }
+  PetscCall(DMSwarmFinalizeFieldRegister(rift->swarm));
+  PetscCall(DMSwarmSetLocalSizes(rift->swarm, nl, 4));
+  {
+    /* what the swarm holds: DMSwarm's own fields plus ours (sizes queried from the swarm) */
+    const char *names[40] = {DMSwarmField_pid, DMSwarmField_rank, DMSwarmPICField_coor, DMSwarmPICField_cellid, "phase", "mass"};
+    PetscInt    nf        = 6;
+    for (PetscInt c = 0; c < rift->ncomp; c++)
+      if (rift->compoff[c] != rift->xoff) names[nf++] = rift->compname[c];
+    rift->nswarmfields       = nf;
+    rift->swarmbytes         = 0;
+    rift->swarmfieldnames[0] = 0;
+    for (PetscInt f = 0; f < nf; f++) {
+      PetscInt     fbs;
+      PetscDataType type;
+      size_t       sz;
+      void        *ptr;
+      PetscCall(DMSwarmGetField(rift->swarm, names[f], &fbs, &type, &ptr));
+      PetscCall(DMSwarmRestoreField(rift->swarm, names[f], &fbs, &type, &ptr));
+      PetscCall(PetscDataTypeGetSize(type, &sz));
+      rift->swarmbytes += fbs * sz;
+      if (f) PetscCall(PetscStrlcat(rift->swarmfieldnames, " ", sizeof(rift->swarmfieldnames)));
+      PetscCall(PetscStrlcat(rift->swarmfieldnames, names[f], sizeof(rift->swarmfieldnames)));
+    }
+  }
+
+  /* masses: reference density of the phase times dp^dim (per unit thickness in 2D) */
+  st->mass.resize(nl);
+  for (PetscInt i = 0; i < nl; i++) st->mass[i] = rift->phase_rho0[st->phase[i]] * std::pow(rift->dp, (PetscReal)dim);
+  for (PetscInt p = 0; p < RIFT_NUM_PHASES; p++) {
+    PetscInt64 c = 0;
+    for (PetscInt i = 0; i < nl; i++) c += st->phase[i] == p;
+    PetscCallMPI(MPI_Allreduce(&c, &rift->nphase[p], 1, MPIU_INT64, MPI_SUM, comm));
+  }
+  rift->nlocal  = nl;
+  rift->nghost  = 0;
+  rift->nglobal = rift->nstaged_global;
+
+  /* packed state vector */
+  PetscCall(VecCreate(comm, &rift->X));
+  PetscCall(VecSetSizes(rift->X, nl * rift->bs, PETSC_DETERMINE));
+  PetscCall(VecSetBlockSize(rift->X, rift->bs));
+  PetscCall(VecSetType(rift->X, VECSTANDARD));
+  PetscCall(PetscObjectSetName((PetscObject)rift->X, "rift_state"));
+  {
+    PetscReal *x;
+    PetscCall(VecGetArray(rift->X, &x));
+    for (PetscInt i = 0; i < nl; i++) {
+      PetscReal *xi = x + i * rift->bs;
+      for (PetscInt c = 0; c < rift->bs; c++) xi[c] = 0;
+      for (PetscInt d = 0; d < dim; d++) {
+        xi[rift->xoff + d] = st->staged[i].x[d];
+        xi[rift->voff + d] = rift->mobile[st->phase[i]] ? st->staged[i].v[d] : 0.0;
+      }
+    }
+    PetscCall(VecRestoreArray(rift->X, &x));
+  }
+  for (PetscInt a = 0; a < rift->nAux; a++) st->aux[a].assign((size_t)nl * rift->aux[a].bs, 0.0);
+  PetscFunctionReturn(0);
+}
+
+/* Copies the packed state into the swarm fields (for output, migration, RiftGetSwarm). */
+PetscErrorCode RiftSyncStateToSwarm(Rift rift)
+{
+  const PetscReal *x;
+  PetscReal       *f;
+  PetscInt64      *pid;
+  PetscInt        *ph;
+  PetscReal       *m;
+  const PetscInt   bs = rift->bs, n = rift->nlocal;
+
+  PetscFunctionBegin;
+  PetscCall(VecGetArrayRead(rift->X, &x));
+  for (PetscInt c = 0; c < rift->ncomp; c++) {
+    const char *name = rift->compoff[c] == rift->xoff ? DMSwarmPICField_coor : rift->compname[c];
+    PetscInt    cbs  = rift->compbs[c], off = rift->compoff[c];
+    PetscCall(DMSwarmGetField(rift->swarm, name, NULL, NULL, (void **)&f));
+    for (PetscInt i = 0; i < n; i++)
+      for (PetscInt k = 0; k < cbs; k++) f[i * cbs + k] = x[i * bs + off + k];
+    PetscCall(DMSwarmRestoreField(rift->swarm, name, NULL, NULL, (void **)&f));
+  }
+  PetscCall(VecRestoreArrayRead(rift->X, &x));
+  PetscCall(DMSwarmGetField(rift->swarm, DMSwarmField_pid, NULL, NULL, (void **)&pid));
+  PetscCall(DMSwarmGetField(rift->swarm, "phase", NULL, NULL, (void **)&ph));
+  PetscCall(DMSwarmGetField(rift->swarm, "mass", NULL, NULL, (void **)&m));
+  for (PetscInt i = 0; i < n; i++) {
+    pid[i] = rift->st->gid[i];
+    ph[i]  = rift->st->phase[i];
+    m[i]   = rift->st->mass[i];
+  }
+  PetscCall(DMSwarmRestoreField(rift->swarm, "mass", NULL, NULL, (void **)&m));
+  PetscCall(DMSwarmRestoreField(rift->swarm, "phase", NULL, NULL, (void **)&ph));
+  PetscCall(DMSwarmRestoreField(rift->swarm, DMSwarmField_pid, NULL, NULL, (void **)&pid));
+  PetscFunctionReturn(0);
+}
+
+/* ---- access */
+PetscErrorCode RiftGetLocalSize(Rift rift, PetscInt *n)
+{
+  PetscFunctionBegin;
+  *n = rift->nlocal;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftGetGlobalSize(Rift rift, PetscInt *n)
+{
+  PetscFunctionBegin;
+  *n = (PetscInt)rift->nglobal;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftGetStateLayout(Rift rift, PetscInt *bs, PetscInt *xoff, PetscInt *voff, PetscInt *rhooff)
+{
+  PetscFunctionBegin;
+  if (bs) *bs = rift->bs;
+  if (xoff) *xoff = rift->xoff;
+  if (voff) *voff = rift->voff;
+  if (rhooff) *rhooff = rift->rhooff;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftGetState(Rift rift, const PetscReal **x)
+{
+  PetscFunctionBegin;
+  PetscCall(VecGetArrayRead(rift->X, x));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftRestoreState(Rift rift, const PetscReal **x)
+{
+  PetscFunctionBegin;
+  PetscCall(VecRestoreArrayRead(rift->X, x));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftGetPhases(Rift rift, const PetscInt **p)
+{
+  PetscFunctionBegin;
+  *p = rift->st->phase.data();
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftGetGlobalIds(Rift rift, const PetscInt64 **g)
+{
+  PetscFunctionBegin;
+  *g = rift->st->gid.data();
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftGetMasses(Rift rift, const PetscReal **m)
+{
+  PetscFunctionBegin;
+  *m = rift->st->mass.data();
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftGetPressures(Rift rift, const PetscReal **p)
+{
+  PetscFunctionBegin;
+  PetscCheck(rift->aux_pressure >= 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_WRONGSTATE, "This scene has no pressure field (no water)");
+  *p = RiftAuxData(rift, rift->aux_pressure);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftComputeEnergy(Rift rift, PetscReal *ekin, PetscReal *epot)
+{
+  const PetscReal *x;
+  PetscReal        e[2] = {0, 0}, eg[2];
+
+  PetscFunctionBegin;
+  PetscCall(VecGetArrayRead(rift->X, &x));
+  for (PetscInt i = 0; i < rift->nlocal; i++) {
+    if (!rift->mobile[rift->st->phase[i]]) continue;
+    const PetscReal *xi = x + i * rift->bs, m = rift->st->mass[i];
+    for (PetscInt d = 0; d < rift->dim; d++) {
+      e[0] += 0.5 * m * xi[rift->voff + d] * xi[rift->voff + d];
+      e[1] -= m * rift->g[d] * xi[rift->xoff + d];
+    }
+  }
+  PetscCall(VecRestoreArrayRead(rift->X, &x));
+  PetscCallMPI(MPI_Allreduce(e, eg, 2, MPIU_REAL, MPI_SUM, PetscObjectComm((PetscObject)rift)));
+  if (ekin) *ekin = eg[0];
+  if (epot) *epot = eg[1];
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftProbePressure(Rift rift, const PetscReal xp[], PetscReal *p)
+{
+  const PetscReal *x;
+  PetscReal        s[2] = {0, 0}, sg[2];
+  const PetscReal *P;
+
+  PetscFunctionBegin;
+  PetscCall(RiftGetPressures(rift, &P));
+  PetscCall(VecGetArrayRead(rift->X, &x));
+  for (PetscInt i = 0; i < rift->nlocal; i++) {
+    if (rift->st->phase[i] != RIFT_PHASE_WATER) continue;
+    const PetscReal *xi = x + i * rift->bs;
+    PetscReal        r2 = 0, W, dW;
+    for (PetscInt d = 0; d < rift->dim; d++) r2 += (xi[rift->xoff + d] - xp[d]) * (xi[rift->xoff + d] - xp[d]);
+    if (r2 >= rift->rc * rift->rc) continue;
+    PetscCall(RiftKernelEvaluate(rift, std::sqrt(r2), &W, &dW));
+    const PetscReal vol = rift->st->mass[i] / xi[rift->rhooff];
+    s[0] += P[i] * W * vol;
+    s[1] += W * vol;
+  }
+  PetscCall(VecRestoreArrayRead(rift->X, &x));
+  PetscCallMPI(MPI_Allreduce(s, sg, 2, MPIU_REAL, MPI_SUM, PetscObjectComm((PetscObject)rift)));
+  *p = sg[1] > 0 ? sg[0] / sg[1] : 0.0;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftCheckState(Rift rift, PetscInt step)
+{
+  const PetscReal *x;
+  PetscInt         bad = -1, badfinite = -1;
+
+  PetscFunctionBegin;
+  PetscCall(PetscLogEventBegin(RIFT_Checks, rift, 0, 0, 0));
+  PetscCall(VecGetArrayRead(rift->X, &x));
+  for (PetscInt i = 0; i < rift->nlocal && bad < 0 && badfinite < 0; i++) {
+    const PetscReal *xi = x + i * rift->bs;
+    for (PetscInt c = 0; c < rift->bs; c++)
+      if (!std::isfinite(xi[c])) badfinite = i;
+    for (PetscInt d = 0; d < rift->dim; d++)
+      if (!(xi[rift->xoff + d] >= rift->lo[d] && xi[rift->xoff + d] <= rift->hi[d])) bad = i;
+  }
+  PetscCall(RiftParticleError(rift, badfinite, badfinite >= 0 ? x + badfinite * rift->bs + rift->xoff : NULL, PETSC_ERR_FP, "has a non-finite state value (the run became unstable: lower -rift_cfl or check the material parameters)", step));
+  {
+    char msg[512];
+    PetscCall(PetscSNPrintf(msg, sizeof(msg), "left the domain [%g, %g] x [%g, %g]%s (a wall leaks or the time step is too large; enlarge the domain or check the walls)", (double)rift->lo[0], (double)rift->hi[0], (double)rift->lo[1], (double)rift->hi[1], rift->dim == 3 ? " x [...]" : ""));
+    PetscCall(RiftParticleError(rift, bad, bad >= 0 ? x + bad * rift->bs + rift->xoff : NULL, PETSC_ERR_ARG_OUTOFRANGE, msg, step));
+  }
+  PetscCall(VecRestoreArrayRead(rift->X, &x));
+  PetscCall(PetscLogEventEnd(RIFT_Checks, rift, 0, 0, 0));
+  PetscFunctionReturn(0);
+}

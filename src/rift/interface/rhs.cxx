@@ -1,0 +1,165 @@
+/* The TS right-hand side: kinematics plus the rates of every active physics module;
+   the stable time step (PHYSICS.md §6); output. */
+#include <riftimpl.h>
+#include <cmath>
+#include <cstdio>
+
+/*
+  RiftRHSFunction - F = dX/dt for the packed state X (positions are read from X, never from the
+  swarm, so any TS stage works).  Modules run in priority order: prepare (per particle), prepare2
+  (needs every prepare: wall pressure), rhs (pair loops).
+*/
+PetscErrorCode RiftRHSFunction(TS ts, PetscReal t, Vec X, Vec F, void *ctx)
+{
+  Rift             rift = (Rift)ctx;
+  const PetscReal *x;
+  PetscReal       *f;
+  const PetscInt   bs = rift->bs, dim = rift->dim, nl = rift->nlocal;
+
+  PetscFunctionBegin;
+  PetscCall(PetscLogEventBegin(RIFT_RHS, rift, 0, 0, 0));
+  PetscCall(VecGetArrayRead(X, &x));
+  PetscCall(VecGetArray(F, &f));
+  if (rift->nghost) {
+    for (PetscInt k = 0; k < nl * bs; k++) rift->st->Yall[k] = x[k];
+    rift->Y = rift->st->Yall.data();
+  } else rift->Y = x;
+  rift->F         = f;
+  rift->tnow      = t;
+  rift->maxsignal = 0;
+  rift->maxvisc   = 0;
+  for (PetscInt i = 0; i < nl; i++) {
+    PetscReal *fi = f + i * bs;
+    for (PetscInt c = 0; c < bs; c++) fi[c] = 0;
+    if (rift->mobile[rift->st->phase[i]])
+      for (PetscInt d = 0; d < dim; d++) fi[rift->xoff + d] = x[i * bs + rift->voff + d];
+  }
+  for (PetscInt k = 0; k < rift->nphys; k++)
+    if (rift->phys[k]->ops->prepare) {
+      PetscCall(PetscLogEventBegin(rift->phys[k]->event, rift, 0, 0, 0));
+      PetscCall((*rift->phys[k]->ops->prepare)(rift->phys[k]));
+      PetscCall(PetscLogEventEnd(rift->phys[k]->event, rift, 0, 0, 0));
+    }
+  for (PetscInt k = 0; k < rift->nphys; k++)
+    if (rift->phys[k]->ops->prepare2) {
+      PetscCall(PetscLogEventBegin(rift->phys[k]->event, rift, 0, 0, 0));
+      PetscCall((*rift->phys[k]->ops->prepare2)(rift->phys[k]));
+      PetscCall(PetscLogEventEnd(rift->phys[k]->event, rift, 0, 0, 0));
+    }
+  for (PetscInt k = 0; k < rift->nphys; k++)
+    if (rift->phys[k]->ops->rhs) {
+      PetscCall(PetscLogEventBegin(rift->phys[k]->event, rift, 0, 0, 0));
+      PetscCall((*rift->phys[k]->ops->rhs)(rift->phys[k]));
+      PetscCall(PetscLogEventEnd(rift->phys[k]->event, rift, 0, 0, 0));
+    }
+  {
+    PetscReal amax = 0;
+    for (PetscInt i = 0; i < nl; i++) {
+      const PetscReal *a  = f + i * bs + rift->voff;
+      PetscReal        a2 = 0;
+      for (PetscInt d = 0; d < dim; d++) a2 += a[d] * a[d];
+      amax = PetscMax(amax, a2);
+    }
+    rift->maxacc = std::sqrt(amax);
+  }
+  rift->Y = NULL;
+  rift->F = NULL;
+  PetscCall(VecRestoreArray(F, &f));
+  PetscCall(VecRestoreArrayRead(X, &x));
+  PetscCall(PetscLogEventEnd(RIFT_RHS, rift, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
+/*@
+  RiftComputeStableTimeStep - min of the CFL limit cfl h/max(c + |v|), the force limit
+  cforce sqrt(h/max|a|), the viscous limit cvisc h^2/nu and each module's own limit, from the
+  rates of the last right-hand side evaluation (PHYSICS.md §6).  Collective.
+@*/
+PetscErrorCode RiftComputeStableTimeStep(Rift rift, PetscReal *dt)
+{
+  PetscReal l = PETSC_MAX_REAL, g;
+
+  PetscFunctionBegin;
+  if (rift->maxsignal > 0) l = PetscMin(l, rift->cfl * rift->h / rift->maxsignal);
+  if (rift->maxacc > 0) l = PetscMin(l, rift->cforce * std::sqrt(rift->h / rift->maxacc));
+  if (rift->maxvisc > 0) l = PetscMin(l, rift->cvisc * rift->h * rift->h / rift->maxvisc);
+  for (PetscInt k = 0; k < rift->nphys; k++)
+    if (rift->phys[k]->ops->stabledt) {
+      PetscReal m = PETSC_MAX_REAL;
+      PetscCall((*rift->phys[k]->ops->stabledt)(rift->phys[k], &m));
+      l = PetscMin(l, m);
+    }
+  PetscCallMPI(MPI_Allreduce(&l, &g, 1, MPIU_REAL, MPI_MIN, PetscObjectComm((PetscObject)rift)));
+  PetscCheck(g < PETSC_MAX_REAL, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_WRONGSTATE, "No physics module limits the time step (no mobile particles?): give -ts_dt with -ts_adapt_type none");
+  *dt = g;
+  PetscFunctionReturn(0);
+}
+
+/* ---- output */
+PetscErrorCode RiftOutputSetUp(Rift rift)
+{
+  PetscFunctionBegin;
+  rift->output = (PetscBool)(rift->outdir[0] != 0);
+  if (!rift->output) PetscFunctionReturn(0);
+  PetscCall(RiftIOSeriesCreate(PetscObjectComm((PetscObject)rift), rift->outdir, rift->scenetype, &rift->series));
+  rift->nextout = 0;
+  PetscFunctionReturn(0);
+}
+
+/*@
+  RiftWriteOutput - writes the current particles (every state component, the phase, global id
+  and the modules' output fields) to the next HDF5 file of the series and updates the XDMF index.
+@*/
+PetscErrorCode RiftWriteOutput(Rift rift)
+{
+  const PetscReal       *x;
+  std::vector<PetscReal> coords((size_t)rift->nlocal * rift->dim);
+  std::vector<std::vector<PetscReal>> comp(rift->ncomp);
+  RiftIOField            fields[64];
+  PetscInt               nf = 0, step;
+  PetscReal              t;
+
+  PetscFunctionBegin;
+  PetscCheck(rift->series, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_WRONGSTATE, "No output folder: give -rift_output_dir");
+  PetscCall(PetscLogEventBegin(RIFT_Output, rift, 0, 0, 0));
+  PetscCall(VecGetArrayRead(rift->X, &x));
+  for (PetscInt i = 0; i < rift->nlocal; i++)
+    for (PetscInt d = 0; d < rift->dim; d++) coords[i * rift->dim + d] = x[i * rift->bs + rift->xoff + d];
+  fields[nf++] = {"gid", 1, RIFT_IO_INT64, rift->st->gid.data()};
+  fields[nf++] = {"phase", 1, RIFT_IO_INT, rift->st->phase.data()};
+  for (PetscInt c = 0; c < rift->ncomp; c++) {
+    if (rift->compoff[c] == rift->xoff) continue;
+    comp[c].resize((size_t)rift->nlocal * rift->compbs[c]);
+    for (PetscInt i = 0; i < rift->nlocal; i++)
+      for (PetscInt k = 0; k < rift->compbs[c]; k++) comp[c][i * rift->compbs[c] + k] = x[i * rift->bs + rift->compoff[c] + k];
+    fields[nf++] = {rift->compname[c], rift->compbs[c], RIFT_IO_REAL, comp[c].data()};
+  }
+  PetscCall(VecRestoreArrayRead(rift->X, &x));
+  for (PetscInt a = 0; a < rift->nAux; a++)
+    if (rift->aux[a].output) fields[nf++] = {rift->aux[a].name, rift->aux[a].bs, RIFT_IO_REAL, RiftAuxData(rift, a)};
+  PetscCall(RiftGetTime(rift, &t));
+  PetscCall(RiftGetStepNumber(rift, &step));
+  PetscCall(RiftIOSeriesWrite(rift->series, t, step, rift->dim, rift->nlocal, coords.data(), nf, fields));
+  PetscCall(PetscLogEventEnd(RIFT_Output, rift, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
+/*@C
+  RiftCSVOpen - opens a CSV file on rank 0 (NULL elsewhere) and writes its header; monitors
+  flush after every line so a crash leaves every completed line on disk.
+@*/
+PetscErrorCode RiftCSVOpen(MPI_Comm comm, const char file[], const char header[], FILE **fp)
+{
+  PetscMPIInt rank;
+
+  PetscFunctionBegin;
+  *fp = NULL;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  if (rank == 0) {
+    *fp = fopen(file, "w");
+    PetscCheck(*fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot open CSV file %s for writing: check that its folder exists and is writable", file);
+    fprintf(*fp, "%s\n", header);
+    fflush(*fp);
+  }
+  PetscFunctionReturn(0);
+}

@@ -1,0 +1,468 @@
+/* The Rift object: package registration, Create / SetFromOptions / SetUp / Solve / View / Destroy. */
+#include <riftimpl.h>
+#include <petsc/private/tsimpl.h>
+#include <new>
+
+PetscClassId  RIFT_CLASSID, RIFTPHYSICS_CLASSID;
+PetscLogEvent RIFT_SetUp, RIFT_Solve, RIFT_RHS, RIFT_Neighbors, RIFT_Ghosts, RIFT_Output, RIFT_Monitor, RIFT_Checks;
+PetscFunctionList RiftSceneList = NULL, RiftKernelList = NULL, RiftPhysicsList = NULL;
+const char *const RiftPhases[] = {"water", "wall", "rock", "RiftPhase", "RIFT_PHASE_", NULL};
+thread_local const RiftKernelFunctions *RiftUserKernelRef::f   = NULL;
+thread_local PetscInt                   RiftUserKernelRef::dim = 0;
+
+static PetscBool RiftPackageInitialized = PETSC_FALSE;
+
+PetscErrorCode RiftFinalizePackage(void)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscFunctionListDestroy(&RiftSceneList));
+  PetscCall(PetscFunctionListDestroy(&RiftKernelList));
+  PetscCall(PetscFunctionListDestroy(&RiftPhysicsList));
+  RiftPackageInitialized = PETSC_FALSE;
+  PetscFunctionReturn(0);
+}
+
+/*@C
+  RiftInitializePackage - registers the Rift classes, log events, scenes, kernels, physics
+  modules and the TS/TSAdapt types.  Called by RiftCreate; safe to call more than once.
+@*/
+PetscErrorCode RiftInitializePackage(void)
+{
+  PetscFunctionBegin;
+  if (RiftPackageInitialized) PetscFunctionReturn(0);
+  RiftPackageInitialized = PETSC_TRUE;
+  PetscCall(TSInitializePackage());
+  PetscCall(DMInitializePackage());
+  PetscCall(PetscClassIdRegister("Rift", &RIFT_CLASSID));
+  PetscCall(PetscClassIdRegister("RiftPhysics", &RIFTPHYSICS_CLASSID));
+  PetscCall(PetscLogEventRegister("RiftSetUp", RIFT_CLASSID, &RIFT_SetUp));
+  PetscCall(PetscLogEventRegister("RiftSolve", RIFT_CLASSID, &RIFT_Solve));
+  PetscCall(PetscLogEventRegister("RiftRHS", RIFT_CLASSID, &RIFT_RHS));
+  PetscCall(PetscLogEventRegister("RiftNeighbors", RIFT_CLASSID, &RIFT_Neighbors));
+  PetscCall(PetscLogEventRegister("RiftGhosts", RIFT_CLASSID, &RIFT_Ghosts));
+  PetscCall(PetscLogEventRegister("RiftOutput", RIFT_CLASSID, &RIFT_Output));
+  PetscCall(PetscLogEventRegister("RiftMonitor", RIFT_CLASSID, &RIFT_Monitor));
+  PetscCall(PetscLogEventRegister("RiftChecks", RIFT_CLASSID, &RIFT_Checks));
+  PetscCall(RiftKernelRegisterAll());
+  PetscCall(RiftPhysicsRegisterAll());
+  PetscCall(RiftSceneRegisterAll());
+  PetscCall(RiftTSRegisterAll());
+  PetscCall(PetscRegisterFinalize(RiftFinalizePackage));
+  PetscFunctionReturn(0);
+}
+
+/*@C
+  RiftSceneRegister - adds a scene.  The function declares dimension, domain, spacing, physics
+  modules and materials, and adds the particles (see RiftAddParticles()); it runs in RiftSetUp().
+@*/
+PetscErrorCode RiftSceneRegister(const char name[], PetscErrorCode (*setup)(Rift))
+{
+  PetscFunctionBegin;
+  PetscCall(RiftInitializePackage());
+  PetscCall(PetscFunctionListAdd(&RiftSceneList, name, setup));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftCreate(MPI_Comm comm, Rift *out)
+{
+  Rift rift;
+
+  PetscFunctionBegin;
+  PetscValidPointer(out, 2);
+  PetscCall(RiftInitializePackage());
+  PetscCall(PetscHeaderCreate(rift, RIFT_CLASSID, "Rift", "Rift particle simulation", "Rift", comm, RiftDestroy, RiftView));
+  rift->st             = new RiftStore();
+  rift->dim            = 2;
+  rift->dp             = 0;
+  rift->hfac           = 1.5;
+  rift->cfl            = 0.25;
+  rift->cforce         = 0.25;
+  rift->cvisc          = 0.125;
+  rift->outinterval    = 0;
+  rift->aux_pressure   = -1;
+  rift->rhooff         = -1;
+  rift->last_monitor_step = -1;
+  rift->default_tmax   = 1.0;
+  rift->st->nb.skin    = -1;
+  for (PetscInt d = 0; d < RIFT_MAX_DIM; d++) rift->lo[d] = rift->hi[d] = 0;
+  PetscCall(PetscStrcpy(rift->scenetype, RIFTSCENEDAMBREAK));
+  PetscCall(RiftKernelSetType_Private(rift, RIFTKERNELCUBIC));
+  PetscCall(PetscStrcpy(rift->outdir, ""));
+  PetscCall(PetscObjectSetOptionsPrefix((PetscObject)rift, NULL));
+  *out = rift;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftSetSceneType(Rift rift, RiftSceneType type)
+{
+  PetscErrorCode (*fn)(Rift);
+
+  PetscFunctionBegin;
+  PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
+  PetscCheck(!rift->setupcalled, PetscObjectComm((PetscObject)rift), PETSC_ERR_ORDER, "Set the scene before RiftSetUp()");
+  PetscCall(PetscFunctionListFind(RiftSceneList, type, &fn));
+  if (!fn) {
+    SETERRQ(PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_UNKNOWN_TYPE, "Unknown Rift scene '%s': choose a registered one (-help lists them with -rift_scene) or register yours with RiftSceneRegister()", type);
+  }
+  PetscCall(PetscStrncpy(rift->scenetype, type, sizeof(rift->scenetype)));
+  PetscCall(PetscObjectChangeTypeName((PetscObject)rift, type));
+  rift->scene.setup = fn;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftGetSceneType(Rift rift, RiftSceneType *type)
+{
+  PetscFunctionBegin;
+  *type = rift->scenetype;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftSetKernelType(Rift rift, RiftKernelType type)
+{
+  PetscFunctionBegin;
+  PetscCall(RiftKernelSetType_Private(rift, type));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftSetFromOptions(Rift rift)
+{
+  char      buf[256];
+  PetscBool flg;
+
+  PetscFunctionBegin;
+  PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
+  PetscObjectOptionsBegin((PetscObject)rift);
+  PetscCall(PetscOptionsFList("-rift_scene", "Scene (geometry, phases, materials)", "RiftSetSceneType", RiftSceneList, rift->scenetype, buf, sizeof(buf), &flg));
+  if (flg || !rift->scene.setup) PetscCall(RiftSetSceneType(rift, flg ? buf : rift->scenetype));
+  PetscCall(PetscOptionsFList("-rift_kernel", "Smoothing kernel", "RiftSetKernelType", RiftKernelList, rift->kernel.name, buf, sizeof(buf), &flg));
+  if (flg) PetscCall(RiftSetKernelType(rift, buf));
+  PetscCall(PetscOptionsReal("-rift_dp", "Particle spacing (overrides the scene's default)", "RiftSetSpacing", rift->user_dp, &rift->user_dp, &flg));
+  if (flg) PetscCheck(rift->user_dp > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_dp %g must be positive: it is the particle spacing", (double)rift->user_dp);
+  PetscCall(PetscOptionsReal("-rift_h_over_dp", "Smoothing length over spacing (overrides the scene's default)", "RiftSetSpacing", rift->user_hfac, &rift->user_hfac, &flg));
+  if (flg) PetscCheck(rift->user_hfac > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_h_over_dp %g must be positive: h = h_over_dp * dp", (double)rift->user_hfac);
+  PetscCall(PetscOptionsReal("-rift_cfl", "CFL number: dt <= cfl h/(c + |v|)", "RiftComputeStableTimeStep", rift->cfl, &rift->cfl, NULL));
+  PetscCheck(rift->cfl > 0 && rift->cfl <= 1, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_cfl %g must lie in (0, 1]", (double)rift->cfl);
+  PetscCall(PetscOptionsReal("-rift_cforce", "Force number: dt <= cforce sqrt(h/|a|)", "RiftComputeStableTimeStep", rift->cforce, &rift->cforce, NULL));
+  PetscCheck(rift->cforce > 0 && rift->cforce <= 1, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_cforce %g must lie in (0, 1]", (double)rift->cforce);
+  PetscCall(PetscOptionsReal("-rift_skin", "Verlet skin of the neighbour lists, in units of dp (default 0.3)", "RiftNeighborsBuild", rift->st->nb.skin, &rift->st->nb.skin, &flg));
+  if (flg) PetscCheck(rift->st->nb.skin >= 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_skin %g must be non-negative", (double)rift->st->nb.skin);
+  PetscCall(PetscOptionsString("-rift_output_dir", "Folder for HDF5 output and the XDMF index (empty: no output)", "RiftWriteOutput", rift->outdir, rift->outdir, sizeof(rift->outdir), NULL));
+  PetscCall(PetscOptionsReal("-rift_output_interval", "Physical time between outputs (0: initial and final only)", "RiftWriteOutput", rift->outinterval, &rift->outinterval, NULL));
+  PetscCheck(rift->outinterval >= 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_output_interval %g must be non-negative", (double)rift->outinterval);
+  PetscCall(PetscOptionsBool("-rift_view", "Print what the run does after set-up", "RiftView", rift->view, &rift->view, NULL));
+  PetscOptionsEnd();
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode RiftTSMonitor(TS ts, PetscInt step, PetscReal t, Vec X, void *ctx)
+{
+  Rift rift = (Rift)ctx;
+
+  PetscFunctionBegin;
+  if (step == rift->last_monitor_step) PetscFunctionReturn(0);
+  rift->last_monitor_step = step;
+  if (rift->output && (t >= rift->nextout - 1e-12 * PetscMax(1.0, PetscAbsReal(t)) || ts->reason || (ts->max_time - t) <= 1e-12 * PetscMax(1.0, t))) {
+    PetscCall(RiftWriteOutput(rift));
+    if (rift->outinterval > 0) while (rift->nextout <= t + 1e-12 * PetscMax(1.0, PetscAbsReal(t))) rift->nextout += rift->outinterval;
+    else rift->nextout = ts->max_time;
+  }
+  PetscCall(RiftRunMonitors(rift, step, t));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode RiftTSPreStep(TS ts)
+{
+  Rift               rift;
+  const PetscReal   *x;
+  PetscBool          rebuild;
+  TSAdapt            adapt;
+  PetscBool          isnone;
+  PetscReal          dt;
+
+  PetscFunctionBegin;
+  PetscCall(TSGetApplicationContext(ts, &rift));
+  PetscCall(TSGetTimeStep(ts, &dt));
+  PetscCall(VecGetArrayRead(ts->vec_sol, &x));
+  PetscCall(RiftNeighborsCheck(rift, x, dt, &rebuild));
+  PetscCall(VecRestoreArrayRead(ts->vec_sol, &x));
+  if (rebuild) PetscCall(RiftNeighborsBuild(rift));
+  /* a fixed time step must respect the stable limit of the current state (PHYSICS.md §6) */
+  PetscCall(TSGetAdapt(ts, &adapt));
+  PetscCall(PetscObjectTypeCompare((PetscObject)adapt, TSADAPTRIFT, &isnone));
+  if (!isnone) {
+    PetscCall(TSGetTimeStep(ts, &dt));
+    PetscCall(RiftComputeStableTimeStep(rift, &rift->dtstable));
+    PetscCall(PetscObjectTypeCompare((PetscObject)adapt, TSADAPTNONE, &isnone));
+    if (dt > rift->dtstable * (1.0 + 1e-10)) {
+      PetscCheck(!isnone, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE,
+                 "Fixed time step %g exceeds the stable limit %g at step %" PetscInt_FMT " (t = %g; CFL %g, force %g, viscous limits of PHYSICS.md §6): lower -ts_dt or drop -ts_adapt_type none to let Rift choose dt", (double)dt,
+                 (double)rift->dtstable, ts->steps, (double)ts->ptime, (double)rift->cfl, (double)rift->cforce);
+      if (!rift->warned_clip) PetscCall(PetscPrintf(PetscObjectComm((PetscObject)rift), "Rift warning: time step %g above the stable limit %g; clipping (further clips are silent)\n", (double)dt, (double)rift->dtstable));
+      rift->warned_clip = PETSC_TRUE;
+      PetscCall(TSSetTimeStep(ts, rift->dtstable));
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode RiftTSPostStep(TS ts)
+{
+  Rift rift;
+
+  PetscFunctionBegin;
+  PetscCall(TSGetApplicationContext(ts, &rift));
+  PetscCall(RiftCheckState(rift, ts->steps));
+  for (PetscInt k = 0; k < rift->nphys; k++)
+    if (rift->phys[k]->ops->poststep) PetscCall((*rift->phys[k]->ops->poststep)(rift->phys[k]));
+  PetscFunctionReturn(0);
+}
+
+/*@
+  RiftSetUp - builds the scene: runs the scene function, sets up only the physics modules it
+  asked for (and only their swarm fields), creates the particles, neighbour lists and the TS.
+@*/
+PetscErrorCode RiftSetUp(Rift rift)
+{
+  MPI_Comm  comm;
+  PetscBool flg;
+  PetscReal tmax;
+  TSAdapt   adapt;
+
+  PetscFunctionBegin;
+  PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
+  if (rift->setupcalled) PetscFunctionReturn(0);
+  PetscCall(PetscObjectGetComm((PetscObject)rift, &comm));
+  PetscCall(PetscLogEventBegin(RIFT_SetUp, rift, 0, 0, 0));
+  if (!rift->scene.setup) PetscCall(RiftSetSceneType(rift, rift->scenetype));
+  PetscCall((*rift->scene.setup)(rift));
+  PetscCheck(rift->dp > 0, comm, PETSC_ERR_ARG_WRONGSTATE, "Scene '%s' set no particle spacing: call RiftSetSpacing() with a positive dp", rift->scenetype);
+  PetscCheck(rift->nstaged_global > 0, comm, PETSC_ERR_ARG_WRONGSTATE, "Scene '%s' added no particles: check its geometry options", rift->scenetype);
+  for (PetscInt d = 0; d < rift->dim; d++)
+    PetscCheck(rift->hi[d] > rift->lo[d], comm, PETSC_ERR_ARG_WRONG, "Domain of scene '%s' is empty in direction %" PetscInt_FMT " ([%g, %g]): set RiftSetDomain() with lo < hi", rift->scenetype, d, (double)rift->lo[d], (double)rift->hi[d]);
+
+  /* physics modules: options, order, set-up (declares state components, fields and aux arrays) */
+  for (PetscInt k = 0; k < rift->nphys; k++) {
+    RiftPhysics p = rift->phys[k];
+    if (p->ops->setfromoptions) {
+      PetscObjectOptionsBegin((PetscObject)p);
+      PetscCall((*p->ops->setfromoptions)(p, PetscOptionsObject));
+      PetscOptionsEnd();
+    }
+  }
+  for (PetscInt k = 1; k < rift->nphys; k++)
+    for (PetscInt j = k; j > 0 && rift->phys[j - 1]->priority > rift->phys[j]->priority; j--) {
+      RiftPhysics t     = rift->phys[j];
+      rift->phys[j]     = rift->phys[j - 1];
+      rift->phys[j - 1] = t;
+    }
+  PetscCall(RiftStateAddComponent(rift, "position", rift->dim, &rift->xoff));
+  PetscCall(RiftStateAddComponent(rift, "velocity", rift->dim, &rift->voff));
+  for (PetscInt k = 0; k < rift->nphys; k++)
+    if (rift->phys[k]->ops->setup) PetscCall((*rift->phys[k]->ops->setup)(rift->phys[k]));
+
+  PetscCall(RiftParticlesSetUp(rift));
+  for (PetscInt k = 0; k < rift->nphys; k++)
+    if (rift->phys[k]->ops->initialize) PetscCall((*rift->phys[k]->ops->initialize)(rift->phys[k]));
+  PetscCall(RiftNeighborsBuild(rift));
+
+  /* time stepping */
+  PetscCall(TSCreate(comm, &rift->ts));
+  PetscCall(PetscObjectIncrementTabLevel((PetscObject)rift->ts, (PetscObject)rift, 1));
+  PetscCall(TSSetApplicationContext(rift->ts, rift));
+  PetscCall(TSSetProblemType(rift->ts, TS_NONLINEAR));
+  PetscCall(TSSetType(rift->ts, TSRIFTKDK));
+  PetscCall(TSSetRHSFunction(rift->ts, NULL, RiftRHSFunction, rift));
+  PetscCall(TSGetAdapt(rift->ts, &adapt));
+  PetscCall(TSAdaptSetType(adapt, TSADAPTRIFT));
+  PetscCall(PetscOptionsHasName(NULL, ((PetscObject)rift)->prefix, "-ts_max_time", &flg));
+  PetscCall(TSSetMaxTime(rift->ts, rift->default_tmax));
+  PetscCall(TSSetMaxSteps(rift->ts, PETSC_MAX_INT));
+  PetscCall(TSSetExactFinalTime(rift->ts, TS_EXACTFINALTIME_MATCHSTEP));
+  PetscCall(TSSetSolution(rift->ts, rift->X));
+  PetscCall(TSRiftKDKSetBlockLayout(rift->ts, rift->bs, rift->dim, rift->xoff, rift->voff));
+  /* initial rates give the first stable step */
+  {
+    Vec F;
+    PetscCall(VecDuplicate(rift->X, &F));
+    PetscCall(RiftRHSFunction(rift->ts, 0.0, rift->X, F, rift));
+    PetscCall(VecDestroy(&F));
+  }
+  PetscCall(RiftComputeStableTimeStep(rift, &rift->dtstable));
+  PetscCall(TSSetTimeStep(rift->ts, rift->dtstable));
+  PetscCall(TSSetPreStep(rift->ts, RiftTSPreStep));
+  PetscCall(TSSetPostStep(rift->ts, RiftTSPostStep));
+  PetscCall(TSMonitorSet(rift->ts, RiftTSMonitor, rift, NULL));
+  PetscCall(TSSetFromOptions(rift->ts));
+  PetscCall(TSGetMaxTime(rift->ts, &tmax));
+  PetscCheck(tmax > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-ts_max_time %g must be positive", (double)tmax);
+  {
+    PetscReal dt;
+    PetscCall(TSGetTimeStep(rift->ts, &dt));
+    PetscCheck(dt > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-ts_dt %g must be positive", (double)dt);
+  }
+  PetscCall(RiftOutputSetUp(rift));
+  PetscCall(RiftMonitorSetFromOptions(rift));
+  rift->setupcalled = PETSC_TRUE;
+  PetscCall(PetscLogEventEnd(RIFT_SetUp, rift, 0, 0, 0));
+  if (rift->view) PetscCall(RiftView(rift, PETSC_VIEWER_STDOUT_(comm)));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftSolve(Rift rift)
+{
+  PetscFunctionBegin;
+  PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
+  PetscCall(RiftSetUp(rift));
+  PetscCall(PetscLogEventBegin(RIFT_Solve, rift, 0, 0, 0));
+  PetscCall(TSSolve(rift->ts, rift->X));
+  PetscCall(PetscLogEventEnd(RIFT_Solve, rift, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftView(Rift rift, PetscViewer viewer)
+{
+  PetscBool iascii;
+  MPI_Comm  comm;
+
+  PetscFunctionBegin;
+  PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
+  PetscCall(PetscObjectGetComm((PetscObject)rift, &comm));
+  if (!viewer) PetscCall(PetscViewerASCIIGetStdout(comm, &viewer));
+  PetscCall(PetscObjectTypeCompare((PetscObject)viewer, PETSCVIEWERASCII, &iascii));
+  if (!iascii) PetscFunctionReturn(0);
+  PetscCall(PetscObjectPrintClassNamePrefixType((PetscObject)rift, viewer));
+  PetscCall(PetscViewerASCIIPushTab(viewer));
+  PetscCall(PetscViewerASCIIPrintf(viewer, "scene: %s, dimension %" PetscInt_FMT ", kernel %s (support %g h)\n", rift->scenetype, rift->dim, rift->kernel.name, (double)rift->kernel.f.support));
+  PetscCall(PetscViewerASCIIPrintf(viewer, "domain: [%g, %g] x [%g, %g]%s\n", (double)rift->lo[0], (double)rift->hi[0], (double)rift->lo[1], (double)rift->hi[1], rift->dim == 3 ? " x [..]" : ""));
+  PetscCall(PetscViewerASCIIPrintf(viewer, "dp = %g, h = %g (h/dp = %g), support radius %g, wall layers %" PetscInt_FMT "\n", (double)rift->dp, (double)rift->h, (double)rift->hfac, (double)rift->rc, rift->nlayers));
+  if (rift->setupcalled) {
+    PetscMPIInt size;
+    PetscInt    nmin, nmax, nl = rift->nlocal;
+    size_t      bytes = 0;
+    PetscCallMPI(MPI_Comm_size(comm, &size));
+    char line[1024], piece[256];
+    PetscCall(PetscSNPrintf(line, sizeof(line), "particles: %" PetscInt64_FMT " total", rift->nglobal));
+    for (PetscInt p = 0; p < RIFT_NUM_PHASES; p++)
+      if (rift->nphase[p]) {
+        PetscCall(PetscSNPrintf(piece, sizeof(piece), ", %s %" PetscInt64_FMT, RiftPhases[p], rift->nphase[p]));
+        PetscCall(PetscStrlcat(line, piece, sizeof(line)));
+      }
+    PetscCall(PetscViewerASCIIPrintf(viewer, "%s\n", line));
+    PetscCallMPI(MPI_Allreduce(&nl, &nmin, 1, MPIU_INT, MPI_MIN, comm));
+    PetscCallMPI(MPI_Allreduce(&nl, &nmax, 1, MPIU_INT, MPI_MAX, comm));
+    PetscCall(PetscViewerASCIIPrintf(viewer, "ranks: %d, particles per rank %" PetscInt_FMT " to %" PetscInt_FMT " (imbalance max/mean %.3f)\n", size, nmin, nmax, (double)(nmax * size / (double)PetscMax(rift->nglobal, 1))));
+    PetscCall(PetscSNPrintf(line, sizeof(line), "physics modules (in order):"));
+    for (PetscInt k = 0; k < rift->nphys; k++) {
+      PetscCall(PetscSNPrintf(piece, sizeof(piece), " %s", ((PetscObject)rift->phys[k])->type_name));
+      PetscCall(PetscStrlcat(line, piece, sizeof(line)));
+    }
+    PetscCall(PetscViewerASCIIPrintf(viewer, "%s\n", line));
+    PetscCall(PetscViewerASCIIPushTab(viewer));
+    for (PetscInt k = 0; k < rift->nphys; k++)
+      if (rift->phys[k]->ops->view) PetscCall((*rift->phys[k]->ops->view)(rift->phys[k], viewer));
+    PetscCall(PetscViewerASCIIPopTab(viewer));
+    PetscCall(PetscSNPrintf(line, sizeof(line), "state: %" PetscInt_FMT " values per particle:", rift->bs));
+    for (PetscInt c = 0; c < rift->ncomp; c++) {
+      PetscCall(PetscSNPrintf(piece, sizeof(piece), " %s[%" PetscInt_FMT "]", rift->compname[c], rift->compbs[c]));
+      PetscCall(PetscStrlcat(line, piece, sizeof(line)));
+    }
+    PetscCall(PetscViewerASCIIPrintf(viewer, "%s\n", line));
+    bytes = rift->swarmbytes;
+    PetscCall(PetscViewerASCIIPrintf(viewer, "swarm fields: %" PetscInt_FMT " (%s), %zu bytes per particle\n", rift->nswarmfields, rift->swarmfieldnames, bytes));
+    {
+      /* state in X, TS work (3 more vectors), aux arrays, neighbour list entries */
+      size_t    per = bytes + 4 * rift->bs * sizeof(PetscReal) + sizeof(PetscInt64) + sizeof(PetscInt) + sizeof(PetscReal);
+      PetscReal nbr = rift->nlocal ? (PetscReal)rift->st->nb.nbr.size() / rift->nlocal : 0;
+      for (PetscInt a = 0; a < rift->nAux; a++) per += rift->aux[a].bs * sizeof(PetscReal);
+      PetscCall(PetscViewerASCIIPrintf(viewer, "memory: about %.0f bytes per particle (%.1f neighbour entries each)\n", (double)(per + nbr * sizeof(PetscInt) + RIFT_NUM_PHASES * sizeof(PetscInt)), (double)nbr));
+    }
+    PetscCall(PetscViewerASCIIPrintf(viewer, "gravity: (%g, %g%s); stable dt %g (CFL %g, force %g)\n", (double)rift->g[0], (double)rift->g[1], rift->dim == 3 ? ", ..." : "", (double)rift->dtstable, (double)rift->cfl, (double)rift->cforce));
+    if (rift->output) PetscCall(PetscViewerASCIIPrintf(viewer, "output: HDF5 + XDMF in %s every %g\n", rift->outdir, (double)rift->outinterval));
+    PetscCall(TSView(rift->ts, viewer));
+  }
+  PetscCall(PetscViewerASCIIPopTab(viewer));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftDestroy(Rift *rift)
+{
+  PetscFunctionBegin;
+  if (!*rift) PetscFunctionReturn(0);
+  PetscValidHeaderSpecific(*rift, RIFT_CLASSID, 1);
+  if (--((PetscObject)(*rift))->refct > 0) {
+    *rift = NULL;
+    PetscFunctionReturn(0);
+  }
+  for (PetscInt k = 0; k < (*rift)->nmon; k++)
+    if ((*rift)->mon[k].destroy) PetscCall((*(*rift)->mon[k].destroy)(&(*rift)->mon[k].ctx));
+  for (PetscInt k = 0; k < (*rift)->nphys; k++) PetscCall(RiftPhysicsDestroy_Private(&(*rift)->phys[k]));
+  PetscCall(TSDestroy(&(*rift)->ts));
+  PetscCall(VecDestroy(&(*rift)->X));
+  PetscCall(DMDestroy(&(*rift)->swarm));
+  PetscCall(DMDestroy(&(*rift)->celldm));
+  PetscCall(RiftIOSeriesDestroy(&(*rift)->series));
+  delete (*rift)->st;
+  PetscCall(PetscHeaderDestroy(rift));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftGetTS(Rift rift, TS *ts)
+{
+  PetscFunctionBegin;
+  PetscCheck(rift->ts, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_WRONGSTATE, "The TS exists after RiftSetUp()");
+  *ts = rift->ts;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftGetSwarm(Rift rift, DM *sw)
+{
+  PetscFunctionBegin;
+  PetscCheck(rift->swarm, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_WRONGSTATE, "The DMSwarm exists after RiftSetUp()");
+  PetscCall(RiftSyncStateToSwarm(rift));
+  *sw = rift->swarm;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftGetDimension(Rift rift, PetscInt *dim)
+{
+  PetscFunctionBegin;
+  *dim = rift->dim;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftGetTime(Rift rift, PetscReal *t)
+{
+  PetscFunctionBegin;
+  *t = 0;
+  if (rift->ts) PetscCall(TSGetTime(rift->ts, t));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftGetStepNumber(Rift rift, PetscInt *s)
+{
+  PetscFunctionBegin;
+  *s = 0;
+  if (rift->ts) PetscCall(TSGetStepNumber(rift->ts, s));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftMonitorSet(Rift rift, PetscErrorCode (*fn)(Rift, PetscInt, PetscReal, void *), void *ctx, PetscErrorCode (*destroy)(void **))
+{
+  PetscFunctionBegin;
+  PetscCheck(rift->nmon < RIFT_MAX_MONITORS, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "At most %d Rift monitors", RIFT_MAX_MONITORS);
+  rift->mon[rift->nmon].fn      = fn;
+  rift->mon[rift->nmon].ctx     = ctx;
+  rift->mon[rift->nmon].destroy = destroy;
+  rift->nmon++;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftRunMonitors(Rift rift, PetscInt step, PetscReal t)
+{
+  PetscFunctionBegin;
+  if (!rift->nmon) PetscFunctionReturn(0);
+  PetscCall(PetscLogEventBegin(RIFT_Monitor, rift, 0, 0, 0));
+  for (PetscInt k = 0; k < rift->nmon; k++) PetscCall((*rift->mon[k].fn)(rift, step, t, rift->mon[k].ctx));
+  PetscCall(PetscLogEventEnd(RIFT_Monitor, rift, 0, 0, 0));
+  PetscFunctionReturn(0);
+}

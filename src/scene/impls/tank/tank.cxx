@@ -1,0 +1,62 @@
+/* Hydrostatic tank (Adami, Hu & Adams 2012; VALIDATION.md): water of depth H at rest in a tank
+   L wide, walls of several layers on the bottom and sides, initial pressure rho0 g (H - y). */
+#include <riftimpl.h>
+#include <cmath>
+
+PETSC_INTERN PetscErrorCode RiftSceneCreate_Tank(Rift rift)
+{
+  PetscReal L = 2.0, Ht = 1.0, H = 0.9, gmag = 9.81, c0 = 0, tmax = 1.0;
+  PetscInt  nh = 40;
+  MPI_Comm  comm = PetscObjectComm((PetscObject)rift);
+
+  PetscFunctionBegin;
+  PetscOptionsBegin(comm, ((PetscObject)rift)->prefix, "Rift tank scene (hydrostatic)", "RiftScene");
+  PetscCall(PetscOptionsReal("-rift_tank_length", "Tank width L", "", L, &L, NULL));
+  PetscCall(PetscOptionsReal("-rift_tank_height", "Tank wall height", "", Ht, &Ht, NULL));
+  PetscCall(PetscOptionsReal("-rift_tank_depth", "Water depth H", "", H, &H, NULL));
+  PetscCall(PetscOptionsInt("-rift_tank_nh", "Particles over the water depth (H/dp)", "", nh, &nh, NULL));
+  PetscCall(PetscOptionsReal("-rift_tank_g", "Magnitude of gravity", "", gmag, &gmag, NULL));
+  PetscCall(PetscOptionsReal("-rift_tank_tmax", "Default final time", "", tmax, &tmax, NULL));
+  PetscOptionsEnd();
+  PetscCheck(L > 0 && Ht > 0 && H > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "Tank length %g, height %g and water depth %g must be positive", (double)L, (double)Ht, (double)H);
+  PetscCheck(H <= Ht, comm, PETSC_ERR_ARG_OUTOFRANGE, "Water depth %g exceeds the tank height %g: the water would not fit; lower -rift_tank_depth or raise -rift_tank_height", (double)H, (double)Ht);
+  PetscCheck(nh >= 2, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_tank_nh %" PetscInt_FMT " must be at least 2", nh);
+  PetscCheck(gmag > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_tank_g %g must be positive", (double)gmag);
+
+  const PetscReal dp0 = H / nh, g[2] = {0, -gmag};
+  PetscCall(RiftSetDimension(rift, 2));
+  PetscCall(RiftSetSpacing(rift, dp0, 1.5));
+  PetscCall(RiftSetGravity(rift, g));
+  if (c0 <= 0) c0 = 10.0 * std::sqrt(gmag * H); /* PHYSICS.md §4: c0 >= 10 max speed, c0^2 >= 100 max P/rho0 */
+  PetscCall(RiftWaterSetReference(rift, 1000.0, c0));
+  PetscCall(RiftAddPhysics(rift, RIFTPHYSICSWATER));
+  PetscCall(RiftAddPhysics(rift, RIFTPHYSICSWALL));
+  PetscCall(RiftAddPhysics(rift, RIFTPHYSICSGRAVITY));
+  PetscCall(RiftSetDefaultFinalTime(rift, tmax));
+
+  PetscReal dp, h;
+  PetscInt  nl;
+  PetscCall(RiftGetSpacing(rift, &dp, &h));
+  PetscCall(RiftGetNumLayers(rift, &nl));
+  const PetscReal margin = (nl + 2) * dp, lo[2] = {-margin, -margin}, hi[2] = {L + margin, Ht + margin};
+  PetscCall(RiftSetDomain(rift, lo, hi));
+  {
+    const PetscReal wlo[2] = {0, 0}, whi[2] = {L, H};
+    PetscInt        nx = (PetscInt)std::floor(L / dp + 1e-9), ny = (PetscInt)std::floor(H / dp + 1e-9);
+    std::vector<PetscReal> x, p0;
+    for (PetscInt j = 0; j < ny; j++)
+      for (PetscInt i = 0; i < nx; i++) {
+        const PetscReal y = wlo[1] + (j + 0.5) * dp;
+        x.push_back(wlo[0] + (i + 0.5) * dp);
+        x.push_back(y);
+        p0.push_back(1000.0 * gmag * (H - y)); /* hydrostatic start (scene density 1000) */
+      }
+    (void)whi;
+    PetscCall(RiftAddParticles(rift, RIFT_PHASE_WATER, nx * ny, x.data(), NULL, p0.data()));
+  }
+  {
+    const PetscReal blo[2] = {0, 0}, bhi[2] = {L, Ht};
+    PetscCall(RiftAddWallLayers(rift, blo, bhi, nl, 1 | 2 | 4, NULL));
+  }
+  PetscFunctionReturn(0);
+}

@@ -1,0 +1,139 @@
+static const char help[] = "2D dam break: a water column of width a and height 2a collapses in a tank.\n"
+                           "Compares the surge front Z = x/a against T = t sqrt(2g/a) with Martin & Moyce (1952) and\n"
+                           "Koshizuka & Oka (1996), and writes the front and the pressure at 0.2 H on the far wall to CSV.\n"
+                           "Options: -rift_dambreak_nx (a/dp), -dambreak_tol (mean lead tolerance), -dambreak_prefix (CSV names),\n"
+                           "-data_dir (reference CSVs).\n";
+
+#include <rift.h>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+typedef struct {
+  std::vector<PetscReal> t, front, probe;
+  PetscReal              xprobe[2];
+  FILE                  *fp;
+} DamBreak;
+
+static PetscErrorCode DamBreakMonitor(Rift rift, PetscInt step, PetscReal t, void *ctx)
+{
+  DamBreak *d = (DamBreak *)ctx;
+  PetscReal e[2], p;
+
+  PetscFunctionBegin;
+  PetscCall(RiftComputeWaterExtent(rift, e));
+  PetscCall(RiftProbePressure(rift, d->xprobe, &p));
+  d->t.push_back(t);
+  d->front.push_back(e[0]);
+  d->probe.push_back(p);
+  if (d->fp) fprintf(d->fp, "%.8e,%.8e,%.8e\n", (double)t, (double)e[0], (double)p), fflush(d->fp);
+  PetscFunctionReturn(0);
+}
+
+/* reads two columns (T, Z) of a reference CSV: '#' lines and the header are skipped */
+static PetscErrorCode ReadReference(const char *file, std::vector<PetscReal> &T, std::vector<PetscReal> &Z)
+{
+  FILE *fp = fopen(file, "r");
+  char  line[1024];
+
+  PetscFunctionBegin;
+  PetscCheck(fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot open reference data %s: give -data_dir", file);
+  while (fgets(line, sizeof(line), fp)) {
+    double a, b;
+    if (line[0] == '#') continue;
+    if (sscanf(line, "%lf,%lf", &a, &b) == 2) T.push_back(a), Z.push_back(b);
+  }
+  fclose(fp);
+  PetscFunctionReturn(0);
+}
+
+int main(int argc, char **argv)
+{
+  Rift        rift;
+  DamBreak    d;
+  PetscReal   a = 0.5, H = 1.0, L = -1, g = 9.81, tol = 0.10, Tmax = 2.5, t, dp, h;
+  PetscLogDouble t0, t1;
+  PetscInt    nx = 50, steps, N;
+  char        datadir[PETSC_MAX_PATH_LEN] = RIFT_DATA_DIR, prefix[PETSC_MAX_PATH_LEN] = "dambreak";
+  const char *refs[3]  = {"dambreak_martin_moyce_a1p125in.csv", "dambreak_martin_moyce_a2p25in.csv", "dambreak_koshizuka_oka_exp_pysph.csv"};
+  const char *names[3] = {"Martin-Moyce a=1.125in", "Martin-Moyce a=2.25in", "Koshizuka-Oka"};
+
+  PetscCall(PetscInitialize(&argc, &argv, NULL, help));
+  PetscCall(PetscOptionsGetReal(NULL, NULL, "-rift_dambreak_width", &a, NULL));
+  PetscCall(PetscOptionsGetReal(NULL, NULL, "-rift_dambreak_height", &H, NULL));
+  PetscCall(PetscOptionsGetReal(NULL, NULL, "-rift_dambreak_length", &L, NULL));
+  PetscCall(PetscOptionsGetReal(NULL, NULL, "-rift_dambreak_g", &g, NULL));
+  PetscCall(PetscOptionsGetInt(NULL, NULL, "-rift_dambreak_nx", &nx, NULL));
+  PetscCall(PetscOptionsGetReal(NULL, NULL, "-dambreak_tol", &tol, NULL));
+  PetscCall(PetscOptionsGetString(NULL, NULL, "-data_dir", datadir, sizeof(datadir), NULL));
+  PetscCall(PetscOptionsGetString(NULL, NULL, "-dambreak_prefix", prefix, sizeof(prefix), NULL));
+  if (L < 0) L = 5.366 * H;
+  d.xprobe[0] = L;
+  d.xprobe[1] = 0.2 * H;
+  d.fp        = NULL;
+
+  PetscCall(RiftCreate(PETSC_COMM_WORLD, &rift));
+  PetscCall(RiftSetSceneType(rift, RIFTSCENEDAMBREAK));
+  PetscCall(RiftSetFromOptions(rift));
+  PetscCall(RiftSetUp(rift));
+  {
+    PetscMPIInt rank;
+    PetscCallMPI(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
+    if (!rank) {
+      std::string f = std::string(prefix) + "_front_probe.csv";
+      d.fp          = fopen(f.c_str(), "w");
+      PetscCheck(d.fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot write %s", f.c_str());
+      fprintf(d.fp, "t,front_x,p_probe\n");
+    }
+  }
+  PetscCall(RiftMonitorSet(rift, DamBreakMonitor, &d, NULL));
+  PetscCall(PetscTime(&t0));
+  PetscCall(RiftSolve(rift));
+  PetscCall(PetscTime(&t1));
+  if (d.fp) fclose(d.fp);
+  PetscCall(RiftGetTime(rift, &t));
+  PetscCall(RiftGetStepNumber(rift, &steps));
+  PetscCall(RiftGetGlobalSize(rift, &N));
+  PetscCall(RiftGetSpacing(rift, &dp, &h));
+
+  /* surge front vs the experiments: mean relative lead (Z_sim - Z_exp)/Z_exp over T <= 2.5 */
+  const PetscReal        s = std::sqrt(2 * g / a);
+  PetscReal              leadsum = 0;
+  PetscInt               nsets   = 0;
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "Dam break: a/dp = %" PetscInt_FMT ", %" PetscInt_FMT " particles, %" PetscInt_FMT " steps to t = %.3g\n", nx, N, steps, (double)t));
+  for (PetscInt k = 0; k < 3; k++) {
+    std::vector<PetscReal> T, Z;
+    std::string            f = std::string(datadir) + "/" + refs[k];
+    PetscReal              lead = 0;
+    PetscInt               n    = 0;
+    PetscCall(ReadReference(f.c_str(), T, Z));
+    for (size_t i = 0; i < T.size(); i++) {
+      const PetscReal tt = T[i] / s;
+      if (T[i] > Tmax || T[i] <= 0 || tt > d.t.back()) continue;
+      size_t j = 1;
+      while (j < d.t.size() - 1 && d.t[j] < tt) j++;
+      const PetscReal w = (tt - d.t[j - 1]) / (d.t[j] - d.t[j - 1]), zs = ((1 - w) * d.front[j - 1] + w * d.front[j]) / a;
+      lead += (zs - Z[i]) / Z[i];
+      n++;
+    }
+    PetscCheck(n > 0, PETSC_COMM_WORLD, PETSC_ERR_ARG_WRONG, "No reference point of %s lies in the simulated time: raise -ts_max_time", refs[k]);
+    lead /= n;
+    leadsum += lead;
+    nsets++;
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "front vs %s: mean lead %+.1f %% over %" PetscInt_FMT " points\n", names[k], (double)(100 * lead), n));
+  }
+  const PetscReal lead = leadsum / nsets;
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "mean lead over the experiments %+.1f %% (tolerance %.0f %%): %s\n", (double)(100 * lead), (double)(100 * tol), PetscAbsReal(lead) <= tol ? "PASS" : "FAIL"));
+  {
+    PetscReal pmax = 0, tpk = 0;
+    for (size_t i = 0; i < d.t.size(); i++)
+      if (d.probe[i] > pmax) pmax = d.probe[i], tpk = d.t[i];
+    const PetscBool hit = (PetscBool)(pmax > 0.1 * 1000 * g * H);
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "far-wall probe at 0.2 H: peak %.3g rho g H at t sqrt(g/H) = %.3g: %s\n", (double)(pmax / (1000 * g * H)), (double)(tpk * std::sqrt(g / H)), hit ? "impact recorded" : "no impact (FAIL)"));
+  }
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "RESULT error=%.6e particles=%" PetscInt_FMT " steps=%" PetscInt_FMT " wall=%.3f\n", (double)PetscAbsReal(lead), N, steps, (double)(t1 - t0)));
+  PetscCall(RiftDestroy(&rift));
+  PetscCall(PetscFinalize());
+  return 0;
+}
