@@ -31,7 +31,7 @@ target_include_directories(rift PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(rift PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
-target_link_libraries(rift PUBLIC PkgConfig::PETSC MPI::MPI_C MPI::MPI_CXX PRIVATE ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES} Eigen3::Eigen)
+target_link_libraries(rift PUBLIC PkgConfig::PETSC $<BUILD_INTERFACE:MPI::MPI_C> MPI::MPI_CXX PRIVATE ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES} Eigen3::Eigen)
 target_compile_options(rift PRIVATE -Wall -Wextra -Wno-unused-parameter)
 if(RIFT_NATIVE)
   target_compile_options(rift PRIVATE -march=native)
@@ -43,10 +43,41 @@ endif()
 target_compile_definitions(rift PRIVATE RIFT_SHARE_DIR="${CMAKE_INSTALL_FULL_DATADIR}/rift")
 
 # ---- install: headers, library, rift.pc, CMake package, makefiles/rift.mk, share/rift
-install(TARGETS rift EXPORT RiftTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# Everything installed is relocatable (cmake --install build --prefix DIR): RiftConfig.cmake and
+# rift.pc find their prefix from where they are, rift.mk from RIFT_DIR.  Consumers get PETSc
+# (pkg-config) and MPI (MPI::MPI_CXX: the exported interface does not ask for MPI's C component,
+# so a LANGUAGES CXX project can use Rift::rift); HDF5 and Eigen stay private to librift.so.
+# The install RPATH keeps the non-system folders librift.so was linked against (PETSc, MPI, HDF5).
+set_target_properties(rift PROPERTIES INSTALL_RPATH_USE_LINK_PATH TRUE)
+install(TARGETS rift EXPORT RiftTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
-install(DIRECTORY share/rift/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rift)
+install(DIRECTORY share/rift/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rift USE_SOURCE_PERMISSIONS)
 install(FILES makefiles/rift.mk DESTINATION ${CMAKE_INSTALL_DATADIR}/rift/makefiles)
+# rift.pc: prefix relative to ${pcfiledir}; MPI through its own .pc when there is one, else the
+# flags CMake's FindMPI found.
+pkg_get_variable(PETSC_PCFILEDIR PETSc pcfiledir)
+if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
+  message(FATAL_ERROR "Rift: CMAKE_INSTALL_LIBDIR must be relative to the prefix (rift.pc, RiftConfig.cmake are relocatable)")
+endif()
+file(RELATIVE_PATH RIFT_PC_RELPREFIX "/_p/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/_p")
+string(REGEX REPLACE "/$" "" RIFT_PC_RELPREFIX "${RIFT_PC_RELPREFIX}")
+pkg_search_module(RIFT_MPI_PC QUIET mpi-cxx ompi-cxx mpich)
+set(RIFT_PC_MPI_REQUIRES "")
+set(RIFT_PC_MPI_CFLAGS "")
+set(RIFT_PC_MPI_LIBS "")
+if(RIFT_MPI_PC_FOUND)
+  set(RIFT_PC_MPI_REQUIRES ", ${RIFT_MPI_PC_MODULE_NAME}")
+else()
+  foreach(dir IN LISTS MPI_CXX_INCLUDE_DIRS)
+    string(APPEND RIFT_PC_MPI_CFLAGS " -I${dir}")
+  endforeach()
+  foreach(lib IN LISTS MPI_CXX_LIBRARIES)
+    string(APPEND RIFT_PC_MPI_LIBS " ${lib}")
+  endforeach()
+endif()
 configure_file(cmake/rift.pc.in ${PROJECT_BINARY_DIR}/rift.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/rift.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 include(CMakePackageConfigHelpers)
@@ -63,3 +94,5 @@ set(RIFT_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Reference d
 set(RIFT_MPIEXEC ${MPIEXEC_EXECUTABLE} --oversubscribe)
 add_subdirectory(tutorials)
 add_subdirectory(tests)
+include(cmake/RiftStudies.cmake)
+include(cmake/RiftMainJob.cmake)

@@ -73,11 +73,12 @@ typedef struct {
   PetscErrorCode (*destroy)(void **);
 } RiftMonitor;
 
-/* Neighbour lists: for each owned particle i, the neighbours j (index into the owned+ghost
-   arrays) within support + skin, grouped by phase, each group in a decomposition-independent
-   order (cell order, then global id), so every sum over neighbours is bitwise reproducible. */
+/* Neighbour lists, in packed (cell-ordered) indices k: for each packed particle k that is owned,
+   the neighbours within support + skin, grouped by phase, each group in a decomposition-
+   independent order (cell order, then global id), so every sum over neighbours is bitwise
+   reproducible.  Ghost entries have empty groups. */
 typedef struct {
-  std::vector<PetscInt> off; /* size nlocal*RIFT_NUM_PHASES + 1: group (i,ph) is [off[i*NP+ph], off[i*NP+ph+1]) */
+  std::vector<PetscInt> off; /* size nall*RIFT_NUM_PHASES + 1: group (k,ph) is [off[k*NP+ph], off[k*NP+ph+1]) */
   std::vector<PetscInt> nbr;
   std::vector<PetscReal> xref; /* positions at the last build (owned, dim each) */
   PetscReal             skin;
@@ -95,7 +96,18 @@ struct RiftStore {
   std::vector<PetscReal>          Yall;  /* state of owned + ghosts when there are ghosts */
   std::vector<PetscReal>          aux[RIFT_MAX_AUX]; /* nall * bs each */
   RiftNeighbors                   nb;
+  /* pair-loop copy of every particle, in cell order (one cache line per particle in 2D):
+     hot[k*RIFT_HOT(dim) + ...] = x[dim], v[dim], rho, P, m, phase; perm[k] = local index */
+  std::vector<PetscReal> hot;
+  std::vector<PetscInt>  perm;
 };
+#define RIFT_HOT(dim)     (2 * (dim) + 4)
+#define RIFT_HOT_X        0
+#define RIFT_HOT_V(dim)   (dim)
+#define RIFT_HOT_RHO(dim) (2 * (dim))
+#define RIFT_HOT_P(dim)   (2 * (dim) + 1)
+#define RIFT_HOT_M(dim)   (2 * (dim) + 2)
+#define RIFT_HOT_PH(dim)  (2 * (dim) + 3)
 #define RiftAuxData(rift, id) ((rift)->st->aux[id].data())
 
 struct _RiftOps {

@@ -1,1 +1,47 @@
-# tests
+# Tests: each asserts numbers against a reference, an analytic solution or a conservation law,
+# or checks that bad input stops with a clear PETSc error.
+set(RIFT_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+# ---- unit tests
+add_executable(test_modules test_modules.cxx)
+target_link_libraries(test_modules PRIVATE rift)
+add_test(NAME modules_only_what_the_scene_needs COMMAND test_modules)
+
+add_executable(test_io_series test_io_series.cxx ${PROJECT_SOURCE_DIR}/src/io/series.cxx)
+target_include_directories(test_io_series PRIVATE ${PROJECT_SOURCE_DIR}/include ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+target_link_libraries(test_io_series PRIVATE PkgConfig::PETSC MPI::MPI_CXX ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES})
+add_test(NAME io_series_1rank COMMAND test_io_series)
+add_test(NAME io_series_3ranks COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -n 3 $<TARGET_FILE:test_io_series>)
+
+# ---- stability: hard cases stay stable
+add_test(NAME stability_tank_20s COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ex1_tank> -DNP=1
+  "-DARGS=-rift_tank_nh 20 -ts_max_time 20 -tank_vtol 0.01 -tank_drift 0.1 -tank_decay 0.01"
+  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/stability_tank_20s.log -P ${PROJECT_SOURCE_DIR}/cmake/RunTutorial.cmake)
+add_test(NAME stability_dambreak_impact COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ex2_dambreak> -DNP=1
+  "-DARGS=-rift_dambreak_nx 80 -ts_max_time 1.3 -dambreak_prefix stability"
+  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/stability_dambreak_impact.log -P ${PROJECT_SOURCE_DIR}/cmake/RunTutorial.cmake)
+
+# ---- bad input: a clear PETSc error whose message the test checks
+function(rift_error_test name regex exe)
+  string(JOIN " " args ${ARGN})
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:${exe}> ${args}" "-DREGEX=${regex}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_error.cmake)
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${RIFT_TEST_ENV}" LABELS badinput)
+endfunction()
+rift_error_test(bad_scene "Unknown Rift scene 'nosuch'" ex2_dambreak -rift_scene nosuch)
+rift_error_test(bad_kernel "Unknown Rift kernel 'nosuch'" ex2_dambreak -rift_kernel nosuch)
+rift_error_test(bad_density "-rift_water_rho0 -1. must be positive" ex2_dambreak -rift_water_rho0 -1)
+rift_error_test(bad_spacing "-rift_dp 0. must be positive" ex2_dambreak -rift_dp 0)
+rift_error_test(bad_h "-rift_h_over_dp -2. must be positive" ex2_dambreak -rift_h_over_dp -2)
+rift_error_test(bad_cfl "-rift_cfl 2. must lie in" ex2_dambreak -rift_cfl 2)
+rift_error_test(bad_option_value "Input string" ex2_dambreak -rift_dambreak_nx abc)
+rift_error_test(bad_geometry_outside "lies outside the domain" ex3_embed -blob_lift 2)
+rift_error_test(bad_geometry_inconsistent "exceeds the tank length" ex2_dambreak -rift_dambreak_width 8 -rift_dambreak_length 5)
+rift_error_test(fixed_dt_too_large "exceeds the stable limit" ex2_dambreak -rift_dambreak_nx 10 -ts_adapt_type none -ts_dt 0.01)
+rift_error_test(particle_leaves_domain "left the domain" ex2_dambreak -rift_dambreak_nx 10 -rift_dambreak_far_wall false -ts_max_time 5)
+add_test(NAME too_many_ranks_np2 COMMAND ${CMAKE_COMMAND} "-DCMD=${MPIEXEC_EXECUTABLE} --oversubscribe -n 2 $<TARGET_FILE:ex3_embed>" "-DREGEX=runs on one MPI rank" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_error.cmake)
+set_tests_properties(io_series_3ranks too_many_ranks_np2 stability_tank_20s stability_dambreak_impact modules_only_what_the_scene_needs PROPERTIES ENVIRONMENT "${RIFT_TEST_ENV}")
+
+# ---- install test (packaging; see tests/install/CMakeLists.txt)
+add_subdirectory(install)
+# ---- benchmark (make bench; not a test)
+add_subdirectory(bench)

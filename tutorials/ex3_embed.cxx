@@ -2,7 +2,7 @@ static const char help[] = "Embedding Rift: a user program registers its own sce
                            "from its own main().  The scene is a square blob of water in free fall (water and gravity\n"
                            "only: no walls, so no wall module is set up).  Pair forces are equal and opposite, so the\n"
                            "centroid must fall as y0 - g t^2/2: the monitor checks it every step.\n"
-                           "Options: -blob_n (particles per side), -blob_tol (relative centroid error).\n";
+                           "Options: -blob_n (particles per side), -blob_tol (relative centroid error), -blob_lift (raise the blob).\n";
 
 #include <rift.h>
 #include <cmath>
@@ -12,10 +12,11 @@ static const char help[] = "Embedding Rift: a user program registers its own sce
 static PetscErrorCode SceneBlob(Rift rift)
 {
   PetscInt  n = 20;
-  PetscReal lo[2] = {-1, -5}, hi[2] = {1, 1.5}, g[2] = {0, -9.81};
+  PetscReal lo[2] = {-1, -5}, hi[2] = {1, 1.5}, g[2] = {0, -9.81}, lift = 0;
 
   PetscFunctionBegin;
   PetscCall(PetscOptionsGetInt(NULL, NULL, "-blob_n", &n, NULL));
+  PetscCall(PetscOptionsGetReal(NULL, NULL, "-blob_lift", &lift, NULL)); /* moves the blob up (2: outside the domain) */
   PetscCall(RiftSetDimension(rift, 2));
   PetscCall(RiftSetSpacing(rift, 1.0 / n, 1.5));
   PetscCall(RiftSetDomain(rift, lo, hi));
@@ -25,7 +26,7 @@ static PetscErrorCode SceneBlob(Rift rift)
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSGRAVITY));
   PetscCall(RiftSetDefaultFinalTime(rift, 0.5));
   {
-    const PetscReal blo[2] = {-0.5, 0}, bhi[2] = {0.5, 1};
+    const PetscReal blo[2] = {-0.5, lift}, bhi[2] = {0.5, 1 + lift};
     PetscCall(RiftAddLatticeBox(rift, RIFT_PHASE_WATER, blo, bhi, NULL));
   }
   PetscFunctionReturn(0);

@@ -34,10 +34,10 @@ PetscErrorCode RiftNeighborsBuild(Rift rift)
   }
   nb.cellstart.assign(ntot + 1, 0);
   nb.cellof.resize(nall);
-  nb.order.resize(nall);
   /* particles in global-id order, so the stable counting sort leaves each cell in id order */
-  std::vector<PetscInt> &ord = nb.order;
+  std::vector<PetscInt> &perm = st->perm;
   std::vector<PetscInt>  byid(nall);
+  perm.resize(nall);
   std::iota(byid.begin(), byid.end(), 0);
   {
     PetscBool sorted = PETSC_TRUE;
@@ -62,46 +62,58 @@ PetscErrorCode RiftNeighborsBuild(Rift rift)
     std::vector<PetscInt> pos(nb.cellstart.begin(), nb.cellstart.end() - 1);
     for (PetscInt k = 0; k < nall; k++) {
       const PetscInt i = byid[k];
-      ord[pos[nb.cellof[i]]++] = i;
+      perm[pos[nb.cellof[i]]++] = i;
     }
   }
+  /* packed positions and phases for the scan (the rhs refreshes the rest of the hot array) */
+  const PetscInt HS = RIFT_HOT(dim);
+  st->hot.resize((size_t)nall * HS);
+  std::vector<PetscInt> pph(nall);
+  for (PetscInt k = 0; k < nall; k++) {
+    const PetscInt i = perm[k];
+    for (PetscInt d = 0; d < dim; d++) st->hot[k * HS + d] = Y[i * bs + rift->xoff + d];
+    pph[k] = st->phase[i];
+  }
+  const PetscReal *hx = st->hot.data();
 
-  /* lists for owned particles */
-  nb.off.assign((size_t)nl * RIFT_NUM_PHASES + 1, 0);
+  /* lists for owned particles, by packed index */
+  nb.off.assign((size_t)nall * RIFT_NUM_PHASES + 1, 0);
   nb.nbr.clear();
   nb.nbr.reserve((size_t)nl * (dim == 2 ? 40 : 150));
   std::vector<PetscInt> tmp[RIFT_NUM_PHASES];
-  for (PetscInt i = 0; i < nl; i++) {
-    const PetscInt   pi = st->phase[i];
-    const PetscReal *xi = Y + i * bs + rift->xoff;
-    PetscInt         ci[3] = {0, 0, 0}, rem = nb.cellof[i];
-    for (PetscInt d = 0; d < dim; d++) {
-      ci[d] = rem % nc[d];
-      rem /= nc[d];
-    }
+  for (PetscInt k = 0; k < nall; k++) {
+    const PetscInt i = perm[k];
     for (PetscInt p = 0; p < RIFT_NUM_PHASES; p++) tmp[p].clear();
-    const PetscInt zlo = dim == 3 ? -1 : 0, zhi = dim == 3 ? 1 : 0;
-    for (PetscInt dz = zlo; dz <= zhi; dz++)
-      for (PetscInt dy = -1; dy <= 1; dy++)
-        for (PetscInt dx = -1; dx <= 1; dx++) {
-          const PetscInt cx = ci[0] + dx, cy = ci[1] + dy, cz = ci[2] + dz;
-          if (cx < 0 || cx >= nc[0] || cy < 0 || cy >= nc[1] || cz < 0 || cz >= nc[2]) continue;
-          const PetscInt c = cx + nc[0] * (cy + nc[1] * cz);
-          for (PetscInt k = nb.cellstart[c]; k < nb.cellstart[c + 1]; k++) {
-            const PetscInt j = ord[k];
-            if (j == i || !rift->pairs[pi][st->phase[j]]) continue;
-            const PetscReal *xj = Y + j * bs + rift->xoff;
-            PetscReal        r2 = 0;
-            for (PetscInt d = 0; d < dim; d++) r2 += (xi[d] - xj[d]) * (xi[d] - xj[d]);
-            if (r2 < cs2) tmp[st->phase[j]].push_back(j);
+    if (i < nl) {
+      const PetscInt   pi = pph[k];
+      const PetscReal *xi = hx + k * HS;
+      PetscInt         ci[3] = {0, 0, 0}, rem = nb.cellof[i];
+      for (PetscInt d = 0; d < dim; d++) {
+        ci[d] = rem % nc[d];
+        rem /= nc[d];
+      }
+      const PetscInt zlo = dim == 3 ? -1 : 0, zhi = dim == 3 ? 1 : 0;
+      for (PetscInt dz = zlo; dz <= zhi; dz++)
+        for (PetscInt dy = -1; dy <= 1; dy++)
+          for (PetscInt dx = -1; dx <= 1; dx++) {
+            const PetscInt cx = ci[0] + dx, cy = ci[1] + dy, cz = ci[2] + dz;
+            if (cx < 0 || cx >= nc[0] || cy < 0 || cy >= nc[1] || cz < 0 || cz >= nc[2]) continue;
+            const PetscInt c = cx + nc[0] * (cy + nc[1] * cz);
+            for (PetscInt j = nb.cellstart[c]; j < nb.cellstart[c + 1]; j++) {
+              if (j == k || !rift->pairs[pi][pph[j]]) continue;
+              const PetscReal *xj = hx + j * HS;
+              PetscReal        r2 = 0;
+              for (PetscInt d = 0; d < dim; d++) r2 += (xi[d] - xj[d]) * (xi[d] - xj[d]);
+              if (r2 < cs2) tmp[pph[j]].push_back(j);
+            }
           }
-        }
+    }
     for (PetscInt p = 0; p < RIFT_NUM_PHASES; p++) {
-      nb.off[i * RIFT_NUM_PHASES + p] = (PetscInt)nb.nbr.size();
+      nb.off[k * RIFT_NUM_PHASES + p] = (PetscInt)nb.nbr.size();
       nb.nbr.insert(nb.nbr.end(), tmp[p].begin(), tmp[p].end());
     }
   }
-  nb.off[(size_t)nl * RIFT_NUM_PHASES] = (PetscInt)nb.nbr.size();
+  nb.off[(size_t)nall * RIFT_NUM_PHASES] = (PetscInt)nb.nbr.size();
   nb.xref.resize((size_t)nl * dim);
   for (PetscInt i = 0; i < nl; i++)
     for (PetscInt d = 0; d < dim; d++) nb.xref[i * dim + d] = x[i * bs + rift->xoff + d];

@@ -274,7 +274,8 @@ PetscErrorCode RiftParticleError(Rift rift, PetscInt bad, const PetscReal *x, Pe
     pos[3] = rift->st->phase[bad];
   }
   PetscCallMPI(MPI_Allreduce(pos, gpos, 4, MPIU_REAL, MPI_MAX, comm));
-  SETERRQ(comm, code, "Particle %" PetscInt64_FMT " (%s) at (%g, %g%s%g) %s at step %" PetscInt_FMT, gmin, RiftPhases[(int)gpos[3]], (double)gpos[0], (double)gpos[1], rift->dim == 3 ? ", " : "", rift->dim == 3 ? (double)gpos[2] : 0.0, what, step);
+  if (rift->dim == 3) SETERRQ(comm, code, "Particle %" PetscInt64_FMT " (%s) at (%g, %g, %g) %s at step %" PetscInt_FMT, gmin, RiftPhases[(int)gpos[3]], (double)gpos[0], (double)gpos[1], (double)gpos[2], what, step);
+  SETERRQ(comm, code, "Particle %" PetscInt64_FMT " (%s) at (%g, %g) %s at step %" PetscInt_FMT, gmin, RiftPhases[(int)gpos[3]], (double)gpos[0], (double)gpos[1], what, step);
 }
 
 PetscErrorCode RiftParticlesSetUp(Rift rift)

@@ -232,6 +232,12 @@ PetscErrorCode RiftSetUp(Rift rift)
   PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
   if (rift->setupcalled) PetscFunctionReturn(0);
   PetscCall(PetscObjectGetComm((PetscObject)rift, &comm));
+  {
+    PetscMPIInt size;
+    PetscCallMPI(MPI_Comm_size(comm, &size));
+    /* ghost particles across ranks are not implemented yet: refuse rather than compute without them */
+    PetscCheck(size == 1, comm, PETSC_ERR_SUP, "Rift runs on one MPI rank in this version (%d given): the halo exchange between ranks is not implemented yet; run without mpiexec or with -n 1", size);
+  }
   PetscCall(PetscLogEventBegin(RIFT_SetUp, rift, 0, 0, 0));
   if (!rift->scene.setup) PetscCall(RiftSetSceneType(rift, rift->scenetype));
   PetscCall((*rift->scene.setup)(rift));

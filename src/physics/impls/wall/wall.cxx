@@ -37,7 +37,7 @@ static PetscErrorCode SetUp_Wall(RiftPhysics p)
   PetscFunctionBegin;
   PetscCall(RiftGetPhysics(rift, RIFTPHYSICSWATER, &w->water));
   PetscCheck(w->water, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_WRONGSTATE, "The wall module serves water: the scene must also add the water module");
-  PetscCall(RiftAuxAdd(rift, "wallstate", 1 + rift->dim + 1, PETSC_FALSE, &w->aux_state));
+  PetscCall(RiftAuxAdd(rift, "wallstate", rift->dim + 1, PETSC_FALSE, &w->aux_state));
   PetscCall(RiftAuxAdd(rift, "pressure", 1, PETSC_TRUE, &w->aux_p));
   rift->mobile[RIFT_PHASE_WALL]                   = PETSC_FALSE;
   rift->phase_rho0[RIFT_PHASE_WALL]               = rift->water_rho0 > 0 ? rift->water_rho0 : 1000.0;
@@ -49,41 +49,43 @@ static PetscErrorCode SetUp_Wall(RiftPhysics p)
 template <int D, class K>
 static PetscErrorCode Prepare2_Wall_Loop(Rift rift, Wall *w)
 {
-  const PetscInt   bs = rift->bs, xo = rift->xoff, vo = rift->voff, ro = rift->rhooff, nl = rift->nlocal, NP = RIFT_NUM_PHASES;
-  const PetscReal *Y = rift->Y;
-  PetscReal       *P = RiftAuxData(rift, w->aux_p), *S = RiftAuxData(rift, w->aux_state);
-  const PetscInt  *ph = rift->st->phase.data(), *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data();
-  const PetscReal  h = rift->h, rc2 = rift->rc * rift->rc, f0 = 1.0 / std::pow(h, (PetscReal)D);
-  const PetscInt   sbs = 1 + D + 1;
+  const PetscInt   nl = rift->nlocal, nall = nl + rift->nghost, NP = RIFT_NUM_PHASES;
+  const PetscInt   HS = RIFT_HOT(D), HV = RIFT_HOT_V(D), HR = RIFT_HOT_RHO(D), HP = RIFT_HOT_P(D), HPH = RIFT_HOT_PH(D);
+  PetscReal       *hot = rift->st->hot.data();
+  PetscReal       *P = RiftAuxData(rift, w->aux_p), *S;
+  const PetscInt  *perm = rift->st->perm.data(), *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data();
+  const PetscReal  h = rift->h, ih = 1.0 / h, rc2 = rift->rc * rift->rc, f0 = 1.0 / std::pow(h, (PetscReal)D);
 
   PetscFunctionBegin;
-  for (PetscInt i = 0; i < nl; i++) {
-    if (ph[i] != RIFT_PHASE_WALL) continue;
-    const PetscReal *yi = Y + i * bs;
-    PetscReal        sw = 0, sp = 0, sv[D];
+  rift->st->aux[w->aux_state].resize((size_t)nall * (D + 1)); /* packed order: [v_w(D), noslip] */
+  S = RiftAuxData(rift, w->aux_state);
+  for (PetscInt i = 0; i < nall; i++) {
+    PetscReal *yi = hot + i * HS;
+    if (yi[HPH] != (PetscReal)RIFT_PHASE_WALL || perm[i] >= nl) continue;
+    PetscReal sw = 0, sp = 0, sv[D];
     for (PetscInt d = 0; d < D; d++) sv[d] = 0;
     for (PetscInt k = off[i * NP + RIFT_PHASE_WATER]; k < off[i * NP + RIFT_PHASE_WATER + 1]; k++) {
-      const PetscInt   a  = nbr[k];
-      const PetscReal *ya = Y + a * bs;
+      const PetscReal *ya = hot + nbr[k] * HS;
       PetscReal        dx[D], r2 = 0, gx = 0;
       for (PetscInt d = 0; d < D; d++) {
-        dx[d] = yi[xo + d] - ya[xo + d]; /* x_wa */
+        dx[d] = yi[d] - ya[d]; /* x_wa */
         r2 += dx[d] * dx[d];
         gx += rift->g[d] * dx[d]; /* fixed wall: a_w = 0 */
       }
       if (r2 >= rc2) continue;
-      const PetscReal W = K::W(std::sqrt(r2) / h) * f0;
+      const PetscReal W = K::W(std::sqrt(r2) * ih) * f0;
       sw += W;
-      sp += (P[a] + ya[ro] * gx) * W;
-      for (PetscInt d = 0; d < D; d++) sv[d] += ya[vo + d] * W;
+      sp += (ya[HP] + ya[HR] * gx) * W;
+      for (PetscInt d = 0; d < D; d++) sv[d] += ya[HV + d] * W;
     }
-    PetscReal *si = S + i * sbs;
+    PetscReal *si = S + i * (D + 1);
     PetscReal  Pw = sw > 0 ? sp / sw : 0.0;
     if (w->clamp) Pw = PetscMax(Pw, 0.0);
-    P[i] = Pw;
-    PetscCall(RiftWaterDensityFromPressure(w->water, Pw, &si[0]));
-    for (PetscInt d = 0; d < D; d++) si[1 + d] = sw > 0 ? 2.0 * yi[vo + d] - sv[d] / sw : 0.0;
-    si[1 + D] = (w->slip == WALL_NOSLIP && sw > 0) ? 1.0 : 0.0;
+    yi[HP]      = Pw;
+    P[perm[i]]  = Pw;
+    PetscCall(RiftWaterDensityFromPressure(w->water, Pw, &yi[HR]));
+    for (PetscInt d = 0; d < D; d++) si[d] = sw > 0 ? 2.0 * yi[HV + d] - sv[d] / sw : 0.0;
+    si[D] = (w->slip == WALL_NOSLIP && sw > 0) ? 1.0 : 0.0;
   }
   PetscFunctionReturn(0);
 }

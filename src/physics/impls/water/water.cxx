@@ -109,29 +109,40 @@ static PetscErrorCode Initialize_Water(RiftPhysics p)
   PetscFunctionReturn(0);
 }
 
+/* pressure from the EOS, into the pair-loop copy (and the output array) */
 static PetscErrorCode Prepare_Water(RiftPhysics p)
 {
   Water          *w    = (Water *)p->data;
   Rift            rift = p->rift;
   PetscReal      *P    = RiftAuxData(rift, w->aux_p);
-  const PetscInt  n    = rift->nlocal + rift->nghost, bs = rift->bs;
-  const PetscInt *ph   = rift->st->phase.data();
+  const PetscInt  n = rift->nlocal + rift->nghost, D = rift->dim, HS = RIFT_HOT(D);
+  PetscReal      *hot  = rift->st->hot.data();
+  const PetscInt *perm = rift->st->perm.data();
 
   PetscFunctionBegin;
-  for (PetscInt i = 0; i < n; i++)
-    if (ph[i] == RIFT_PHASE_WATER) P[i] = TaitP(w, rift->Y[i * bs + rift->rhooff]);
+  for (PetscInt k = 0; k < n; k++) {
+    PetscReal *hk = hot + k * HS;
+    if (hk[RIFT_HOT_PH(D)] != (PetscReal)RIFT_PHASE_WATER) continue;
+    hk[RIFT_HOT_P(D)] = TaitP(w, hk[RIFT_HOT_RHO(D)]);
+    P[perm[k]]        = hk[RIFT_HOT_P(D)];
+  }
   PetscFunctionReturn(0);
 }
 
+/* One gather loop per owned water particle a over its water and wall neighbours b (PHYSICS.md §4):
+     drho_a/dt = sum_b m_b v_ab.grad W_ab + 2 delta h c0 sum_b (m_b/rho_b) psi_ab (x_ab.grad W_ab)/(r^2 + 0.01 h^2)
+     dv_a/dt   = -sum_b m_b (P_a/rho_a^2 + P_b/rho_b^2 + Pi_ab) grad W_ab
+   psi_ab = rho_a - rho_b (Molteni-Colagrossi) minus its hydrostatic part (Fourtakas). */
 template <int D, class K>
 static PetscErrorCode RHS_Water_Loop(Rift rift, const Water *w)
 {
-  const PetscInt   bs = rift->bs, xo = rift->xoff, vo = rift->voff, ro = rift->rhooff, nl = rift->nlocal;
-  const PetscReal *Y = rift->Y, *m = rift->st->mass.data(), *P = RiftAuxData(rift, w->aux_p);
-  const PetscReal *WS = w->aux_wall >= 0 ? RiftAuxData(rift, w->aux_wall) : NULL;
-  PetscReal       *F  = rift->F;
-  const PetscInt  *ph = rift->st->phase.data(), *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data();
-  const PetscReal  h = rift->h, rc2 = rift->rc * rift->rc, eta2 = 0.01 * h * h;
+  const PetscInt   bs = rift->bs, xo = rift->xoff, vo = rift->voff, ro = rift->rhooff, nl = rift->nlocal, nall = nl + rift->nghost;
+  const PetscInt   HS = RIFT_HOT(D), HV = RIFT_HOT_V(D), HR = RIFT_HOT_RHO(D), HP = RIFT_HOT_P(D), HM = RIFT_HOT_M(D), HPH = RIFT_HOT_PH(D);
+  const PetscReal *hot = rift->st->hot.data();
+  const PetscReal *WS  = w->aux_wall >= 0 ? RiftAuxData(rift, w->aux_wall) : NULL; /* packed: [v_w(D), noslip] */
+  PetscReal       *F   = rift->F;
+  const PetscInt  *perm = rift->st->perm.data(), *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data();
+  const PetscReal  h = rift->h, ih = 1.0 / h, rc2 = rift->rc * rift->rc, eta2 = 0.01 * h * h;
   const PetscReal  f0 = 1.0 / std::pow(h, (PetscReal)D), f1 = f0 / h;
   const PetscReal  alpha = w->alpha, beta = w->beta, c0 = w->c0, rho0 = w->rho0;
   const PetscReal  dcoef = w->diffusion == WATER_DIFF_NONE ? 0.0 : 2.0 * w->delta * h * c0, eps = w->xsph;
@@ -142,32 +153,31 @@ static PetscErrorCode RHS_Water_Loop(Rift rift, const Water *w)
 
   PetscFunctionBegin;
   for (PetscInt d = 0; d < D; d++) g[d] = rift->g[d];
-  for (PetscInt a = 0; a < nl; a++) {
-    if (ph[a] != RIFT_PHASE_WATER) continue;
-    const PetscReal *ya = Y + a * bs;
-    const PetscReal  ra = ya[ro], Pa = P[a], pa = Pa / (ra * ra);
-    PetscReal        acc[D], xs[D], drho = 0, v2 = 0;
-    for (PetscInt d = 0; d < D; d++) acc[d] = xs[d] = 0, v2 += ya[vo + d] * ya[vo + d];
+  for (PetscInt a = 0; a < nall; a++) {
+    const PetscReal *ya = hot + a * HS;
+    if (ya[HPH] != (PetscReal)RIFT_PHASE_WATER || perm[a] >= nl) continue;
+    const PetscReal ra = ya[HR], pa = ya[HP] / (ra * ra);
+    PetscReal       acc[D], xs[D], drho = 0, v2 = 0;
+    for (PetscInt d = 0; d < D; d++) acc[d] = xs[d] = 0, v2 += ya[HV + d] * ya[HV + d];
     /* water - water */
     for (PetscInt k = off[a * NP + RIFT_PHASE_WATER]; k < off[a * NP + RIFT_PHASE_WATER + 1]; k++) {
-      const PetscInt   b  = nbr[k];
-      const PetscReal *yb = Y + b * bs;
+      const PetscReal *yb = hot + nbr[k] * HS;
       PetscReal        dx[D], dv[D], r2 = 0, vdx = 0;
       for (PetscInt d = 0; d < D; d++) {
-        dx[d] = ya[xo + d] - yb[xo + d];
-        dv[d] = ya[vo + d] - yb[vo + d];
+        dx[d] = ya[d] - yb[d];
+        dv[d] = ya[HV + d] - yb[HV + d];
         r2 += dx[d] * dx[d];
         vdx += dv[d] * dx[d];
       }
       if (r2 >= rc2 || r2 <= 0) continue;
-      const PetscReal r = std::sqrt(r2), dWr = K::dW(r / h) * f1 / r; /* grad W = dWr * dx */
-      const PetscReal rb = yb[ro], mb = m[b];
+      const PetscReal r = std::sqrt(r2), dWr = K::dW(r * ih) * f1 / r; /* grad W = dWr x_ab */
+      const PetscReal rb = yb[HR], mb = yb[HM];
       PetscReal       pi = 0;
       if (vdx < 0) {
         const PetscReal mu = h * vdx / (r2 + eta2);
         pi                 = (-alpha * c0 * mu + beta * mu * mu) / (0.5 * (ra + rb));
       }
-      const PetscReal coef = mb * (pa + P[b] / (rb * rb) + pi) * dWr;
+      const PetscReal coef = mb * (pa + yb[HP] / (rb * rb) + pi) * dWr;
       for (PetscInt d = 0; d < D; d++) acc[d] -= coef * dx[d];
       drho += mb * vdx * dWr;
       if (dcoef > 0) {
@@ -180,42 +190,42 @@ static PetscErrorCode RHS_Water_Loop(Rift rift, const Water *w)
         drho += dcoef * (mb / rb) * dr * r2 * dWr / (r2 + eta2);
       }
       if (eps > 0) {
-        const PetscReal Wab = K::W(r / h) * f0 * eps * mb / (0.5 * (ra + rb));
+        const PetscReal Wab = K::W(r * ih) * f0 * eps * mb / (0.5 * (ra + rb));
         for (PetscInt d = 0; d < D; d++) xs[d] -= Wab * dv[d];
       }
     }
-    /* water - wall: the wall carries the Adami pressure and (no-slip) velocity of the wall module */
+    /* water - wall: the wall carries the Adami pressure and density of the wall module */
     if (WS)
       for (PetscInt k = off[a * NP + RIFT_PHASE_WALL]; k < off[a * NP + RIFT_PHASE_WALL + 1]; k++) {
         const PetscInt   b  = nbr[k];
-        const PetscReal *yb = Y + b * bs, *ws = WS + b * (1 + D + 1);
+        const PetscReal *yb = hot + b * HS, *ws = WS + b * (D + 1);
         PetscReal        dx[D], r2 = 0, vdx = 0, vdxv = 0;
         for (PetscInt d = 0; d < D; d++) {
-          dx[d] = ya[xo + d] - yb[xo + d];
+          dx[d] = ya[d] - yb[d];
           r2 += dx[d] * dx[d];
-          vdx += (ya[vo + d] - yb[vo + d]) * dx[d];
-          vdxv += (ya[vo + d] - ws[1 + d]) * dx[d];
+          vdx += (ya[HV + d] - yb[HV + d]) * dx[d];
+          vdxv += (ya[HV + d] - ws[d]) * dx[d];
         }
         if (r2 >= rc2 || r2 <= 0) continue;
-        const PetscReal r = std::sqrt(r2), dWr = K::dW(r / h) * f1 / r;
-        const PetscReal rb = ws[0], mb = m[b];
+        const PetscReal r = std::sqrt(r2), dWr = K::dW(r * ih) * f1 / r;
+        const PetscReal rb = yb[HR], mb = yb[HM];
         PetscReal       pi = 0;
-        if (ws[1 + D] > 0 && vdxv < 0) { /* no-slip: viscosity with the extrapolated wall velocity */
+        if (ws[D] > 0 && vdxv < 0) { /* no-slip: viscosity with the extrapolated wall velocity */
           const PetscReal mu = h * vdxv / (r2 + eta2);
           pi                 = (-alpha * c0 * mu + beta * mu * mu) / (0.5 * (ra + rb));
         }
-        const PetscReal coef = mb * (pa + P[b] / (rb * rb) + pi) * dWr;
+        const PetscReal coef = mb * (pa + yb[HP] / (rb * rb) + pi) * dWr;
         for (PetscInt d = 0; d < D; d++) acc[d] -= coef * dx[d];
         drho += mb * vdx * dWr;
       }
-    PetscReal *fa = F + a * bs;
+    PetscReal *fa = F + perm[a] * bs;
     for (PetscInt d = 0; d < D; d++) {
       fa[vo + d] += acc[d];
       fa[xo + d] += xs[d];
     }
     fa[ro] += drho;
-    const PetscReal rr = ra / rho0, ca = c0 * std::sqrt(std::pow(rr, w->gamma - 1.0));
-    sigmax = PetscMax(sigmax, ca + std::sqrt(v2));
+    const PetscReal ca = c0 * std::pow(ra / rho0, 0.5 * (w->gamma - 1.0)); /* Tait sound speed */
+    sigmax             = PetscMax(sigmax, ca + std::sqrt(v2));
   }
   rift->maxsignal = PetscMax(rift->maxsignal, sigmax);
   /* Monaghan's equivalent kinematic viscosity nu = alpha h c / (2 (D + 2)) */

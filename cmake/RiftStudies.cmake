@@ -1,0 +1,51 @@
+# Studies: custom targets that are neither part of `all` nor of ctest.
+#   cmake --build <build> --target accuracy   -> <build>/accuracy/accuracy.{csv,md,png}
+# Include from the top-level CMakeLists.txt after add_subdirectory(tutorials):
+#   include(cmake/RiftStudies.cmake)
+# Options: RIFT_PYTHON (interpreter with matplotlib), RIFT_ACCURACY_ARGS (extra arguments of
+# share/rift/accuracy.py, e.g. "--tank-res 10,15,20 --dambreak-res 15,20,25 --mpiexec-np 2").
+
+# The executables the studies run: add the target of a new case of share/rift/accuracy.py here.
+set(RIFT_ACCURACY_TARGETS ex1_tank ex2_dambreak)
+
+# A Python 3 with matplotlib: the first python3 in PATH may lack it (pyenv, venv), Debian's has it.
+if(NOT RIFT_PYTHON)
+  find_program(_rift_py_path python3)
+  set(_rift_py_found "")
+  foreach(_py ${_rift_py_path} /usr/bin/python3)
+    if(_py AND EXISTS ${_py})
+      execute_process(COMMAND ${_py} -c "import matplotlib" RESULT_VARIABLE _rc OUTPUT_QUIET ERROR_QUIET)
+      if(_rc EQUAL 0)
+        set(_rift_py_found ${_py})
+        break()
+      endif()
+    endif()
+  endforeach()
+  if(NOT _rift_py_found)
+    set(_rift_py_found ${_rift_py_path})
+    message(STATUS "Rift studies: no python3 with matplotlib found; the accuracy target will fail at the plot "
+                   "(install python3-matplotlib, set RIFT_PYTHON, or add --no-plot to RIFT_ACCURACY_ARGS)")
+  endif()
+  set(RIFT_PYTHON ${_rift_py_found} CACHE FILEPATH "Python 3 (with matplotlib) for the Rift study scripts")
+endif()
+set(RIFT_ACCURACY_ARGS "" CACHE STRING "Extra arguments of share/rift/accuracy.py for the accuracy target")
+separate_arguments(_rift_accuracy_args UNIX_COMMAND "${RIFT_ACCURACY_ARGS}")
+
+set(_rift_accuracy_deps "")
+foreach(_t ${RIFT_ACCURACY_TARGETS})
+  if(TARGET ${_t})
+    list(APPEND _rift_accuracy_deps ${_t})
+  endif()
+endforeach()
+
+add_custom_target(accuracy
+  COMMAND ${CMAKE_COMMAND} -E env
+          OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+          ${RIFT_PYTHON} ${PROJECT_SOURCE_DIR}/share/rift/accuracy.py
+          --bindir ${CMAKE_BINARY_DIR} --outdir ${CMAKE_BINARY_DIR}/accuracy
+          --mpiexec ${MPIEXEC_EXECUTABLE} ${_rift_accuracy_args}
+  DEPENDS ${_rift_accuracy_deps}
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+  USES_TERMINAL
+  VERBATIM
+  COMMENT "Rift accuracy study -> ${CMAKE_BINARY_DIR}/accuracy")

@@ -1,0 +1,21 @@
+# Throughput benchmark (not a ctest test): `cmake --build <build> --target bench`.
+# Runs the Rift dam break benchmark and the bare single-core speed ceiling (sphlimit, compiled here
+# into the build tree), alternating them, and writes ${CMAKE_CURRENT_BINARY_DIR}/bench.csv.
+add_executable(bench_dambreak bench_dambreak.cxx)
+target_link_libraries(bench_dambreak PRIVATE rift)
+
+set(RIFT_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Shared project folder (tools/sphlimit.cpp)")
+set(RIFT_BENCH_ARGS "" CACHE STRING "Extra arguments of tests/bench/run_bench.sh (e.g. --reps 5 --np 2)")
+separate_arguments(_rift_bench_args UNIX_COMMAND "${RIFT_BENCH_ARGS}")
+
+add_custom_target(bench
+  COMMAND ${CMAKE_COMMAND} -E env RIFT_SHARED_DIR=${RIFT_SHARED_DIR}
+          OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/run_bench.sh
+          --bench $<TARGET_FILE:bench_dambreak> --workdir ${CMAKE_CURRENT_BINARY_DIR}
+          --mpiexec ${MPIEXEC_EXECUTABLE} ${_rift_bench_args}
+  DEPENDS bench_dambreak
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  USES_TERMINAL
+  VERBATIM
+  COMMENT "Rift dam break throughput vs the sphlimit ceiling")

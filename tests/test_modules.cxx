@@ -1,0 +1,105 @@
+static const char help[] = "Only what the scene calls for: a water scene registers only its fields and runs only the\n"
+                           "events of its modules; a scene without walls sets up no wall module.\n";
+/* Asserts, for the dam break (water + wall + gravity) and a wall-less user scene (water + gravity):
+   the exact set of swarm fields, that fields of other physics (stress, damage, wallstate) do not
+   exist, and that every Rift physics event of an inactive module has a zero count in its log stage. */
+#include <riftimpl.h>
+#include <set>
+#include <string>
+
+static PetscErrorCode SceneDrop(Rift rift)
+{
+  PetscReal lo[2] = {-1, -3}, hi[2] = {1, 1.5}, g[2] = {0, -9.81}, blo[2] = {-0.2, 0}, bhi[2] = {0.2, 0.4};
+
+  PetscFunctionBegin;
+  PetscCall(RiftSetDimension(rift, 2));
+  PetscCall(RiftSetSpacing(rift, 0.05, 1.5));
+  PetscCall(RiftSetDomain(rift, lo, hi));
+  PetscCall(RiftSetGravity(rift, g));
+  PetscCall(RiftWaterSetReference(rift, 1000.0, 20.0));
+  PetscCall(RiftAddPhysics(rift, RIFTPHYSICSWATER));
+  PetscCall(RiftAddPhysics(rift, RIFTPHYSICSGRAVITY));
+  PetscCall(RiftAddLatticeBox(rift, RIFT_PHASE_WATER, blo, bhi, NULL));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode Check(const char *scene, std::set<std::string> expect_phys, PetscInt *fails)
+{
+  Rift          rift;
+  DM            sw;
+  PetscLogStage stage;
+  char          sname[64];
+
+  PetscFunctionBegin;
+  PetscCall(PetscSNPrintf(sname, sizeof(sname), "Scene_%s", scene));
+  PetscCall(PetscLogStageRegister(sname, &stage));
+  PetscCall(PetscLogStagePush(stage));
+  PetscCall(RiftCreate(PETSC_COMM_WORLD, &rift));
+  PetscCall(RiftSetSceneType(rift, scene));
+  PetscCall(RiftSetFromOptions(rift));
+  PetscCall(RiftSetUp(rift));
+  {
+    TS ts;
+    PetscCall(RiftGetTS(rift, &ts));
+    PetscCall(TSSetMaxSteps(ts, 5));
+  }
+  PetscCall(RiftSolve(rift));
+  PetscCall(PetscLogStagePop());
+
+  /* swarm fields: exactly DMSwarm's own, phase, mass and the state components of the modules */
+  std::set<std::string> fields = {DMSwarmField_pid, DMSwarmField_rank, DMSwarmPICField_coor, DMSwarmPICField_cellid, "phase", "mass", "velocity", "density"};
+  std::set<std::string> have;
+  {
+    std::string names(rift->swarmfieldnames), tok;
+    for (char c : names + " ")
+      if (c == ' ') { if (!tok.empty()) have.insert(tok); tok.clear(); }
+      else tok += c;
+  }
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s: swarm fields %s: %s\n", scene, rift->swarmfieldnames, have == fields ? "PASS" : "FAIL"));
+  if (have != fields) (*fails)++;
+  PetscCall(RiftGetSwarm(rift, &sw));
+  for (const char *absent : {"stress", "damage", "wallstate", "bond"}) {
+    void          *ptr;
+    PetscErrorCode ierr;
+    PetscCall(PetscPushErrorHandler(PetscReturnErrorHandler, NULL));
+    ierr = DMSwarmGetField(sw, absent, NULL, NULL, &ptr);
+    PetscCall(PetscPopErrorHandler());
+    if (!ierr) {
+      PetscCall(DMSwarmRestoreField(sw, absent, NULL, NULL, &ptr));
+      (*fails)++;
+    }
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s: no swarm field '%s': %s\n", scene, absent, ierr ? "PASS" : "FAIL"));
+  }
+  /* events: every registered physics type; active ones ran, others never did */
+  for (const char *t : {RIFTPHYSICSWATER, RIFTPHYSICSWALL, RIFTPHYSICSGRAVITY}) {
+    char               ename[64];
+    PetscLogEvent      ev;
+    PetscEventPerfInfo info;
+    PetscBool          active = (PetscBool)(expect_phys.count(t) > 0), has;
+    PetscCall(PetscSNPrintf(ename, sizeof(ename), "Rift%c%s", t[0] - 32, t + 1));
+    PetscCall(PetscLogEventGetId(ename, &ev));
+    info.count = 0;
+    if (ev >= 0) PetscCall(PetscLogEventGetPerfInfo(stage, ev, &info));
+    PetscCall(RiftHasPhysics(rift, t, &has));
+    const PetscBool ok = (PetscBool)(active ? (info.count > 0 && has) : (info.count == 0 && !has));
+    if (!ok) (*fails)++;
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s: module %s %s, event %s ran %d times: %s\n", scene, t, has ? "set up" : "absent", ename, info.count, ok ? "PASS" : "FAIL"));
+  }
+  PetscCall(RiftDestroy(&rift));
+  PetscFunctionReturn(0);
+}
+
+int main(int argc, char **argv)
+{
+  PetscInt fails = 0;
+
+  PetscCall(PetscInitialize(&argc, &argv, NULL, help));
+  PetscCall(PetscLogDefaultBegin());
+  PetscCall(RiftSceneRegister("drop", SceneDrop));
+  PetscCall(PetscOptionsSetValue(NULL, "-rift_dambreak_nx", "8"));
+  PetscCall(Check(RIFTSCENEDAMBREAK, {RIFTPHYSICSWATER, RIFTPHYSICSWALL, RIFTPHYSICSGRAVITY}, &fails));
+  PetscCall(Check("drop", {RIFTPHYSICSWATER, RIFTPHYSICSGRAVITY}, &fails));
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "test_modules: %s\n", fails ? "FAIL" : "PASS"));
+  PetscCall(PetscFinalize());
+  return fails ? 1 : 0;
+}
