@@ -19,6 +19,6 @@ function(rift_tutorial name exe np)
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 endfunction()
 
-rift_tutorial(ex1_tank ex1_tank 1 "-rift_tank_nh 40 -ts_max_time 3")
+rift_tutorial(ex1_tank ex1_tank 1 "-rift_tank_nh 40 -ts_max_time 6")
 rift_tutorial(ex2_dambreak ex2_dambreak 1 "-rift_dambreak_nx 40")
 rift_tutorial(ex3_embed ex3_embed 1 "-ts_max_time 0.2")

@@ -36,11 +36,11 @@ Case = namedtuple("Case", "name exe res_option res_name default_res args error")
 # ---- the studied cases: one entry each ------------------------------------------------------
 CASES = [
     Case(name="tank", exe="ex1_tank", res_option="-rift_tank_nh", res_name="H/dp",
-         default_res=(10, 20, 40), args=("-ts_max_time", "3"),
+         default_res=(10, 20, 40), args=("-ts_max_time", "6"),
          error="largest error of the band-averaged pressure profile against rho g (H - y), "
-               "as a fraction of rho g H (hydrostatic tank, t = 3 s)"),
+               "as a fraction of rho g H (hydrostatic tank, t = 6 s)"),
     Case(name="dambreak", exe="ex2_dambreak", res_option="-rift_dambreak_nx", res_name="a/dp",
-         default_res=(25, 50, 100), args=(),
+         default_res=(20, 40, 80), args=(),
          error="|mean relative lead of the surge front| over the Martin-Moyce and Koshizuka-Oka "
                "experiments (dam break, t = 1.5 s)"),
 ]
