@@ -45,3 +45,11 @@ set_tests_properties(io_series_3ranks too_many_ranks_np2 stability_tank_20s stab
 add_subdirectory(install)
 # ---- benchmark (make bench; not a test)
 add_subdirectory(bench)
+# ---- other TS types drive the same right-hand side (free fall: rk and ssp exact for constant
+#      acceleration; forward Euler is first order, its centroid error is dt/t = 1/54 here)
+foreach(tstype rk ssp)
+  add_test(NAME ts_type_${tstype} COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ex3_embed> -DNP=1
+    "-DARGS=-ts_type ${tstype} -ts_max_time 0.05" -DOUT=${CMAKE_CURRENT_BINARY_DIR}/ts_type_${tstype}.log -P ${PROJECT_SOURCE_DIR}/cmake/RunTutorial.cmake)
+endforeach()
+add_test(NAME ts_type_euler COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ex3_embed> -DNP=1
+  "-DARGS=-ts_type euler -ts_max_time 0.05 -blob_tol 0.02" -DOUT=${CMAKE_CURRENT_BINARY_DIR}/ts_type_euler.log -P ${PROJECT_SOURCE_DIR}/cmake/RunTutorial.cmake)
