@@ -40,7 +40,6 @@ if(RIFT_SANITIZE)
   target_compile_options(rift PUBLIC -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(rift PUBLIC -fsanitize=address,undefined)
 endif()
-target_compile_definitions(rift PRIVATE RIFT_SHARE_DIR="${CMAKE_INSTALL_FULL_DATADIR}/rift")
 
 # ---- install: headers, library, rift.pc, CMake package, makefiles/rift.mk, share/rift
 # Everything installed is relocatable (cmake --install build --prefix DIR): RiftConfig.cmake and
@@ -90,8 +89,6 @@ install(FILES ${PROJECT_BINARY_DIR}/RiftConfig.cmake ${PROJECT_BINARY_DIR}/RiftC
 
 # ---- tutorials, tests, studies
 enable_testing()
-set(RIFT_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Reference data (VALIDATION.md data/)")
-set(RIFT_MPIEXEC ${MPIEXEC_EXECUTABLE} --oversubscribe)
 add_subdirectory(tutorials)
 add_subdirectory(tests)
 include(cmake/RiftStudies.cmake)

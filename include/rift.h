@@ -79,6 +79,7 @@ PETSC_EXTERN PetscFunctionList RiftKernelList;
 PETSC_EXTERN PetscFunctionList RiftPhysicsList;
 PETSC_EXTERN PetscErrorCode    RiftSceneRegister(const char[], PetscErrorCode (*)(Rift));
 PETSC_EXTERN PetscErrorCode    RiftPhysicsRegister(const char[], PetscErrorCode (*)(RiftPhysics));
+PETSC_EXTERN PetscErrorCode    RiftPhysicsGetLogEvent(RiftPhysicsType, PetscLogEvent *);
 
 /*S
   RiftKernelFunctions - a user kernel: W(q) and dW/dq for q = r/h, normalised for dimension dim

@@ -84,7 +84,7 @@ typedef struct {
   PetscReal             skin;
   PetscInt              nbuilds;
   /* cell list scratch */
-  std::vector<PetscInt> cellstart, cellof, order;
+  std::vector<PetscInt> cellstart, cellof;
 } RiftNeighbors;
 
 /* C++ containers of a Rift, constructed in RiftCreate (the PETSc header is plain calloc'd memory). */
@@ -281,7 +281,6 @@ struct RiftQuintic {
 /* user kernel through function pointers */
 struct RiftUserKernelRef {
   static thread_local const RiftKernelFunctions *f;
-  static thread_local PetscInt                   dim;
 };
 template <int D>
 struct RiftUserKernel {

@@ -72,18 +72,15 @@ static PetscErrorCode Check(const char *scene, std::set<std::string> expect_phys
   }
   /* events: every registered physics type; active ones ran, others never did */
   for (const char *t : {RIFTPHYSICSWATER, RIFTPHYSICSWALL, RIFTPHYSICSGRAVITY}) {
-    char               ename[64];
     PetscLogEvent      ev;
     PetscEventPerfInfo info;
     PetscBool          active = (PetscBool)(expect_phys.count(t) > 0), has;
-    PetscCall(PetscSNPrintf(ename, sizeof(ename), "Rift%c%s", t[0] - 32, t + 1));
-    PetscCall(PetscLogEventGetId(ename, &ev));
-    info.count = 0;
-    if (ev >= 0) PetscCall(PetscLogEventGetPerfInfo(stage, ev, &info));
+    PetscCall(RiftPhysicsGetLogEvent(t, &ev));
+    PetscCall(PetscLogEventGetPerfInfo(stage, ev, &info));
     PetscCall(RiftHasPhysics(rift, t, &has));
     const PetscBool ok = (PetscBool)(active ? (info.count > 0 && has) : (info.count == 0 && !has));
     if (!ok) (*fails)++;
-    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s: module %s %s, event %s ran %d times: %s\n", scene, t, has ? "set up" : "absent", ename, info.count, ok ? "PASS" : "FAIL"));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s: module %s %s, its event ran %d times: %s\n", scene, t, has ? "set up" : "absent", info.count, ok ? "PASS" : "FAIL"));
   }
   PetscCall(RiftDestroy(&rift));
   PetscFunctionReturn(0);

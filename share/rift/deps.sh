@@ -19,6 +19,12 @@ packages=(
 
 say() { echo "deps.sh: $*"; }
 
+# --list: print the package names (one source of truth for .ci/run)
+if [[ ${1:-} == --list ]]; then
+  echo "${packages[*]}"
+  exit 0
+fi
+
 if ! command -v dpkg-query >/dev/null 2>&1 || ! command -v apt-get >/dev/null 2>&1; then
   say "no dpkg-query/apt-get here (not Debian?): install the equivalents of: ${packages[*]}"
   exit 0

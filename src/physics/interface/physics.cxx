@@ -26,11 +26,26 @@ PetscErrorCode RiftPhysicsRegisterAll(void)
   PetscFunctionReturn(0);
 }
 
+/*@C
+  RiftPhysicsGetLogEvent - the log event of a physics module type, named Rift<Type> ("RiftWater");
+  registered on first use, so -log_view shows a row for every module that ran.
+@*/
+PetscErrorCode RiftPhysicsGetLogEvent(RiftPhysicsType type, PetscLogEvent *event)
+{
+  char ename[64];
+
+  PetscFunctionBegin;
+  PetscCall(RiftInitializePackage());
+  PetscCall(PetscSNPrintf(ename, sizeof(ename), "Rift%c%s", type[0] >= 'a' && type[0] <= 'z' ? type[0] - 32 : type[0], type + 1));
+  PetscCall(PetscLogEventGetId(ename, event));
+  if (*event < 0) PetscCall(PetscLogEventRegister(ename, RIFTPHYSICS_CLASSID, event));
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode RiftPhysicsCreate_Private(Rift rift, const char type[], RiftPhysics *out)
 {
   RiftPhysics p;
   PetscErrorCode (*create)(RiftPhysics);
-  char ename[64];
 
   PetscFunctionBegin;
   PetscCall(PetscFunctionListFind(RiftPhysicsList, type, &create));
@@ -39,10 +54,7 @@ PetscErrorCode RiftPhysicsCreate_Private(Rift rift, const char type[], RiftPhysi
   p->rift = rift;
   PetscCall(PetscObjectChangeTypeName((PetscObject)p, type));
   PetscCall(PetscObjectSetOptionsPrefix((PetscObject)p, ((PetscObject)rift)->prefix));
-  /* one log event per module type, named Rift<Type> ("RiftWater"); registered once */
-  PetscCall(PetscSNPrintf(ename, sizeof(ename), "Rift%c%s", type[0] >= 'a' && type[0] <= 'z' ? type[0] - 32 : type[0], type + 1));
-  PetscCall(PetscLogEventGetId(ename, &p->event));
-  if (p->event < 0) PetscCall(PetscLogEventRegister(ename, RIFTPHYSICS_CLASSID, &p->event));
+  PetscCall(RiftPhysicsGetLogEvent(type, &p->event));
   PetscCall((*create)(p));
   *out = p;
   PetscFunctionReturn(0);

@@ -7,8 +7,7 @@ PetscClassId  RIFT_CLASSID, RIFTPHYSICS_CLASSID;
 PetscLogEvent RIFT_SetUp, RIFT_Solve, RIFT_RHS, RIFT_Neighbors, RIFT_Ghosts, RIFT_Output, RIFT_Monitor, RIFT_Checks;
 PetscFunctionList RiftSceneList = NULL, RiftKernelList = NULL, RiftPhysicsList = NULL;
 const char *const RiftPhases[] = {"water", "wall", "rock", "RiftPhase", "RIFT_PHASE_", NULL};
-thread_local const RiftKernelFunctions *RiftUserKernelRef::f   = NULL;
-thread_local PetscInt                   RiftUserKernelRef::dim = 0;
+thread_local const RiftKernelFunctions *RiftUserKernelRef::f = NULL;
 
 static PetscBool RiftPackageInitialized = PETSC_FALSE;
 
@@ -176,7 +175,7 @@ static PetscErrorCode RiftTSPreStep(TS ts)
   const PetscReal   *x;
   PetscBool          rebuild;
   TSAdapt            adapt;
-  PetscBool          isnone;
+  PetscBool          isrift, isnone;
   PetscReal          dt;
 
   PetscFunctionBegin;
@@ -188,9 +187,8 @@ static PetscErrorCode RiftTSPreStep(TS ts)
   if (rebuild) PetscCall(RiftNeighborsBuild(rift));
   /* a fixed time step must respect the stable limit of the current state (PHYSICS.md §6) */
   PetscCall(TSGetAdapt(ts, &adapt));
-  PetscCall(PetscObjectTypeCompare((PetscObject)adapt, TSADAPTRIFT, &isnone));
-  if (!isnone) {
-    PetscCall(TSGetTimeStep(ts, &dt));
+  PetscCall(PetscObjectTypeCompare((PetscObject)adapt, TSADAPTRIFT, &isrift));
+  if (!isrift) { /* TSADAPTRIFT already chose the stable step */
     PetscCall(RiftComputeStableTimeStep(rift, &rift->dtstable));
     PetscCall(PetscObjectTypeCompare((PetscObject)adapt, TSADAPTNONE, &isnone));
     if (dt > rift->dtstable * (1.0 + 1e-10)) {
@@ -224,7 +222,6 @@ static PetscErrorCode RiftTSPostStep(TS ts)
 PetscErrorCode RiftSetUp(Rift rift)
 {
   MPI_Comm  comm;
-  PetscBool flg;
   PetscReal tmax;
   TSAdapt   adapt;
 
@@ -269,6 +266,7 @@ PetscErrorCode RiftSetUp(Rift rift)
   PetscCall(RiftParticlesSetUp(rift));
   for (PetscInt k = 0; k < rift->nphys; k++)
     if (rift->phys[k]->ops->initialize) PetscCall((*rift->phys[k]->ops->initialize)(rift->phys[k]));
+  std::vector<RiftStagedParticle>().swap(rift->st->staged); /* initial values are in the state now */
   PetscCall(RiftNeighborsBuild(rift));
 
   /* time stepping */
@@ -280,8 +278,7 @@ PetscErrorCode RiftSetUp(Rift rift)
   PetscCall(TSSetRHSFunction(rift->ts, NULL, RiftRHSFunction, rift));
   PetscCall(TSGetAdapt(rift->ts, &adapt));
   PetscCall(TSAdaptSetType(adapt, TSADAPTRIFT));
-  PetscCall(PetscOptionsHasName(NULL, ((PetscObject)rift)->prefix, "-ts_max_time", &flg));
-  PetscCall(TSSetMaxTime(rift->ts, rift->default_tmax));
+  PetscCall(TSSetMaxTime(rift->ts, rift->default_tmax)); /* the scene's; -ts_max_time overrides below */
   PetscCall(TSSetMaxSteps(rift->ts, PETSC_MAX_INT));
   PetscCall(TSSetExactFinalTime(rift->ts, TS_EXACTFINALTIME_MATCHSTEP));
   PetscCall(TSSetSolution(rift->ts, rift->X));

@@ -157,7 +157,7 @@ static PetscErrorCode TSView_RiftKDK(TS ts, PetscViewer viewer)
   PetscFunctionReturn(0);
 }
 
-/* the solution was changed from outside (restart, migration): F0 is stale */
+/* one step, no rejection: nothing to roll back to */
 static PetscErrorCode TSRollBack_RiftKDK(TS ts)
 {
   PetscFunctionBegin;
