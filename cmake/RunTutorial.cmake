@@ -14,8 +14,11 @@ endif()
 if(out MATCHES "FAIL")
   message(FATAL_ERROR "a check FAILed")
 endif()
-if(EXPECTED) # tutorials: the text (numbers masked) must match the expected output
-  execute_process(COMMAND ${PETSCDIFF} ${EXPECTED} ${OUT} RESULT_VARIABLE drc OUTPUT_VARIABLE dout ERROR_VARIABLE dout)
+if(EXPECTED) # tutorials: the text (numbers masked) must match the expected output; the
+             # machine-readable RESULT line (step counts vary with round-off) is left out
+  string(REGEX REPLACE "RESULT [^\n]*\n" "" text "${out}")
+  file(WRITE ${OUT}.checked "${text}")
+  execute_process(COMMAND ${PETSCDIFF} ${EXPECTED} ${OUT}.checked RESULT_VARIABLE drc OUTPUT_VARIABLE dout ERROR_VARIABLE dout)
   if(NOT drc EQUAL 0)
     message(FATAL_ERROR "output differs from ${EXPECTED}:\n${dout}")
   endif()

@@ -112,7 +112,7 @@ int main(int argc, char **argv)
     }
     PetscCall(MeanWaterHeight(rift, &ymean));
     const PetscReal drift = PetscAbsReal(ymean - stats.ymean0) / dp, vrel = gv / std::sqrt(g * H);
-    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "Hydrostatic tank: H/dp = %" PetscInt_FMT ", %" PetscInt_FMT " particles, %" PetscInt_FMT " steps to t = %.3g\n", nh, N, steps, (double)t));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "Hydrostatic tank: H/dp = %" PetscInt_FMT ", %" PetscInt_FMT " particles, t = %.3g\n", nh, N, (double)t));
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "pressure profile error %.3f %% of rho g H (tolerance %.3g %%): %s\n", (double)(100 * err), (double)(100 * tol), err <= tol ? "PASS" : "FAIL"));
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "largest speed %.2e sqrt(g H) (tolerance %.2g): %s\n", (double)vrel, (double)vtol, vrel <= vtol ? "PASS" : "FAIL"));
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "kinetic energy decays: peak %.3e J/m, final %.3e J/m (final/peak tolerance %.2g): %s\n", (double)stats.ekmax, (double)stats.ek_end, (double)decay, stats.ek_end <= decay * stats.ekmax ? "PASS" : "FAIL"));

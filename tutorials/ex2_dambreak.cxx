@@ -105,7 +105,7 @@ int main(int argc, char **argv)
   const PetscReal        s = std::sqrt(2 * g / a);
   PetscReal              leadsum = 0;
   PetscInt               nsets   = 0;
-  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "Dam break: a/dp = %" PetscInt_FMT ", %" PetscInt_FMT " particles, %" PetscInt_FMT " steps to t = %.3g\n", nx, N, steps, (double)t));
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "Dam break: a/dp = %" PetscInt_FMT ", %" PetscInt_FMT " particles, t = %.3g\n", nx, N, (double)t));
   for (PetscInt k = 0; k < 3; k++) {
     std::vector<PetscReal> T, Z;
     std::string            f = std::string(datadir) + "/" + refs[k];

@@ -34,7 +34,6 @@ static PetscErrorCode SceneBlob(Rift rift)
 
 typedef struct {
   PetscReal y0, maxerr;
-  PetscInt  nsteps;
 } Centroid;
 
 static PetscErrorCode CentroidHeight(Rift rift, PetscReal *yc)
@@ -65,7 +64,6 @@ static PetscErrorCode CentroidMonitor(Rift rift, PetscInt step, PetscReal t, voi
   PetscCall(CentroidHeight(rift, &yc));
   if (step == 0) c->y0 = yc;
   c->maxerr = PetscMax(c->maxerr, PetscAbsReal(yc - (c->y0 - 0.5 * 9.81 * t * t)));
-  c->nsteps = step;
   PetscFunctionReturn(0);
 }
 
@@ -73,7 +71,7 @@ int main(int argc, char **argv)
 {
   Rift      rift;
   TS        ts;
-  Centroid  c   = {0, 0, 0};
+  Centroid  c   = {0, 0};
   PetscReal tol = 1e-9, t;
   PetscBool haswall;
 
@@ -90,7 +88,7 @@ int main(int argc, char **argv)
   PetscCall(RiftGetTime(rift, &t));
   PetscCall(RiftHasPhysics(rift, RIFTPHYSICSWALL, &haswall));
   const PetscReal drop = 0.5 * 9.81 * t * t, rel = c.maxerr / drop;
-  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "User scene 'blob': %" PetscInt_FMT " steps to t = %.3g, wall module %s\n", c.nsteps, (double)t, haswall ? "present (FAIL)" : "absent"));
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "User scene 'blob': t = %.3g, wall module %s\n", (double)t, haswall ? "present (FAIL)" : "absent"));
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "centroid vs free fall: max error %.2e of the drop (tolerance %.0e): %s\n", (double)rel, (double)tol, rel <= tol ? "PASS" : "FAIL"));
   PetscCall(RiftDestroy(&rift));
   PetscCall(PetscFinalize());
