@@ -218,57 +218,64 @@ PETSC_INTERN PetscErrorCode RiftSyncStateToSwarm(Rift);
 PETSC_INTERN PetscErrorCode RiftParticleError(Rift, PetscInt bad, const PetscReal *x, PetscErrorCode, const char what[], PetscInt step);
 PETSC_INTERN PetscErrorCode RiftMonitorSetFromOptions(Rift);
 
-/* ---- kernels for the hot loops (PHYSICS.md §1).  q = r/h; W, dW/dq normalised for h = 1.
-   Written without branches (clamped powers): the pair loops evaluate every list entry, and
-   entries beyond the support give exactly 0, so no unpredictable branch sits in the loop. */
+/* ---- kernels for the hot loops (PHYSICS.md §1).  q = r/h; W, dW/dq normalised for h = 1. */
 template <int D>
 struct RiftCubic {
   static constexpr PetscReal support = 2.0;
   static constexpr PetscReal sigma() { return D == 2 ? 10.0 / (7.0 * M_PI) : 1.0 / M_PI; }
-  /* W = sigma/4 [(2-q)_+^3 - 4 (1-q)_+^3] */
   static inline PetscReal W(PetscReal q)
   {
-    const PetscReal t2 = PetscMax(2.0 - q, 0.0), t1 = PetscMax(1.0 - q, 0.0);
-    return 0.25 * sigma() * (t2 * t2 * t2 - 4.0 * t1 * t1 * t1);
+    if (q < 1.0) return sigma() * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    if (q < 2.0) { const PetscReal t = 2.0 - q; return sigma() * 0.25 * t * t * t; }
+    return 0.0;
   }
   static inline PetscReal dW(PetscReal q)
   {
-    const PetscReal t2 = PetscMax(2.0 - q, 0.0), t1 = PetscMax(1.0 - q, 0.0);
-    return -0.75 * sigma() * (t2 * t2 - 4.0 * t1 * t1);
+    if (q < 1.0) return sigma() * (-3.0 * q + 2.25 * q * q);
+    if (q < 2.0) { const PetscReal t = 2.0 - q; return -sigma() * 0.75 * t * t; }
+    return 0.0;
   }
 };
-/* Wendland C2 (Wendland 1995), support 2h: W = sigma (1 - q/2)_+^4 (2q + 1) */
+/* Wendland C2 (Wendland 1995), support 2h; dimension 2 or 3 */
 template <int D>
 struct RiftWendland {
   static constexpr PetscReal support = 2.0;
   static constexpr PetscReal sigma() { return D == 2 ? 7.0 / (4.0 * M_PI) : 21.0 / (16.0 * M_PI); }
   static inline PetscReal W(PetscReal q)
   {
-    const PetscReal t = PetscMax(1.0 - 0.5 * q, 0.0), t2 = t * t;
+    if (q >= 2.0) return 0.0;
+    const PetscReal t = 1.0 - 0.5 * q, t2 = t * t;
     return sigma() * t2 * t2 * (2.0 * q + 1.0);
   }
   static inline PetscReal dW(PetscReal q)
   {
-    const PetscReal t = PetscMax(1.0 - 0.5 * q, 0.0);
+    if (q >= 2.0) return 0.0;
+    const PetscReal t = 1.0 - 0.5 * q;
     return -5.0 * sigma() * q * t * t * t;
   }
 };
-/* quintic spline (Morris 1996), support 3h: W = sigma [(3-q)_+^5 - 6 (2-q)_+^5 + 15 (1-q)_+^5] */
+/* quintic spline (Morris 1996), support 3h */
 template <int D>
 struct RiftQuintic {
   static constexpr PetscReal support = 3.0;
   static constexpr PetscReal sigma() { return D == 2 ? 7.0 / (478.0 * M_PI) : 3.0 / (359.0 * M_PI); }
   static inline PetscReal W(PetscReal q)
   {
-    const PetscReal a = PetscMax(3.0 - q, 0.0), b = PetscMax(2.0 - q, 0.0), c = PetscMax(1.0 - q, 0.0);
-    const PetscReal a2 = a * a, b2 = b * b, c2 = c * c;
-    return sigma() * (a2 * a2 * a - 6.0 * b2 * b2 * b + 15.0 * c2 * c2 * c);
+    if (q >= 3.0) return 0.0;
+    const PetscReal a = 3.0 - q, b = 2.0 - q, c = 1.0 - q;
+    PetscReal       w = a * a * a * a * a;
+    if (q < 2.0) w -= 6.0 * b * b * b * b * b;
+    if (q < 1.0) w += 15.0 * c * c * c * c * c;
+    return sigma() * w;
   }
   static inline PetscReal dW(PetscReal q)
   {
-    const PetscReal a = PetscMax(3.0 - q, 0.0), b = PetscMax(2.0 - q, 0.0), c = PetscMax(1.0 - q, 0.0);
-    const PetscReal a2 = a * a, b2 = b * b, c2 = c * c;
-    return sigma() * (-5.0 * a2 * a2 + 30.0 * b2 * b2 - 75.0 * c2 * c2);
+    if (q >= 3.0) return 0.0;
+    const PetscReal a = 3.0 - q, b = 2.0 - q, c = 1.0 - q;
+    PetscReal       w = -5.0 * a * a * a * a;
+    if (q < 2.0) w += 30.0 * b * b * b * b;
+    if (q < 1.0) w -= 75.0 * c * c * c * c;
+    return sigma() * w;
   }
 };
 /* user kernel through function pointers */

@@ -142,7 +142,7 @@ static PetscErrorCode RHS_Water_Loop(Rift rift, const Water *w)
   const PetscReal *WS  = w->aux_wall >= 0 ? RiftAuxData(rift, w->aux_wall) : NULL; /* packed: [v_w(D), noslip] */
   PetscReal       *F   = rift->F;
   const PetscInt  *perm = rift->st->perm.data(), *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data();
-  const PetscReal  h = rift->h, ih = 1.0 / h, eta2 = 0.01 * h * h;
+  const PetscReal  h = rift->h, ih = 1.0 / h, rc2 = rift->rc * rift->rc, eta2 = 0.01 * h * h;
   const PetscReal  f0 = 1.0 / std::pow(h, (PetscReal)D), f1 = f0 / h;
   const PetscReal  alpha = w->alpha, beta = w->beta, c0 = w->c0, rho0 = w->rho0;
   const PetscReal  dcoef = w->diffusion == WATER_DIFF_NONE ? 0.0 : 2.0 * w->delta * h * c0, eps = w->xsph;
@@ -169,12 +169,14 @@ static PetscErrorCode RHS_Water_Loop(Rift rift, const Water *w)
         r2 += dx[d] * dx[d];
         vdx += dv[d] * dx[d];
       }
-      /* no branch on the distance: beyond the support the kernel is exactly 0; coincident
-         particles (r = 0) have dx = 0 and take ir = 0 */
-      const PetscReal ir = r2 > 0 ? 1.0 / std::sqrt(r2) : 0.0, r = r2 * ir, dWr = K::dW(r * ih) * f1 * ir; /* grad W = dWr x_ab */
+      if (r2 >= rc2 || r2 <= 0) continue;
+      const PetscReal r = std::sqrt(r2), dWr = K::dW(r * ih) * f1 / r; /* grad W = dWr x_ab */
       const PetscReal rb = yb[HR], mb = yb[HM];
-      const PetscReal mu = h * PetscMin(vdx, 0.0) / (r2 + eta2); /* viscosity only for approaching pairs */
-      const PetscReal pi = (-alpha * c0 * mu + beta * mu * mu) / (0.5 * (ra + rb));
+      PetscReal       pi = 0;
+      if (vdx < 0) {
+        const PetscReal mu = h * vdx / (r2 + eta2);
+        pi                 = (-alpha * c0 * mu + beta * mu * mu) / (0.5 * (ra + rb));
+      }
       const PetscReal coef = mb * (pa + yb[HP] / (rb * rb) + pi) * dWr;
       for (PetscInt d = 0; d < D; d++) acc[d] -= coef * dx[d];
       drho += mb * vdx * dWr;
@@ -204,11 +206,14 @@ static PetscErrorCode RHS_Water_Loop(Rift rift, const Water *w)
           vdx += (ya[HV + d] - yb[HV + d]) * dx[d];
           vdxv += (ya[HV + d] - ws[d]) * dx[d];
         }
-        const PetscReal ir = r2 > 0 ? 1.0 / std::sqrt(r2) : 0.0, r = r2 * ir, dWr = K::dW(r * ih) * f1 * ir;
+        if (r2 >= rc2 || r2 <= 0) continue;
+        const PetscReal r = std::sqrt(r2), dWr = K::dW(r * ih) * f1 / r;
         const PetscReal rb = yb[HR], mb = yb[HM];
-        /* no-slip (ws[D] = 1): viscosity with the extrapolated wall velocity; free slip: none */
-        const PetscReal mu = ws[D] * h * PetscMin(vdxv, 0.0) / (r2 + eta2);
-        const PetscReal pi = (-alpha * c0 * mu + beta * mu * mu) / (0.5 * (ra + rb));
+        PetscReal       pi = 0;
+        if (ws[D] > 0 && vdxv < 0) { /* no-slip: viscosity with the extrapolated wall velocity */
+          const PetscReal mu = h * vdxv / (r2 + eta2);
+          pi                 = (-alpha * c0 * mu + beta * mu * mu) / (0.5 * (ra + rb));
+        }
         const PetscReal coef = mb * (pa + yb[HP] / (rb * rb) + pi) * dWr;
         for (PetscInt d = 0; d < D; d++) acc[d] -= coef * dx[d];
         drho += mb * vdx * dWr;
