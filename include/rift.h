@@ -112,6 +112,10 @@ PETSC_EXTERN PetscErrorCode RiftAddLatticeBox(Rift, RiftPhase, const PetscReal l
    (bit 2d: low face of dimension d, bit 2d+1: high face), corners included. */
 PETSC_EXTERN PetscErrorCode RiftAddWallLayers(Rift, const PetscReal lo[], const PetscReal hi[], PetscInt nlayers, PetscInt facemask, PetscInt *nadded);
 PETSC_EXTERN PetscErrorCode RiftGetNumLayers(Rift, PetscInt *);
+/* Periodic directions (per[d] for d < dim): particles leaving one face enter at the other; the
+   length must be at least twice the support radius plus skin. */
+PETSC_EXTERN PetscErrorCode RiftSetPeriodic(Rift, const PetscBool per[]);
+PETSC_EXTERN PetscErrorCode RiftGetPeriodic(Rift, PetscBool per[]);
 PETSC_EXTERN PetscErrorCode RiftSetDefaultFinalTime(Rift, PetscReal);
 
 /* Water (delta-WCSPH) parameters; defaults the scene sets, options override. */
@@ -144,6 +148,13 @@ PETSC_EXTERN PetscErrorCode RiftCSVOpen(MPI_Comm, const char file[], const char 
 
 /* ---- output: one HDF5 file per output step plus an XDMF index */
 PETSC_EXTERN PetscErrorCode RiftWriteOutput(Rift);
+
+/* ---- checkpoint and restart: every state field, the positions at the last list build, time,
+   step, dt and the integrator's rates, so a restart continues bit for bit (-rift_restart file).
+   Written to a temporary name and renamed; file NULL: -rift_checkpoint_file. Collective. */
+PETSC_EXTERN PetscErrorCode RiftCheckpointWrite(Rift, const char file[]);
+/* Ghost particles on this rank and particles that migrations moved so far (all ranks). */
+PETSC_EXTERN PetscErrorCode RiftGetGhostCount(Rift, PetscInt *nghost, PetscInt64 *nmoved);
 
 #if defined(__cplusplus)
 }

@@ -80,12 +80,22 @@ typedef struct {
 typedef struct {
   std::vector<PetscInt> off; /* size nall*RIFT_NUM_PHASES + 1: group (k,ph) is [off[k*NP+ph], off[k*NP+ph+1]) */
   std::vector<PetscInt> nbr;
-  std::vector<PetscReal> xref; /* positions at the last build (owned, dim each) */
+  std::vector<PetscReal> xref; /* positions at the last build, owned then ghosts (dim each): lists,
+                                  owners and ghosts all follow from these, so a restart that
+                                  restores them rebuilds the very same lists */
   PetscReal             skin;
   PetscInt              nbuilds;
   /* cell list scratch */
   std::vector<PetscInt> cellstart, cellof;
 } RiftNeighbors;
+
+/* a node of the recursive coordinate bisection: ranks [r0, r1) split at x[axis] = cut */
+typedef struct {
+  PetscInt  r0, r1, axis, left, right;
+  PetscReal cut;
+} RiftRCBNode;
+
+typedef enum { RIFT_PARTITION_RCB, RIFT_PARTITION_DMDA } RiftPartitionType;
 
 /* C++ containers of a Rift, constructed in RiftCreate (the PETSc header is plain calloc'd memory). */
 struct RiftStore {
@@ -99,7 +109,15 @@ struct RiftStore {
   /* pair-loop copy of every particle, in cell order (one cache line per particle in 2D):
      hot[k*RIFT_HOT(dim) + ...] = x[dim], v[dim], rho, P, m, phase; perm[k] = local index */
   std::vector<PetscReal> hot;
-  std::vector<PetscInt>  perm;
+  std::vector<PetscInt>  perm, iperm; /* packed -> local, local -> packed */
+  /* domain decomposition: per rank a box lo[dim], hi[dim] (outer faces at +-inf) */
+  std::vector<PetscReal> boxes;
+  std::vector<RiftRCBNode> rcb;             /* RCB tree (node 0 is the root) */
+  std::vector<PetscInt>  slab[RIFT_MAX_DIM]; /* DMDA partition: first cell of each slab, size p+1 */
+  /* ghosts: periodic shift of each ghost (dim each) */
+  std::vector<PetscReal> gshift;
+  /* KDK rates carried through a migration or a restart before the TS exists */
+  std::vector<PetscReal> rates, ratept;
 };
 #define RIFT_HOT(dim)     (2 * (dim) + 4)
 #define RIFT_HOT_X        0
@@ -184,6 +202,28 @@ struct _p_Rift {
   PetscInt    nmon;
   RiftMonitor mon[RIFT_MAX_MONITORS];
 
+  /* parallel: decomposition, migration, ghosts */
+  RiftPartitionType parttype;
+  PetscReal         balance_threshold; /* rebalance (RCB) when max/mean particles exceeds it */
+  PetscBool         periodic[RIFT_MAX_DIM];
+  PetscSF           ghostsf;            /* roots: owned particles; leaves: ghost slots */
+  MPI_Datatype      rowtype, ptype;     /* bs reals (a state row), dim reals (a position) */
+  PetscBool         decomp_ready;
+  PetscInt          nmigrate, nrebalance, nbuildcalls;
+  PetscInt64        nmoved;             /* particles sent by migrations, summed over ranks */
+  PetscReal         imbalance;          /* of the last decomposition */
+  PetscBool         migrate_fields;
+  PetscInt64        droptest;           /* testing: a global id the first migration loses */     /* swarm carries xref and KDK rates (more than one rank) */
+
+  /* checkpoint and restart */
+  PetscInt  ckpt_interval;
+  char      ckpt_file[PETSC_MAX_PATH_LEN], restart_file[PETSC_MAX_PATH_LEN];
+  PetscBool restarted;
+  PetscReal restart_t, restart_dt;
+  PetscInt  restart_step;
+  PetscBool restart_fsal;
+  int       restart_oidx;
+
   PetscBool view;
   PetscInt  nswarmfields;
   size_t    swarmbytes;
@@ -195,7 +235,7 @@ struct _p_Rift {
 };
 
 /* log events */
-PETSC_EXTERN PetscLogEvent RIFT_SetUp, RIFT_Solve, RIFT_RHS, RIFT_Neighbors, RIFT_Ghosts, RIFT_Output, RIFT_Monitor, RIFT_Checks;
+PETSC_EXTERN PetscLogEvent RIFT_SetUp, RIFT_Solve, RIFT_RHS, RIFT_Neighbors, RIFT_Ghosts, RIFT_GhostUpdate, RIFT_Migrate, RIFT_Balance, RIFT_Output, RIFT_Monitor, RIFT_Checks, RIFT_Checkpoint;
 
 /* ---- internal API */
 PETSC_INTERN PetscErrorCode RiftKernelSetType_Private(Rift, const char[]);
@@ -205,6 +245,15 @@ PETSC_INTERN PetscErrorCode RiftStateAddComponent(Rift, const char[], PetscInt b
 PETSC_INTERN PetscErrorCode RiftAuxAdd(Rift, const char[], PetscInt bs, PetscBool output, PetscInt *id);
 PETSC_INTERN PetscErrorCode RiftParticlesSetUp(Rift);
 PETSC_INTERN PetscErrorCode RiftNeighborsBuild(Rift);
+PETSC_INTERN PetscErrorCode RiftRedistribute(Rift, PetscBool fromxref);
+PETSC_INTERN PetscErrorCode RiftGhostsUpdateState(Rift, const PetscReal *x, PetscReal *yghost);
+PETSC_INTERN PetscErrorCode RiftGhostsUpdatePacked(Rift, PetscReal *arr, PetscInt stride, PetscInt off, PetscInt n);
+PETSC_INTERN PetscErrorCode RiftDecompView(Rift, PetscViewer);
+PETSC_INTERN PetscErrorCode RiftParallelDestroy(Rift);
+PETSC_INTERN PetscErrorCode RiftCheckpointLoad(Rift);
+PETSC_INTERN PetscErrorCode RiftCheckpointRestoreTS(Rift);
+PETSC_INTERN PetscErrorCode TSRiftKDKGetRates_Private(TS, Vec *F0, Vec *Y, PetscBool *fsal);
+PETSC_INTERN PetscErrorCode TSRiftKDKSetRates_Private(TS, const PetscReal *F0, const PetscReal *Y);
 PETSC_INTERN PetscErrorCode RiftNeighborsCheck(Rift, const PetscReal *X, PetscReal dt, PetscBool *rebuild);
 PETSC_INTERN PetscErrorCode RiftRHSFunction(TS, PetscReal, Vec, Vec, void *);
 PETSC_INTERN PetscErrorCode RiftTSRegisterAll(void);

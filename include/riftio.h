@@ -24,6 +24,8 @@ PETSC_INTERN PetscErrorCode RiftIOSeriesCreate(MPI_Comm, const char dir[], const
    error naming the field and particle) to write a non-finite real. */
 PETSC_INTERN PetscErrorCode RiftIOSeriesWrite(RiftIOSeries, PetscReal time, PetscInt step, PetscInt dim, PetscInt nlocal, const PetscReal coords[], PetscInt nfields, const RiftIOField fields[]);
 PETSC_INTERN PetscErrorCode RiftIOSeriesGetLastFile(RiftIOSeries, const char **);
+PETSC_INTERN PetscErrorCode RiftIOSeriesGetIndex(RiftIOSeries, int *);
+PETSC_INTERN PetscErrorCode RiftIOSeriesSetIndex(RiftIOSeries, int);
 PETSC_INTERN PetscErrorCode RiftIOSeriesDestroy(RiftIOSeries *);
 
 #endif

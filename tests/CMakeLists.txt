@@ -13,6 +13,10 @@ target_link_libraries(test_io_series PRIVATE PkgConfig::PETSC MPI::MPI_CXX ${HDF
 add_test(NAME io_series_1rank COMMAND test_io_series)
 add_test(NAME io_series_3ranks COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -n 3 $<TARGET_FILE:test_io_series>)
 
+# ---- many ranks, one answer (every run compares end states particle by particle, by global id)
+add_executable(test_ranks test_ranks.cxx)
+target_link_libraries(test_ranks PRIVATE rift)
+
 # ---- stability: hard cases stay stable
 add_test(NAME stability_tank_20s COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ex1_tank> -DNP=1
   "-DARGS=-rift_tank_nh 20 -ts_max_time 20 -tank_vtol 0.01 -tank_drift 0.1 -tank_decay 0.01"

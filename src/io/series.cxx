@@ -5,6 +5,7 @@
    complete.  The index dir/basename.xmf is rewritten (tmp + rename) after each file and refers
    to the data files by their bare names, so the output folder can be moved as a whole. */
 #include "riftio.h"
+#include "h5impl.h"
 
 #include <hdf5.h>
 
@@ -21,16 +22,6 @@
 #include <sys/types.h>
 #include <unistd.h>
 
-#if !defined(H5_HAVE_PARALLEL)
-  #error "Rift needs a parallel (MPI) build of HDF5; on Debian install libhdf5-openmpi-dev"
-#endif
-
-/* Turn a negative herr_t / hid_t / htri_t into a PETSc error on comm. */
-#define RiftH5Call(comm, expr) \
-  do { \
-    if ((long long)(expr) < 0) \
-      SETERRQ((comm), PETSC_ERR_LIB, "HDF5 call failed: %s; see the HDF5 error stack printed above (common causes: disk full, no write permission, file system without MPI-IO locking)", #expr); \
-  } while (0)
 
 namespace
 {
@@ -46,18 +37,6 @@ struct Entry {
   PetscInt64             step;
   PetscInt64             N;
   std::vector<FieldInfo> fields;
-};
-
-/* Closes an HDF5 identifier on scope exit unless it has been closed explicitly. */
-struct H5Id {
-  hid_t id = -1;
-  H5Id()   = default;
-  H5Id(const H5Id &)            = delete;
-  H5Id &operator=(const H5Id &) = delete;
-  ~H5Id()
-  {
-    if (id >= 0) (void)H5Idec_ref(id);
-  }
 };
 
 /* Removes the temporary file on rank 0 if the write did not complete. */
@@ -81,29 +60,6 @@ struct _n_RiftIOSeries {
   std::vector<Entry> entries;
   std::string        lastfile; /* full path of the last complete file, empty if none */
 };
-
-/* Collective: if any rank passes a non-empty message, every rank raises the same error (the
-   message of the lowest such rank), so that a problem seen on one rank never leaves the others
-   waiting in a later collective call. */
-static PetscErrorCode RiftIOAgree(MPI_Comm comm, const char localmsg[], PetscErrorCode code)
-{
-  PetscMPIInt rank, size, mine, first;
-  char        msg[1024];
-
-  PetscFunctionBegin;
-  PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  PetscCallMPI(MPI_Comm_size(comm, &size));
-  mine = (localmsg && localmsg[0]) ? rank : size;
-  PetscCallMPI(MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, comm));
-  if (first == size) PetscFunctionReturn(0);
-  msg[0] = 0;
-  if (rank == first) {
-    std::strncpy(msg, localmsg, sizeof(msg) - 1);
-    msg[sizeof(msg) - 1] = 0;
-  }
-  PetscCallMPI(MPI_Bcast(msg, (PetscMPIInt)sizeof(msg), MPI_CHAR, first, comm));
-  SETERRQ(comm, code, "%s", msg);
-}
 
 static const char *RiftIOTypeName(RiftIOType t)
 {
@@ -344,54 +300,11 @@ static PetscErrorCode RiftIOSeriesCheckFinite(RiftIOSeries s, PetscReal time, Pe
   PetscFunctionReturn(0);
 }
 
-/* Collective: create dataset name (N x bs, or N when oned) and write this rank's rows at offset. */
-static PetscErrorCode RiftIOWriteDataset(MPI_Comm comm, hid_t file, hid_t dxpl, const char name[], hid_t mtype, hid_t ftype, hsize_t N, hsize_t bs, bool oned, hsize_t offset, hsize_t nlocal, const void *buf)
-{
-  H5Id          fspace, mspace, dset;
-  const int     r        = oned ? 1 : 2;
-  hsize_t       dims[2]  = {N, bs};
-  hsize_t       start[2] = {offset, 0};
-  hsize_t       count[2] = {nlocal, bs};
-  static double dummy    = 0;
-
-  PetscFunctionBegin;
-  RiftH5Call(comm, fspace.id = H5Screate_simple(r, dims, NULL));
-  RiftH5Call(comm, dset.id = H5Dcreate2(file, name, ftype, fspace.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
-  if (N > 0) {
-    if (nlocal > 0) {
-      RiftH5Call(comm, H5Sselect_hyperslab(fspace.id, H5S_SELECT_SET, start, NULL, count, NULL));
-      RiftH5Call(comm, mspace.id = H5Screate_simple(r, count, NULL));
-    } else {
-      /* take part in the collective write with an empty selection */
-      RiftH5Call(comm, H5Sselect_none(fspace.id));
-      RiftH5Call(comm, mspace.id = H5Scopy(fspace.id));
-      RiftH5Call(comm, H5Sselect_none(mspace.id));
-    }
-    RiftH5Call(comm, H5Dwrite(dset.id, mtype, mspace.id, fspace.id, dxpl, nlocal > 0 ? buf : (const void *)&dummy));
-  }
-  RiftH5Call(comm, H5Dclose(dset.id));
-  dset.id = -1;
-  PetscFunctionReturn(0);
-}
-
-static PetscErrorCode RiftIOWriteAttribute(MPI_Comm comm, hid_t file, const char name[], hid_t mtype, hid_t ftype, const void *value)
-{
-  H5Id space, attr;
-
-  PetscFunctionBegin;
-  RiftH5Call(comm, space.id = H5Screate(H5S_SCALAR));
-  RiftH5Call(comm, attr.id = H5Acreate2(file, name, ftype, space.id, H5P_DEFAULT, H5P_DEFAULT));
-  RiftH5Call(comm, H5Awrite(attr.id, mtype, value));
-  RiftH5Call(comm, H5Aclose(attr.id));
-  attr.id = -1;
-  PetscFunctionReturn(0);
-}
-
 /* Collective: write the whole HDF5 file at path. */
 static PetscErrorCode RiftIOWriteFile(RiftIOSeries s, const std::string &path, PetscReal time, PetscInt step, PetscInt dim, PetscInt nlocal, const PetscReal coords[], PetscInt nfields, const RiftIOField fields[], PetscInt64 N, PetscInt64 offset)
 {
   MPI_Comm               comm = s->comm;
-  H5Id                   fapl, file, dxpl;
+  RiftH5Id                   fapl, file, dxpl;
   std::vector<PetscReal> xyz;
   const PetscReal       *cbuf = coords;
   double                 t    = (double)time;
@@ -547,6 +460,76 @@ PetscErrorCode RiftIOSeriesGetLastFile(RiftIOSeries s, const char **file)
   PetscCheck(file, PETSC_COMM_SELF, PETSC_ERR_ARG_NULL, "RiftIOSeriesGetLastFile: NULL output pointer; pass the address of a const char *");
   PetscCheck(s, PETSC_COMM_SELF, PETSC_ERR_ARG_NULL, "RiftIOSeriesGetLastFile: NULL series; create it with RiftIOSeriesCreate()");
   *file = s->lastfile.empty() ? NULL : s->lastfile.c_str();
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftIOSeriesGetIndex(RiftIOSeries s, int *index)
+{
+  PetscFunctionBegin;
+  *index = s->index;
+  PetscFunctionReturn(0);
+}
+
+namespace
+{
+herr_t CollectField(hid_t loc, const char *name, const H5L_info_t *, void *ctx)
+{
+  Entry *e = (Entry *)ctx;
+  hid_t  d = H5Dopen2(loc, name, H5P_DEFAULT);
+  if (d < 0) return 0;
+  hid_t   sp = H5Dget_space(d), t = H5Dget_type(d);
+  hsize_t dims[2] = {0, 1};
+  int     r       = H5Sget_simple_extent_ndims(sp);
+  H5Sget_simple_extent_dims(sp, dims, NULL);
+  if (!std::strcmp(name, "coordinates")) e->N = (PetscInt64)dims[0];
+  else {
+    RiftIOType type = H5Tget_class(t) == H5T_FLOAT ? RIFT_IO_REAL : (H5Tget_size(t) == 8 && sizeof(PetscInt) != 8 ? RIFT_IO_INT64 : RIFT_IO_INT);
+    if (!std::strcmp(name, "gid")) type = RIFT_IO_INT64;
+    e->fields.push_back(FieldInfo{name, r == 2 ? (PetscInt)dims[1] : 1, type});
+  }
+  H5Tclose(t);
+  H5Sclose(sp);
+  H5Dclose(d);
+  return 0;
+}
+} // namespace
+
+/* A restarted run continues the series at file index: the index keeps the earlier files that
+   still exist (read back from their own attributes), so ParaView sees one series. */
+PetscErrorCode RiftIOSeriesSetIndex(RiftIOSeries s, int index)
+{
+  PetscFunctionBegin;
+  s->index = index;
+  s->entries.clear();
+  if (s->rank) PetscFunctionReturn(0);
+  H5E_auto2_t efunc;
+  void       *edata;
+  H5Eget_auto2(H5E_DEFAULT, &efunc, &edata);
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  for (int k = 0; k < index; k++) {
+    char name[PETSC_MAX_PATH_LEN];
+    std::snprintf(name, sizeof(name), "%s_%05d.h5", s->basename.c_str(), k);
+    const std::string path = s->dir + "/" + name;
+    if (access(path.c_str(), R_OK)) continue;
+    hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (f < 0) continue;
+    Entry   e;
+    double  t  = 0;
+    int64_t st = 0;
+    hid_t   a  = H5Aopen(f, "time", H5P_DEFAULT);
+    if (a >= 0) H5Aread(a, H5T_NATIVE_DOUBLE, &t), H5Aclose(a);
+    a = H5Aopen(f, "step", H5P_DEFAULT);
+    if (a >= 0) H5Aread(a, H5T_NATIVE_INT64, &st), H5Aclose(a);
+    e.file = name;
+    e.time = t;
+    e.step = st;
+    e.N    = 0;
+    H5Literate(f, H5_INDEX_NAME, H5_ITER_INC, NULL, CollectField, &e);
+    H5Fclose(f);
+    s->entries.push_back(e);
+    s->lastfile = path;
+  }
+  H5Eset_auto2(H5E_DEFAULT, efunc, edata);
   PetscFunctionReturn(0);
 }
 

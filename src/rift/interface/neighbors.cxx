@@ -12,17 +12,15 @@ PetscErrorCode RiftNeighborsBuild(Rift rift)
 {
   RiftStore      *st = rift->st;
   RiftNeighbors  &nb = st->nb;
-  const PetscInt  dim = rift->dim, bs = rift->bs, nl = rift->nlocal, nall = rift->nlocal + rift->nghost;
+  const PetscInt  dim = rift->dim, nl = rift->nlocal, nall = rift->nlocal + rift->nghost;
   const PetscReal skin = nb.skin * rift->dp, cs = rift->rc + skin, cs2 = cs * cs;
   PetscInt        nc[3] = {1, 1, 1}, ntot = 1;
-  const PetscReal *x;
 
   PetscFunctionBegin;
   PetscCall(PetscLogEventBegin(RIFT_Neighbors, rift, 0, 0, 0));
-  PetscCall(VecGetArrayRead(rift->X, &x));
-  const PetscReal *Y = rift->nghost ? st->Yall.data() : x;
-  if (rift->nghost) /* ghosts are appended after a copy of the owned state */
-    for (PetscInt k = 0; k < nl * bs; k++) st->Yall[k] = x[k];
+  /* everything follows from the positions at build (owned, then ghosts): see RiftRedistribute() */
+  const PetscReal *xb = nb.xref.data();
+  PetscCheck((PetscInt)nb.xref.size() >= nall * dim, PETSC_COMM_SELF, PETSC_ERR_PLIB, "Neighbour build without build positions");
 
   /* cells of size >= support + skin, anchored at the domain's low corner (rank independent);
      ghosts may lie one cell outside the domain */
@@ -46,7 +44,7 @@ PetscErrorCode RiftNeighborsBuild(Rift rift)
     if (!sorted) std::sort(byid.begin(), byid.end(), [&](PetscInt a, PetscInt b) { return st->gid[a] < st->gid[b]; });
   }
   for (PetscInt i = 0; i < nall; i++) {
-    const PetscReal *xi = Y + i * bs + rift->xoff;
+    const PetscReal *xi = xb + i * dim;
     PetscInt         c = 0, stride = 1;
     for (PetscInt d = 0; d < dim; d++) {
       PetscInt ic = (PetscInt)std::floor((xi[d] - lo[d]) / cs);
@@ -68,11 +66,13 @@ PetscErrorCode RiftNeighborsBuild(Rift rift)
   /* packed positions and phases for the scan (the rhs refreshes the rest of the hot array) */
   const PetscInt HS = RIFT_HOT(dim);
   st->hot.resize((size_t)nall * HS);
+  st->iperm.resize(nall);
   std::vector<PetscInt> pph(nall);
   for (PetscInt k = 0; k < nall; k++) {
     const PetscInt i = perm[k];
-    for (PetscInt d = 0; d < dim; d++) st->hot[k * HS + d] = Y[i * bs + rift->xoff + d];
-    pph[k] = st->phase[i];
+    for (PetscInt d = 0; d < dim; d++) st->hot[k * HS + d] = xb[i * dim + d];
+    pph[k]      = st->phase[i];
+    st->iperm[i] = k;
   }
   const PetscReal *hx = st->hot.data();
 
@@ -114,11 +114,7 @@ PetscErrorCode RiftNeighborsBuild(Rift rift)
     }
   }
   nb.off[(size_t)nall * RIFT_NUM_PHASES] = (PetscInt)nb.nbr.size();
-  nb.xref.resize((size_t)nl * dim);
-  for (PetscInt i = 0; i < nl; i++)
-    for (PetscInt d = 0; d < dim; d++) nb.xref[i * dim + d] = x[i * bs + rift->xoff + d];
   nb.nbuilds++;
-  PetscCall(VecRestoreArrayRead(rift->X, &x));
   PetscCall(PetscLogEventEnd(RIFT_Neighbors, rift, 0, 0, 0));
   PetscFunctionReturn(0);
 }

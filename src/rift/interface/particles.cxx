@@ -1,5 +1,6 @@
 /* Scene building (staged particles), the DMSwarm, the packed state and particle access. */
 #include <riftimpl.h>
+#include <petsc/private/dmswarmimpl.h>
 #include <cmath>
 #include <algorithm>
 
@@ -68,6 +69,29 @@ PetscErrorCode RiftGetNumLayers(Rift rift, PetscInt *n)
 {
   PetscFunctionBegin;
   *n = rift->nlayers;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftSetPeriodic(Rift rift, const PetscBool per[])
+{
+  PetscFunctionBegin;
+  PetscCheck(!rift->setupcalled, PetscObjectComm((PetscObject)rift), PETSC_ERR_ORDER, "Set periodic directions before RiftSetUp() completes");
+  for (PetscInt d = 0; d < RIFT_MAX_DIM; d++) rift->periodic[d] = d < rift->dim ? per[d] : PETSC_FALSE;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftGetPeriodic(Rift rift, PetscBool per[])
+{
+  PetscFunctionBegin;
+  for (PetscInt d = 0; d < rift->dim; d++) per[d] = rift->periodic[d];
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftGetGhostCount(Rift rift, PetscInt *ng, PetscInt64 *moved)
+{
+  PetscFunctionBegin;
+  if (ng) *ng = rift->nghost;
+  if (moved) *moved = rift->nmoved;
   PetscFunctionReturn(0);
 }
 
@@ -328,14 +352,29 @@ PetscErrorCode RiftParticlesSetUp(Rift rift)
     if (rift->compoff[c] == rift->xoff) continue; /* positions live in DMSwarmPIC_coor */
     PetscCall(DMSwarmRegisterPetscDatatypeField(rift->swarm, rift->compname[c], rift->compbs[c], PETSC_REAL));
   }
+  {
+    PetscMPIInt size;
+    PetscCallMPI(MPI_Comm_size(comm, &size));
+    rift->migrate_fields = (PetscBool)(size > 1);
+  }
+  if (rift->migrate_fields) { /* what a migration carries besides the state: positions at build, integrator rates */
+    PetscCall(DMSwarmRegisterPetscDatatypeField(rift->swarm, "rift_xref", dim, PETSC_REAL));
+    PetscCall(DMSwarmRegisterPetscDatatypeField(rift->swarm, "rift_rates", rift->bs, PETSC_REAL));
+    PetscCall(DMSwarmRegisterPetscDatatypeField(rift->swarm, "rift_ratept", rift->bs, PETSC_REAL));
+  }
   PetscCall(DMSwarmFinalizeFieldRegister(rift->swarm));
   PetscCall(DMSwarmSetLocalSizes(rift->swarm, nl, 4));
+  /* basic migration: we write each particle's destination into DMSwarm_rank (no setter in 3.18;
+     DMSetUp would reset it for a PIC swarm, so set up first) */
+  PetscCall(DMSetUp(rift->swarm));
+  ((DM_Swarm *)rift->swarm->data)->migrate_type = DMSWARM_MIGRATE_BASIC;
   {
     /* what the swarm holds: DMSwarm's own fields plus ours (sizes queried from the swarm) */
     const char *names[40] = {DMSwarmField_pid, DMSwarmField_rank, DMSwarmPICField_coor, DMSwarmPICField_cellid, "phase", "mass"};
     PetscInt    nf        = 6;
     for (PetscInt c = 0; c < rift->ncomp; c++)
       if (rift->compoff[c] != rift->xoff) names[nf++] = rift->compname[c];
+    if (rift->migrate_fields) names[nf++] = "rift_xref", names[nf++] = "rift_rates", names[nf++] = "rift_ratept";
     rift->nswarmfields       = nf;
     rift->swarmbytes         = 0;
     rift->swarmfieldnames[0] = 0;
@@ -551,8 +590,8 @@ PetscErrorCode RiftCheckState(Rift rift, PetscInt step)
     const PetscReal *xi = x + i * rift->bs;
     for (PetscInt c = 0; c < rift->bs; c++)
       if (!std::isfinite(xi[c])) badfinite = i;
-    for (PetscInt d = 0; d < rift->dim; d++)
-      if (!(xi[rift->xoff + d] >= rift->lo[d] && xi[rift->xoff + d] <= rift->hi[d])) bad = i;
+    for (PetscInt d = 0; d < rift->dim; d++) /* periodic positions are wrapped at the next list rebuild */
+      if (!rift->periodic[d] && !(xi[rift->xoff + d] >= rift->lo[d] && xi[rift->xoff + d] <= rift->hi[d])) bad = i;
   }
   PetscCall(RiftParticleError(rift, badfinite, badfinite >= 0 ? x + badfinite * rift->bs + rift->xoff : NULL, PETSC_ERR_FP, "has a non-finite state value (the run became unstable: lower -rift_cfl or check the material parameters)", step));
   {

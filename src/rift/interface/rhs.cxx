@@ -20,9 +20,11 @@ PetscErrorCode RiftRHSFunction(TS ts, PetscReal t, Vec X, Vec F, void *ctx)
   PetscCall(PetscLogEventBegin(RIFT_RHS, rift, 0, 0, 0));
   PetscCall(VecGetArrayRead(X, &x));
   PetscCall(VecGetArray(F, &f));
-  if (rift->nghost) {
-    for (PetscInt k = 0; k < nl * bs; k++) rift->st->Yall[k] = x[k];
-    rift->Y = rift->st->Yall.data();
+  if (rift->ghostsf) { /* owned rows, then the ghosts' rows from their owners */
+    PetscReal *Y = rift->st->Yall.data();
+    for (PetscInt k = 0; k < nl * bs; k++) Y[k] = x[k];
+    PetscCall(RiftGhostsUpdateState(rift, x, Y + (size_t)nl * bs));
+    rift->Y = Y;
   } else rift->Y = x;
   rift->F         = f;
   rift->tnow      = t;
@@ -120,7 +122,8 @@ PetscErrorCode RiftOutputSetUp(Rift rift)
   rift->output = (PetscBool)(rift->outdir[0] != 0);
   if (!rift->output) PetscFunctionReturn(0);
   PetscCall(RiftIOSeriesCreate(PetscObjectComm((PetscObject)rift), rift->outdir, rift->scenetype, &rift->series));
-  rift->nextout = 0;
+  if (rift->restarted) PetscCall(RiftIOSeriesSetIndex(rift->series, rift->restart_oidx)); /* nextout came with the checkpoint */
+  else rift->nextout = 0;
   PetscFunctionReturn(0);
 }
 

@@ -4,7 +4,8 @@
 #include <new>
 
 PetscClassId  RIFT_CLASSID, RIFTPHYSICS_CLASSID;
-PetscLogEvent RIFT_SetUp, RIFT_Solve, RIFT_RHS, RIFT_Neighbors, RIFT_Ghosts, RIFT_Output, RIFT_Monitor, RIFT_Checks;
+PetscLogEvent RIFT_SetUp, RIFT_Solve, RIFT_RHS, RIFT_Neighbors, RIFT_Ghosts, RIFT_GhostUpdate, RIFT_Migrate, RIFT_Balance, RIFT_Output, RIFT_Monitor, RIFT_Checks, RIFT_Checkpoint;
+const char *const RiftPartitionTypes[] = {"rcb", "dmda", "RiftPartitionType", "RIFT_PARTITION_", NULL};
 PetscFunctionList RiftSceneList = NULL, RiftKernelList = NULL, RiftPhysicsList = NULL;
 const char *const RiftPhases[] = {"water", "wall", "rock", "RiftPhase", "RIFT_PHASE_", NULL};
 thread_local const RiftKernelFunctions *RiftUserKernelRef::f = NULL;
@@ -39,6 +40,10 @@ PetscErrorCode RiftInitializePackage(void)
   PetscCall(PetscLogEventRegister("RiftRHS", RIFT_CLASSID, &RIFT_RHS));
   PetscCall(PetscLogEventRegister("RiftNeighbors", RIFT_CLASSID, &RIFT_Neighbors));
   PetscCall(PetscLogEventRegister("RiftGhosts", RIFT_CLASSID, &RIFT_Ghosts));
+  PetscCall(PetscLogEventRegister("RiftGhostUpdate", RIFT_CLASSID, &RIFT_GhostUpdate));
+  PetscCall(PetscLogEventRegister("RiftMigrate", RIFT_CLASSID, &RIFT_Migrate));
+  PetscCall(PetscLogEventRegister("RiftBalance", RIFT_CLASSID, &RIFT_Balance));
+  PetscCall(PetscLogEventRegister("RiftCheckpoint", RIFT_CLASSID, &RIFT_Checkpoint));
   PetscCall(PetscLogEventRegister("RiftOutput", RIFT_CLASSID, &RIFT_Output));
   PetscCall(PetscLogEventRegister("RiftMonitor", RIFT_CLASSID, &RIFT_Monitor));
   PetscCall(PetscLogEventRegister("RiftChecks", RIFT_CLASSID, &RIFT_Checks));
@@ -83,6 +88,11 @@ PetscErrorCode RiftCreate(MPI_Comm comm, Rift *out)
   rift->last_monitor_step = -1;
   rift->default_tmax   = 1.0;
   rift->st->nb.skin    = -1;
+  rift->parttype       = RIFT_PARTITION_RCB;
+  rift->droptest       = -1;
+  rift->balance_threshold = 1.2;
+  rift->rowtype        = MPI_DATATYPE_NULL;
+  rift->ptype          = MPI_DATATYPE_NULL;
   for (PetscInt d = 0; d < RIFT_MAX_DIM; d++) rift->lo[d] = rift->hi[d] = 0;
   PetscCall(PetscStrcpy(rift->scenetype, RIFTSCENEDAMBREAK));
   PetscCall(RiftKernelSetType_Private(rift, RIFTKERNELCUBIC));
@@ -149,6 +159,18 @@ PetscErrorCode RiftSetFromOptions(Rift rift)
   PetscCall(PetscOptionsReal("-rift_output_interval", "Physical time between outputs (0: initial and final only)", "RiftWriteOutput", rift->outinterval, &rift->outinterval, NULL));
   PetscCheck(rift->outinterval >= 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_output_interval %g must be non-negative", (double)rift->outinterval);
   PetscCall(PetscOptionsBool("-rift_view", "Print what the run does after set-up", "RiftView", rift->view, &rift->view, NULL));
+  PetscCall(PetscOptionsEnum("-rift_partition", "Domain decomposition over MPI ranks: recursive coordinate bisection of the particles, or the slabs of the cell DMDA", "RiftRedistribute", RiftPartitionTypes, (PetscEnum)rift->parttype, (PetscEnum *)&rift->parttype, NULL));
+  PetscCall(PetscOptionsReal("-rift_balance_threshold", "Recompute the bisection at a list rebuild when max/mean particles per rank exceeds this", "RiftRedistribute", rift->balance_threshold, &rift->balance_threshold, NULL));
+  PetscCheck(rift->balance_threshold >= 1, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_balance_threshold %g must be >= 1 (it is max/mean particles per rank)", (double)rift->balance_threshold);
+  {
+    PetscInt drop = -1;
+    PetscCall(PetscOptionsInt("-rift_test_lose_particle", "Testing only: drop this global id at the first migration, to see the census stop the run", "RiftRedistribute", drop, &drop, NULL));
+    rift->droptest = drop;
+  }
+  PetscCall(PetscOptionsInt("-rift_checkpoint_interval", "Write a checkpoint every this many steps (0: never)", "RiftCheckpointWrite", rift->ckpt_interval, &rift->ckpt_interval, NULL));
+  PetscCheck(rift->ckpt_interval >= 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_checkpoint_interval %" PetscInt_FMT " must be >= 0 (steps between checkpoints)", rift->ckpt_interval);
+  PetscCall(PetscOptionsString("-rift_checkpoint_file", "Checkpoint file (HDF5; written to a temporary name, then renamed)", "RiftCheckpointWrite", rift->ckpt_file, rift->ckpt_file, sizeof(rift->ckpt_file), NULL));
+  PetscCall(PetscOptionsString("-rift_restart", "Restart from this checkpoint file (same scene and options; any number of ranks)", "RiftSetUp", rift->restart_file, rift->restart_file, sizeof(rift->restart_file), NULL));
   PetscOptionsEnd();
   PetscFunctionReturn(0);
 }
@@ -184,7 +206,7 @@ static PetscErrorCode RiftTSPreStep(TS ts)
   PetscCall(VecGetArrayRead(ts->vec_sol, &x));
   PetscCall(RiftNeighborsCheck(rift, x, dt, &rebuild));
   PetscCall(VecRestoreArrayRead(ts->vec_sol, &x));
-  if (rebuild) PetscCall(RiftNeighborsBuild(rift));
+  if (rebuild) PetscCall(RiftRedistribute(rift, PETSC_FALSE));
   /* a fixed time step must respect the stable limit of the current state (PHYSICS.md §6) */
   PetscCall(TSGetAdapt(ts, &adapt));
   PetscCall(PetscObjectTypeCompare((PetscObject)adapt, TSADAPTRIFT, &isrift));
@@ -212,6 +234,7 @@ static PetscErrorCode RiftTSPostStep(TS ts)
   PetscCall(RiftCheckState(rift, ts->steps));
   for (PetscInt k = 0; k < rift->nphys; k++)
     if (rift->phys[k]->ops->poststep) PetscCall((*rift->phys[k]->ops->poststep)(rift->phys[k]));
+  if (rift->ckpt_interval > 0 && ts->steps % rift->ckpt_interval == 0) PetscCall(RiftCheckpointWrite(rift, NULL));
   PetscFunctionReturn(0);
 }
 
@@ -229,12 +252,6 @@ PetscErrorCode RiftSetUp(Rift rift)
   PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
   if (rift->setupcalled) PetscFunctionReturn(0);
   PetscCall(PetscObjectGetComm((PetscObject)rift, &comm));
-  {
-    PetscMPIInt size;
-    PetscCallMPI(MPI_Comm_size(comm, &size));
-    /* ghost particles across ranks are not implemented yet: refuse rather than compute without them */
-    PetscCheck(size == 1, comm, PETSC_ERR_SUP, "Rift runs on one MPI rank in this version (%d given): the halo exchange between ranks is not implemented yet; run without mpiexec or with -n 1", size);
-  }
   PetscCall(PetscLogEventBegin(RIFT_SetUp, rift, 0, 0, 0));
   if (!rift->scene.setup) PetscCall(RiftSetSceneType(rift, rift->scenetype));
   PetscCall((*rift->scene.setup)(rift));
@@ -267,7 +284,25 @@ PetscErrorCode RiftSetUp(Rift rift)
   for (PetscInt k = 0; k < rift->nphys; k++)
     if (rift->phys[k]->ops->initialize) PetscCall((*rift->phys[k]->ops->initialize)(rift->phys[k]));
   std::vector<RiftStagedParticle>().swap(rift->st->staged); /* initial values are in the state now */
-  PetscCall(RiftNeighborsBuild(rift));
+  PetscCallMPI(MPI_Type_contiguous((PetscMPIInt)rift->bs, MPIU_REAL, &rift->rowtype));
+  PetscCallMPI(MPI_Type_commit(&rift->rowtype));
+  PetscCallMPI(MPI_Type_contiguous((PetscMPIInt)rift->dim, MPIU_REAL, &rift->ptype));
+  PetscCallMPI(MPI_Type_commit(&rift->ptype));
+  for (PetscInt d = 0; d < rift->dim; d++)
+    if (rift->periodic[d]) {
+      const PetscReal L = rift->hi[d] - rift->lo[d], cs = rift->rc + rift->st->nb.skin * rift->dp;
+      PetscCheck(L >= 2 * cs, comm, PETSC_ERR_ARG_OUTOFRANGE, "Periodic length %g in direction %" PetscInt_FMT " is below twice the support + skin (%g): a particle would meet its own image; enlarge the domain or lower -rift_skin", (double)L, d, (double)(2 * cs));
+    }
+  if (rift->restart_file[0]) PetscCall(RiftCheckpointLoad(rift)); /* particles, positions at build, rates */
+  else {
+    const PetscReal *x;
+    rift->st->nb.xref.resize((size_t)rift->nlocal * rift->dim);
+    PetscCall(VecGetArrayRead(rift->X, &x));
+    for (PetscInt i = 0; i < rift->nlocal; i++)
+      for (PetscInt d = 0; d < rift->dim; d++) rift->st->nb.xref[i * rift->dim + d] = x[i * rift->bs + rift->xoff + d];
+    PetscCall(VecRestoreArrayRead(rift->X, &x));
+  }
+  PetscCall(RiftRedistribute(rift, PETSC_TRUE)); /* owners, ghosts, lists */
 
   /* time stepping */
   PetscCall(TSCreate(comm, &rift->ts));
@@ -283,19 +318,29 @@ PetscErrorCode RiftSetUp(Rift rift)
   PetscCall(TSSetExactFinalTime(rift->ts, TS_EXACTFINALTIME_MATCHSTEP));
   PetscCall(TSSetSolution(rift->ts, rift->X));
   PetscCall(TSRiftKDKSetBlockLayout(rift->ts, rift->bs, rift->dim, rift->xoff, rift->voff));
-  /* initial rates give the first stable step */
-  {
+  if (!rift->restarted) { /* initial rates give the first stable step */
     Vec F;
     PetscCall(VecDuplicate(rift->X, &F));
     PetscCall(RiftRHSFunction(rift->ts, 0.0, rift->X, F, rift));
     PetscCall(VecDestroy(&F));
+    PetscCall(RiftComputeStableTimeStep(rift, &rift->dtstable));
+    PetscCall(TSSetTimeStep(rift->ts, rift->dtstable));
   }
-  PetscCall(RiftComputeStableTimeStep(rift, &rift->dtstable));
-  PetscCall(TSSetTimeStep(rift->ts, rift->dtstable));
   PetscCall(TSSetPreStep(rift->ts, RiftTSPreStep));
   PetscCall(TSSetPostStep(rift->ts, RiftTSPostStep));
   PetscCall(TSMonitorSet(rift->ts, RiftTSMonitor, rift, NULL));
   PetscCall(TSSetFromOptions(rift->ts));
+  if (rift->restarted) PetscCall(RiftCheckpointRestoreTS(rift)); /* time, step, dt and the KDK rates of the checkpoint */
+  {
+    PetscMPIInt size;
+    PetscBool   ok1, ok2;
+    PetscCallMPI(MPI_Comm_size(comm, &size));
+    PetscCall(TSGetAdapt(rift->ts, &adapt));
+    PetscCall(PetscObjectTypeCompare((PetscObject)adapt, TSADAPTRIFT, &ok1));
+    PetscCall(PetscObjectTypeCompare((PetscObject)adapt, TSADAPTNONE, &ok2));
+    /* PETSc 3.18's TSAdaptReset keeps the other adaptors' work vectors at the old local size */
+    PetscCheck(size == 1 || ok1 || ok2, comm, PETSC_ERR_SUP, "-ts_adapt_type %s cannot follow particle migration between ranks in PETSc 3.18 (its work vectors keep the old size); use -ts_adapt_type rift (the default) or none on more than one rank", ((PetscObject)adapt)->type_name);
+  }
   PetscCall(TSGetMaxTime(rift->ts, &tmax));
   PetscCheck(tmax > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-ts_max_time %g must be positive", (double)tmax);
   {
@@ -317,7 +362,7 @@ PetscErrorCode RiftSolve(Rift rift)
   PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
   PetscCall(RiftSetUp(rift));
   PetscCall(PetscLogEventBegin(RIFT_Solve, rift, 0, 0, 0));
-  PetscCall(TSSolve(rift->ts, rift->X));
+  PetscCall(TSSolve(rift->ts, NULL)); /* the TS owns the solution: a migration replaces it (and rift->X) */
   PetscCall(PetscLogEventEnd(RIFT_Solve, rift, 0, 0, 0));
   PetscFunctionReturn(0);
 }
@@ -339,10 +384,7 @@ PetscErrorCode RiftView(Rift rift, PetscViewer viewer)
   PetscCall(PetscViewerASCIIPrintf(viewer, "domain: [%g, %g] x [%g, %g]%s\n", (double)rift->lo[0], (double)rift->hi[0], (double)rift->lo[1], (double)rift->hi[1], rift->dim == 3 ? " x [..]" : ""));
   PetscCall(PetscViewerASCIIPrintf(viewer, "dp = %g, h = %g (h/dp = %g), support radius %g, wall layers %" PetscInt_FMT "\n", (double)rift->dp, (double)rift->h, (double)rift->hfac, (double)rift->rc, rift->nlayers));
   if (rift->setupcalled) {
-    PetscMPIInt size;
-    PetscInt    nmin, nmax, nl = rift->nlocal;
     size_t      bytes = 0;
-    PetscCallMPI(MPI_Comm_size(comm, &size));
     char line[1024], piece[256];
     PetscCall(PetscSNPrintf(line, sizeof(line), "particles: %" PetscInt64_FMT " total", rift->nglobal));
     for (PetscInt p = 0; p < RIFT_NUM_PHASES; p++)
@@ -351,9 +393,7 @@ PetscErrorCode RiftView(Rift rift, PetscViewer viewer)
         PetscCall(PetscStrlcat(line, piece, sizeof(line)));
       }
     PetscCall(PetscViewerASCIIPrintf(viewer, "%s\n", line));
-    PetscCallMPI(MPI_Allreduce(&nl, &nmin, 1, MPIU_INT, MPI_MIN, comm));
-    PetscCallMPI(MPI_Allreduce(&nl, &nmax, 1, MPIU_INT, MPI_MAX, comm));
-    PetscCall(PetscViewerASCIIPrintf(viewer, "ranks: %d, particles per rank %" PetscInt_FMT " to %" PetscInt_FMT " (imbalance max/mean %.3f)\n", size, nmin, nmax, (double)(nmax * size / (double)PetscMax(rift->nglobal, 1))));
+    PetscCall(RiftDecompView(rift, viewer));
     PetscCall(PetscSNPrintf(line, sizeof(line), "physics modules (in order):"));
     for (PetscInt k = 0; k < rift->nphys; k++) {
       PetscCall(PetscSNPrintf(piece, sizeof(piece), " %s", ((PetscObject)rift->phys[k])->type_name));
@@ -400,6 +440,7 @@ PetscErrorCode RiftDestroy(Rift *rift)
     if ((*rift)->mon[k].destroy) PetscCall((*(*rift)->mon[k].destroy)(&(*rift)->mon[k].ctx));
   for (PetscInt k = 0; k < (*rift)->nphys; k++) PetscCall(RiftPhysicsDestroy_Private(&(*rift)->phys[k]));
   PetscCall(TSDestroy(&(*rift)->ts));
+  PetscCall(RiftParallelDestroy(*rift));
   PetscCall(VecDestroy(&(*rift)->X));
   PetscCall(DMDestroy(&(*rift)->swarm));
   PetscCall(DMDestroy(&(*rift)->celldm));

@@ -87,6 +87,9 @@ static PetscErrorCode Prepare2_Wall_Loop(Rift rift, Wall *w)
     for (PetscInt d = 0; d < D; d++) si[d] = sw > 0 ? 2.0 * yi[HV + d] - sv[d] / sw : 0.0;
     si[D] = (w->slip == WALL_NOSLIP && sw > 0) ? 1.0 : 0.0;
   }
+  /* ghost walls take the pressure, density and wall state their owners computed */
+  PetscCall(RiftGhostsUpdatePacked(rift, hot, HS, HR, 2));
+  PetscCall(RiftGhostsUpdatePacked(rift, S, D + 1, 0, D + 1));
   PetscFunctionReturn(0);
 }
 

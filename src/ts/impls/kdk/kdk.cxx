@@ -44,6 +44,47 @@ PetscErrorCode TSRiftKDKSetBlockLayout(TS ts, PetscInt bs, PetscInt dim, PetscIn
   PetscFunctionReturn(0);
 }
 
+/* The rates F0 = f(Y) kept from the last step (first same as last), for a migration or a
+   checkpoint to carry them, so that neither changes the next step by a single bit. */
+PetscErrorCode TSRiftKDKGetRates_Private(TS ts, Vec *F0, Vec *Y, PetscBool *fsal)
+{
+  PetscBool is;
+
+  PetscFunctionBegin;
+  *F0 = *Y = NULL;
+  *fsal    = PETSC_FALSE;
+  PetscCall(PetscObjectTypeCompare((PetscObject)ts, TSRIFTKDK, &is));
+  if (!is) PetscFunctionReturn(0);
+  TS_RiftKDK *k = (TS_RiftKDK *)ts->data;
+  if (!k->fsal || !k->F0) PetscFunctionReturn(0);
+  *F0   = k->F0;
+  *Y    = k->Y;
+  *fsal = PETSC_TRUE;
+  PetscFunctionReturn(0);
+}
+
+/* after TSSetUp(): rates of the current solution (local rows) */
+PetscErrorCode TSRiftKDKSetRates_Private(TS ts, const PetscReal *F0, const PetscReal *Y)
+{
+  PetscBool  is;
+  PetscReal *f, *y;
+  PetscInt   n;
+
+  PetscFunctionBegin;
+  PetscCall(PetscObjectTypeCompare((PetscObject)ts, TSRIFTKDK, &is));
+  if (!is) PetscFunctionReturn(0);
+  TS_RiftKDK *k = (TS_RiftKDK *)ts->data;
+  PetscCheck(k->F0 && k->Y, PetscObjectComm((PetscObject)ts), PETSC_ERR_ORDER, "TSSetUp() before setting the KDK rates");
+  PetscCall(VecGetLocalSize(k->F0, &n));
+  PetscCall(VecGetArray(k->F0, &f));
+  PetscCall(VecGetArray(k->Y, &y));
+  for (PetscInt i = 0; i < n; i++) f[i] = F0[i], y[i] = Y[i];
+  PetscCall(VecRestoreArray(k->Y, &y));
+  PetscCall(VecRestoreArray(k->F0, &f));
+  k->fsal = PETSC_TRUE;
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode TSStep_RiftKDK(TS ts)
 {
   TS_RiftKDK *k = (TS_RiftKDK *)ts->data;

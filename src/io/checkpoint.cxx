@@ -1,0 +1,358 @@
+/* Checkpoint and restart.
+
+   A checkpoint is one parallel HDF5 file holding, for every particle (rows in any order, keyed by
+   global id): the packed state, phase, mass, the position at the last neighbour-list build, and
+   the kick-drift-kick rates F^n with the point they were evaluated at; plus time, step, dt and
+   the statistics the next step limit needs.  With the positions at build the restart rebuilds the
+   very lists of the interrupted run, so N steps + restart + N steps is 2N steps bit for bit, on
+   any number of ranks.  The file is written to a temporary name and renamed when complete. */
+#include <riftimpl.h>
+#include "h5impl.h"
+#include <cerrno>
+#include <cstdio>
+#include <string>
+#include <vector>
+#include <unistd.h>
+
+#define RIFT_CKPT_VERSION 1
+
+namespace
+{
+struct TmpGuard {
+  const std::string *path;
+  bool               active;
+  ~TmpGuard()
+  {
+    if (active) (void)unlink(path->c_str());
+  }
+};
+
+/* "position[2] velocity[2] density[1]": the state layout, to refuse a checkpoint of another layout */
+std::string Layout(Rift rift)
+{
+  std::string s;
+  for (PetscInt c = 0; c < rift->ncomp; c++) {
+    if (c) s += " ";
+    s += std::string(rift->compname[c]) + "[" + std::to_string((long long)rift->compbs[c]) + "]";
+  }
+  return s;
+}
+
+PetscErrorCode WriteString(MPI_Comm comm, hid_t file, const char name[], const std::string &v)
+{
+  RiftH5Id type, space, attr;
+
+  PetscFunctionBegin;
+  RiftH5Call(comm, type.id = H5Tcopy(H5T_C_S1));
+  RiftH5Call(comm, H5Tset_size(type.id, v.size() + 1));
+  RiftH5Call(comm, space.id = H5Screate(H5S_SCALAR));
+  RiftH5Call(comm, attr.id = H5Acreate2(file, name, type.id, space.id, H5P_DEFAULT, H5P_DEFAULT));
+  RiftH5Call(comm, H5Awrite(attr.id, type.id, v.c_str()));
+  PetscFunctionReturn(0);
+}
+
+/* reads attribute name into *v; returns false (no error) when it is missing */
+bool ReadString(hid_t file, const char name[], std::string *v)
+{
+  if (H5Aexists(file, name) <= 0) return false;
+  hid_t a = H5Aopen(file, name, H5P_DEFAULT);
+  if (a < 0) return false;
+  hid_t t  = H5Aget_type(a);
+  bool  ok = t >= 0 && H5Tget_class(t) == H5T_STRING;
+  if (ok) {
+    size_t           n = H5Tget_size(t);
+    std::vector<char> buf(n + 1, 0);
+    hid_t            mt = H5Tcopy(H5T_C_S1);
+    H5Tset_size(mt, n);
+    ok = H5Aread(a, mt, buf.data()) >= 0;
+    H5Tclose(mt);
+    if (ok) *v = buf.data();
+  }
+  if (t >= 0) H5Tclose(t);
+  H5Aclose(a);
+  return ok;
+}
+
+bool ReadScalar(hid_t file, const char name[], hid_t mtype, void *v)
+{
+  if (H5Aexists(file, name) <= 0) return false;
+  hid_t a = H5Aopen(file, name, H5P_DEFAULT);
+  if (a < 0) return false;
+  bool ok = H5Aread(a, mtype, v) >= 0;
+  H5Aclose(a);
+  return ok;
+}
+
+/* rows [start, start + n) of an N x bs dataset (or N when bs = 1); msg set when it does not fit */
+PetscErrorCode ReadRows(MPI_Comm comm, hid_t file, hid_t dxpl, const char name[], hid_t mtype, hsize_t N, hsize_t bs, hsize_t start, hsize_t n, void *buf, char *msg, size_t len)
+{
+  PetscFunctionBegin;
+  if (H5Lexists(file, name, H5P_DEFAULT) <= 0) {
+    std::snprintf(msg, len, "has no dataset \"%s\" (truncated or not written by this version of Rift)", name);
+    PetscFunctionReturn(0);
+  }
+  RiftH5Id dset, fspace, mspace;
+  RiftH5Call(comm, dset.id = H5Dopen2(file, name, H5P_DEFAULT));
+  RiftH5Call(comm, fspace.id = H5Dget_space(dset.id));
+  hsize_t dims[2] = {0, 0};
+  int     r       = H5Sget_simple_extent_ndims(fspace.id);
+  H5Sget_simple_extent_dims(fspace.id, dims, NULL);
+  if (r != (bs == 1 ? 1 : 2) || dims[0] != N || (bs > 1 && dims[1] != bs)) {
+    std::snprintf(msg, len, "dataset \"%s\" has shape %llu x %llu instead of %llu x %llu (damaged, or written for another scene)", name, (unsigned long long)dims[0], (unsigned long long)(r == 2 ? dims[1] : 1), (unsigned long long)N, (unsigned long long)bs);
+    PetscFunctionReturn(0);
+  }
+  hsize_t st[2] = {start, 0}, ct[2] = {n, bs};
+  static double dummy[1];
+  if (n > 0) {
+    RiftH5Call(comm, H5Sselect_hyperslab(fspace.id, H5S_SELECT_SET, st, NULL, ct, NULL));
+    RiftH5Call(comm, mspace.id = H5Screate_simple(r, ct, NULL));
+  } else {
+    RiftH5Call(comm, H5Sselect_none(fspace.id));
+    RiftH5Call(comm, mspace.id = H5Scopy(fspace.id));
+    RiftH5Call(comm, H5Sselect_none(mspace.id));
+  }
+  if (H5Dread(dset.id, mtype, mspace.id, fspace.id, dxpl, n > 0 ? buf : (void *)dummy) < 0) std::snprintf(msg, len, "dataset \"%s\" cannot be read (the file is truncated or damaged)", name);
+  PetscFunctionReturn(0);
+}
+
+std::string DefaultFile(Rift rift)
+{
+  std::string dir = rift->outdir[0] ? rift->outdir : ".";
+  return dir + "/" + rift->scenetype + "_checkpoint.h5";
+}
+} // namespace
+
+/*@C
+  RiftCheckpointWrite - writes a checkpoint of the current state (collective).  file NULL: the
+  -rift_checkpoint_file name, or <output dir or .>/<scene>_checkpoint.h5.
+@*/
+PetscErrorCode RiftCheckpointWrite(Rift rift, const char file[])
+{
+  MPI_Comm       comm = PetscObjectComm((PetscObject)rift);
+  PetscMPIInt    rank;
+  const PetscInt nl = rift->nlocal, bs = rift->bs, dim = rift->dim;
+  std::string    path = file && file[0] ? file : (rift->ckpt_file[0] ? rift->ckpt_file : DefaultFile(rift));
+  char           msg[1024] = "";
+
+  PetscFunctionBegin;
+  PetscCheck(rift->setupcalled || rift->ts, comm, PETSC_ERR_ORDER, "RiftCheckpointWrite() after RiftSetUp()");
+  PetscCall(PetscLogEventBegin(RIFT_Checkpoint, rift, 0, 0, 0));
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  const size_t      slash = path.find_last_of('/');
+  const std::string tmp   = slash == std::string::npos ? "." + path + ".tmp" : path.substr(0, slash + 1) + "." + path.substr(slash + 1) + ".tmp";
+  PetscInt64        n = nl, off = 0, N = 0;
+  PetscCallMPI(MPI_Exscan(&n, &off, 1, MPIU_INT64, MPI_SUM, comm));
+  if (rank == 0) off = 0;
+  PetscCallMPI(MPI_Allreduce(&n, &N, 1, MPIU_INT64, MPI_SUM, comm));
+
+  Vec       F0 = NULL, Yp = NULL;
+  PetscBool fsal = PETSC_FALSE;
+  PetscReal t = 0, dt = 0;
+  PetscInt  step = 0;
+  PetscCall(TSRiftKDKGetRates_Private(rift->ts, &F0, &Yp, &fsal));
+  PetscCall(TSGetTime(rift->ts, &t));
+  PetscCall(TSGetTimeStep(rift->ts, &dt));
+  PetscCall(TSGetStepNumber(rift->ts, &step));
+
+  {
+    TmpGuard guard{&tmp, rank == 0};
+    RiftH5Id fapl, fh, dxpl;
+    RiftH5Call(comm, fapl.id = H5Pcreate(H5P_FILE_ACCESS));
+    RiftH5Call(comm, H5Pset_fapl_mpio(fapl.id, comm, MPI_INFO_NULL));
+    RiftH5Call(comm, fh.id = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.id));
+    RiftH5Call(comm, dxpl.id = H5Pcreate(H5P_DATASET_XFER));
+    RiftH5Call(comm, H5Pset_dxpl_mpio(dxpl.id, H5FD_MPIO_COLLECTIVE));
+    int        ver = RIFT_CKPT_VERSION, idim = (int)dim, ibs = (int)bs, ifs = fsal ? 1 : 0, oidx = 0;
+    int64_t    st64 = step, N64 = N;
+    double     dv[8] = {(double)t, (double)dt, (double)rift->maxsignal, (double)rift->maxacc, (double)rift->maxvisc, (double)rift->nextout, (double)rift->dp, (double)rift->h};
+    const char *dn[8] = {"time", "dt", "maxsignal", "maxacc", "maxvisc", "nextout", "dp", "h"};
+    PetscCall(RiftIOWriteAttribute(comm, fh.id, "rift_checkpoint", H5T_NATIVE_INT, H5T_STD_I32LE, &ver));
+    PetscCall(WriteString(comm, fh.id, "scene", rift->scenetype));
+    PetscCall(WriteString(comm, fh.id, "layout", Layout(rift)));
+    PetscCall(RiftIOWriteAttribute(comm, fh.id, "dim", H5T_NATIVE_INT, H5T_STD_I32LE, &idim));
+    PetscCall(RiftIOWriteAttribute(comm, fh.id, "bs", H5T_NATIVE_INT, H5T_STD_I32LE, &ibs));
+    PetscCall(RiftIOWriteAttribute(comm, fh.id, "fsal", H5T_NATIVE_INT, H5T_STD_I32LE, &ifs));
+    PetscCall(RiftIOWriteAttribute(comm, fh.id, "step", H5T_NATIVE_INT64, H5T_STD_I64LE, &st64));
+    PetscCall(RiftIOWriteAttribute(comm, fh.id, "nglobal", H5T_NATIVE_INT64, H5T_STD_I64LE, &N64));
+    if (rift->series) PetscCall(RiftIOSeriesGetIndex(rift->series, &oidx));
+    PetscCall(RiftIOWriteAttribute(comm, fh.id, "output_index", H5T_NATIVE_INT, H5T_STD_I32LE, &oidx));
+    for (int k = 0; k < 8; k++) PetscCall(RiftIOWriteAttribute(comm, fh.id, dn[k], H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, &dv[k]));
+    const hid_t itype = sizeof(PetscInt) == 8 ? H5T_NATIVE_INT64 : H5T_NATIVE_INT, iftype = sizeof(PetscInt) == 8 ? H5T_STD_I64LE : H5T_STD_I32LE;
+    PetscCall(RiftIOWriteDataset(comm, fh.id, dxpl.id, "gid", H5T_NATIVE_INT64, H5T_STD_I64LE, N, 1, true, off, nl, rift->st->gid.data()));
+    PetscCall(RiftIOWriteDataset(comm, fh.id, dxpl.id, "phase", itype, iftype, N, 1, true, off, nl, rift->st->phase.data()));
+    PetscCall(RiftIOWriteDataset(comm, fh.id, dxpl.id, "mass", H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, N, 1, true, off, nl, rift->st->mass.data()));
+    PetscCall(RiftIOWriteDataset(comm, fh.id, dxpl.id, "xref", H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, N, dim, false, off, nl, rift->st->nb.xref.data()));
+    const PetscReal *x;
+    PetscCall(VecGetArrayRead(rift->X, &x));
+    PetscCall(RiftIOWriteDataset(comm, fh.id, dxpl.id, "state", H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, N, bs, false, off, nl, x));
+    PetscCall(VecRestoreArrayRead(rift->X, &x));
+    if (fsal) {
+      const PetscReal *f, *y;
+      PetscCall(VecGetArrayRead(F0, &f));
+      PetscCall(VecGetArrayRead(Yp, &y));
+      PetscCall(RiftIOWriteDataset(comm, fh.id, dxpl.id, "rates", H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, N, bs, false, off, nl, f));
+      PetscCall(RiftIOWriteDataset(comm, fh.id, dxpl.id, "ratept", H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, N, bs, false, off, nl, y));
+      PetscCall(VecRestoreArrayRead(Yp, &y));
+      PetscCall(VecRestoreArrayRead(F0, &f));
+    }
+    RiftH5Call(comm, H5Pclose(dxpl.id));
+    dxpl.id = -1;
+    RiftH5Call(comm, H5Fclose(fh.id));
+    fh.id = -1;
+    PetscCallMPI(MPI_Barrier(comm));
+    if (rank == 0 && std::rename(tmp.c_str(), path.c_str())) std::snprintf(msg, sizeof(msg), "Cannot rename checkpoint \"%s\" to \"%s\": %s; check the permissions of its folder", tmp.c_str(), path.c_str(), std::strerror(errno));
+    else guard.active = false;
+    PetscCall(RiftIOAgree(comm, msg, PETSC_ERR_FILE_WRITE));
+  }
+  PetscCall(PetscLogEventEnd(RIFT_Checkpoint, rift, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
+/* In RiftSetUp, after the scene made its particles: replace them by the checkpoint's.  Refuses a
+   file that is not HDF5, not a Rift checkpoint, truncated, or written for another scene. */
+PetscErrorCode RiftCheckpointLoad(Rift rift)
+{
+  MPI_Comm       comm = PetscObjectComm((PetscObject)rift);
+  PetscMPIInt    rank, size;
+  const char    *path = rift->restart_file;
+  const PetscInt bs = rift->bs, dim = rift->dim;
+  char           msg[1024] = "", m2[768] = "";
+
+  PetscFunctionBegin;
+  PetscCall(PetscLogEventBegin(RIFT_Checkpoint, rift, 0, 0, 0));
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  PetscCallMPI(MPI_Comm_size(comm, &size));
+  /* rank 0 looks first, with the HDF5 error stack silenced: our message says what is wrong */
+  H5E_auto2_t efunc;
+  void       *edata;
+  H5Eget_auto2(H5E_DEFAULT, &efunc, &edata);
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  if (rank == 0) {
+    if (access(path, R_OK)) std::snprintf(msg, sizeof(msg), "Cannot read restart file \"%s\": %s; give the path of a checkpoint written with -rift_checkpoint_interval", path, std::strerror(errno));
+    else if (H5Fis_hdf5(path) <= 0) std::snprintf(msg, sizeof(msg), "Restart file \"%s\" is not an HDF5 file (foreign, or truncated before its superblock); give a Rift checkpoint", path);
+    else {
+      hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+      if (f < 0) std::snprintf(msg, sizeof(msg), "Restart file \"%s\" cannot be opened by HDF5 (truncated or damaged); use an earlier checkpoint", path);
+      else {
+        int ver = 0;
+        if (!ReadScalar(f, "rift_checkpoint", H5T_NATIVE_INT, &ver)) std::snprintf(msg, sizeof(msg), "Restart file \"%s\" is an HDF5 file but not a Rift checkpoint (no rift_checkpoint attribute); give a file written with -rift_checkpoint_interval", path);
+        else if (ver != RIFT_CKPT_VERSION) std::snprintf(msg, sizeof(msg), "Restart file \"%s\" is a version %d checkpoint; this Rift reads version %d", path, ver, RIFT_CKPT_VERSION);
+        else {
+          std::string scene, layout;
+          int         d = 0, b = 0;
+          int64_t     N = 0;
+          double      dp = 0;
+          ReadString(f, "scene", &scene);
+          ReadString(f, "layout", &layout);
+          ReadScalar(f, "dim", H5T_NATIVE_INT, &d);
+          ReadScalar(f, "bs", H5T_NATIVE_INT, &b);
+          ReadScalar(f, "nglobal", H5T_NATIVE_INT64, &N);
+          ReadScalar(f, "dp", H5T_NATIVE_DOUBLE, &dp);
+          if (scene != rift->scenetype || layout != Layout(rift) || d != dim || N != rift->nglobal || dp != (double)rift->dp)
+            std::snprintf(msg, sizeof(msg), "Restart file \"%s\" was written for scene '%s' (%s, dimension %d, %lld particles, dp %g), but this run sets up scene '%s' (%s, dimension %d, %lld particles, dp %g): restart with the options of the run that wrote it", path, scene.c_str(), layout.c_str(), d, (long long)N, dp, rift->scenetype,
+                          Layout(rift).c_str(), (int)dim, (long long)rift->nglobal, (double)rift->dp);
+        }
+        H5Fclose(f);
+      }
+    }
+  }
+  H5Eset_auto2(H5E_DEFAULT, efunc, edata);
+  PetscCall(RiftIOAgree(comm, msg, PETSC_ERR_FILE_UNEXPECTED));
+
+  /* every rank reads a contiguous share of the rows; the first redistribution sends them home */
+  const PetscInt64 N = rift->nglobal, s0 = N * rank / size, s1 = N * (rank + 1) / size;
+  const PetscInt   n = (PetscInt)(s1 - s0);
+  RiftStore       *st = rift->st;
+  int              ifs = 0, oidx = 0;
+  int64_t          step = 0;
+  double           dv[6];
+  const char      *dn[6] = {"time", "dt", "maxsignal", "maxacc", "maxvisc", "nextout"};
+  Vec              Xn;
+  PetscCall(VecCreate(comm, &Xn));
+  PetscCall(VecSetSizes(Xn, n * bs, PETSC_DETERMINE));
+  PetscCall(VecSetBlockSize(Xn, bs));
+  PetscCall(VecSetType(Xn, VECSTANDARD));
+  PetscCall(PetscObjectSetName((PetscObject)Xn, "rift_state"));
+  st->gid.resize(n);
+  st->phase.resize(n);
+  st->mass.resize(n);
+  st->nb.xref.resize((size_t)n * dim);
+  {
+    RiftH5Id fapl, fh, dxpl;
+    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+    RiftH5Call(comm, fapl.id = H5Pcreate(H5P_FILE_ACCESS));
+    RiftH5Call(comm, H5Pset_fapl_mpio(fapl.id, comm, MPI_INFO_NULL));
+    fh.id = H5Fopen(path, H5F_ACC_RDONLY, fapl.id);
+    H5Eset_auto2(H5E_DEFAULT, efunc, edata);
+    PetscCheck(fh.id >= 0, comm, PETSC_ERR_FILE_READ, "Restart file \"%s\" cannot be opened collectively", path);
+    RiftH5Call(comm, dxpl.id = H5Pcreate(H5P_DATASET_XFER));
+    RiftH5Call(comm, H5Pset_dxpl_mpio(dxpl.id, H5FD_MPIO_COLLECTIVE));
+    bool ok = ReadScalar(fh.id, "fsal", H5T_NATIVE_INT, &ifs) && ReadScalar(fh.id, "step", H5T_NATIVE_INT64, &step) && ReadScalar(fh.id, "output_index", H5T_NATIVE_INT, &oidx);
+    for (int k = 0; k < 6; k++) ok = ok && ReadScalar(fh.id, dn[k], H5T_NATIVE_DOUBLE, &dv[k]);
+    if (!ok) std::snprintf(m2, sizeof(m2), "lacks time, step or dt attributes");
+    const hid_t itype = sizeof(PetscInt) == 8 ? H5T_NATIVE_INT64 : H5T_NATIVE_INT;
+    PetscReal  *x;
+    PetscCall(VecGetArray(Xn, &x));
+    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+    if (!m2[0]) PetscCall(ReadRows(comm, fh.id, dxpl.id, "gid", H5T_NATIVE_INT64, N, 1, s0, n, st->gid.data(), m2, sizeof(m2)));
+    if (!m2[0]) PetscCall(ReadRows(comm, fh.id, dxpl.id, "phase", itype, N, 1, s0, n, st->phase.data(), m2, sizeof(m2)));
+    if (!m2[0]) PetscCall(ReadRows(comm, fh.id, dxpl.id, "mass", H5T_NATIVE_DOUBLE, N, 1, s0, n, st->mass.data(), m2, sizeof(m2)));
+    if (!m2[0]) PetscCall(ReadRows(comm, fh.id, dxpl.id, "xref", H5T_NATIVE_DOUBLE, N, dim, s0, n, st->nb.xref.data(), m2, sizeof(m2)));
+    if (!m2[0]) PetscCall(ReadRows(comm, fh.id, dxpl.id, "state", H5T_NATIVE_DOUBLE, N, bs, s0, n, x, m2, sizeof(m2)));
+    if (ifs && !m2[0]) {
+      st->rates.resize((size_t)n * bs);
+      st->ratept.resize((size_t)n * bs);
+      PetscCall(ReadRows(comm, fh.id, dxpl.id, "rates", H5T_NATIVE_DOUBLE, N, bs, s0, n, st->rates.data(), m2, sizeof(m2)));
+      if (!m2[0]) PetscCall(ReadRows(comm, fh.id, dxpl.id, "ratept", H5T_NATIVE_DOUBLE, N, bs, s0, n, st->ratept.data(), m2, sizeof(m2)));
+    }
+    H5Eset_auto2(H5E_DEFAULT, efunc, edata);
+    PetscCall(VecRestoreArray(Xn, &x));
+    if (m2[0]) std::snprintf(msg, sizeof(msg), "Restart file \"%s\" %s", path, m2);
+    PetscCall(RiftIOAgree(comm, msg, PETSC_ERR_FILE_UNEXPECTED));
+  }
+  /* ids must be 0..N-1 exactly once and the phases known */
+  {
+    PetscInt bad = -1;
+    for (PetscInt i = 0; i < n && bad < 0; i++)
+      if (st->gid[i] < 0 || st->gid[i] >= N || st->phase[i] < 0 || st->phase[i] >= RIFT_NUM_PHASES || !(st->mass[i] > 0)) bad = i;
+    PetscInt gbad;
+    PetscCallMPI(MPI_Allreduce(&bad, &gbad, 1, MPIU_INT, MPI_MAX, comm));
+    PetscCheck(gbad < 0, comm, PETSC_ERR_FILE_UNEXPECTED, "Restart file \"%s\" holds an invalid particle id, phase or mass (damaged file)", path);
+  }
+  PetscCall(VecDestroy(&rift->X));
+  rift->X      = Xn;
+  rift->nlocal = n;
+  rift->nghost = 0;
+  for (PetscInt a = 0; a < rift->nAux; a++) st->aux[a].assign((size_t)n * rift->aux[a].bs, 0.0);
+  PetscCall(DMSwarmSetLocalSizes(rift->swarm, n, 4));
+  rift->restarted     = PETSC_TRUE;
+  rift->restart_fsal  = (PetscBool)(ifs != 0);
+  rift->restart_t     = dv[0];
+  rift->restart_dt    = dv[1];
+  rift->restart_step  = (PetscInt)step;
+  rift->maxsignal     = dv[2];
+  rift->maxacc        = dv[3];
+  rift->maxvisc       = dv[4];
+  rift->nextout       = dv[5];
+  rift->restart_oidx  = oidx;
+  PetscCall(PetscLogEventEnd(RIFT_Checkpoint, rift, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
+/* After the TS exists: the checkpoint's time, step, dt and KDK rates. */
+PetscErrorCode RiftCheckpointRestoreTS(Rift rift)
+{
+  TS ts = rift->ts;
+
+  PetscFunctionBegin;
+  PetscCall(TSSetTime(ts, rift->restart_t));
+  PetscCall(TSSetStepNumber(ts, rift->restart_step));
+  PetscCall(TSSetTimeStep(ts, rift->restart_dt));
+  PetscCall(TSSetUp(ts));
+  if (rift->restart_fsal) PetscCall(TSRiftKDKSetRates_Private(ts, rift->st->rates.data(), rift->st->ratept.data()));
+  std::vector<PetscReal>().swap(rift->st->rates);
+  std::vector<PetscReal>().swap(rift->st->ratept);
+  rift->dtstable          = rift->restart_dt;
+  rift->last_monitor_step = rift->restart_step; /* the interrupted run already reported this step */
+  PetscFunctionReturn(0);
+}

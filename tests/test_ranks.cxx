@@ -1,0 +1,165 @@
+static const char help[] = "Same answer on any number of ranks, and restarts that continue bit for bit.\n"
+                           "  -test ranks    run the scene on the first k ranks for each k in -sizes and compare\n"
+                           "                 every particle's end state (by global id) with the run on -sizes[0] ranks\n"
+                           "  -test restart  run 2N steps on a ranks; N steps + checkpoint on a ranks, restart on b\n"
+                           "                 ranks for N more; compare (-steps N, -restart_sizes a,b)\n"
+                           "  -tol t         largest allowed |difference| / (|value| + 1) (0: bitwise)\n"
+                           "All other options go to Rift (-rift_scene, ...).\n";
+#include <rift.h>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+/* end state of a run on the first k ranks of the world, gathered on world rank 0 by global id */
+struct State {
+  std::vector<PetscInt64> gid;
+  std::vector<PetscReal>  x; /* bs per particle, in gid order */
+  PetscInt                bs = 0, steps = 0, nghost = 0, start = 0;
+  PetscReal               t = 0;
+  PetscInt64              moved = 0;
+};
+
+static PetscErrorCode Gather(Rift rift, MPI_Comm comm, State *s)
+{
+  PetscMPIInt      rank, size;
+  PetscInt         n, bs;
+  const PetscReal *x;
+  const PetscInt64 *g;
+
+  PetscFunctionBegin;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  PetscCallMPI(MPI_Comm_size(comm, &size));
+  PetscCall(RiftGetLocalSize(rift, &n));
+  PetscCall(RiftGetStateLayout(rift, &bs, NULL, NULL, NULL));
+  PetscCall(RiftGetState(rift, &x));
+  PetscCall(RiftGetGlobalIds(rift, &g));
+  PetscCall(RiftGetTime(rift, &s->t));
+  PetscCall(RiftGetStepNumber(rift, &s->steps));
+  PetscCall(RiftGetGhostCount(rift, &s->nghost, &s->moved));
+  std::vector<int> cnt(size), off(size + 1, 0), cntx(size), offx(size + 1, 0);
+  int              ni = (int)n;
+  PetscCallMPI(MPI_Gather(&ni, 1, MPI_INT, cnt.data(), 1, MPI_INT, 0, comm));
+  for (int r = 0; r < size; r++) off[r + 1] = off[r] + cnt[r], cntx[r] = cnt[r] * (int)bs, offx[r + 1] = offx[r] + cntx[r];
+  std::vector<PetscInt64> ag(rank ? 0 : off[size]);
+  std::vector<PetscReal>  ax(rank ? 0 : offx[size]);
+  PetscCallMPI(MPI_Gatherv(g, ni, MPIU_INT64, ag.data(), cnt.data(), off.data(), MPIU_INT64, 0, comm));
+  PetscCallMPI(MPI_Gatherv(x, ni * (int)bs, MPIU_REAL, ax.data(), cntx.data(), offx.data(), MPIU_REAL, 0, comm));
+  PetscCall(RiftRestoreState(rift, &x));
+  PetscInt ghosts = s->nghost;
+  PetscCallMPI(MPI_Reduce(&ghosts, &s->nghost, 1, MPIU_INT, MPI_SUM, 0, comm));
+  if (rank == 0) {
+    std::vector<PetscInt> order(ag.size());
+    for (size_t i = 0; i < order.size(); i++) order[i] = (PetscInt)i;
+    std::sort(order.begin(), order.end(), [&](PetscInt a, PetscInt b) { return ag[a] < ag[b]; });
+    s->bs = bs;
+    s->gid.resize(ag.size());
+    s->x.resize(ax.size());
+    for (size_t i = 0; i < order.size(); i++) {
+      s->gid[i] = ag[order[i]];
+      for (PetscInt c = 0; c < bs; c++) s->x[i * bs + c] = ax[order[i] * bs + c];
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
+/* one run on the first k world ranks with extra options; the others wait */
+static PetscErrorCode Run(PetscInt k, const std::vector<std::string> &opts, State *s)
+{
+  PetscMPIInt wrank;
+  MPI_Comm    comm;
+
+  PetscFunctionBegin;
+  PetscCallMPI(MPI_Comm_rank(PETSC_COMM_WORLD, &wrank));
+  PetscCallMPI(MPI_Comm_split(PETSC_COMM_WORLD, wrank < k ? 0 : MPI_UNDEFINED, wrank, &comm));
+  for (size_t i = 0; i < opts.size(); i += 2) PetscCall(PetscOptionsSetValue(NULL, opts[i].c_str(), opts[i + 1].empty() ? NULL : opts[i + 1].c_str()));
+  if (comm != MPI_COMM_NULL) {
+    Rift rift;
+    PetscCall(RiftCreate(comm, &rift));
+    PetscCall(RiftSetFromOptions(rift));
+    PetscCall(RiftSetUp(rift));
+    PetscCall(RiftGetStepNumber(rift, &s->start)); /* a restart starts at the checkpoint's step */
+    PetscCall(RiftSolve(rift));
+    PetscCall(Gather(rift, comm, s));
+    PetscCall(RiftDestroy(&rift));
+    PetscCallMPI(MPI_Comm_free(&comm));
+  }
+  for (size_t i = 0; i < opts.size(); i += 2) PetscCall(PetscOptionsClearValue(NULL, opts[i].c_str()));
+  PetscCallMPI(MPI_Barrier(PETSC_COMM_WORLD));
+  PetscFunctionReturn(0);
+}
+
+/* world rank 0: largest relative difference and count of differing values */
+static PetscBool Compare(const State &a, const State &b, PetscReal tol, const char *what)
+{
+  if (a.gid != b.gid || a.bs != b.bs) {
+    PetscPrintf(PETSC_COMM_SELF, "%s: particle sets differ (%zu vs %zu particles): FAIL\n", what, a.gid.size(), b.gid.size());
+    return PETSC_FALSE;
+  }
+  PetscReal dmax = 0;
+  size_t    ndiff = 0;
+  for (size_t i = 0; i < a.x.size(); i++) {
+    const PetscReal d = std::fabs(a.x[i] - b.x[i]) / (std::fabs(a.x[i]) + 1.0);
+    if (a.x[i] != b.x[i] && ndiff++ < 8 && getenv("RIFT_TEST_VERBOSE")) PetscPrintf(PETSC_COMM_SELF, "  gid %lld component %d: %.17g vs %.17g\n", (long long)a.gid[i / a.bs], (int)(i % a.bs), (double)a.x[i], (double)b.x[i]);
+    if (!(d <= dmax)) dmax = std::isfinite(d) ? d : PETSC_MAX_REAL;
+  }
+  const PetscBool ok = (PetscBool)(a.steps == b.steps && (tol == 0 ? ndiff == 0 : dmax <= tol));
+  PetscPrintf(PETSC_COMM_SELF, "%s: %zu particles, steps %d vs %d, %zu of %zu values differ, max relative difference %.1e (bound %s): %s\n", what, a.gid.size(), (int)a.steps, (int)b.steps, ndiff, a.x.size(), (double)dmax, tol == 0 ? "bitwise" : "round-off", ok ? "PASS" : "FAIL");
+  return ok;
+}
+
+int main(int argc, char **argv)
+{
+  PetscMPIInt wsize, wrank;
+  char        test[32] = "ranks";
+  PetscInt    sizes[8] = {1, 2, 3, 4}, ns = 8, rs[2] = {1, 1}, nrs = 2, steps = 50;
+  PetscReal   tol = 0;
+  PetscBool   ok = PETSC_TRUE, flg;
+  char        ckpt[PETSC_MAX_PATH_LEN] = "test_ranks_checkpoint.h5";
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscInitialize(&argc, &argv, NULL, help));
+  PetscCallMPI(MPI_Comm_size(PETSC_COMM_WORLD, &wsize));
+  PetscCallMPI(MPI_Comm_rank(PETSC_COMM_WORLD, &wrank));
+  PetscCall(PetscOptionsGetString(NULL, NULL, "-test", test, sizeof(test), NULL));
+  PetscCall(PetscOptionsGetIntArray(NULL, NULL, "-sizes", sizes, &ns, &flg));
+  if (!flg) ns = PetscMin(4, wsize);
+  PetscCall(PetscOptionsGetIntArray(NULL, NULL, "-restart_sizes", rs, &nrs, NULL));
+  PetscCall(PetscOptionsGetInt(NULL, NULL, "-steps", &steps, NULL));
+  PetscCall(PetscOptionsGetReal(NULL, NULL, "-tol", &tol, NULL));
+  PetscCall(PetscOptionsGetString(NULL, NULL, "-checkpoint", ckpt, sizeof(ckpt), NULL));
+  for (PetscInt i = 0; i < ns; i++) PetscCheck(sizes[i] >= 1 && sizes[i] <= wsize, PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "-sizes entry %" PetscInt_FMT " must lie in [1, %d]: start mpiexec with enough ranks", sizes[i], wsize);
+  for (PetscInt i = 0; i < 2; i++) PetscCheck(rs[i] >= 1 && rs[i] <= wsize, PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "-restart_sizes entry %" PetscInt_FMT " must lie in [1, %d]", rs[i], wsize);
+
+  if (!std::string(test).compare("ranks")) {
+    State ref;
+    PetscCall(Run(sizes[0], {}, &ref));
+    for (PetscInt i = 1; i < ns; i++) {
+      State s;
+      char  what[128];
+      PetscCall(Run(sizes[i], {}, &s));
+      PetscCall(PetscSNPrintf(what, sizeof(what), "%d ranks vs %d (%d ghosts, %lld particles migrated)", (int)sizes[i], (int)sizes[0], (int)s.nghost, (long long)s.moved));
+      if (!wrank) ok = (PetscBool)(Compare(ref, s, tol, what) && ok);
+    }
+  } else if (!std::string(test).compare("restart")) {
+    State ref, part, s;
+    char  n1[32], n2[32], what[160];
+    PetscCall(PetscSNPrintf(n1, sizeof(n1), "%d", (int)steps));
+    PetscCall(PetscSNPrintf(n2, sizeof(n2), "%d", (int)(2 * steps)));
+    PetscCall(Run(rs[0], {"-ts_max_steps", n2, "-ts_max_time", "1e9"}, &ref));
+    PetscCall(Run(rs[0], {"-ts_max_steps", n1, "-ts_max_time", "1e9", "-rift_checkpoint_interval", n1, "-rift_checkpoint_file", ckpt}, &part));
+    PetscCall(Run(rs[1], {"-ts_max_steps", n2, "-ts_max_time", "1e9", "-rift_restart", ckpt}, &s));
+    PetscCall(PetscSNPrintf(what, sizeof(what), "%d steps on %d ranks vs %d + checkpoint + restart on %d ranks + %d", (int)(2 * steps), (int)rs[0], (int)steps, (int)rs[1], (int)steps));
+    if (!wrank) {
+      ok = Compare(ref, s, tol, what);
+      if (s.start != steps) ok = PETSC_FALSE;
+      PetscCall(PetscPrintf(PETSC_COMM_SELF, "restarted run began at step %d (checkpoint step %d): %s\n", (int)s.start, (int)steps, s.start == steps ? "PASS" : "FAIL"));
+    }
+  } else SETERRQ(PETSC_COMM_WORLD, PETSC_ERR_ARG_UNKNOWN_TYPE, "Unknown -test %s: use ranks or restart", test);
+  PetscCallMPI(MPI_Bcast(&ok, 1, MPIU_BOOL, 0, PETSC_COMM_WORLD));
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s\n", ok ? "PASS" : "FAIL"));
+  PetscCall(PetscFinalize());
+  return ok ? 0 : 1;
+}
