@@ -34,6 +34,7 @@ PETSC_EXTERN const char *const RiftPhases[];
 typedef const char *RiftSceneType;
 #define RIFTSCENETANK     "tank"
 #define RIFTSCENEDAMBREAK "dambreak"
+#define RIFTSCENECHANNEL  "channel"
 
 typedef const char *RiftKernelType;
 #define RIFTKERNELCUBIC    "cubic"

@@ -16,6 +16,28 @@ add_test(NAME io_series_3ranks COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -n 
 # ---- many ranks, one answer (every run compares end states particle by particle, by global id)
 add_executable(test_ranks test_ranks.cxx)
 target_link_libraries(test_ranks PRIVATE rift)
+# rift_ranks_test(NAME NP ARGS...): test_ranks on NP oversubscribed ranks; PASS/FAIL per comparison
+function(rift_ranks_test name np)
+  string(JOIN " " args ${ARGN})
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DEXE=$<TARGET_FILE:test_ranks>" -DNP=${np} -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+    "-DARGS=${args}" -DOUT=${CMAKE_CURRENT_BINARY_DIR}/${name}.log -P ${PROJECT_SOURCE_DIR}/cmake/RunTutorial.cmake)
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${RIFT_TEST_ENV}" LABELS mpi PROCESSORS 2)
+endfunction()
+# bitwise: the summation order is fixed by (cell, global id), independent of the ranks
+rift_ranks_test(ranks_tank_1to4 4 -rift_scene tank -rift_tank_nh 10 -ts_max_time 0.5)
+rift_ranks_test(ranks_dambreak_1to4 4 -rift_scene dambreak -rift_dambreak_nx 20 -ts_max_time 1.0)
+rift_ranks_test(ranks_channel_periodic_1to3 3 -rift_scene channel -rift_channel_nh 10 -ts_max_time 0.5)
+rift_ranks_test(ranks_dambreak_dmda_partition 3 -rift_scene dambreak -rift_dambreak_nx 10 -ts_max_time 0.8 -rift_partition dmda)
+rift_ranks_test(ranks_dambreak_8 8 -rift_scene dambreak -rift_dambreak_nx 10 -ts_max_time 0.5 -sizes 1,8)
+# checkpoint + restart equals the uninterrupted run, on the same and on other rank counts
+rift_ranks_test(restart_same_ranks_2 2 -test restart -rift_scene dambreak -rift_dambreak_nx 20 -steps 300 -restart_sizes 2,2 -checkpoint restart_same.h5)
+rift_ranks_test(restart_1_to_3_ranks 3 -test restart -rift_scene dambreak -rift_dambreak_nx 20 -steps 300 -restart_sizes 1,3 -checkpoint restart_1to3.h5)
+rift_ranks_test(restart_3_to_2_ranks_periodic 3 -test restart -rift_scene channel -rift_channel_nh 10 -steps 200 -restart_sizes 3,2 -checkpoint restart_3to2.h5)
+add_test(NAME restart_bad_files COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.sh $<TARGET_FILE:ex1_tank> ${CMAKE_CURRENT_BINARY_DIR}/restart_bad_files)
+set_tests_properties(restart_bad_files PROPERTIES ENVIRONMENT "${RIFT_TEST_ENV}" PASS_REGULAR_EXPRESSION "restart checks: PASS" FAIL_REGULAR_EXPRESSION "FAIL")
+# a particle lost in a migration stops the run with its id
+add_test(NAME migration_lost_particle_np2 COMMAND ${CMAKE_COMMAND} "-DCMD=${MPIEXEC_EXECUTABLE} --oversubscribe -n 2 $<TARGET_FILE:ex1_tank> -rift_tank_nh 10 -ts_max_steps 5 -rift_test_lose_particle 7" "-DREGEX=Particle 7 was lost in the migration at step 0" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_error.cmake)
+set_tests_properties(migration_lost_particle_np2 PROPERTIES ENVIRONMENT "${RIFT_TEST_ENV}")
 
 # ---- stability: hard cases stay stable
 add_test(NAME stability_tank_20s COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ex1_tank> -DNP=1
@@ -42,8 +64,7 @@ rift_error_test(bad_geometry_outside "lies outside the domain" ex3_embed -blob_l
 rift_error_test(bad_geometry_inconsistent "exceeds the tank length" ex2_dambreak -rift_dambreak_width 8 -rift_dambreak_length 5)
 rift_error_test(fixed_dt_too_large "exceeds the stable limit" ex2_dambreak -rift_dambreak_nx 10 -ts_adapt_type none -ts_dt 0.01)
 rift_error_test(particle_leaves_domain "left the domain" ex2_dambreak -rift_dambreak_nx 10 -rift_dambreak_far_wall false -ts_max_time 5)
-add_test(NAME too_many_ranks_np2 COMMAND ${CMAKE_COMMAND} "-DCMD=${MPIEXEC_EXECUTABLE} --oversubscribe -n 2 $<TARGET_FILE:ex3_embed>" "-DREGEX=runs on one MPI rank" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_error.cmake)
-set_tests_properties(io_series_3ranks too_many_ranks_np2 stability_tank_20s stability_dambreak_impact modules_only_what_the_scene_needs PROPERTIES ENVIRONMENT "${RIFT_TEST_ENV}")
+set_tests_properties(io_series_3ranks stability_tank_20s stability_dambreak_impact modules_only_what_the_scene_needs PROPERTIES ENVIRONMENT "${RIFT_TEST_ENV}")
 
 # ---- install test (packaging; see tests/install/CMakeLists.txt)
 add_subdirectory(install)

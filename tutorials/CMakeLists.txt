@@ -3,7 +3,7 @@
 # PASS or FAIL, so a wrong value changes the text).
 set(PETSCDIFF ${PETSC_DIR}/lib/petsc/bin/petscdiff)
 set(RIFT_DATA ${PROJECT_SOURCE_DIR}/share/rift/data)
-foreach(ex ex1_tank ex2_dambreak ex3_embed)
+foreach(ex ex1_tank ex2_dambreak ex3_embed ex4_channel)
   add_executable(${ex} ${ex}.cxx)
   target_link_libraries(${ex} PRIVATE rift)
   target_compile_definitions(${ex} PRIVATE RIFT_DATA_DIR="${RIFT_DATA}")
@@ -22,3 +22,4 @@ endfunction()
 rift_tutorial(ex1_tank ex1_tank 1 "-rift_tank_nh 40 -ts_max_time 6")
 rift_tutorial(ex2_dambreak ex2_dambreak 1 "-rift_dambreak_nx 40")
 rift_tutorial(ex3_embed ex3_embed 1 "-ts_max_time 0.2")
+rift_tutorial(ex4_channel ex4_channel 1 "-rift_channel_nh 20")

@@ -85,7 +85,7 @@ CM
 "$cmake" --build "$work/cmake/build" ${config:+--config "$config"}
 exe=$(find "$work/cmake/build" -name embed -type f -perm -u+x -print -quit)
 run cmake "$exe"
-# (one rank: Rift refuses more until the halo exchange lands)
+run cmake-np2 "$exe" "${MPIEXEC:-mpiexec}" --oversubscribe -n 2
 
 step "(c) pkg-config --cflags --libs rift"
 export PKG_CONFIG_PATH=$libdir/pkgconfig${PKG_CONFIG_PATH:+:$PKG_CONFIG_PATH}

@@ -3,12 +3,14 @@
 
 PETSC_INTERN PetscErrorCode RiftSceneCreate_Tank(Rift);
 PETSC_INTERN PetscErrorCode RiftSceneCreate_DamBreak(Rift);
+PETSC_INTERN PetscErrorCode RiftSceneCreate_Channel(Rift);
 
 PetscErrorCode RiftSceneRegisterAll(void)
 {
   PetscFunctionBegin;
   PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENETANK, RiftSceneCreate_Tank));
   PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENEDAMBREAK, RiftSceneCreate_DamBreak));
+  PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENECHANNEL, RiftSceneCreate_Channel));
   PetscFunctionReturn(0);
 }
 
