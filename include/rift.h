@@ -156,6 +156,8 @@ PETSC_EXTERN PetscErrorCode RiftWriteOutput(Rift);
 PETSC_EXTERN PetscErrorCode RiftCheckpointWrite(Rift, const char file[]);
 /* Ghost particles on this rank and particles that migrations moved so far (all ranks). */
 PETSC_EXTERN PetscErrorCode RiftGetGhostCount(Rift, PetscInt *nghost, PetscInt64 *nmoved);
+/* max/mean particles per rank after the last redistribution, rebalances and migrations so far. */
+PETSC_EXTERN PetscErrorCode RiftGetLoadBalance(Rift, PetscReal *imbalance, PetscInt *nrebalance, PetscInt *nmigrate);
 
 #if defined(__cplusplus)
 }

@@ -216,7 +216,7 @@ struct _p_Rift {
   PetscInt64        droptest;           /* testing: a global id the first migration loses */     /* swarm carries xref and KDK rates (more than one rank) */
 
   /* checkpoint and restart */
-  PetscInt  ckpt_interval;
+  PetscInt  ckpt_interval, ckpt_last;
   char      ckpt_file[PETSC_MAX_PATH_LEN], restart_file[PETSC_MAX_PATH_LEN];
   PetscBool restarted;
   PetscReal restart_t, restart_dt;
@@ -266,6 +266,7 @@ PETSC_INTERN PetscErrorCode RiftOutputSetUp(Rift);
 PETSC_INTERN PetscErrorCode RiftSyncStateToSwarm(Rift);
 PETSC_INTERN PetscErrorCode RiftParticleError(Rift, PetscInt bad, const PetscReal *x, PetscErrorCode, const char what[], PetscInt step);
 PETSC_INTERN PetscErrorCode RiftMonitorSetFromOptions(Rift);
+PETSC_INTERN PetscErrorCode RiftCSVOpenContinue(Rift, const char file[], const char header[], PetscInt tcol, FILE **fp);
 
 /* ---- kernels for the hot loops (PHYSICS.md §1).  q = r/h; W, dW/dq normalised for h = 1. */
 template <int D>

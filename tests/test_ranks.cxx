@@ -3,6 +3,7 @@ static const char help[] = "Same answer on any number of ranks, and restarts tha
                            "                 every particle's end state (by global id) with the run on -sizes[0] ranks\n"
                            "  -test restart  run 2N steps on a ranks; N steps + checkpoint on a ranks, restart on b\n"
                            "                 ranks for N more; compare (-steps N, -restart_sizes a,b)\n"
+                           "  -max_imbalance m  also require max/mean particles per rank <= m at the end\n"
                            "  -tol t         largest allowed |difference| / (|value| + 1) (0: bitwise)\n"
                            "All other options go to Rift (-rift_scene, ...).\n";
 #include <rift.h>
@@ -20,6 +21,8 @@ struct State {
   PetscInt                bs = 0, steps = 0, nghost = 0, start = 0;
   PetscReal               t = 0;
   PetscInt64              moved = 0;
+  PetscReal               imbalance = 1;
+  PetscInt                nrebalance = 0;
 };
 
 static PetscErrorCode Gather(Rift rift, MPI_Comm comm, State *s)
@@ -39,6 +42,7 @@ static PetscErrorCode Gather(Rift rift, MPI_Comm comm, State *s)
   PetscCall(RiftGetTime(rift, &s->t));
   PetscCall(RiftGetStepNumber(rift, &s->steps));
   PetscCall(RiftGetGhostCount(rift, &s->nghost, &s->moved));
+  PetscCall(RiftGetLoadBalance(rift, &s->imbalance, &s->nrebalance, NULL));
   std::vector<int> cnt(size), off(size + 1, 0), cntx(size), offx(size + 1, 0);
   int              ni = (int)n;
   PetscCallMPI(MPI_Gather(&ni, 1, MPI_INT, cnt.data(), 1, MPI_INT, 0, comm));
@@ -115,7 +119,7 @@ int main(int argc, char **argv)
   PetscMPIInt wsize, wrank;
   char        test[32] = "ranks";
   PetscInt    sizes[8] = {1, 2, 3, 4}, ns = 8, rs[2] = {1, 1}, nrs = 2, steps = 50;
-  PetscReal   tol = 0;
+  PetscReal   tol = 0, maximb = 0;
   PetscBool   ok = PETSC_TRUE, flg;
   char        ckpt[PETSC_MAX_PATH_LEN] = "test_ranks_checkpoint.h5";
 
@@ -129,6 +133,7 @@ int main(int argc, char **argv)
   PetscCall(PetscOptionsGetIntArray(NULL, NULL, "-restart_sizes", rs, &nrs, NULL));
   PetscCall(PetscOptionsGetInt(NULL, NULL, "-steps", &steps, NULL));
   PetscCall(PetscOptionsGetReal(NULL, NULL, "-tol", &tol, NULL));
+  PetscCall(PetscOptionsGetReal(NULL, NULL, "-max_imbalance", &maximb, NULL));
   PetscCall(PetscOptionsGetString(NULL, NULL, "-checkpoint", ckpt, sizeof(ckpt), NULL));
   for (PetscInt i = 0; i < ns; i++) PetscCheck(sizes[i] >= 1 && sizes[i] <= wsize, PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "-sizes entry %" PetscInt_FMT " must lie in [1, %d]: start mpiexec with enough ranks", sizes[i], wsize);
   for (PetscInt i = 0; i < 2; i++) PetscCheck(rs[i] >= 1 && rs[i] <= wsize, PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "-restart_sizes entry %" PetscInt_FMT " must lie in [1, %d]", rs[i], wsize);
@@ -142,6 +147,11 @@ int main(int argc, char **argv)
       PetscCall(Run(sizes[i], {}, &s));
       PetscCall(PetscSNPrintf(what, sizeof(what), "%d ranks vs %d (%d ghosts, %lld particles migrated)", (int)sizes[i], (int)sizes[0], (int)s.nghost, (long long)s.moved));
       if (!wrank) ok = (PetscBool)(Compare(ref, s, tol, what) && ok);
+      if (!wrank && maximb > 0) {
+        const PetscBool bal = (PetscBool)(s.imbalance <= maximb);
+        PetscCall(PetscPrintf(PETSC_COMM_SELF, "  load balance on %d ranks at the end: max/mean %.3f after %d rebalances (bound %.2f): %s\n", (int)sizes[i], (double)s.imbalance, (int)s.nrebalance, (double)maximb, bal ? "PASS" : "FAIL"));
+        ok = (PetscBool)(ok && bal);
+      }
     }
   } else if (!std::string(test).compare("restart")) {
     State ref, part, s;

@@ -350,6 +350,24 @@ PetscErrorCode RiftCheckpointRestoreTS(Rift rift)
   PetscCall(TSSetTimeStep(ts, rift->restart_dt));
   PetscCall(TSSetUp(ts));
   if (rift->restart_fsal) PetscCall(TSRiftKDKSetRates_Private(ts, rift->st->rates.data(), rift->st->ratept.data()));
+  /* the pressures and other per-step fields, and the step statistics, as the interrupted run had
+     them: from the rates' evaluation point (the KDK's predicted state), else from the state */
+  {
+    Vec       Y, F;
+    PetscReal sig = rift->maxsignal, acc = rift->maxacc, vis = rift->maxvisc;
+    PetscCall(VecDuplicate(rift->X, &Y));
+    PetscCall(VecDuplicate(rift->X, &F));
+    if (rift->restart_fsal) {
+      PetscReal *y;
+      PetscCall(VecGetArray(Y, &y));
+      for (size_t i = 0; i < rift->st->ratept.size(); i++) y[i] = rift->st->ratept[i];
+      PetscCall(VecRestoreArray(Y, &y));
+    } else PetscCall(VecCopy(rift->X, Y));
+    PetscCall(RiftRHSFunction(ts, rift->restart_t, Y, F, rift));
+    PetscCall(VecDestroy(&F));
+    PetscCall(VecDestroy(&Y));
+    rift->maxsignal = sig, rift->maxacc = acc, rift->maxvisc = vis; /* as saved: bit for bit */
+  }
   std::vector<PetscReal>().swap(rift->st->rates);
   std::vector<PetscReal>().swap(rift->st->ratept);
   rift->dtstable          = rift->restart_dt;

@@ -93,8 +93,8 @@ PetscErrorCode RiftMonitorSetFromOptions(Rift rift)
     PetscCall(PetscNew(&m));
     m->kind  = k;
     m->every = every;
-    if (k == 0) PetscCall(RiftCSVOpen(comm, file, "step,t,dt,kinetic,potential,total", &m->fp));
-    if (k == 1) PetscCall(RiftCSVOpen(comm, file, "t,xmax,ymax", &m->fp));
+    if (k == 0) PetscCall(RiftCSVOpenContinue(rift, file, "step,t,dt,kinetic,potential,total", 1, &m->fp));
+    if (k == 1) PetscCall(RiftCSVOpenContinue(rift, file, "t,xmax,ymax", 0, &m->fp));
     if (k == 2) {
       char header[1024] = "t";
       PetscCheck(hasp && npts > 0 && npts % rift->dim == 0, comm, PETSC_ERR_ARG_WRONG, "-rift_monitor_probe needs -rift_monitor_probe_points with %" PetscInt_FMT " coordinates per point", rift->dim);
@@ -106,7 +106,7 @@ PetscErrorCode RiftMonitorSetFromOptions(Rift rift)
         PetscCall(PetscSNPrintf(col, sizeof(col), ",p%" PetscInt_FMT, j));
         PetscCall(PetscStrlcat(header, col, sizeof(header)));
       }
-      PetscCall(RiftCSVOpen(comm, file, header, &m->fp));
+      PetscCall(RiftCSVOpenContinue(rift, file, header, 0, &m->fp));
     }
     PetscCall(RiftMonitorSet(rift, RiftCSVMonitorRun, m, RiftCSVMonitorDestroy));
   }

@@ -19,3 +19,14 @@ add_custom_target(bench
   USES_TERMINAL
   VERBATIM
   COMMENT "Rift dam break throughput vs the sphlimit ceiling")
+
+# Parallel scaling (not a test): `cmake --build <build> --target bench_scaling`.
+add_custom_target(bench_scaling
+  COMMAND ${CMAKE_COMMAND} -E env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/run_scaling.sh --bench $<TARGET_FILE:bench_dambreak> --workdir ${CMAKE_CURRENT_BINARY_DIR}
+          --mpiexec ${MPIEXEC_EXECUTABLE}
+  DEPENDS bench_dambreak
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  USES_TERMINAL
+  VERBATIM
+  COMMENT "Rift dam break: strong scaling 1 -> 2 ranks, cost per particle-step vs N, halo volume on 4 and 8 ranks")

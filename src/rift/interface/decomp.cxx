@@ -53,13 +53,33 @@ static PetscErrorCode RiftOwners(Rift rift, const PetscReal *xr, PetscInt n, std
 }
 
 /* ---- partitions */
+/* relative cost of a particle by phase, for the balance: a water particle runs the momentum and
+   continuity gathers, a wall particle only the pressure extrapolation (measured: about 1/4) */
+static const PetscInt64 RiftPhaseWeight[RIFT_NUM_PHASES] = {4, 1, 8};
+
+static PetscErrorCode RiftLoad(Rift rift, PetscReal *imbalance)
+{
+  MPI_Comm    comm = PetscObjectComm((PetscObject)rift);
+  PetscMPIInt size;
+  PetscInt64  w = 0, wmax, wsum;
+
+  PetscFunctionBegin;
+  PetscCallMPI(MPI_Comm_size(comm, &size));
+  for (PetscInt i = 0; i < rift->nlocal; i++) w += RiftPhaseWeight[rift->st->phase[i]];
+  PetscCallMPI(MPI_Allreduce(&w, &wmax, 1, MPIU_INT64, MPI_MAX, comm));
+  PetscCallMPI(MPI_Allreduce(&w, &wsum, 1, MPIU_INT64, MPI_SUM, comm));
+  *imbalance = wsum > 0 ? (PetscReal)wmax * size / (PetscReal)wsum : 1.0;
+  PetscFunctionReturn(0);
+}
+
 /* Recursive coordinate bisection of the owned positions xr: each node splits its ranks in two
    halves along the longest side of its box, at the cut that gives each half its share of the
-   particles, placed in the middle of the gap between particles so lattice rows do not straddle it.
+   work (particles weighted by phase), placed in the middle of the gap between particles so lattice rows do not straddle it.
    Integer counts, min and max reductions only: the cuts depend on the particles, not on the
    ranks that hold them. */
 static PetscErrorCode RiftRCBCompute(Rift rift, const PetscReal *xr, PetscInt nl)
 {
+  const PetscInt          *ph = rift->st->phase.data();
   MPI_Comm                 comm = PetscObjectComm((PetscObject)rift);
   const PetscInt           dim  = rift->dim;
   PetscMPIInt              size;
@@ -95,7 +115,7 @@ static PetscErrorCode RiftRCBCompute(Rift rift, const PetscReal *xr, PetscInt nl
       const PetscInt k = slot[nodeof[i]];
       if (k < 0) continue;
       const PetscReal x = xr[i * dim + t[active[k]].axis];
-      tot[k]++;
+      tot[k] += RiftPhaseWeight[ph[i]];
       mm[2 * k]     = PetscMin(mm[2 * k], x);
       mm[2 * k + 1] = PetscMin(mm[2 * k + 1], -x);
     }
@@ -114,7 +134,7 @@ static PetscErrorCode RiftRCBCompute(Rift rift, const PetscReal *xr, PetscInt nl
       for (PetscInt i = 0; i < nl; i++) {
         const PetscInt k = slot[nodeof[i]];
         if (k < 0) continue;
-        if (xr[i * dim + t[active[k]].axis] < 0.5 * (a[k] + b[k])) cnt[k]++;
+        if (xr[i * dim + t[active[k]].axis] < 0.5 * (a[k] + b[k])) cnt[k] += RiftPhaseWeight[ph[i]];
       }
       PetscCallMPI(MPI_Allreduce(cnt.data(), gcnt.data(), (PetscMPIInt)na, MPIU_INT64, MPI_SUM, comm));
       for (size_t k = 0; k < na; k++) {
@@ -633,10 +653,9 @@ PetscErrorCode RiftRedistribute(Rift rift, PetscBool fromxref)
     PetscCall(VecRestoreArray(rift->X, &x));
   }
   if (size > 1 || rift->decomp_ready == PETSC_FALSE) {
-    /* rebalance: at set-up, and when the imbalance exceeds the threshold (RCB only) */
-    PetscInt nmax, nl = rift->nlocal;
-    PetscCallMPI(MPI_Allreduce(&nl, &nmax, 1, MPIU_INT, MPI_MAX, comm));
-    const PetscReal imb = nmax * (PetscReal)size / (PetscReal)PetscMax(rift->nglobal, 1);
+    /* rebalance: at set-up, and when the imbalance of the work exceeds the threshold (RCB only) */
+    PetscReal imb = 1;
+    if (rift->decomp_ready) PetscCall(RiftLoad(rift, &imb));
     if (!rift->decomp_ready || (rift->parttype == RIFT_PARTITION_RCB && imb > rift->balance_threshold)) {
       PetscCall(PetscLogEventBegin(RIFT_Balance, rift, 0, 0, 0));
       if (rift->parttype == RIFT_PARTITION_RCB) PetscCall(RiftRCBCompute(rift, st->nb.xref.data(), rift->nlocal));
@@ -661,9 +680,7 @@ PetscErrorCode RiftRedistribute(Rift rift, PetscBool fromxref)
       rift->nmoved += gsend;
       PetscCall(PetscLogEventEnd(RIFT_Migrate, rift, 0, 0, 0));
     }
-    PetscInt nmax, nl = rift->nlocal;
-    PetscCallMPI(MPI_Allreduce(&nl, &nmax, 1, MPIU_INT, MPI_MAX, comm));
-    rift->imbalance = nmax * (PetscReal)size / (PetscReal)PetscMax(rift->nglobal, 1);
+    PetscCall(RiftLoad(rift, &rift->imbalance));
   } else rift->imbalance = 1.0;
   if (size > 1 || rift->periodic[0] || rift->periodic[1] || rift->periodic[2]) PetscCall(RiftGhostsBuild(rift));
   else {
@@ -689,7 +706,9 @@ PetscErrorCode RiftDecompView(Rift rift, PetscViewer viewer)
   PetscCallMPI(MPI_Allreduce(v, mx, 2, MPIU_INT, MPI_MAX, comm));
   PetscCallMPI(MPI_Allreduce(&g, &gs, 1, MPIU_INT64, MPI_SUM, comm));
   const char *per = rift->periodic[0] ? (rift->periodic[1] ? "periodic in x and y" : "periodic in x") : (rift->periodic[1] ? "periodic in y" : "not periodic");
-  PetscCall(PetscViewerASCIIPrintf(viewer, "ranks: %d, partition %s, %s; particles per rank %" PetscInt_FMT " to %" PetscInt_FMT " (imbalance max/mean %.3f, rebalance above %.3f)\n", size, rift->parttype == RIFT_PARTITION_RCB ? "rcb" : "dmda", per, mn[0], mx[0], (double)(mx[0] * (PetscReal)size / (PetscReal)PetscMax(rift->nglobal, 1)), (double)rift->balance_threshold));
+  PetscReal imb;
+  PetscCall(RiftLoad(rift, &imb));
+  PetscCall(PetscViewerASCIIPrintf(viewer, "ranks: %d, partition %s, %s; particles per rank %" PetscInt_FMT " to %" PetscInt_FMT " (max/mean %.3f); work imbalance max/mean %.3f (phase-weighted; rebalance above %.3f)\n", size, rift->parttype == RIFT_PARTITION_RCB ? "rcb" : "dmda", per, mn[0], mx[0], (double)(mx[0] * (PetscReal)size / (PetscReal)PetscMax(rift->nglobal, 1)), (double)imb, (double)rift->balance_threshold));
   PetscCall(PetscViewerASCIIPrintf(viewer, "ghosts per rank %" PetscInt_FMT " to %" PetscInt_FMT " (%.3f of the particles); %" PetscInt_FMT " rebuilds, %" PetscInt_FMT " migrations moved %" PetscInt64_FMT " particles, %" PetscInt_FMT " rebalances\n", mn[1], mx[1], (double)gs / (double)PetscMax(rift->nglobal, 1), rift->nbuildcalls, rift->nmigrate, rift->nmoved, rift->nrebalance));
   PetscFunctionReturn(0);
 }

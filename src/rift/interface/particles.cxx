@@ -95,6 +95,15 @@ PetscErrorCode RiftGetGhostCount(Rift rift, PetscInt *ng, PetscInt64 *moved)
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode RiftGetLoadBalance(Rift rift, PetscReal *imbalance, PetscInt *nrebalance, PetscInt *nmigrate)
+{
+  PetscFunctionBegin;
+  if (imbalance) *imbalance = rift->imbalance;
+  if (nrebalance) *nrebalance = rift->nrebalance;
+  if (nmigrate) *nmigrate = rift->nmigrate;
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode RiftSetGravity(Rift rift, const PetscReal g[])
 {
   PetscFunctionBegin;

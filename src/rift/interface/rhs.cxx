@@ -3,6 +3,9 @@
 #include <riftimpl.h>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
 
 /*
   RiftRHSFunction - F = dX/dt for the packed state X (positions are read from X, never from the
@@ -181,6 +184,56 @@ PetscErrorCode RiftCSVOpen(MPI_Comm comm, const char file[], const char header[]
     PetscCheck(*fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot open CSV file %s for writing: check that its folder exists and is writable", file);
     fprintf(*fp, "%s\n", header);
     fflush(*fp);
+  }
+  PetscFunctionReturn(0);
+}
+
+/* A restarted run continues its CSV files: the lines up to the restart time (column tcol) are
+   kept, later ones (written by the interrupted run after its checkpoint) dropped, and the file is
+   reopened for appending.  Without an earlier file this is RiftCSVOpen(). */
+PetscErrorCode RiftCSVOpenContinue(Rift rift, const char file[], const char header[], PetscInt tcol, FILE **fp)
+{
+  MPI_Comm    comm = PetscObjectComm((PetscObject)rift);
+  PetscMPIInt rank;
+
+  PetscFunctionBegin;
+  if (!rift->restarted) {
+    PetscCall(RiftCSVOpen(comm, file, header, fp));
+    PetscFunctionReturn(0);
+  }
+  *fp = NULL;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  if (rank == 0) {
+    FILE *in = fopen(file, "r");
+    if (!in) {
+      PetscCall(RiftCSVOpen(PETSC_COMM_SELF, file, header, fp));
+      PetscFunctionReturn(0);
+    }
+    std::string tmp = std::string(file) + ".tmp";
+    FILE       *out = fopen(tmp.c_str(), "w");
+    PetscCheck(out, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot write %s to continue the CSV file %s after the restart", tmp.c_str(), file);
+    char line[8192];
+    bool first = true;
+    while (fgets(line, sizeof(line), in)) {
+      if (first) { /* the header */
+        fputs(line, out);
+        first = false;
+        continue;
+      }
+      const char *c = line;
+      for (PetscInt k = 0; k < tcol && c; k++) {
+        c = strchr(c, ',');
+        if (c) c++;
+      }
+      if (!c) continue;
+      const double t = atof(c);
+      if (t <= rift->restart_t * (1 + 1e-12) + 1e-300) fputs(line, out);
+    }
+    fclose(in);
+    fclose(out);
+    PetscCheck(!rename(tmp.c_str(), file), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "Cannot rename %s to %s", tmp.c_str(), file);
+    *fp = fopen(file, "a");
+    PetscCheck(*fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot append to the CSV file %s after the restart", file);
   }
   PetscFunctionReturn(0);
 }

@@ -90,6 +90,7 @@ PetscErrorCode RiftCreate(MPI_Comm comm, Rift *out)
   rift->st->nb.skin    = -1;
   rift->parttype       = RIFT_PARTITION_RCB;
   rift->droptest       = -1;
+  rift->ckpt_last      = -1;
   rift->balance_threshold = 1.2;
   rift->rowtype        = MPI_DATATYPE_NULL;
   rift->ptype          = MPI_DATATYPE_NULL;
@@ -234,7 +235,10 @@ static PetscErrorCode RiftTSPostStep(TS ts)
   PetscCall(RiftCheckState(rift, ts->steps));
   for (PetscInt k = 0; k < rift->nphys; k++)
     if (rift->phys[k]->ops->poststep) PetscCall((*rift->phys[k]->ops->poststep)(rift->phys[k]));
-  if (rift->ckpt_interval > 0 && ts->steps % rift->ckpt_interval == 0) PetscCall(RiftCheckpointWrite(rift, NULL));
+  if (rift->ckpt_interval > 0 && ts->steps % rift->ckpt_interval == 0) {
+    PetscCall(RiftCheckpointWrite(rift, NULL));
+    rift->ckpt_last = ts->steps;
+  }
   PetscFunctionReturn(0);
 }
 
@@ -364,6 +368,19 @@ PetscErrorCode RiftSolve(Rift rift)
   PetscCall(PetscLogEventBegin(RIFT_Solve, rift, 0, 0, 0));
   PetscCall(TSSolve(rift->ts, NULL)); /* the TS owns the solution: a migration replaces it (and rift->X) */
   PetscCall(PetscLogEventEnd(RIFT_Solve, rift, 0, 0, 0));
+  if (rift->ckpt_interval > 0 && rift->ckpt_last != rift->ts->steps) { /* the final state too, to continue later */
+    PetscCall(RiftCheckpointWrite(rift, NULL));
+    rift->ckpt_last = rift->ts->steps;
+  }
+  if (rift->view) { /* how the run went: decomposition, balance and list rebuilds at the end */
+    PetscViewer v = PETSC_VIEWER_STDOUT_(PetscObjectComm((PetscObject)rift));
+    PetscInt    steps;
+    PetscCall(TSGetStepNumber(rift->ts, &steps));
+    PetscCall(PetscViewerASCIIPrintf(v, "Rift at the end: %" PetscInt_FMT " steps\n", steps));
+    PetscCall(PetscViewerASCIIPushTab(v));
+    PetscCall(RiftDecompView(rift, v));
+    PetscCall(PetscViewerASCIIPopTab(v));
+  }
   PetscFunctionReturn(0);
 }
 
