@@ -10,6 +10,8 @@
 #include <vector>
 #include <string>
 #include <cstdint>
+#include <cmath>
+#include <new>
 
 #define RIFT_MAX_DIM     3
 #define RIFT_MAX_PHYSICS 16
@@ -85,8 +87,9 @@ typedef struct {
                                   restores them rebuilds the very same lists */
   PetscReal             skin;
   PetscInt              nbuilds;
-  /* cell list scratch */
-  std::vector<PetscInt> cellstart, cellof;
+  /* cell list scratch; cells are stored along a Morton (Z-order) curve: cellrank[c] is the place of
+     linear cell c on it, so that neighbouring cells in every direction lie close in memory */
+  std::vector<PetscInt> cellstart, cellof, cellrank;
 } RiftNeighbors;
 
 /* a node of the recursive coordinate bisection: ranks [r0, r1) split at x[axis] = cut */
@@ -96,6 +99,29 @@ typedef struct {
 } RiftRCBNode;
 
 typedef enum { RIFT_PARTITION_RCB, RIFT_PARTITION_DMDA } RiftPartitionType;
+
+/* cache-line aligned storage for the pair-loop copy: one particle per 64-byte line in 2D */
+template <class T>
+struct RiftAlignedAllocator {
+  using value_type = T;
+  RiftAlignedAllocator() = default;
+  template <class U>
+  RiftAlignedAllocator(const RiftAlignedAllocator<U> &)
+  {
+  }
+  T   *allocate(size_t n) { return static_cast<T *>(::operator new(n * sizeof(T), std::align_val_t(64))); }
+  void deallocate(T *p, size_t) { ::operator delete(p, std::align_val_t(64)); }
+  template <class U>
+  bool operator==(const RiftAlignedAllocator<U> &) const
+  {
+    return true;
+  }
+  template <class U>
+  bool operator!=(const RiftAlignedAllocator<U> &) const
+  {
+    return false;
+  }
+};
 
 /* C++ containers of a Rift, constructed in RiftCreate (the PETSc header is plain calloc'd memory). */
 struct RiftStore {
@@ -107,9 +133,11 @@ struct RiftStore {
   std::vector<PetscReal>          aux[RIFT_MAX_AUX]; /* nall * bs each */
   RiftNeighbors                   nb;
   /* pair-loop copy of every particle, in cell order (one cache line per particle in 2D):
-     hot[k*RIFT_HOT(dim) + ...] = x[dim], v[dim], rho, P, m, phase; perm[k] = local index */
-  std::vector<PetscReal> hot;
-  std::vector<PetscInt>  perm, iperm; /* packed -> local, local -> packed */
+     hot[k*RIFT_HOT(dim) + ...] = x[dim], v[dim], rho, P/rho^2, m/rho, m; perm[k] = local index
+     (P/rho^2 and the volume m/rho are what the pair terms need: divisions per particle, not per
+     pair); hph[k] = phase */
+  std::vector<PetscReal, RiftAlignedAllocator<PetscReal>> hot;
+  std::vector<PetscInt>  perm, iperm, hph; /* packed -> local, local -> packed, packed phases */
   /* domain decomposition: per rank a box lo[dim], hi[dim] (outer faces at +-inf) */
   std::vector<PetscReal> boxes;
   std::vector<RiftRCBNode> rcb;             /* RCB tree (node 0 is the root) */
@@ -124,8 +152,8 @@ struct RiftStore {
 #define RIFT_HOT_V(dim)   (dim)
 #define RIFT_HOT_RHO(dim) (2 * (dim))
 #define RIFT_HOT_P(dim)   (2 * (dim) + 1)
-#define RIFT_HOT_M(dim)   (2 * (dim) + 2)
-#define RIFT_HOT_PH(dim)  (2 * (dim) + 3)
+#define RIFT_HOT_VOL(dim) (2 * (dim) + 2)
+#define RIFT_HOT_M(dim)   (2 * (dim) + 3)
 #define RiftAuxData(rift, id) ((rift)->st->aux[id].data())
 
 struct _RiftOps {
@@ -267,6 +295,40 @@ PETSC_INTERN PetscErrorCode RiftSyncStateToSwarm(Rift);
 PETSC_INTERN PetscErrorCode RiftParticleError(Rift, PetscInt bad, const PetscReal *x, PetscErrorCode, const char what[], PetscInt step);
 PETSC_INTERN PetscErrorCode RiftMonitorSetFromOptions(Rift);
 PETSC_INTERN PetscErrorCode RiftCSVOpenContinue(Rift, const char file[], const char header[], PetscInt tcol, FILE **fp);
+
+/* The cell grid of the neighbour search: cells of size support + skin anchored one cell below the
+   domain's low corner (rank independent; ghosts and periodic images lie within one cell outside). */
+typedef struct {
+  PetscReal lo[3], cs;
+  PetscInt  nc[3], ntot, dim;
+} RiftCellGrid;
+static inline void RiftCellGridSetUp(Rift rift, RiftCellGrid *g)
+{
+  g->dim  = rift->dim;
+  g->cs   = rift->rc + rift->st->nb.skin * rift->dp;
+  g->ntot = 1;
+  for (PetscInt d = 0; d < 3; d++) {
+    g->lo[d] = 0;
+    g->nc[d] = 1;
+  }
+  for (PetscInt d = 0; d < rift->dim; d++) {
+    g->lo[d] = rift->lo[d] - g->cs;
+    g->nc[d] = (PetscInt)std::floor((rift->hi[d] - rift->lo[d] + 2 * g->cs) / g->cs) + 1;
+    g->ntot *= g->nc[d];
+  }
+}
+PETSC_INTERN const PetscInt *RiftCellRanks(Rift, const RiftCellGrid *);
+static inline PetscInt RiftCellIndex(const RiftCellGrid *g, const PetscReal *x)
+{
+  PetscInt c = 0, stride = 1;
+  for (PetscInt d = 0; d < g->dim; d++) {
+    PetscInt ic = (PetscInt)std::floor((x[d] - g->lo[d]) / g->cs);
+    ic          = PetscMin(PetscMax(ic, 0), g->nc[d] - 1);
+    c += ic * stride;
+    stride *= g->nc[d];
+  }
+  return c;
+}
 
 /* ---- kernels for the hot loops (PHYSICS.md §1).  q = r/h; W, dW/dq normalised for h = 1. */
 template <int D>

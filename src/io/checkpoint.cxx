@@ -132,7 +132,7 @@ PetscErrorCode RiftCheckpointWrite(Rift rift, const char file[])
   PetscMPIInt    rank;
   const PetscInt nl = rift->nlocal, bs = rift->bs, dim = rift->dim;
   std::string    path = file && file[0] ? file : (rift->ckpt_file[0] ? rift->ckpt_file : DefaultFile(rift));
-  char           msg[1024] = "";
+  char           msg[8192] = "";
 
   PetscFunctionBegin;
   PetscCheck(rift->setupcalled || rift->ts, comm, PETSC_ERR_ORDER, "RiftCheckpointWrite() after RiftSetUp()");
@@ -216,7 +216,7 @@ PetscErrorCode RiftCheckpointLoad(Rift rift)
   PetscMPIInt    rank, size;
   const char    *path = rift->restart_file;
   const PetscInt bs = rift->bs, dim = rift->dim;
-  char           msg[1024] = "", m2[768] = "";
+  char           msg[8192] = "", m2[768] = "";
 
   PetscFunctionBegin;
   PetscCall(PetscLogEventBegin(RIFT_Checkpoint, rift, 0, 0, 0));

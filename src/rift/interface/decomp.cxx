@@ -14,6 +14,7 @@
 #include <cmath>
 #include <algorithm>
 #include <numeric>
+#include <type_traits>
 
 /* ---- owners */
 static inline PetscInt RCBOwner(const std::vector<RiftRCBNode> &t, const PetscReal *x)
@@ -441,6 +442,82 @@ static PetscErrorCode RiftMigrate(Rift rift, const std::vector<PetscMPIInt> &own
   PetscFunctionReturn(0);
 }
 
+/* ---- local order: owned particles stored in (Morton place of the cell, global id) order, the
+   order of the pair loops, so that per-particle reads and writes (state, rates, output) stream through memory
+   instead of jumping.  The order of storage never enters a sum: results are unchanged. */
+static PetscErrorCode RiftReorderLocal(Rift rift)
+{
+  RiftStore      *st = rift->st;
+  const PetscInt  nl = rift->nlocal, dim = rift->dim, bs = rift->bs;
+  RiftCellGrid    grid;
+  std::vector<PetscInt> cell(nl), order(nl), cnt;
+
+  PetscFunctionBegin;
+  RiftCellGridSetUp(rift, &grid);
+  const PetscInt *crank = RiftCellRanks(rift, &grid);
+  cnt.assign(grid.ntot + 1, 0);
+  for (PetscInt i = 0; i < nl; i++) cell[i] = crank[RiftCellIndex(&grid, &st->nb.xref[i * dim])], cnt[cell[i] + 1]++;
+  for (PetscInt c = 0; c < grid.ntot; c++) cnt[c + 1] += cnt[c];
+  std::vector<PetscInt> start(cnt);
+  for (PetscInt i = 0; i < nl; i++) order[cnt[cell[i]]++] = i;
+  for (PetscInt c = 0; c < grid.ntot; c++) {
+    PetscInt *b = order.data() + start[c], *e = order.data() + start[c + 1];
+    for (PetscInt *p = b + 1; p < e; p++)
+      for (PetscInt *q = p; q > b && st->gid[q[-1]] > st->gid[q[0]]; q--) std::swap(q[-1], q[0]);
+  }
+  PetscBool same = PETSC_TRUE;
+  for (PetscInt i = 0; i < nl && same; i++)
+    if (order[i] != i) same = PETSC_FALSE;
+  if (same) PetscFunctionReturn(0);
+  /* permute every per-particle array of the owned particles */
+  auto permute = [&](auto *a, PetscInt n) {
+    using T = std::remove_reference_t<decltype(a[0])>;
+    std::vector<T> t((size_t)nl * n);
+    for (PetscInt j = 0; j < nl; j++)
+      for (PetscInt c = 0; c < n; c++) t[(size_t)j * n + c] = a[(size_t)order[j] * n + c];
+    std::copy(t.begin(), t.end(), a);
+  };
+  permute(st->gid.data(), 1);
+  permute(st->phase.data(), 1);
+  permute(st->mass.data(), 1);
+  permute(st->nb.xref.data(), dim);
+  for (PetscInt a = 0; a < rift->nAux; a++)
+    if ((PetscInt)st->aux[a].size() >= nl * rift->aux[a].bs) permute(st->aux[a].data(), rift->aux[a].bs);
+  if (!st->rates.empty()) permute(st->rates.data(), bs), permute(st->ratept.data(), bs);
+  PetscReal *x;
+  PetscCall(VecGetArray(rift->X, &x));
+  permute(x, bs);
+  PetscCall(VecRestoreArray(rift->X, &x));
+  if (rift->ts) {
+    Vec       F0, Y;
+    PetscBool fsal, kdk;
+    PetscCall(PetscObjectTypeCompare((PetscObject)rift->ts, TSRIFTKDK, &kdk));
+    PetscCall(TSRiftKDKGetRates_Private(rift->ts, &F0, &Y, &fsal));
+    if (fsal) { /* the kick-drift-kick rates follow their particles */
+      PetscCall(VecGetArray(F0, &x));
+      permute(x, bs);
+      PetscCall(VecRestoreArray(F0, &x));
+      PetscCall(VecGetArray(Y, &x));
+      permute(x, bs);
+      PetscCall(VecRestoreArray(Y, &x));
+    } else if (!kdk) { /* other integrators may keep rates (FSAL): start them afresh */
+      TS        ts = rift->ts;
+      PetscReal t, dt;
+      PetscInt  s;
+      PetscCall(TSGetTime(ts, &t));
+      PetscCall(TSGetTimeStep(ts, &dt));
+      PetscCall(TSGetStepNumber(ts, &s));
+      PetscCall(TSReset(ts));
+      PetscCall(TSSetSolution(ts, rift->X));
+      PetscCall(TSSetTime(ts, t));
+      PetscCall(TSSetTimeStep(ts, dt));
+      PetscCall(TSSetStepNumber(ts, s));
+      PetscCall(TSSetUp(ts));
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
 /* ---- ghosts */
 static inline PetscReal BoxDist2(const PetscReal *b, const PetscReal *x, PetscInt dim)
 {
@@ -682,6 +759,7 @@ PetscErrorCode RiftRedistribute(Rift rift, PetscBool fromxref)
     }
     PetscCall(RiftLoad(rift, &rift->imbalance));
   } else rift->imbalance = 1.0;
+  PetscCall(RiftReorderLocal(rift));
   if (size > 1 || rift->periodic[0] || rift->periodic[1] || rift->periodic[2]) PetscCall(RiftGhostsBuild(rift));
   else {
     rift->nghost = 0;

@@ -7,14 +7,36 @@
 #include <cmath>
 #include <algorithm>
 #include <numeric>
+#include <utility>
+
+/* Places of the cells on a Morton curve (bits of the cell coordinates interleaved), computed
+   once per grid.  Storing particles cell by cell along it keeps the 3^dim cells a pair loop reads
+   close together even when the water spreads into a wide, thin layer. */
+const PetscInt *RiftCellRanks(Rift rift, const RiftCellGrid *g)
+{
+  std::vector<PetscInt> &r = rift->st->nb.cellrank;
+  if ((PetscInt)r.size() == g->ntot) return r.data();
+  std::vector<std::pair<uint64_t, PetscInt>> key(g->ntot);
+  for (PetscInt c = 0; c < g->ntot; c++) {
+    PetscInt rem = c, ic[3] = {0, 0, 0};
+    for (PetscInt d = 0; d < g->dim; d++) ic[d] = rem % g->nc[d], rem /= g->nc[d];
+    uint64_t m = 0;
+    for (int b = 0; b < 21; b++)
+      for (PetscInt d = 0; d < g->dim; d++) m |= (uint64_t)((ic[d] >> b) & 1) << (b * g->dim + d);
+    key[c] = {m, c};
+  }
+  std::sort(key.begin(), key.end());
+  r.resize(g->ntot);
+  for (PetscInt k = 0; k < g->ntot; k++) r[key[k].second] = k;
+  return r.data();
+}
 
 PetscErrorCode RiftNeighborsBuild(Rift rift)
 {
   RiftStore      *st = rift->st;
   RiftNeighbors  &nb = st->nb;
   const PetscInt  dim = rift->dim, nl = rift->nlocal, nall = rift->nlocal + rift->nghost;
-  const PetscReal skin = nb.skin * rift->dp, cs = rift->rc + skin, cs2 = cs * cs;
-  PetscInt        nc[3] = {1, 1, 1}, ntot = 1;
+  const PetscReal cs = rift->rc + nb.skin * rift->dp, cs2 = cs * cs;
 
   PetscFunctionBegin;
   PetscCall(PetscLogEventBegin(RIFT_Neighbors, rift, 0, 0, 0));
@@ -22,52 +44,37 @@ PetscErrorCode RiftNeighborsBuild(Rift rift)
   const PetscReal *xb = nb.xref.data();
   PetscCheck((PetscInt)nb.xref.size() >= nall * dim, PETSC_COMM_SELF, PETSC_ERR_PLIB, "Neighbour build without build positions");
 
-  /* cells of size >= support + skin, anchored at the domain's low corner (rank independent);
-     ghosts may lie one cell outside the domain */
-  PetscReal lo[3] = {0, 0, 0};
-  for (PetscInt d = 0; d < dim; d++) {
-    lo[d] = rift->lo[d] - cs;
-    nc[d] = (PetscInt)std::floor((rift->hi[d] - rift->lo[d] + 2 * cs) / cs) + 1;
-    ntot *= nc[d];
-  }
+  RiftCellGrid grid;
+  RiftCellGridSetUp(rift, &grid);
+  const PetscInt *nc = grid.nc, ntot = grid.ntot, *crank = RiftCellRanks(rift, &grid);
   nb.cellstart.assign(ntot + 1, 0);
   nb.cellof.resize(nall);
-  /* particles in global-id order, so the stable counting sort leaves each cell in id order */
+  /* counting sort by the cells' Morton places, then global-id order inside each cell (cells hold a
+     dozen particles); cellstart is indexed by Morton place */
   std::vector<PetscInt> &perm = st->perm;
-  std::vector<PetscInt>  byid(nall);
   perm.resize(nall);
-  std::iota(byid.begin(), byid.end(), 0);
-  {
-    PetscBool sorted = PETSC_TRUE;
-    for (PetscInt i = 1; i < nall && sorted; i++)
-      if (st->gid[i] < st->gid[i - 1]) sorted = PETSC_FALSE;
-    if (!sorted) std::sort(byid.begin(), byid.end(), [&](PetscInt a, PetscInt b) { return st->gid[a] < st->gid[b]; });
-  }
   for (PetscInt i = 0; i < nall; i++) {
-    const PetscReal *xi = xb + i * dim;
-    PetscInt         c = 0, stride = 1;
-    for (PetscInt d = 0; d < dim; d++) {
-      PetscInt ic = (PetscInt)std::floor((xi[d] - lo[d]) / cs);
-      ic          = PetscMin(PetscMax(ic, 0), nc[d] - 1);
-      c += ic * stride;
-      stride *= nc[d];
-    }
+    const PetscInt c = RiftCellIndex(&grid, xb + i * dim);
     nb.cellof[i] = c;
-    nb.cellstart[c + 1]++;
+    nb.cellstart[crank[c] + 1]++;
   }
   for (PetscInt c = 0; c < ntot; c++) nb.cellstart[c + 1] += nb.cellstart[c];
   {
     std::vector<PetscInt> pos(nb.cellstart.begin(), nb.cellstart.end() - 1);
-    for (PetscInt k = 0; k < nall; k++) {
-      const PetscInt i = byid[k];
-      perm[pos[nb.cellof[i]]++] = i;
+    for (PetscInt i = 0; i < nall; i++) perm[pos[crank[nb.cellof[i]]]++] = i;
+    const PetscInt64 *g = st->gid.data();
+    for (PetscInt c = 0; c < ntot; c++) {
+      PetscInt *b = perm.data() + nb.cellstart[c], *e = perm.data() + nb.cellstart[c + 1];
+      for (PetscInt *p = b + 1; p < e; p++) /* insertion sort: usually already in order */
+        for (PetscInt *q = p; q > b && g[q[-1]] > g[q[0]]; q--) std::swap(q[-1], q[0]);
     }
   }
   /* packed positions and phases for the scan (the rhs refreshes the rest of the hot array) */
   const PetscInt HS = RIFT_HOT(dim);
   st->hot.resize((size_t)nall * HS);
   st->iperm.resize(nall);
-  std::vector<PetscInt> pph(nall);
+  std::vector<PetscInt> &pph = st->hph;
+  pph.resize(nall);
   for (PetscInt k = 0; k < nall; k++) {
     const PetscInt i = perm[k];
     for (PetscInt d = 0; d < dim; d++) st->hot[k * HS + d] = xb[i * dim + d];
@@ -98,7 +105,7 @@ PetscErrorCode RiftNeighborsBuild(Rift rift)
           for (PetscInt dx = -1; dx <= 1; dx++) {
             const PetscInt cx = ci[0] + dx, cy = ci[1] + dy, cz = ci[2] + dz;
             if (cx < 0 || cx >= nc[0] || cy < 0 || cy >= nc[1] || cz < 0 || cz >= nc[2]) continue;
-            const PetscInt c = cx + nc[0] * (cy + nc[1] * cz);
+            const PetscInt c = crank[cx + nc[0] * (cy + nc[1] * cz)];
             for (PetscInt j = nb.cellstart[c]; j < nb.cellstart[c + 1]; j++) {
               if (j == k || !rift->pairs[pi][pph[j]]) continue;
               const PetscReal *xj = hx + j * HS;

@@ -44,17 +44,16 @@ PetscErrorCode RiftRHSFunction(TS ts, PetscReal t, Vec X, Vec F, void *ctx)
     const PetscInt  *perm = rift->st->perm.data();
     const PetscReal *Y = rift->Y, *m = rift->st->mass.data();
     PetscReal       *hot = rift->st->hot.data();
-    const PetscInt  *ph  = rift->st->phase.data();
     const PetscInt   ro  = rift->rhooff;
     for (PetscInt k = 0; k < nall; k++) {
       const PetscInt   i  = perm[k];
       const PetscReal *yi = Y + i * bs;
       PetscReal       *hk = hot + k * HS;
       for (PetscInt d = 0; d < dim; d++) hk[d] = yi[rift->xoff + d], hk[dim + d] = yi[rift->voff + d];
-      hk[2 * dim]     = ro >= 0 ? yi[ro] : 0.0;
-      hk[2 * dim + 1] = 0.0;
-      hk[2 * dim + 2] = m[i];
-      hk[2 * dim + 3] = (PetscReal)ph[i];
+      hk[RIFT_HOT_RHO(dim)] = ro >= 0 ? yi[ro] : 0.0;
+      hk[RIFT_HOT_P(dim)]   = 0.0;
+      hk[RIFT_HOT_VOL(dim)] = ro >= 0 ? m[i] / yi[ro] : 0.0;
+      hk[RIFT_HOT_M(dim)]   = m[i];
     }
   }
   for (PetscInt k = 0; k < rift->nphys; k++)

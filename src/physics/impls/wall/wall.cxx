@@ -50,10 +50,10 @@ template <int D, class K>
 static PetscErrorCode Prepare2_Wall_Loop(Rift rift, Wall *w)
 {
   const PetscInt   nl = rift->nlocal, nall = nl + rift->nghost, NP = RIFT_NUM_PHASES;
-  const PetscInt   HS = RIFT_HOT(D), HV = RIFT_HOT_V(D), HR = RIFT_HOT_RHO(D), HP = RIFT_HOT_P(D), HPH = RIFT_HOT_PH(D);
+  const PetscInt   HS = RIFT_HOT(D), HV = RIFT_HOT_V(D), HR = RIFT_HOT_RHO(D), HP = RIFT_HOT_P(D), HVL = RIFT_HOT_VOL(D), HM = RIFT_HOT_M(D);
   PetscReal       *hot = rift->st->hot.data();
   PetscReal       *P = RiftAuxData(rift, w->aux_p), *S;
-  const PetscInt  *perm = rift->st->perm.data(), *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data();
+  const PetscInt  *perm = rift->st->perm.data(), *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data(), *hph = rift->st->hph.data();
   const PetscReal  h = rift->h, ih = 1.0 / h, rc2 = rift->rc * rift->rc, f0 = 1.0 / std::pow(h, (PetscReal)D);
 
   PetscFunctionBegin;
@@ -61,7 +61,7 @@ static PetscErrorCode Prepare2_Wall_Loop(Rift rift, Wall *w)
   S = RiftAuxData(rift, w->aux_state);
   for (PetscInt i = 0; i < nall; i++) {
     PetscReal *yi = hot + i * HS;
-    if (yi[HPH] != (PetscReal)RIFT_PHASE_WALL || perm[i] >= nl) continue;
+    if (hph[i] != RIFT_PHASE_WALL || perm[i] >= nl) continue;
     PetscReal sw = 0, sp = 0, sv[D];
     for (PetscInt d = 0; d < D; d++) sv[d] = 0;
     for (PetscInt k = off[i * NP + RIFT_PHASE_WATER]; k < off[i * NP + RIFT_PHASE_WATER + 1]; k++) {
@@ -75,20 +75,21 @@ static PetscErrorCode Prepare2_Wall_Loop(Rift rift, Wall *w)
       if (r2 >= rc2) continue;
       const PetscReal W = K::W(std::sqrt(r2) * ih) * f0;
       sw += W;
-      sp += (ya[HP] + ya[HR] * gx) * W;
+      sp += (ya[HP] * ya[HR] * ya[HR] + ya[HR] * gx) * W; /* hot holds P/rho^2 */
       for (PetscInt d = 0; d < D; d++) sv[d] += ya[HV + d] * W;
     }
     PetscReal *si = S + i * (D + 1);
     PetscReal  Pw = sw > 0 ? sp / sw : 0.0;
     if (w->clamp) Pw = PetscMax(Pw, 0.0);
-    yi[HP]      = Pw;
-    P[perm[i]]  = Pw;
+    P[perm[i]] = Pw;
     PetscCall(RiftWaterDensityFromPressure(w->water, Pw, &yi[HR]));
+    yi[HP]  = Pw / (yi[HR] * yi[HR]);
+    yi[HVL] = yi[HM] / yi[HR];
     for (PetscInt d = 0; d < D; d++) si[d] = sw > 0 ? 2.0 * yi[HV + d] - sv[d] / sw : 0.0;
     si[D] = (w->slip == WALL_NOSLIP && sw > 0) ? 1.0 : 0.0;
   }
   /* ghost walls take the pressure, density and wall state their owners computed */
-  PetscCall(RiftGhostsUpdatePacked(rift, hot, HS, HR, 2));
+  PetscCall(RiftGhostsUpdatePacked(rift, hot, HS, HR, 3)); /* rho, P/rho^2, m/rho */
   PetscCall(RiftGhostsUpdatePacked(rift, S, D + 1, 0, D + 1));
   PetscFunctionReturn(0);
 }

@@ -109,7 +109,7 @@ static PetscErrorCode Initialize_Water(RiftPhysics p)
   PetscFunctionReturn(0);
 }
 
-/* pressure from the EOS, into the pair-loop copy (and the output array) */
+/* pressure from the EOS: P/rho^2 into the pair-loop copy, P into the output array */
 static PetscErrorCode Prepare_Water(RiftPhysics p)
 {
   Water          *w    = (Water *)p->data;
@@ -117,14 +117,15 @@ static PetscErrorCode Prepare_Water(RiftPhysics p)
   PetscReal      *P    = RiftAuxData(rift, w->aux_p);
   const PetscInt  n = rift->nlocal + rift->nghost, D = rift->dim, HS = RIFT_HOT(D);
   PetscReal      *hot  = rift->st->hot.data();
-  const PetscInt *perm = rift->st->perm.data();
+  const PetscInt *perm = rift->st->perm.data(), *hph = rift->st->hph.data();
 
   PetscFunctionBegin;
   for (PetscInt k = 0; k < n; k++) {
     PetscReal *hk = hot + k * HS;
-    if (hk[RIFT_HOT_PH(D)] != (PetscReal)RIFT_PHASE_WATER) continue;
-    hk[RIFT_HOT_P(D)] = TaitP(w, hk[RIFT_HOT_RHO(D)]);
-    P[perm[k]]        = hk[RIFT_HOT_P(D)];
+    if (hph[k] != RIFT_PHASE_WATER) continue;
+    const PetscReal r = hk[RIFT_HOT_RHO(D)], p = TaitP(w, r);
+    hk[RIFT_HOT_P(D)] = p / (r * r);
+    P[perm[k]]        = p;
   }
   PetscFunctionReturn(0);
 }
@@ -137,11 +138,11 @@ template <int D, class K>
 static PetscErrorCode RHS_Water_Loop(Rift rift, const Water *w)
 {
   const PetscInt   bs = rift->bs, xo = rift->xoff, vo = rift->voff, ro = rift->rhooff, nl = rift->nlocal, nall = nl + rift->nghost;
-  const PetscInt   HS = RIFT_HOT(D), HV = RIFT_HOT_V(D), HR = RIFT_HOT_RHO(D), HP = RIFT_HOT_P(D), HM = RIFT_HOT_M(D), HPH = RIFT_HOT_PH(D);
+  const PetscInt   HS = RIFT_HOT(D), HV = RIFT_HOT_V(D), HR = RIFT_HOT_RHO(D), HP = RIFT_HOT_P(D), HM = RIFT_HOT_M(D), HVL = RIFT_HOT_VOL(D);
   const PetscReal *hot = rift->st->hot.data();
   const PetscReal *WS  = w->aux_wall >= 0 ? RiftAuxData(rift, w->aux_wall) : NULL; /* packed: [v_w(D), noslip] */
   PetscReal       *F   = rift->F;
-  const PetscInt  *perm = rift->st->perm.data(), *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data();
+  const PetscInt  *perm = rift->st->perm.data(), *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data(), *hph = rift->st->hph.data();
   const PetscReal  h = rift->h, ih = 1.0 / h, rc2 = rift->rc * rift->rc, eta2 = 0.01 * h * h;
   const PetscReal  f0 = 1.0 / std::pow(h, (PetscReal)D), f1 = f0 / h;
   const PetscReal  alpha = w->alpha, beta = w->beta, c0 = w->c0, rho0 = w->rho0;
@@ -155,8 +156,8 @@ static PetscErrorCode RHS_Water_Loop(Rift rift, const Water *w)
   for (PetscInt d = 0; d < D; d++) g[d] = rift->g[d];
   for (PetscInt a = 0; a < nall; a++) {
     const PetscReal *ya = hot + a * HS;
-    if (ya[HPH] != (PetscReal)RIFT_PHASE_WATER || perm[a] >= nl) continue;
-    const PetscReal ra = ya[HR], pa = ya[HP] / (ra * ra);
+    if (hph[a] != RIFT_PHASE_WATER || perm[a] >= nl) continue;
+    const PetscReal ra = ya[HR], pa = ya[HP]; /* P_a / rho_a^2 */
     PetscReal       acc[D], xs[D], drho = 0, v2 = 0;
     for (PetscInt d = 0; d < D; d++) acc[d] = xs[d] = 0, v2 += ya[HV + d] * ya[HV + d];
     /* water - water */
@@ -171,13 +172,12 @@ static PetscErrorCode RHS_Water_Loop(Rift rift, const Water *w)
       }
       if (r2 >= rc2 || r2 <= 0) continue;
       const PetscReal r = std::sqrt(r2), dWr = K::dW(r * ih) * f1 / r; /* grad W = dWr x_ab */
-      const PetscReal rb = yb[HR], mb = yb[HM];
-      PetscReal       pi = 0;
-      if (vdx < 0) {
-        const PetscReal mu = h * vdx / (r2 + eta2);
-        pi                 = (-alpha * c0 * mu + beta * mu * mu) / (0.5 * (ra + rb));
-      }
-      const PetscReal coef = mb * (pa + yb[HP] / (rb * rb) + pi) * dWr;
+      const PetscReal rb = yb[HR], mb = yb[HM], ie = 1.0 / (r2 + eta2);
+      /* Monaghan viscosity for approaching pairs only; a select, not a branch: in a disordered flow
+         the sign of v_ab.x_ab is a coin toss the branch predictor loses */
+      const PetscReal mu   = h * PetscMin(vdx, 0.0) * ie;
+      const PetscReal pi   = 2.0 * (-alpha * c0 * mu + beta * mu * mu) / (ra + rb);
+      const PetscReal coef = mb * (pa + yb[HP] + pi) * dWr;
       for (PetscInt d = 0; d < D; d++) acc[d] -= coef * dx[d];
       drho += mb * vdx * dWr;
       if (dcoef > 0) {
@@ -187,7 +187,7 @@ static PetscErrorCode RHS_Water_Loop(Rift rift, const Water *w)
           for (PetscInt d = 0; d < D; d++) gx += g[d] * dx[d];
           dr -= hfac * gx;
         }
-        drho += dcoef * (mb / rb) * dr * r2 * dWr / (r2 + eta2);
+        drho += dcoef * yb[HVL] * dr * r2 * dWr * ie; /* V_b = m_b / rho_b */
       }
       if (eps > 0) {
         const PetscReal Wab = K::W(r * ih) * f0 * eps * mb / (0.5 * (ra + rb));
@@ -212,9 +212,9 @@ static PetscErrorCode RHS_Water_Loop(Rift rift, const Water *w)
         PetscReal       pi = 0;
         if (ws[D] > 0 && vdxv < 0) { /* no-slip: viscosity with the extrapolated wall velocity */
           const PetscReal mu = h * vdxv / (r2 + eta2);
-          pi                 = (-alpha * c0 * mu + beta * mu * mu) / (0.5 * (ra + rb));
+          pi                 = 2.0 * (-alpha * c0 * mu + beta * mu * mu) / (ra + rb);
         }
-        const PetscReal coef = mb * (pa + yb[HP] / (rb * rb) + pi) * dWr;
+        const PetscReal coef = mb * (pa + yb[HP] + pi) * dWr;
         for (PetscInt d = 0; d < D; d++) acc[d] -= coef * dx[d];
         drho += mb * vdx * dWr;
       }
@@ -232,7 +232,7 @@ static PetscErrorCode RHS_Water_Loop(Rift rift, const Water *w)
   {
     PetscInt64 np = 0;
     for (PetscInt a = 0; a < nall; a++)
-      if (hot[a * HS + HPH] == (PetscReal)RIFT_PHASE_WATER && perm[a] < nl) np += off[a * NP + RIFT_PHASE_WATER + 1] - off[a * NP + RIFT_PHASE_WATER] + (WS ? off[a * NP + RIFT_PHASE_WALL + 1] - off[a * NP + RIFT_PHASE_WALL] : 0);
+      if (hph[a] == RIFT_PHASE_WATER && perm[a] < nl) np += off[a * NP + RIFT_PHASE_WATER + 1] - off[a * NP + RIFT_PHASE_WATER] + (WS ? off[a * NP + RIFT_PHASE_WALL + 1] - off[a * NP + RIFT_PHASE_WALL] : 0);
     PetscCall(PetscLogFlops(40.0 * (PetscLogDouble)np));
   }
   /* Monaghan's equivalent kinematic viscosity nu = alpha h c / (2 (D + 2)) */
