@@ -144,6 +144,7 @@ struct RiftStore {
   std::vector<PetscInt>  slab[RIFT_MAX_DIM]; /* DMDA partition: first cell of each slab, size p+1 */
   /* ghosts: periodic shift of each ghost (dim each) */
   std::vector<PetscReal> gshift;
+  std::vector<PetscReal> gbuf[2]; /* scratch of RiftGhostsUpdatePacked */
   /* KDK rates carried through a migration or a restart before the TS exists */
   std::vector<PetscReal> rates, ratept;
 };

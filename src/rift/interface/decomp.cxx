@@ -17,6 +17,23 @@
 #include <type_traits>
 
 /* ---- owners */
+static inline PetscReal BoxDist2(const PetscReal *b, const PetscReal *x, PetscInt dim)
+{
+  PetscReal r2 = 0;
+  for (PetscInt d = 0; d < dim; d++) {
+    const PetscReal e = x[d] < b[d] ? b[d] - x[d] : (x[d] > b[dim + d] ? x[d] - b[dim + d] : 0.0);
+    r2 += e * e;
+  }
+  return r2;
+}
+
+/* Ownership is sticky: a particle stays with its rank until it is more than one support + skin
+   outside that rank's box, so a particle wandering along a cut does not migrate at every list
+   rebuild.  The ghost exchange uses each rank's box grown to cover what it owns. */
+static inline PetscReal RiftStickiness(Rift rift)
+{
+  return rift->rc + rift->st->nb.skin * rift->dp;
+}
 static inline PetscInt RCBOwner(const std::vector<RiftRCBNode> &t, const PetscReal *x)
 {
   PetscInt n = 0;
@@ -409,15 +426,15 @@ static PetscErrorCode RiftMigrate(Rift rift, const std::vector<PetscMPIInt> &own
     PetscCheck(gn == rift->nglobal, comm, PETSC_ERR_PLIB, "%" PetscInt64_FMT " particles after the migration at step %" PetscInt_FMT " instead of %" PetscInt64_FMT, gn, step, rift->nglobal);
   }
 
-  /* every particle is where its owner lookup sent it */
+  /* every particle lies in (or within the stickiness tolerance of) the box of its new rank */
   {
-    std::vector<PetscMPIInt> o2;
-    PetscMPIInt              rank;
-    PetscInt                 bad = -1;
+    PetscMPIInt      rank;
+    PetscInt         bad = -1;
+    const PetscReal  tol = RiftStickiness(rift);
     PetscCallMPI(MPI_Comm_rank(comm, &rank));
-    PetscCall(RiftOwners(rift, st->nb.xref.data(), n, o2));
+    const PetscReal *mybox = &st->boxes[(size_t)rank * 2 * dim];
     for (PetscInt i = 0; i < n && bad < 0; i++)
-      if (o2[i] != rank) bad = i;
+      if (BoxDist2(mybox, &st->nb.xref[i * dim], dim) > tol * tol * (1 + 1e-12)) bad = i;
     PetscCall(RiftParticleError(rift, bad, bad >= 0 ? &st->nb.xref[bad * dim] : NULL, PETSC_ERR_PLIB, "arrived on a rank that does not own its position after a migration (please report this)", step));
   }
 
@@ -519,15 +536,6 @@ static PetscErrorCode RiftReorderLocal(Rift rift)
 }
 
 /* ---- ghosts */
-static inline PetscReal BoxDist2(const PetscReal *b, const PetscReal *x, PetscInt dim)
-{
-  PetscReal r2 = 0;
-  for (PetscInt d = 0; d < dim; d++) {
-    const PetscReal e = x[d] < b[d] ? b[d] - x[d] : (x[d] > b[dim + d] ? x[d] - b[dim + d] : 0.0);
-    r2 += e * e;
-  }
-  return r2;
-}
 
 /* Export lists from the positions at build: particle i goes to rank r (with periodic shift s)
    when x_i + s lies within support + skin of r's box.  PetscCommBuildTwoSided tells each rank
@@ -566,18 +574,34 @@ static PetscErrorCode RiftGhostsBuild(Rift rift)
   };
   std::vector<Exp> ex;
   const PetscReal *mybox = &st->boxes[(size_t)rank * 2 * dim];
+  /* each rank's box grown to cover the particles it owns (sticky ownership), and the largest growth */
+  std::vector<PetscReal> ext((size_t)size * 2 * dim), myext(mybox, mybox + 2 * dim);
+  for (PetscInt i = 0; i < nl; i++)
+    for (PetscInt d = 0; d < dim; d++) {
+      myext[d]       = PetscMin(myext[d], st->nb.xref[i * dim + d]);
+      myext[dim + d] = PetscMax(myext[dim + d], st->nb.xref[i * dim + d]);
+    }
+  PetscCallMPI(MPI_Allgather(myext.data(), (PetscMPIInt)(2 * dim), MPIU_REAL, ext.data(), (PetscMPIInt)(2 * dim), MPIU_REAL, comm));
+  PetscReal grow = 0;
+  for (PetscMPIInt r = 0; r < size; r++)
+    for (PetscInt d = 0; d < dim; d++) {
+      const PetscReal *b = &st->boxes[(size_t)r * 2 * dim], *e = &ext[(size_t)r * 2 * dim];
+      if (b[d] > -PETSC_MAX_REAL) grow = PetscMax(grow, b[d] - e[d]);
+      if (b[dim + d] < PETSC_MAX_REAL) grow = PetscMax(grow, e[dim + d] - b[dim + d]);
+    }
+  const PetscReal inner_margin = cs + grow;
   for (PetscInt i = 0; i < nl; i++) {
     const PetscReal *x = &st->nb.xref[i * dim];
-    PetscBool        inner = PETSC_TRUE;
+    PetscBool        inner = PETSC_TRUE; /* far inside my box: no other rank's grown box is near */
     for (PetscInt d = 0; d < dim; d++)
-      if ((mybox[d] > -PETSC_MAX_REAL && x[d] - mybox[d] < cs) || (mybox[dim + d] < PETSC_MAX_REAL && mybox[dim + d] - x[d] < cs)) inner = PETSC_FALSE;
-    if (inner) continue;
+      if ((mybox[d] > -PETSC_MAX_REAL && x[d] - mybox[d] < inner_margin) || (mybox[dim + d] < PETSC_MAX_REAL && mybox[dim + d] - x[d] < inner_margin)) inner = PETSC_FALSE;
+    if (inner && BoxDist2(mybox, x, dim) == 0) continue;
     for (PetscInt s = 0; s < nshift; s++) {
       PetscReal xs[3];
       for (PetscInt d = 0; d < dim; d++) xs[d] = x[d] + shifts[s][d];
       for (PetscMPIInt r = 0; r < size; r++) {
         if (r == rank && s == 0) continue;
-        if (BoxDist2(&st->boxes[(size_t)r * 2 * dim], xs, dim) < cs2) ex.push_back({r, i, s});
+        if (BoxDist2(&ext[(size_t)r * 2 * dim], xs, dim) < cs2) ex.push_back({r, i, s});
       }
     }
   }
@@ -682,7 +706,9 @@ PetscErrorCode RiftGhostsUpdatePacked(Rift rift, PetscReal *arr, PetscInt stride
   PetscFunctionBegin;
   if (!rift->ghostsf) PetscFunctionReturn(0);
   PetscCall(PetscLogEventBegin(RIFT_GhostUpdate, rift, 0, 0, 0));
-  std::vector<PetscReal> bo((size_t)nl * n), bg((size_t)ng * n);
+  std::vector<PetscReal> &bo = rift->st->gbuf[0], &bg = rift->st->gbuf[1]; /* kept: no allocation per call */
+  bo.resize((size_t)nl * n);
+  bg.resize((size_t)ng * n);
   for (PetscInt i = 0; i < nl; i++)
     for (PetscInt c = 0; c < n; c++) bo[i * n + c] = arr[ip[i] * stride + off + c];
   PetscCallMPI(MPI_Type_contiguous((PetscMPIInt)n, MPIU_REAL, &t));
@@ -729,6 +755,7 @@ PetscErrorCode RiftRedistribute(Rift rift, PetscBool fromxref)
       for (PetscInt d = 0; d < dim; d++) st->nb.xref[i * dim + d] = x[i * bs + rift->xoff + d];
     PetscCall(VecRestoreArray(rift->X, &x));
   }
+  PetscBool rebalanced = PETSC_FALSE;
   if (size > 1 || rift->decomp_ready == PETSC_FALSE) {
     /* rebalance: at set-up, and when the imbalance of the work exceeds the threshold (RCB only) */
     PetscReal imb = 1;
@@ -740,6 +767,7 @@ PetscErrorCode RiftRedistribute(Rift rift, PetscBool fromxref)
       RiftOpenBoxes(rift);
       if (rift->decomp_ready) rift->nrebalance++;
       rift->decomp_ready = PETSC_TRUE;
+      rebalanced         = PETSC_TRUE;
       PetscCall(PetscLogEventEnd(RIFT_Balance, rift, 0, 0, 0));
     }
   }
@@ -747,6 +775,11 @@ PetscErrorCode RiftRedistribute(Rift rift, PetscBool fromxref)
     std::vector<PetscMPIInt> owner;
     PetscInt64               nsend = 0, gsend;
     PetscCall(RiftOwners(rift, st->nb.xref.data(), rift->nlocal, owner));
+    if (!rebalanced) { /* sticky: stay unless well outside the own box */
+      const PetscReal *mybox = &st->boxes[(size_t)rank * 2 * dim], tol = RiftStickiness(rift);
+      for (PetscInt i = 0; i < rift->nlocal; i++)
+        if (owner[i] != rank && BoxDist2(mybox, &st->nb.xref[i * dim], dim) <= tol * tol) owner[i] = rank;
+    }
     for (PetscInt i = 0; i < rift->nlocal; i++) nsend += owner[i] != rank;
     PetscCallMPI(MPI_Allreduce(&nsend, &gsend, 1, MPIU_INT64, MPI_SUM, comm));
     const PetscInt64 drop = rift->nmigrate ? -1 : rift->droptest;
