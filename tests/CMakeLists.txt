@@ -63,6 +63,8 @@ rift_error_test(bad_option_value "Input string" ex2_dambreak -rift_dambreak_nx a
 rift_error_test(bad_geometry_outside "lies outside the domain" ex3_embed -blob_lift 2)
 rift_error_test(bad_geometry_inconsistent "exceeds the tank length" ex2_dambreak -rift_dambreak_width 8 -rift_dambreak_length 5)
 rift_error_test(fixed_dt_too_large "exceeds the stable limit" ex2_dambreak -rift_dambreak_nx 10 -ts_adapt_type none -ts_dt 0.01)
+rift_error_test(periodic_too_short "Periodic length .* is below twice the support" ex4_channel -rift_channel_length 0.05)
+rift_error_test(bad_partition "Unknown option nosuch for -rift_partition" ex1_tank -rift_partition nosuch)
 rift_error_test(particle_leaves_domain "left the domain" ex2_dambreak -rift_dambreak_nx 10 -rift_dambreak_far_wall false -ts_max_time 5)
 set_tests_properties(io_series_3ranks stability_tank_20s stability_dambreak_impact modules_only_what_the_scene_needs PROPERTIES ENVIRONMENT "${RIFT_TEST_ENV}")
 

@@ -161,8 +161,8 @@ PetscErrorCode RiftSetFromOptions(Rift rift)
   PetscCheck(rift->outinterval >= 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_output_interval %g must be non-negative", (double)rift->outinterval);
   PetscCall(PetscOptionsBool("-rift_view", "Print what the run does after set-up", "RiftView", rift->view, &rift->view, NULL));
   PetscCall(PetscOptionsEnum("-rift_partition", "Domain decomposition over MPI ranks: recursive coordinate bisection of the particles, or the slabs of the cell DMDA", "RiftRedistribute", RiftPartitionTypes, (PetscEnum)rift->parttype, (PetscEnum *)&rift->parttype, NULL));
-  PetscCall(PetscOptionsReal("-rift_balance_threshold", "Recompute the bisection at a list rebuild when max/mean particles per rank exceeds this", "RiftRedistribute", rift->balance_threshold, &rift->balance_threshold, NULL));
-  PetscCheck(rift->balance_threshold >= 1, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_balance_threshold %g must be >= 1 (it is max/mean particles per rank)", (double)rift->balance_threshold);
+  PetscCall(PetscOptionsReal("-rift_balance_threshold", "Recompute the bisection at a list rebuild when the work imbalance (max/mean phase-weighted particles per rank) exceeds this", "RiftRedistribute", rift->balance_threshold, &rift->balance_threshold, NULL));
+  PetscCheck(rift->balance_threshold >= 1, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_balance_threshold %g must be >= 1 (it bounds max/mean work per rank)", (double)rift->balance_threshold);
   {
     PetscInt drop = -1;
     PetscCall(PetscOptionsInt("-rift_test_lose_particle", "Testing only: drop this global id at the first migration, to see the census stop the run", "RiftRedistribute", drop, &drop, NULL));
