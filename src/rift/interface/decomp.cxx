@@ -482,10 +482,12 @@ static PetscErrorCode RiftReorderLocal(Rift rift)
     for (PetscInt *p = b + 1; p < e; p++)
       for (PetscInt *q = p; q > b && st->gid[q[-1]] > st->gid[q[0]]; q--) std::swap(q[-1], q[0]);
   }
-  PetscBool same = PETSC_TRUE;
+  PetscBool same = PETSC_TRUE, allsame;
   for (PetscInt i = 0; i < nl && same; i++)
     if (order[i] != i) same = PETSC_FALSE;
-  if (same) PetscFunctionReturn(0);
+  /* collective: a TS reset below must happen on every rank or none */
+  PetscCallMPI(MPI_Allreduce(&same, &allsame, 1, MPIU_BOOL, MPI_LAND, PetscObjectComm((PetscObject)rift)));
+  if (allsame) PetscFunctionReturn(0);
   /* permute every per-particle array of the owned particles */
   auto permute = [&](auto *a, PetscInt n) {
     using T = std::remove_reference_t<decltype(a[0])>;
