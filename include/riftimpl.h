@@ -293,6 +293,7 @@ PETSC_INTERN PetscErrorCode RiftCheckState(Rift, PetscInt step);
 PETSC_INTERN PetscErrorCode RiftRunMonitors(Rift, PetscInt, PetscReal);
 PETSC_INTERN PetscErrorCode RiftOutputSetUp(Rift);
 PETSC_INTERN PetscErrorCode RiftSyncStateToSwarm(Rift);
+PETSC_INTERN PetscErrorCode RiftStateCreate(Rift, PetscInt n, Vec *);
 PETSC_INTERN PetscErrorCode RiftParticleError(Rift, PetscInt bad, const PetscReal *x, PetscErrorCode, const char what[], PetscInt step);
 PETSC_INTERN PetscErrorCode RiftMonitorSetFromOptions(Rift);
 PETSC_INTERN PetscErrorCode RiftCSVOpenContinue(Rift, const char file[], const char header[], PetscInt tcol, FILE **fp);

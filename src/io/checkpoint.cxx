@@ -268,11 +268,7 @@ PetscErrorCode RiftCheckpointLoad(Rift rift)
   double           dv[6];
   const char      *dn[6] = {"time", "dt", "maxsignal", "maxacc", "maxvisc", "nextout"};
   Vec              Xn;
-  PetscCall(VecCreate(comm, &Xn));
-  PetscCall(VecSetSizes(Xn, n * bs, PETSC_DETERMINE));
-  PetscCall(VecSetBlockSize(Xn, bs));
-  PetscCall(VecSetType(Xn, VECSTANDARD));
-  PetscCall(PetscObjectSetName((PetscObject)Xn, "rift_state"));
+  PetscCall(RiftStateCreate(rift, n, &Xn));
   st->gid.resize(n);
   st->phase.resize(n);
   st->mass.resize(n);

@@ -308,6 +308,27 @@ static PetscErrorCode RiftCensus(Rift rift, const char when[])
   SETERRQ(comm, PETSC_ERR_PLIB, "Particle %" PetscInt64_FMT " was %s %s (%" PetscInt64_FMT " copies instead of 1); the run cannot continue (please report this)", gbad[0], gbad[1] == 0 ? "lost" : "duplicated", when, gbad[1]);
 }
 
+/* The TS takes rift->X as its solution after a change of local size or order: same time, step
+   and dt (3.18 has no TSSetResize: TSReset and set up again). */
+static PetscErrorCode RiftTSRestart(Rift rift)
+{
+  TS        ts = rift->ts;
+  PetscReal t, dt;
+  PetscInt  s;
+
+  PetscFunctionBegin;
+  PetscCall(TSGetTime(ts, &t));
+  PetscCall(TSGetTimeStep(ts, &dt));
+  PetscCall(TSGetStepNumber(ts, &s));
+  PetscCall(TSReset(ts));
+  PetscCall(TSSetSolution(ts, rift->X));
+  PetscCall(TSSetTime(ts, t));
+  PetscCall(TSSetTimeStep(ts, dt));
+  PetscCall(TSSetStepNumber(ts, s));
+  PetscCall(TSSetUp(ts));
+  PetscFunctionReturn(0);
+}
+
 /* ---- migration through the swarm (basic mode: the destination rank is written into DMSwarm_rank) */
 static PetscErrorCode RiftMigrate(Rift rift, const std::vector<PetscMPIInt> &owner, PetscInt step, PetscInt64 droptest)
 {
@@ -382,11 +403,7 @@ static PetscErrorCode RiftMigrate(Rift rift, const std::vector<PetscMPIInt> &own
     for (PetscInt d = 0; d < dim; d++) st->nb.xref[i * dim + d] = f[order[i] * dim + d];
   PetscCall(DMSwarmRestoreField(sw, "rift_xref", NULL, NULL, (void **)&f));
   Vec Xn;
-  PetscCall(VecCreate(comm, &Xn));
-  PetscCall(VecSetSizes(Xn, n * bs, PETSC_DETERMINE));
-  PetscCall(VecSetBlockSize(Xn, bs));
-  PetscCall(VecSetType(Xn, VECSTANDARD));
-  PetscCall(PetscObjectSetName((PetscObject)Xn, "rift_state"));
+  PetscCall(RiftStateCreate(rift, n, &Xn));
   {
     PetscReal *x;
     PetscCall(VecGetArray(Xn, &x));
@@ -440,19 +457,8 @@ static PetscErrorCode RiftMigrate(Rift rift, const std::vector<PetscMPIInt> &own
 
   /* the TS follows the new local size: same time, step and dt; the KDK keeps its rates */
   if (rift->ts) {
-    TS        ts = rift->ts;
-    PetscReal t, dt;
-    PetscInt  s;
-    PetscCall(TSGetTime(ts, &t));
-    PetscCall(TSGetTimeStep(ts, &dt));
-    PetscCall(TSGetStepNumber(ts, &s));
-    PetscCall(TSReset(ts));
-    PetscCall(TSSetSolution(ts, rift->X));
-    PetscCall(TSSetTime(ts, t));
-    PetscCall(TSSetTimeStep(ts, dt));
-    PetscCall(TSSetStepNumber(ts, s));
-    PetscCall(TSSetUp(ts));
-    if (fsal) PetscCall(TSRiftKDKSetRates_Private(ts, st->rates.data(), st->ratept.data()));
+    PetscCall(RiftTSRestart(rift));
+    if (fsal) PetscCall(TSRiftKDKSetRates_Private(rift->ts, st->rates.data(), st->ratept.data()));
     std::vector<PetscReal>().swap(st->rates);
     std::vector<PetscReal>().swap(st->ratept);
   }
@@ -520,18 +526,7 @@ static PetscErrorCode RiftReorderLocal(Rift rift)
       permute(x, bs);
       PetscCall(VecRestoreArray(Y, &x));
     } else if (!kdk) { /* other integrators may keep rates (FSAL): start them afresh */
-      TS        ts = rift->ts;
-      PetscReal t, dt;
-      PetscInt  s;
-      PetscCall(TSGetTime(ts, &t));
-      PetscCall(TSGetTimeStep(ts, &dt));
-      PetscCall(TSGetStepNumber(ts, &s));
-      PetscCall(TSReset(ts));
-      PetscCall(TSSetSolution(ts, rift->X));
-      PetscCall(TSSetTime(ts, t));
-      PetscCall(TSSetTimeStep(ts, dt));
-      PetscCall(TSSetStepNumber(ts, s));
-      PetscCall(TSSetUp(ts));
+      PetscCall(RiftTSRestart(rift));
     }
   }
   PetscFunctionReturn(0);

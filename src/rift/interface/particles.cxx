@@ -414,11 +414,7 @@ PetscErrorCode RiftParticlesSetUp(Rift rift)
   rift->nglobal = rift->nstaged_global;
 
   /* packed state vector */
-  PetscCall(VecCreate(comm, &rift->X));
-  PetscCall(VecSetSizes(rift->X, nl * rift->bs, PETSC_DETERMINE));
-  PetscCall(VecSetBlockSize(rift->X, rift->bs));
-  PetscCall(VecSetType(rift->X, VECSTANDARD));
-  PetscCall(PetscObjectSetName((PetscObject)rift->X, "rift_state"));
+  PetscCall(RiftStateCreate(rift, nl, &rift->X));
   {
     PetscReal *x;
     PetscCall(VecGetArray(rift->X, &x));
@@ -433,6 +429,18 @@ PetscErrorCode RiftParticlesSetUp(Rift rift)
     PetscCall(VecRestoreArray(rift->X, &x));
   }
   for (PetscInt a = 0; a < rift->nAux; a++) st->aux[a].assign((size_t)nl * rift->aux[a].bs, 0.0);
+  PetscFunctionReturn(0);
+}
+
+/* The packed state of n local particles: one block of bs values per particle. */
+PetscErrorCode RiftStateCreate(Rift rift, PetscInt n, Vec *X)
+{
+  PetscFunctionBegin;
+  PetscCall(VecCreate(PetscObjectComm((PetscObject)rift), X));
+  PetscCall(VecSetSizes(*X, n * rift->bs, PETSC_DETERMINE));
+  PetscCall(VecSetBlockSize(*X, rift->bs));
+  PetscCall(VecSetType(*X, VECSTANDARD));
+  PetscCall(PetscObjectSetName((PetscObject)*X, "rift_state"));
   PetscFunctionReturn(0);
 }
 
