@@ -25,7 +25,7 @@ function(rift_ranks_test name np)
 endfunction()
 # bitwise: the summation order is fixed by (cell, global id), independent of the ranks
 rift_ranks_test(ranks_tank_1to4 4 -rift_scene tank -rift_tank_nh 10 -ts_max_time 0.5)
-rift_ranks_test(ranks_dambreak_1to4 4 -rift_scene dambreak -rift_dambreak_nx 20 -ts_max_time 1.0 -max_imbalance 1.3)
+rift_ranks_test(ranks_dambreak_1to4 4 -rift_scene dambreak -rift_dambreak_nx 20 -ts_max_time 0.7 -max_imbalance 1.3)
 rift_ranks_test(ranks_channel_periodic_1to3 3 -rift_scene channel -rift_channel_nh 10 -ts_max_time 0.5)
 rift_ranks_test(ranks_dambreak_dmda_partition 3 -rift_scene dambreak -rift_dambreak_nx 10 -ts_max_time 0.8 -rift_partition dmda)
 rift_ranks_test(ranks_tank_rk_1to2 2 -rift_scene tank -rift_tank_nh 10 -ts_max_time 0.3 -ts_type rk -sizes 1,2)

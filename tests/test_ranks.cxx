@@ -11,6 +11,7 @@ static const char help[] = "Same answer on any number of ranks, and restarts tha
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <unistd.h>
 #include <string>
 #include <vector>
 
@@ -69,6 +70,22 @@ static PetscErrorCode Gather(Rift rift, MPI_Comm comm, State *s)
   PetscFunctionReturn(0);
 }
 
+/* a barrier that sleeps instead of spinning: the ranks outside a run must not steal the cores of
+   the ranks inside it (mpiexec --oversubscribe on a 2-core machine) */
+static PetscErrorCode PoliteBarrier(MPI_Comm comm)
+{
+  MPI_Request req;
+  int         done = 0;
+
+  PetscFunctionBegin;
+  PetscCallMPI(MPI_Ibarrier(comm, &req));
+  while (!done) {
+    PetscCallMPI(MPI_Test(&req, &done, MPI_STATUS_IGNORE));
+    if (!done) usleep(2000);
+  }
+  PetscFunctionReturn(0);
+}
+
 /* one run on the first k world ranks with extra options; the others wait */
 static PetscErrorCode Run(PetscInt k, const std::vector<std::string> &opts, State *s)
 {
@@ -91,7 +108,7 @@ static PetscErrorCode Run(PetscInt k, const std::vector<std::string> &opts, Stat
     PetscCallMPI(MPI_Comm_free(&comm));
   }
   for (size_t i = 0; i < opts.size(); i += 2) PetscCall(PetscOptionsClearValue(NULL, opts[i].c_str()));
-  PetscCallMPI(MPI_Barrier(PETSC_COMM_WORLD));
+  PetscCall(PoliteBarrier(PETSC_COMM_WORLD));
   PetscFunctionReturn(0);
 }
 
