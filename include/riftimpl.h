@@ -275,6 +275,7 @@ PETSC_INTERN PetscErrorCode RiftAuxAdd(Rift, const char[], PetscInt bs, PetscBoo
 PETSC_INTERN PetscErrorCode RiftParticlesSetUp(Rift);
 PETSC_INTERN PetscErrorCode RiftNeighborsBuild(Rift);
 PETSC_INTERN PetscErrorCode RiftRedistribute(Rift, PetscBool fromxref);
+PETSC_INTERN PetscErrorCode RiftCensus(Rift, const char when[]);
 PETSC_INTERN PetscErrorCode RiftGhostsUpdateState(Rift, const PetscReal *x, PetscReal *yghost);
 PETSC_INTERN PetscErrorCode RiftGhostsUpdatePacked(Rift, PetscReal *arr, PetscInt stride, PetscInt off, PetscInt n);
 PETSC_INTERN PetscErrorCode RiftDecompView(Rift, PetscViewer);

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 #include <unistd.h>
+#include <fcntl.h>
 
 #define RIFT_CKPT_VERSION 1
 
@@ -200,8 +201,18 @@ PetscErrorCode RiftCheckpointWrite(Rift rift, const char file[])
     RiftH5Call(comm, H5Fclose(fh.id));
     fh.id = -1;
     PetscCallMPI(MPI_Barrier(comm));
-    if (rank == 0 && std::rename(tmp.c_str(), path.c_str())) std::snprintf(msg, sizeof(msg), "Cannot rename checkpoint \"%s\" to \"%s\": %s; check the permissions of its folder", tmp.c_str(), path.c_str(), std::strerror(errno));
-    else guard.active = false;
+    if (rank == 0) { /* on disk before it takes the final name, and the name on disk after */
+      const int fd = open(tmp.c_str(), O_RDONLY);
+      if (fd < 0 || fsync(fd)) std::snprintf(msg, sizeof(msg), "Cannot sync checkpoint \"%s\" to disk: %s", tmp.c_str(), std::strerror(errno));
+      if (fd >= 0) close(fd);
+      if (!msg[0] && std::rename(tmp.c_str(), path.c_str())) std::snprintf(msg, sizeof(msg), "Cannot rename checkpoint \"%s\" to \"%s\": %s; check the permissions of its folder", tmp.c_str(), path.c_str(), std::strerror(errno));
+      if (!msg[0]) {
+        guard.active        = false;
+        const std::string d = slash == std::string::npos ? "." : path.substr(0, slash + 1);
+        const int         dfd = open(d.c_str(), O_RDONLY);
+        if (dfd >= 0) (void)fsync(dfd), close(dfd);
+      }
+    } else guard.active = false;
     PetscCall(RiftIOAgree(comm, msg, PETSC_ERR_FILE_WRITE));
   }
   PetscCall(PetscLogEventEnd(RIFT_Checkpoint, rift, 0, 0, 0));
@@ -285,22 +296,30 @@ PetscErrorCode RiftCheckpointLoad(Rift rift)
     RiftH5Call(comm, H5Pset_dxpl_mpio(dxpl.id, H5FD_MPIO_COLLECTIVE));
     bool ok = ReadScalar(fh.id, "fsal", H5T_NATIVE_INT, &ifs) && ReadScalar(fh.id, "step", H5T_NATIVE_INT64, &step) && ReadScalar(fh.id, "output_index", H5T_NATIVE_INT, &oidx);
     for (int k = 0; k < 6; k++) ok = ok && ReadScalar(fh.id, dn[k], H5T_NATIVE_DOUBLE, &dv[k]);
-    if (!ok) std::snprintf(m2, sizeof(m2), "lacks time, step or dt attributes");
     const hid_t itype = sizeof(PetscInt) == 8 ? H5T_NATIVE_INT64 : H5T_NATIVE_INT;
     PetscReal  *x;
     PetscCall(VecGetArray(Xn, &x));
     H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
-    if (!m2[0]) PetscCall(ReadRows(comm, fh.id, dxpl.id, "gid", H5T_NATIVE_INT64, N, 1, s0, n, st->gid.data(), m2, sizeof(m2)));
-    if (!m2[0]) PetscCall(ReadRows(comm, fh.id, dxpl.id, "phase", itype, N, 1, s0, n, st->phase.data(), m2, sizeof(m2)));
-    if (!m2[0]) PetscCall(ReadRows(comm, fh.id, dxpl.id, "mass", H5T_NATIVE_DOUBLE, N, 1, s0, n, st->mass.data(), m2, sizeof(m2)));
-    if (!m2[0]) PetscCall(ReadRows(comm, fh.id, dxpl.id, "xref", H5T_NATIVE_DOUBLE, N, dim, s0, n, st->nb.xref.data(), m2, sizeof(m2)));
-    if (!m2[0]) PetscCall(ReadRows(comm, fh.id, dxpl.id, "state", H5T_NATIVE_DOUBLE, N, bs, s0, n, x, m2, sizeof(m2)));
-    if (ifs && !m2[0]) {
+    /* every rank makes every collective read (a failed read on one rank must not leave the
+       others waiting); the first problem is kept and agreed on below */
+    char e[6][768] = {"", "", "", "", "", ""};
+    if (!ok) std::snprintf(e[0], sizeof(e[0]), "lacks time, step or dt attributes");
+    PetscCall(ReadRows(comm, fh.id, dxpl.id, "gid", H5T_NATIVE_INT64, N, 1, s0, n, st->gid.data(), e[1], sizeof(e[1])));
+    PetscCall(ReadRows(comm, fh.id, dxpl.id, "phase", itype, N, 1, s0, n, st->phase.data(), e[2], sizeof(e[2])));
+    PetscCall(ReadRows(comm, fh.id, dxpl.id, "mass", H5T_NATIVE_DOUBLE, N, 1, s0, n, st->mass.data(), e[3], sizeof(e[3])));
+    PetscCall(ReadRows(comm, fh.id, dxpl.id, "xref", H5T_NATIVE_DOUBLE, N, dim, s0, n, st->nb.xref.data(), e[4], sizeof(e[4])));
+    PetscCall(ReadRows(comm, fh.id, dxpl.id, "state", H5T_NATIVE_DOUBLE, N, bs, s0, n, x, e[5], sizeof(e[5])));
+    if (ifs) { /* the attribute is the same on every rank */
+      char e2[2][768] = {"", ""};
       st->rates.resize((size_t)n * bs);
       st->ratept.resize((size_t)n * bs);
-      PetscCall(ReadRows(comm, fh.id, dxpl.id, "rates", H5T_NATIVE_DOUBLE, N, bs, s0, n, st->rates.data(), m2, sizeof(m2)));
-      if (!m2[0]) PetscCall(ReadRows(comm, fh.id, dxpl.id, "ratept", H5T_NATIVE_DOUBLE, N, bs, s0, n, st->ratept.data(), m2, sizeof(m2)));
+      PetscCall(ReadRows(comm, fh.id, dxpl.id, "rates", H5T_NATIVE_DOUBLE, N, bs, s0, n, st->rates.data(), e2[0], sizeof(e2[0])));
+      PetscCall(ReadRows(comm, fh.id, dxpl.id, "ratept", H5T_NATIVE_DOUBLE, N, bs, s0, n, st->ratept.data(), e2[1], sizeof(e2[1])));
+      for (int k = 0; k < 2; k++)
+        if (!m2[0] && e2[k][0]) PetscCall(PetscStrncpy(m2, e2[k], sizeof(m2)));
     }
+    for (int k = 5; k >= 0; k--)
+      if (e[k][0]) PetscCall(PetscStrncpy(m2, e[k], sizeof(m2)));
     H5Eset_auto2(H5E_DEFAULT, efunc, edata);
     PetscCall(VecRestoreArray(Xn, &x));
     if (m2[0]) std::snprintf(msg, sizeof(msg), "Restart file \"%s\" %s", path, m2);
@@ -321,6 +340,7 @@ PetscErrorCode RiftCheckpointLoad(Rift rift)
   rift->nghost = 0;
   for (PetscInt a = 0; a < rift->nAux; a++) st->aux[a].assign((size_t)n * rift->aux[a].bs, 0.0);
   PetscCall(DMSwarmSetLocalSizes(rift->swarm, n, 4));
+  PetscCall(RiftCensus(rift, "in the restart file (damaged file)")); /* every id exactly once */
   rift->restarted     = PETSC_TRUE;
   rift->restart_fsal  = (PetscBool)(ifs != 0);
   rift->restart_t     = dv[0];
@@ -345,7 +365,10 @@ PetscErrorCode RiftCheckpointRestoreTS(Rift rift)
   PetscCall(TSSetStepNumber(ts, rift->restart_step));
   PetscCall(TSSetTimeStep(ts, rift->restart_dt));
   PetscCall(TSSetUp(ts));
-  if (rift->restart_fsal) PetscCall(TSRiftKDKSetRates_Private(ts, rift->st->rates.data(), rift->st->ratept.data()));
+  if (rift->restart_fsal) {
+    PetscCheck((PetscInt)rift->st->rates.size() == rift->nlocal * rift->bs && rift->st->ratept.size() == rift->st->rates.size(), PETSC_COMM_SELF, PETSC_ERR_PLIB, "Restart: %zu rates for %" PetscInt_FMT " particles", rift->st->rates.size(), rift->nlocal);
+    PetscCall(TSRiftKDKSetRates_Private(ts, rift->st->rates.data(), rift->st->ratept.data()));
+  }
   /* the pressures and other per-step fields, and the step statistics, as the interrupted run had
      them: from the rates' evaluation point (the KDK's predicted state), else from the state */
   {

@@ -257,7 +257,7 @@ static void RiftOpenBoxes(Rift rift)
 }
 
 /* ---- census: every global id exactly once */
-static PetscErrorCode RiftCensus(Rift rift, const char when[])
+PetscErrorCode RiftCensus(Rift rift, const char when[])
 {
   MPI_Comm              comm = PetscObjectComm((PetscObject)rift);
   PetscMPIInt           rank, size;
@@ -286,9 +286,12 @@ static PetscErrorCode RiftCensus(Rift rift, const char when[])
     rem[i].rank  = r;
     rem[i].index = (PetscInt)(g - N * r / size);
   }
-  std::vector<PetscInt> ones(nl, 1), cnt((size_t)(s1 - s0), 0);
+  std::vector<PetscInt>    ones(nl, 1), cnt((size_t)(s1 - s0), 0), leaf;
+  std::vector<PetscSFNode> vrem;
+  for (PetscInt i = 0; i < nl; i++) /* ids that never existed are reported below, not counted */
+    if (rift->st->gid[i] >= 0 && rift->st->gid[i] < N) leaf.push_back(i), vrem.push_back(rem[i]);
   PetscCall(PetscSFCreate(comm, &sf));
-  PetscCall(PetscSFSetGraph(sf, (PetscInt)(s1 - s0), nl, NULL, PETSC_COPY_VALUES, rem.data(), PETSC_COPY_VALUES));
+  PetscCall(PetscSFSetGraph(sf, (PetscInt)(s1 - s0), (PetscInt)leaf.size(), leaf.data(), PETSC_COPY_VALUES, vrem.data(), PETSC_COPY_VALUES));
   PetscCall(PetscSFSetUp(sf));
   PetscCall(PetscSFReduceBegin(sf, MPIU_INT, ones.data(), cnt.data(), MPI_SUM));
   PetscCall(PetscSFReduceEnd(sf, MPIU_INT, ones.data(), cnt.data(), MPI_SUM));
@@ -346,7 +349,7 @@ static PetscErrorCode RiftMigrate(Rift rift, const std::vector<PetscMPIInt> &own
   PetscCheck(rift->migrate_fields, comm, PETSC_ERR_PLIB, "Migration on a swarm without the migration fields");
   PetscCall(RiftSyncStateToSwarm(rift));
   if (rift->ts) PetscCall(TSRiftKDKGetRates_Private(rift->ts, &F0, &Y, &fsal));
-  else fsal = (PetscBool)!st->rates.empty();
+  else fsal = rift->restart_fsal; /* a restart before the TS exists: the same on every rank */
   PetscCall(DMSwarmGetField(sw, DMSwarmField_rank, NULL, NULL, (void **)&rk));
   for (PetscInt i = 0; i < nl; i++) rk[i] = owner[i];
   PetscCall(DMSwarmRestoreField(sw, DMSwarmField_rank, NULL, NULL, (void **)&rk));

@@ -202,37 +202,42 @@ PetscErrorCode RiftCSVOpenContinue(Rift rift, const char file[], const char head
   }
   *fp = NULL;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  if (rank == 0) {
+  char msg[PETSC_MAX_PATH_LEN + 256] = "";
+  if (rank == 0) { /* problems are agreed on below, so no rank runs on alone */
     FILE *in = fopen(file, "r");
     if (!in) {
-      PetscCall(RiftCSVOpen(PETSC_COMM_SELF, file, header, fp));
-      PetscFunctionReturn(0);
-    }
-    std::string tmp = std::string(file) + ".tmp";
-    FILE       *out = fopen(tmp.c_str(), "w");
-    PetscCheck(out, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot write %s to continue the CSV file %s after the restart", tmp.c_str(), file);
-    char line[8192];
-    bool first = true;
-    while (fgets(line, sizeof(line), in)) {
-      if (first) { /* the header */
-        fputs(line, out);
-        first = false;
-        continue;
+      *fp = fopen(file, "w");
+      if (*fp) fprintf(*fp, "%s\n", header), fflush(*fp);
+      else PetscCall(PetscSNPrintf(msg, sizeof(msg), "Cannot open CSV file %s for writing: check that its folder exists and is writable", file));
+    } else {
+      std::string tmp = std::string(file) + ".tmp";
+      FILE       *out = fopen(tmp.c_str(), "w");
+      if (!out) PetscCall(PetscSNPrintf(msg, sizeof(msg), "Cannot write %s to continue the CSV file %s after the restart", tmp.c_str(), file));
+      else {
+        char line[8192];
+        bool first = true;
+        while (fgets(line, sizeof(line), in)) {
+          if (first) { /* the header */
+            fputs(line, out);
+            first = false;
+            continue;
+          }
+          const char *c = line;
+          for (PetscInt k = 0; k < tcol && c; k++) {
+            c = strchr(c, ',');
+            if (c) c++;
+          }
+          if (!c) continue;
+          if (atof(c) <= rift->restart_t * (1 + 1e-12) + 1e-300) fputs(line, out);
+        }
+        fclose(out);
+        if (rename(tmp.c_str(), file)) PetscCall(PetscSNPrintf(msg, sizeof(msg), "Cannot rename %s to %s", tmp.c_str(), file));
+        else if (!(*fp = fopen(file, "a"))) PetscCall(PetscSNPrintf(msg, sizeof(msg), "Cannot append to the CSV file %s after the restart", file));
       }
-      const char *c = line;
-      for (PetscInt k = 0; k < tcol && c; k++) {
-        c = strchr(c, ',');
-        if (c) c++;
-      }
-      if (!c) continue;
-      const double t = atof(c);
-      if (t <= rift->restart_t * (1 + 1e-12) + 1e-300) fputs(line, out);
+      fclose(in);
     }
-    fclose(in);
-    fclose(out);
-    PetscCheck(!rename(tmp.c_str(), file), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "Cannot rename %s to %s", tmp.c_str(), file);
-    *fp = fopen(file, "a");
-    PetscCheck(*fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot append to the CSV file %s after the restart", file);
   }
+  PetscCallMPI(MPI_Bcast(msg, (PetscMPIInt)sizeof(msg), MPI_CHAR, 0, comm));
+  PetscCheck(!msg[0], comm, PETSC_ERR_FILE_OPEN, "%s", msg);
   PetscFunctionReturn(0);
 }
