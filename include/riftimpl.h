@@ -87,6 +87,7 @@ typedef struct {
                                   restores them rebuilds the very same lists */
   PetscReal             skin;
   PetscInt              nbuilds;
+  PetscInt64            npairs_water; /* listed pairs of owned water particles (all phases) */
   /* cell list scratch; cells are stored along a Morton (Z-order) curve: cellrank[c] is the place of
      linear cell c on it, so that neighbouring cells in every direction lie close in memory */
   std::vector<PetscInt> cellstart, cellof, cellrank;
@@ -321,6 +322,7 @@ static inline void RiftCellGridSetUp(Rift rift, RiftCellGrid *g)
   }
 }
 PETSC_INTERN const PetscInt *RiftCellRanks(Rift, const RiftCellGrid *);
+PETSC_INTERN void            RiftSortByCell(const RiftCellGrid *, const PetscInt *crank, const PetscReal *x, const PetscInt64 *gid, PetscInt n, std::vector<PetscInt> &cellof, std::vector<PetscInt> &start, std::vector<PetscInt> &order);
 static inline PetscInt RiftCellIndex(const RiftCellGrid *g, const PetscReal *x)
 {
   PetscInt c = 0, stride = 1;

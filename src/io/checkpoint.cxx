@@ -19,14 +19,6 @@
 
 namespace
 {
-struct TmpGuard {
-  const std::string *path;
-  bool               active;
-  ~TmpGuard()
-  {
-    if (active) (void)unlink(path->c_str());
-  }
-};
 
 /* "position[2] velocity[2] density[1]": the state layout, to refuse a checkpoint of another layout */
 std::string Layout(Rift rift)

@@ -5,6 +5,8 @@
 #include <petscsys.h>
 #include <hdf5.h>
 #include <cstring>
+#include <string>
+#include <unistd.h>
 
 #if !defined(H5_HAVE_PARALLEL)
   #error "Rift needs a parallel (MPI) build of HDF5; on Debian install libhdf5-openmpi-dev"
@@ -26,6 +28,16 @@ struct RiftH5Id {
   ~RiftH5Id()
   {
     if (id >= 0) (void)H5Idec_ref(id);
+  }
+};
+
+/* Removes the temporary file (rank 0) if the write did not complete. */
+struct TmpGuard {
+  const std::string *path;
+  bool               active;
+  ~TmpGuard()
+  {
+    if (active) (void)unlink(path->c_str());
   }
 };
 

@@ -39,15 +39,6 @@ struct Entry {
   std::vector<FieldInfo> fields;
 };
 
-/* Removes the temporary file on rank 0 if the write did not complete. */
-struct TmpGuard {
-  const std::string *path;
-  bool               active;
-  ~TmpGuard()
-  {
-    if (active) (void)unlink(path->c_str());
-  }
-};
 
 PetscLogEvent RIFT_IO_SeriesWrite = 0;
 } // namespace

@@ -475,22 +475,12 @@ static PetscErrorCode RiftReorderLocal(Rift rift)
 {
   RiftStore      *st = rift->st;
   const PetscInt  nl = rift->nlocal, dim = rift->dim, bs = rift->bs;
-  RiftCellGrid    grid;
-  std::vector<PetscInt> cell(nl), order(nl), cnt;
+  RiftCellGrid          grid;
+  std::vector<PetscInt> cell, start, order;
 
   PetscFunctionBegin;
   RiftCellGridSetUp(rift, &grid);
-  const PetscInt *crank = RiftCellRanks(rift, &grid);
-  cnt.assign(grid.ntot + 1, 0);
-  for (PetscInt i = 0; i < nl; i++) cell[i] = crank[RiftCellIndex(&grid, &st->nb.xref[i * dim])], cnt[cell[i] + 1]++;
-  for (PetscInt c = 0; c < grid.ntot; c++) cnt[c + 1] += cnt[c];
-  std::vector<PetscInt> start(cnt);
-  for (PetscInt i = 0; i < nl; i++) order[cnt[cell[i]]++] = i;
-  for (PetscInt c = 0; c < grid.ntot; c++) {
-    PetscInt *b = order.data() + start[c], *e = order.data() + start[c + 1];
-    for (PetscInt *p = b + 1; p < e; p++)
-      for (PetscInt *q = p; q > b && st->gid[q[-1]] > st->gid[q[0]]; q--) std::swap(q[-1], q[0]);
-  }
+  RiftSortByCell(&grid, RiftCellRanks(rift, &grid), st->nb.xref.data(), st->gid.data(), nl, cell, start, order);
   PetscBool same = PETSC_TRUE, allsame;
   for (PetscInt i = 0; i < nl && same; i++)
     if (order[i] != i) same = PETSC_FALSE;

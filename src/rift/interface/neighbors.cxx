@@ -31,6 +31,31 @@ const PetscInt *RiftCellRanks(Rift rift, const RiftCellGrid *g)
   return r.data();
 }
 
+/*
+  RiftSortByCell - order[k] = the particle at place k when n particles at x are sorted by the Morton
+  place of their cell, then by global id inside a cell (a counting sort; cells hold a dozen
+  particles, usually already in id order).  cellof[i]: linear cell of particle i; start[r]: first
+  place of the cell at Morton place r.
+*/
+void RiftSortByCell(const RiftCellGrid *grid, const PetscInt *crank, const PetscReal *x, const PetscInt64 *gid, PetscInt n, std::vector<PetscInt> &cellof, std::vector<PetscInt> &start, std::vector<PetscInt> &order)
+{
+  cellof.resize(n);
+  order.resize(n);
+  start.assign(grid->ntot + 1, 0);
+  for (PetscInt i = 0; i < n; i++) {
+    cellof[i] = RiftCellIndex(grid, x + i * grid->dim);
+    start[crank[cellof[i]] + 1]++;
+  }
+  for (PetscInt c = 0; c < grid->ntot; c++) start[c + 1] += start[c];
+  std::vector<PetscInt> pos(start.begin(), start.end() - 1);
+  for (PetscInt i = 0; i < n; i++) order[pos[crank[cellof[i]]]++] = i;
+  for (PetscInt c = 0; c < grid->ntot; c++) {
+    PetscInt *b = order.data() + start[c], *e = order.data() + start[c + 1];
+    for (PetscInt *p = b + 1; p < e; p++)
+      for (PetscInt *q = p; q > b && gid[q[-1]] > gid[q[0]]; q--) std::swap(q[-1], q[0]);
+  }
+}
+
 PetscErrorCode RiftNeighborsBuild(Rift rift)
 {
   RiftStore      *st = rift->st;
@@ -46,29 +71,9 @@ PetscErrorCode RiftNeighborsBuild(Rift rift)
 
   RiftCellGrid grid;
   RiftCellGridSetUp(rift, &grid);
-  const PetscInt *nc = grid.nc, ntot = grid.ntot, *crank = RiftCellRanks(rift, &grid);
-  nb.cellstart.assign(ntot + 1, 0);
-  nb.cellof.resize(nall);
-  /* counting sort by the cells' Morton places, then global-id order inside each cell (cells hold a
-     dozen particles); cellstart is indexed by Morton place */
+  const PetscInt *nc = grid.nc, *crank = RiftCellRanks(rift, &grid);
   std::vector<PetscInt> &perm = st->perm;
-  perm.resize(nall);
-  for (PetscInt i = 0; i < nall; i++) {
-    const PetscInt c = RiftCellIndex(&grid, xb + i * dim);
-    nb.cellof[i] = c;
-    nb.cellstart[crank[c] + 1]++;
-  }
-  for (PetscInt c = 0; c < ntot; c++) nb.cellstart[c + 1] += nb.cellstart[c];
-  {
-    std::vector<PetscInt> pos(nb.cellstart.begin(), nb.cellstart.end() - 1);
-    for (PetscInt i = 0; i < nall; i++) perm[pos[crank[nb.cellof[i]]]++] = i;
-    const PetscInt64 *g = st->gid.data();
-    for (PetscInt c = 0; c < ntot; c++) {
-      PetscInt *b = perm.data() + nb.cellstart[c], *e = perm.data() + nb.cellstart[c + 1];
-      for (PetscInt *p = b + 1; p < e; p++) /* insertion sort: usually already in order */
-        for (PetscInt *q = p; q > b && g[q[-1]] > g[q[0]]; q--) std::swap(q[-1], q[0]);
-    }
-  }
+  RiftSortByCell(&grid, crank, xb, st->gid.data(), nall, nb.cellof, nb.cellstart, perm);
   /* packed positions and phases for the scan (the rhs refreshes the rest of the hot array) */
   const PetscInt HS = RIFT_HOT(dim);
   st->hot.resize((size_t)nall * HS);
@@ -121,6 +126,9 @@ PetscErrorCode RiftNeighborsBuild(Rift rift)
     }
   }
   nb.off[(size_t)nall * RIFT_NUM_PHASES] = (PetscInt)nb.nbr.size();
+  nb.npairs_water = 0; /* listed pairs of owned water particles, for the flop count of the water module */
+  for (PetscInt k = 0; k < nall; k++)
+    if (pph[k] == RIFT_PHASE_WATER && perm[k] < nl) nb.npairs_water += nb.off[(k + 1) * RIFT_NUM_PHASES] - nb.off[k * RIFT_NUM_PHASES];
   nb.nbuilds++;
   PetscCall(PetscLogEventEnd(RIFT_Neighbors, rift, 0, 0, 0));
   PetscFunctionReturn(0);

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <unistd.h>
 
 /*
   RiftRHSFunction - F = dX/dt for the packed state X (positions are read from X, never from the
@@ -202,14 +203,18 @@ PetscErrorCode RiftCSVOpenContinue(Rift rift, const char file[], const char head
   }
   *fp = NULL;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  PetscMPIInt exists = 0;
+  if (rank == 0) exists = access(file, R_OK) == 0;
+  PetscCallMPI(MPI_Bcast(&exists, 1, MPI_INT, 0, comm));
+  if (!exists) { /* nothing to continue */
+    PetscCall(RiftCSVOpen(comm, file, header, fp));
+    PetscFunctionReturn(0);
+  }
   char msg[PETSC_MAX_PATH_LEN + 256] = "";
   if (rank == 0) { /* problems are agreed on below, so no rank runs on alone */
     FILE *in = fopen(file, "r");
-    if (!in) {
-      *fp = fopen(file, "w");
-      if (*fp) fprintf(*fp, "%s\n", header), fflush(*fp);
-      else PetscCall(PetscSNPrintf(msg, sizeof(msg), "Cannot open CSV file %s for writing: check that its folder exists and is writable", file));
-    } else {
+    if (!in) PetscCall(PetscSNPrintf(msg, sizeof(msg), "Cannot read the CSV file %s to continue it after the restart", file));
+    else {
       std::string tmp = std::string(file) + ".tmp";
       FILE       *out = fopen(tmp.c_str(), "w");
       if (!out) PetscCall(PetscSNPrintf(msg, sizeof(msg), "Cannot write %s to continue the CSV file %s after the restart", tmp.c_str(), file));

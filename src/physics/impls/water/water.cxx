@@ -228,13 +228,9 @@ static PetscErrorCode RHS_Water_Loop(Rift rift, const Water *w)
     sigmax             = PetscMax(sigmax, ca + std::sqrt(v2));
   }
   rift->maxsignal = PetscMax(rift->maxsignal, sigmax);
-  /* pair work for -log_view (about 40 flops per listed pair): its max/min ratio over ranks is the load imbalance */
-  {
-    PetscInt64 np = 0;
-    for (PetscInt a = 0; a < nall; a++)
-      if (hph[a] == RIFT_PHASE_WATER && perm[a] < nl) np += off[a * NP + RIFT_PHASE_WATER + 1] - off[a * NP + RIFT_PHASE_WATER] + (WS ? off[a * NP + RIFT_PHASE_WALL + 1] - off[a * NP + RIFT_PHASE_WALL] : 0);
-    PetscCall(PetscLogFlops(40.0 * (PetscLogDouble)np));
-  }
+  /* pair work for -log_view (about 40 flops per listed pair, counted at the list build): its
+     max/min ratio over ranks is the load imbalance */
+  PetscCall(PetscLogFlops(40.0 * (PetscLogDouble)rift->st->nb.npairs_water));
   /* Monaghan's equivalent kinematic viscosity nu = alpha h c / (2 (D + 2)) */
   rift->maxvisc = PetscMax(rift->maxvisc, alpha * h * c0 / (2.0 * (D + 2)));
   PetscFunctionReturn(0);
