@@ -17,6 +17,7 @@
 #define RIFT_MAX_PHYSICS 16
 #define RIFT_MAX_AUX     16
 #define RIFT_MAX_MONITORS 16
+#define RIFT_MAX_GHOST_UNIT 8
 
 /* Kernel kinds that get a compiled (inlined) pair loop; anything else goes through function pointers. */
 typedef enum { RIFT_KERNEL_CUBIC, RIFT_KERNEL_WENDLAND, RIFT_KERNEL_QUINTIC, RIFT_KERNEL_USER } RiftKernelKind;
@@ -238,6 +239,7 @@ struct _p_Rift {
   PetscBool         periodic[RIFT_MAX_DIM];
   PetscSF           ghostsf;            /* roots: owned particles; leaves: ghost slots */
   MPI_Datatype      rowtype, ptype;     /* bs reals (a state row), dim reals (a position) */
+  MPI_Datatype      unittype[RIFT_MAX_GHOST_UNIT]; /* k+1 reals, for RiftGhostsUpdatePacked */
   PetscBool         decomp_ready;
   PetscInt          nmigrate, nrebalance, nbuildcalls;
   PetscInt64        nmoved;             /* particles sent by migrations, summed over ranks */

@@ -701,11 +701,14 @@ PetscErrorCode RiftGhostsUpdatePacked(Rift rift, PetscReal *arr, PetscInt stride
   bg.resize((size_t)ng * n);
   for (PetscInt i = 0; i < nl; i++)
     for (PetscInt c = 0; c < n; c++) bo[i * n + c] = arr[ip[i] * stride + off + c];
-  PetscCallMPI(MPI_Type_contiguous((PetscMPIInt)n, MPIU_REAL, &t));
-  PetscCallMPI(MPI_Type_commit(&t));
+  PetscCheck(n >= 1 && n <= RIFT_MAX_GHOST_UNIT, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "Ghost update of %" PetscInt_FMT " values per particle; at most %d", n, RIFT_MAX_GHOST_UNIT);
+  if (rift->unittype[n - 1] == MPI_DATATYPE_NULL) { /* made once per width, freed with the Rift */
+    PetscCallMPI(MPI_Type_contiguous((PetscMPIInt)n, MPIU_REAL, &rift->unittype[n - 1]));
+    PetscCallMPI(MPI_Type_commit(&rift->unittype[n - 1]));
+  }
+  t = rift->unittype[n - 1];
   PetscCall(PetscSFBcastBegin(rift->ghostsf, t, bo.data(), bg.data(), MPI_REPLACE));
   PetscCall(PetscSFBcastEnd(rift->ghostsf, t, bo.data(), bg.data(), MPI_REPLACE));
-  PetscCallMPI(MPI_Type_free(&t));
   for (PetscInt g = 0; g < ng; g++)
     for (PetscInt c = 0; c < n; c++) arr[ip[nl + g] * stride + off + c] = bg[g * n + c];
   PetscCall(PetscLogEventEnd(RIFT_GhostUpdate, rift, 0, 0, 0));
@@ -820,5 +823,7 @@ PetscErrorCode RiftParallelDestroy(Rift rift)
   PetscCall(PetscSFDestroy(&rift->ghostsf));
   if (rift->rowtype != MPI_DATATYPE_NULL) PetscCallMPI(MPI_Type_free(&rift->rowtype));
   if (rift->ptype != MPI_DATATYPE_NULL) PetscCallMPI(MPI_Type_free(&rift->ptype));
+  for (PetscInt k = 0; k < RIFT_MAX_GHOST_UNIT; k++)
+    if (rift->unittype[k] != MPI_DATATYPE_NULL) PetscCallMPI(MPI_Type_free(&rift->unittype[k]));
   PetscFunctionReturn(0);
 }

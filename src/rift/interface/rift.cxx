@@ -94,6 +94,7 @@ PetscErrorCode RiftCreate(MPI_Comm comm, Rift *out)
   rift->balance_threshold = 1.2;
   rift->rowtype        = MPI_DATATYPE_NULL;
   rift->ptype          = MPI_DATATYPE_NULL;
+  for (PetscInt k = 0; k < RIFT_MAX_GHOST_UNIT; k++) rift->unittype[k] = MPI_DATATYPE_NULL;
   for (PetscInt d = 0; d < RIFT_MAX_DIM; d++) rift->lo[d] = rift->hi[d] = 0;
   PetscCall(PetscStrcpy(rift->scenetype, RIFTSCENEDAMBREAK));
   PetscCall(RiftKernelSetType_Private(rift, RIFTKERNELCUBIC));
