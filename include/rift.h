@@ -35,6 +35,13 @@ typedef const char *RiftSceneType;
 #define RIFTSCENETANK     "tank"
 #define RIFTSCENEDAMBREAK "dambreak"
 #define RIFTSCENECHANNEL  "channel"
+#define RIFTSCENEPLATE    "plate"
+#define RIFTSCENETENSION "tension"
+#define RIFTSCENEBLOCKS "blocks"
+#define RIFTSCENERINGS "rings"
+#define RIFTSCENEINCLINE "incline"
+#define RIFTSCENECOMPRESSION "compression"
+#define RIFTSCENEDISC "disc"
 
 typedef const char *RiftKernelType;
 #define RIFTKERNELCUBIC    "cubic"
@@ -45,6 +52,8 @@ typedef const char *RiftPhysicsType;
 #define RIFTPHYSICSWATER   "water"
 #define RIFTPHYSICSWALL    "wall"
 #define RIFTPHYSICSGRAVITY "gravity"
+#define RIFTPHYSICSROCK    "rock"
+#define RIFTPHYSICSCONTACT "contact"
 
 /* TS and TSAdapt types Rift registers */
 #define TSRIFTKDK    "riftkdk"
@@ -122,6 +131,37 @@ PETSC_EXTERN PetscErrorCode RiftSetDefaultFinalTime(Rift, PetscReal);
 /* Water (delta-WCSPH) parameters; defaults the scene sets, options override. */
 PETSC_EXTERN PetscErrorCode RiftWaterSetReference(Rift, PetscReal rho0, PetscReal c0);
 PETSC_EXTERN PetscErrorCode RiftWaterGetReference(Rift, PetscReal *rho0, PetscReal *c0);
+
+/* ---- rock (PHYSICS.md §2-3).  Material of the rock phase; the scene sets defaults, options
+   (-rift_rock_E, ...) override.  Angles in degrees; strength_reduction K divides c and R_t. */
+typedef struct {
+  PetscReal rho0, E, nu;                 /* kg/m^3, Pa, - */
+  PetscReal cohesion, tensile, friction; /* c (Pa), R_t (Pa), phi (degrees) */
+  PetscReal strength_reduction;          /* K: c -> c/K, R_t -> R_t/K */
+} RiftRockMaterial;
+PETSC_EXTERN PetscErrorCode RiftRockSetMaterial(Rift, const RiftRockMaterial *);
+PETSC_EXTERN PetscErrorCode RiftRockGetMaterial(Rift, RiftRockMaterial *);
+/* Failure and cracking on (default) or off (elastic rock); -rift_rock_failure overrides. */
+PETSC_EXTERN PetscErrorCode RiftRockSetFailure(Rift, PetscBool);
+/* Contact between broken particles and between bodies (PHYSICS.md §3): normal stiffness k_n (Pa/m),
+   Coulomb friction angle of the contact (degrees); options -rift_contact_* override. */
+PETSC_EXTERN PetscErrorCode RiftContactSetParameters(Rift, PetscReal kn, PetscReal friction_deg);
+/* Particles added from now on belong to this body (kernel bonds join particles of one body only;
+   different bodies interact by contact) and this motion group: 0 moves freely, g > 0 keeps the
+   velocity it was added with (fixed rock: 0; platens) and its reaction force is monitored. */
+PETSC_EXTERN PetscErrorCode RiftSetBody(Rift, PetscInt body, PetscInt group);
+/* Force the rest of the scene exerts on the particles of motion group g (> 0), from the last
+   right-hand side (collective). */
+PETSC_EXTERN PetscErrorCode RiftRockGetReaction(Rift, PetscInt group, PetscReal f[]);
+/* Cumulative tensile and shear failures (collective). */
+PETSC_EXTERN PetscErrorCode RiftRockGetCrackCounts(Rift, PetscInt64 *tensile, PetscInt64 *shear);
+/* Elastic strain energy of intact rock and energy stored in contact springs (collective). */
+PETSC_EXTERN PetscErrorCode RiftRockComputeEnergy(Rift, PetscReal *elastic, PetscReal *contact);
+/* Cauchy stress (tension positive) of the owned particles: 2D xx, yy, xy, zz; 3D xx, yy, zz, xy,
+   xz, yz; zero for non-rock and broken particles.  sigma has nlocal * (2D: 4, 3D: 6) entries. */
+PETSC_EXTERN PetscErrorCode RiftRockGetStress(Rift, PetscReal sigma[]);
+/* Per owned particle: 0 not rock, 1 intact, 2 broken in tension, 3 broken in shear. */
+PETSC_EXTERN PetscErrorCode RiftRockGetDamage(Rift, PetscInt damage[]);
 
 /* ---- particle access (owned particles; valid between steps) */
 PETSC_EXTERN PetscErrorCode RiftGetLocalSize(Rift, PetscInt *);

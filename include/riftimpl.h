@@ -18,6 +18,7 @@
 #define RIFT_MAX_AUX     16
 #define RIFT_MAX_MONITORS 16
 #define RIFT_MAX_GHOST_UNIT 8
+#define RIFT_MAX_GROUPS  8 /* motion groups of RiftSetBody() */
 
 /* Kernel kinds that get a compiled (inlined) pair loop; anything else goes through function pointers. */
 typedef enum { RIFT_KERNEL_CUBIC, RIFT_KERNEL_WENDLAND, RIFT_KERNEL_QUINTIC, RIFT_KERNEL_USER } RiftKernelKind;
@@ -61,6 +62,7 @@ typedef struct {
   PetscInt64 gid;
   PetscInt   phase;
   PetscReal  x[RIFT_MAX_DIM], v[RIFT_MAX_DIM], p0;
+  PetscInt   body, group; /* RiftSetBody() */
 } RiftStagedParticle;
 
 /* Per-particle auxiliary arrays (not integrated): sized nall = owned + ghosts. */
@@ -181,6 +183,12 @@ struct _p_Rift {
 
   /* water reference values (set by the scene, options override) */
   PetscReal water_rho0, water_c0;
+  /* rock material and contact defaults (set by the scene, options override) */
+  RiftRockMaterial rockmat;
+  PetscBool        rockmat_set;
+  PetscBool        rock_failure; /* RiftRockSetFailure() */
+  PetscReal        contact_kn, contact_friction;
+  PetscInt         curbody, curgroup; /* RiftSetBody() */
 
   /* physics */
   PetscInt    nphys;

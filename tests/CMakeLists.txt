@@ -81,3 +81,10 @@ foreach(tstype rk ssp)
 endforeach()
 add_test(NAME ts_type_euler COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ex3_embed> -DNP=1
   "-DARGS=-ts_type euler -ts_max_time 0.05 -blob_tol 0.02" -DOUT=${CMAKE_CURRENT_BINARY_DIR}/ts_type_euler.log -P ${PROJECT_SOURCE_DIR}/cmake/RunTutorial.cmake)
+
+# rock tests: each group declares its tests in a fragment beside this file
+file(GLOB RIFT_TEST_FRAGMENTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
+list(FILTER RIFT_TEST_FRAGMENTS EXCLUDE REGEX "check_error.cmake$")
+foreach(frag IN LISTS RIFT_TEST_FRAGMENTS)
+  include(${frag})
+endforeach()

@@ -23,3 +23,9 @@ rift_tutorial(ex1_tank ex1_tank 1 "-rift_tank_nh 40 -ts_max_time 6")
 rift_tutorial(ex2_dambreak ex2_dambreak 1 "-rift_dambreak_nx 40")
 rift_tutorial(ex3_embed ex3_embed 1 "-ts_max_time 0.2")
 rift_tutorial(ex4_channel ex4_channel 1 "-rift_channel_nh 20")
+
+# rock tutorials: each declares its programs and runs in a fragment beside this file
+file(GLOB RIFT_TUTORIAL_FRAGMENTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
+foreach(frag IN LISTS RIFT_TUTORIAL_FRAGMENTS)
+  include(${frag})
+endforeach()

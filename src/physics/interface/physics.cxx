@@ -5,6 +5,8 @@
 PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Water(RiftPhysics);
 PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Wall(RiftPhysics);
 PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Gravity(RiftPhysics);
+PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Rock(RiftPhysics);
+PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Contact(RiftPhysics);
 
 /*@C
   RiftPhysicsRegister - adds a physics module that scenes switch on with RiftAddPhysics().
@@ -23,6 +25,8 @@ PetscErrorCode RiftPhysicsRegisterAll(void)
   PetscCall(PetscFunctionListAdd(&RiftPhysicsList, RIFTPHYSICSWATER, RiftPhysicsCreate_Water));
   PetscCall(PetscFunctionListAdd(&RiftPhysicsList, RIFTPHYSICSWALL, RiftPhysicsCreate_Wall));
   PetscCall(PetscFunctionListAdd(&RiftPhysicsList, RIFTPHYSICSGRAVITY, RiftPhysicsCreate_Gravity));
+  PetscCall(PetscFunctionListAdd(&RiftPhysicsList, RIFTPHYSICSROCK, RiftPhysicsCreate_Rock));
+  PetscCall(PetscFunctionListAdd(&RiftPhysicsList, RIFTPHYSICSCONTACT, RiftPhysicsCreate_Contact));
   PetscFunctionReturn(0);
 }
 

@@ -104,6 +104,16 @@ PetscErrorCode RiftGetLoadBalance(Rift rift, PetscReal *imbalance, PetscInt *nre
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode RiftSetBody(Rift rift, PetscInt body, PetscInt group)
+{
+  PetscFunctionBegin;
+  PetscCheck(body >= 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Body %" PetscInt_FMT " must be non-negative", body);
+  PetscCheck(group >= 0 && group < RIFT_MAX_GROUPS, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Motion group %" PetscInt_FMT " must lie in [0, %d)", group, RIFT_MAX_GROUPS);
+  rift->curbody  = body;
+  rift->curgroup = group;
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode RiftSetGravity(Rift rift, const PetscReal g[])
 {
   PetscFunctionBegin;
@@ -183,7 +193,9 @@ PetscErrorCode RiftAddParticles(Rift rift, RiftPhase phase, PetscInt n, const Pe
       s.x[d] = x[i * rift->dim + d];
       s.v[d] = v ? v[i * rift->dim + d] : 0.0;
     }
-    s.p0 = p0 ? p0[i] : 0.0;
+    s.p0    = p0 ? p0[i] : 0.0;
+    s.body  = rift->curbody;
+    s.group = rift->curgroup;
     rift->st->staged.push_back(s);
   }
   rift->nstaged_global += n;

@@ -92,6 +92,7 @@ PetscErrorCode RiftCreate(MPI_Comm comm, Rift *out)
   rift->droptest       = -1;
   rift->ckpt_last      = -1;
   rift->balance_threshold = 1.2;
+  rift->rock_failure   = PETSC_TRUE;
   rift->rowtype        = MPI_DATATYPE_NULL;
   rift->ptype          = MPI_DATATYPE_NULL;
   for (PetscInt k = 0; k < RIFT_MAX_GHOST_UNIT; k++) rift->unittype[k] = MPI_DATATYPE_NULL;

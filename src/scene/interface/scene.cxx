@@ -4,6 +4,13 @@
 PETSC_INTERN PetscErrorCode RiftSceneCreate_Tank(Rift);
 PETSC_INTERN PetscErrorCode RiftSceneCreate_DamBreak(Rift);
 PETSC_INTERN PetscErrorCode RiftSceneCreate_Channel(Rift);
+PETSC_INTERN PetscErrorCode RiftSceneCreate_Plate(Rift);
+PETSC_INTERN PetscErrorCode RiftSceneCreate_Tension(Rift);
+PETSC_INTERN PetscErrorCode RiftSceneCreate_Blocks(Rift);
+PETSC_INTERN PetscErrorCode RiftSceneCreate_Rings(Rift);
+PETSC_INTERN PetscErrorCode RiftSceneCreate_Incline(Rift);
+PETSC_INTERN PetscErrorCode RiftSceneCreate_Compression(Rift);
+PETSC_INTERN PetscErrorCode RiftSceneCreate_Disc(Rift);
 
 PetscErrorCode RiftSceneRegisterAll(void)
 {
@@ -11,6 +18,13 @@ PetscErrorCode RiftSceneRegisterAll(void)
   PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENETANK, RiftSceneCreate_Tank));
   PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENEDAMBREAK, RiftSceneCreate_DamBreak));
   PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENECHANNEL, RiftSceneCreate_Channel));
+  PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENEPLATE, RiftSceneCreate_Plate));
+  PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENETENSION, RiftSceneCreate_Tension));
+  PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENEBLOCKS, RiftSceneCreate_Blocks));
+  PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENERINGS, RiftSceneCreate_Rings));
+  PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENEINCLINE, RiftSceneCreate_Incline));
+  PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENECOMPRESSION, RiftSceneCreate_Compression));
+  PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENEDISC, RiftSceneCreate_Disc));
   PetscFunctionReturn(0);
 }
 

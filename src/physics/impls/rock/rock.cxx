@@ -1,0 +1,597 @@
+/* Elastic-brittle SPH rock (PHYSICS.md §2): EOS P = K (rho/rho0 - 1), Jaumann rate of the
+   deviatoric stress with the out-of-plane component kept, Monaghan artificial viscosity, the
+   artificial stress of Monaghan (2000) / Gray, Monaghan & Swift (2001), and Mohr-Coulomb failure
+   with a tension cut-off that breaks every kernel bond of the failed particle ("kernel broken").
+
+   Kernel bonds psi_ij = 1 iff both particles are intact and belong to the same body, so the bond
+   state follows from per-particle data (damage, body) that migrate and restart with the particles:
+   nothing is keyed by local index.  Broken particles (DP) keep no stress; the contact module moves
+   them.  Particles of a motion group g > 0 keep their velocity (fixed rock, platens) and carry
+   stress; the force the rest exerts on them is the group's reaction. */
+#include "rockimpl.h"
+#include <Eigen/Dense>
+#include <cmath>
+
+static PetscErrorCode RockMaterialCheck(MPI_Comm comm, const RiftRockMaterial *m)
+{
+  PetscFunctionBegin;
+  PetscCheck(m->rho0 > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "Rock density %g must be positive (-rift_rock_rho0, kg/m^3)", (double)m->rho0);
+  PetscCheck(m->E > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "Young's modulus %g must be positive (-rift_rock_E, Pa)", (double)m->E);
+  PetscCheck(m->nu > -1 && m->nu < 0.5, comm, PETSC_ERR_ARG_OUTOFRANGE, "Poisson's ratio %g must lie in (-1, 0.5) (-rift_rock_nu)", (double)m->nu);
+  PetscCheck(m->cohesion >= 0 && m->tensile >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "Cohesion %g and tensile strength %g must be non-negative (-rift_rock_cohesion, -rift_rock_tensile, Pa)", (double)m->cohesion, (double)m->tensile);
+  PetscCheck(m->friction >= 0 && m->friction < 90, comm, PETSC_ERR_ARG_OUTOFRANGE, "Friction angle %g must lie in [0, 90) degrees (-rift_rock_friction)", (double)m->friction);
+  PetscCheck(m->strength_reduction > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "Strength-reduction factor %g must be positive (-rift_rock_strength_reduction)", (double)m->strength_reduction);
+  PetscFunctionReturn(0);
+}
+
+/*@
+  RiftRockSetMaterial - the scene's rock material (PHYSICS.md §2); -rift_rock_* options override it.
+@*/
+PetscErrorCode RiftRockSetMaterial(Rift rift, const RiftRockMaterial *m)
+{
+  PetscFunctionBegin;
+  PetscCall(RockMaterialCheck(PetscObjectComm((PetscObject)rift), m));
+  rift->rockmat     = *m;
+  rift->rockmat_set = PETSC_TRUE;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftRockSetFailure(Rift rift, PetscBool on)
+{
+  PetscFunctionBegin;
+  rift->rock_failure = on;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftRockGetMaterial(Rift rift, RiftRockMaterial *m)
+{
+  PetscFunctionBegin;
+  *m = rift->rockmat;
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode SetFromOptions_Rock(RiftPhysics p, PetscOptionItems *PetscOptionsObject)
+{
+  Rock            *r    = (Rock *)p->data;
+  Rift             rift = p->rift;
+  RiftRockMaterial *m   = &r->mat;
+
+  PetscFunctionBegin;
+  if (rift->rockmat_set) *m = rift->rockmat;
+  r->failure = rift->rock_failure;
+  PetscOptionsHeadBegin(PetscOptionsObject, "Rift rock (elastic-brittle SPH) options");
+  PetscCall(PetscOptionsReal("-rift_rock_rho0", "Rock density (kg/m^3)", "RiftRockSetMaterial", m->rho0, &m->rho0, NULL));
+  PetscCall(PetscOptionsReal("-rift_rock_E", "Young's modulus (Pa)", "RiftRockSetMaterial", m->E, &m->E, NULL));
+  PetscCall(PetscOptionsReal("-rift_rock_nu", "Poisson's ratio", "RiftRockSetMaterial", m->nu, &m->nu, NULL));
+  PetscCall(PetscOptionsReal("-rift_rock_cohesion", "Cohesion c (Pa)", "RiftRockSetMaterial", m->cohesion, &m->cohesion, NULL));
+  PetscCall(PetscOptionsReal("-rift_rock_tensile", "Tensile strength R_t (Pa)", "RiftRockSetMaterial", m->tensile, &m->tensile, NULL));
+  PetscCall(PetscOptionsReal("-rift_rock_friction", "Internal friction angle phi (degrees)", "RiftRockSetMaterial", m->friction, &m->friction, NULL));
+  PetscCall(PetscOptionsReal("-rift_rock_strength_reduction", "Strength-reduction factor K (c/K, R_t/K)", "RiftRockSetMaterial", m->strength_reduction, &m->strength_reduction, NULL));
+  PetscCall(PetscOptionsReal("-rift_rock_alpha", "Artificial viscosity alpha", "", r->alpha, &r->alpha, NULL));
+  PetscCall(PetscOptionsReal("-rift_rock_beta", "Artificial viscosity beta", "", r->beta, &r->beta, NULL));
+  PetscCall(PetscOptionsReal("-rift_rock_artificial_stress", "Artificial stress epsilon (0: off)", "", r->as_eps, &r->as_eps, NULL));
+  PetscCall(PetscOptionsReal("-rift_rock_artificial_stress_exponent", "Artificial stress exponent n", "", r->as_n, &r->as_n, NULL));
+  PetscCall(PetscOptionsBool("-rift_rock_gradient_correction", "Kernel gradient correction of the velocity gradient", "", r->gradcorr, &r->gradcorr, NULL));
+  PetscCall(PetscOptionsBool("-rift_rock_failure", "Mohr-Coulomb failure with tension cut-off (kernel-broken cracking)", "", r->failure, &r->failure, NULL));
+  PetscOptionsHeadEnd();
+  PetscCall(RockMaterialCheck(PetscObjectComm((PetscObject)rift), m));
+  PetscCheck(r->alpha >= 0 && r->beta >= 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_rock_alpha %g and -rift_rock_beta %g must be non-negative", (double)r->alpha, (double)r->beta);
+  PetscCheck(r->as_eps >= 0 && r->as_eps < 1, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_rock_artificial_stress %g must lie in [0, 1) (0.3 is usual)", (double)r->as_eps);
+  PetscCheck(r->as_n > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_rock_artificial_stress_exponent %g must be positive (4 is usual)", (double)r->as_n);
+  rift->rockmat     = *m;
+  rift->rockmat_set = PETSC_TRUE;
+  r->K      = m->E / (3.0 * (1.0 - 2.0 * m->nu));
+  r->G      = m->E / (2.0 * (1.0 + m->nu));
+  r->c      = m->cohesion / m->strength_reduction;
+  r->Rt     = m->tensile / m->strength_reduction;
+  r->sinphi = std::sin(m->friction * M_PI / 180.0);
+  r->cosphi = std::cos(m->friction * M_PI / 180.0);
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode SetUp_Rock(RiftPhysics p)
+{
+  Rock *r    = (Rock *)p->data;
+  Rift  rift = p->rift;
+
+  PetscFunctionBegin;
+  r->ntau = rift->dim == 2 ? 4 : 6;
+  PetscCall(RiftStateAddComponent(rift, "density", 1, &rift->rhooff));
+  PetscCall(RiftStateAddComponent(rift, "stress", r->ntau, &r->off_tau)); /* deviatoric */
+  PetscCall(RiftStateAddComponent(rift, "damage", 2, &r->off_dmg));       /* mode, failure time */
+  PetscCall(RiftStateAddComponent(rift, "body", 2, &r->off_body));        /* body, motion group */
+  rift->mobile[RIFT_PHASE_ROCK]                 = PETSC_TRUE;
+  rift->phase_rho0[RIFT_PHASE_ROCK]             = r->mat.rho0;
+  rift->pairs[RIFT_PHASE_ROCK][RIFT_PHASE_ROCK] = PETSC_TRUE;
+  PetscFunctionReturn(0);
+}
+
+/* initial density from the staged pressure (P = K (rho/rho0 - 1)); body and group from RiftSetBody() */
+static PetscErrorCode Initialize_Rock(RiftPhysics p)
+{
+  Rock      *r    = (Rock *)p->data;
+  Rift       rift = p->rift;
+  PetscReal *x;
+
+  PetscFunctionBegin;
+  PetscCall(VecGetArray(rift->X, &x));
+  for (PetscInt i = 0; i < rift->nlocal; i++) {
+    if (rift->st->phase[i] != RIFT_PHASE_ROCK) continue;
+    const RiftStagedParticle *s  = &rift->st->staged[i];
+    PetscReal                *xi = x + i * rift->bs;
+    xi[rift->rhooff]     = r->mat.rho0 * (1.0 + s->p0 / r->K);
+    xi[r->off_body]      = (PetscReal)s->body;
+    xi[r->off_body + 1]  = (PetscReal)s->group;
+    for (PetscInt c = 0; c < r->ntau; c++) xi[r->off_tau + c] = 0;
+    xi[r->off_dmg] = RIFT_ROCK_INTACT;
+    xi[r->off_dmg + 1] = -1;
+  }
+  PetscCall(VecRestoreArray(rift->X, &x));
+  PetscFunctionReturn(0);
+}
+
+/* symmetric tensors packed as 2D: xx, yy, xy; 3D: xx, yy, zz, xy, xz, yz */
+template <int D>
+static inline void SymToMat(const PetscReal *s, PetscReal M[D][D])
+{
+  if (D == 2) {
+    M[0][0] = s[0], M[1][1] = s[1], M[0][1] = M[1][0] = s[2];
+  } else {
+    M[0][0] = s[0], M[1][1] = s[1], M[2][2] = s[2];
+    M[0][1] = M[1][0] = s[3], M[0][2] = M[2][0] = s[4], M[1][2] = M[2][1] = s[5];
+  }
+}
+
+/* Artificial stress of one particle from its (in-plane) stress sig (packed): in the principal frame
+   R'_a = -eps sig'_a / rho^2 for each tensile principal stress, rotated back (PHYSICS.md §2). */
+template <int D>
+static inline void ArtificialStress(const PetscReal *sig, PetscReal irho2, PetscReal eps, PetscReal *R)
+{
+  if (D == 2) {
+    const PetscReal a = 0.5 * (sig[0] + sig[1]), dd = 0.5 * (sig[0] - sig[1]), b = std::sqrt(dd * dd + sig[2] * sig[2]);
+    const PetscReal s1 = a + b, s2 = a - b;
+    const PetscReal r1 = s1 > 0 ? -eps * s1 * irho2 : 0.0, r2 = s2 > 0 ? -eps * s2 * irho2 : 0.0;
+    const PetscReal C = b > 0 ? dd / b : 1.0, S = b > 0 ? sig[2] / b : 0.0; /* cos 2theta, sin 2theta */
+    R[0] = 0.5 * (r1 * (1 + C) + r2 * (1 - C));
+    R[1] = 0.5 * (r1 * (1 - C) + r2 * (1 + C));
+    R[2] = 0.5 * (r1 - r2) * S;
+  } else {
+    PetscReal M[3][3];
+    SymToMat<3>(sig, M);
+    Eigen::Matrix3d A;
+    for (int i = 0; i < 3; i++)
+      for (int j = 0; j < 3; j++) A(i, j) = M[i][j];
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+    es.computeDirect(A);
+    Eigen::Vector3d rv;
+    for (int k = 0; k < 3; k++) rv(k) = es.eigenvalues()(k) > 0 ? -eps * es.eigenvalues()(k) * irho2 : 0.0;
+    const Eigen::Matrix3d Rm = es.eigenvectors() * rv.asDiagonal() * es.eigenvectors().transpose();
+    R[0] = Rm(0, 0), R[1] = Rm(1, 1), R[2] = Rm(2, 2), R[3] = Rm(0, 1), R[4] = Rm(0, 2), R[5] = Rm(1, 2);
+  }
+}
+
+/* per particle (owned + ghosts, packed order): sigma/rho^2, artificial stress, bond key, group */
+template <int D>
+static PetscErrorCode Prepare_Rock_D(Rift rift, Rock *r)
+{
+  const PetscInt   nall = rift->nlocal + rift->nghost, HS = RIFT_HOT(D), NS = D * (D + 1) / 2, bs = rift->bs;
+  PetscReal       *hot  = rift->st->hot.data();
+  const PetscInt  *perm = rift->st->perm.data(), *hph = rift->st->hph.data();
+  const PetscReal *Y    = rift->Y;
+
+  PetscFunctionBegin;
+  r->SR.resize((size_t)nall * 2 * NS);
+  r->bkey.resize(nall);
+  r->grp.resize(nall);
+  for (PetscInt k = 0; k < nall; k++) {
+    PetscReal *sr = r->SR.data() + (size_t)k * 2 * NS;
+    if (hph[k] != RIFT_PHASE_ROCK) {
+      r->bkey[k] = -2;
+      r->grp[k]  = 0;
+      continue;
+    }
+    const PetscReal *y = Y + (size_t)perm[k] * bs;
+    r->grp[k]          = (PetscInt)y[r->off_body + 1];
+    if (y[r->off_dmg] != RIFT_ROCK_INTACT) {
+      r->bkey[k] = -1;
+      for (PetscInt c = 0; c < 2 * NS; c++) sr[c] = 0;
+      hot[k * HS + RIFT_HOT_P(D)] = 0;
+      continue;
+    }
+    r->bkey[k]            = (PetscInt)y[r->off_body];
+    const PetscReal rho   = hot[k * HS + RIFT_HOT_RHO(D)], ir2 = 1.0 / (rho * rho);
+    const PetscReal P     = r->K * (rho / r->mat.rho0 - 1.0);
+    PetscReal       sig[6];
+    for (PetscInt c = 0; c < NS; c++) sig[c] = y[r->off_tau + c] - (c < D ? P : 0.0);
+    for (PetscInt c = 0; c < NS; c++) sr[c] = sig[c] * ir2;
+    if (r->as_eps > 0) ArtificialStress<D>(sig, ir2, r->as_eps, sr + NS);
+    else
+      for (PetscInt c = 0; c < NS; c++) sr[NS + c] = 0;
+    hot[k * HS + RIFT_HOT_P(D)] = P * ir2;
+  }
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode Prepare_Rock(RiftPhysics p)
+{
+  PetscFunctionBegin;
+  if (p->rift->dim == 2) PetscCall(Prepare_Rock_D<2>(p->rift, (Rock *)p->data));
+  else PetscCall(Prepare_Rock_D<3>(p->rift, (Rock *)p->data));
+  PetscFunctionReturn(0);
+}
+
+/* One gather loop per owned intact rock particle a over its bonded neighbours b (PHYSICS.md §2):
+     drho_a/dt = sum_b m_b v_ab . grad W_ab
+     dv_a/dt  += sum_b m_b (S_a + S_b - Pi_ab I + (R_a + R_b) f_ab^n) . grad W_ab,   S = sigma/rho^2
+     L_a       = sum_b (m_b/rho_b) (v_b - v_a) (x) grad W_ab
+     dtau/dt   = 2G (eps_dot - tr(eps_dot)/3 I) + tau Omega^T + Omega tau          (Jaumann)
+   The order of the sum is the list order, so results do not depend on the rank layout. */
+template <int D, class K>
+static PetscErrorCode RHS_Rock_Loop(Rift rift, Rock *r)
+{
+  const PetscInt   bs = rift->bs, vo = rift->voff, ro = rift->rhooff, nl = rift->nlocal, nall = nl + rift->nghost, NP = RIFT_NUM_PHASES;
+  const PetscInt   HS = RIFT_HOT(D), HV = RIFT_HOT_V(D), HR = RIFT_HOT_RHO(D), HM = RIFT_HOT_M(D), HVL = RIFT_HOT_VOL(D), NS = D * (D + 1) / 2;
+  const PetscReal *hot = rift->st->hot.data(), *SR = r->SR.data(), *Y = rift->Y;
+  const PetscInt  *perm = rift->st->perm.data(), *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data(), *hph = rift->st->hph.data(), *bkey = r->bkey.data();
+  PetscReal       *F = rift->F;
+  const PetscReal  h = rift->h, ih = 1.0 / h, rc2 = rift->rc * rift->rc, eta2 = 0.01 * h * h;
+  const PetscReal  f0 = 1.0 / std::pow(h, (PetscReal)D), f1 = f0 / h, G2 = 2.0 * r->G;
+  const PetscReal  c = std::sqrt((r->K + 4.0 * r->G / 3.0) / r->mat.rho0), alpha = r->alpha, beta = r->beta;
+  const PetscReal  iWdp = 1.0 / (K::W(rift->dp * ih) * f0), asn = r->as_n, eps = r->as_eps;
+  const PetscBool  n4 = (PetscBool)(asn == 4.0);
+  PetscReal        sigmax = 0;
+  PetscLogDouble   npair = 0;
+
+  PetscFunctionBegin;
+  for (PetscInt a = 0; a < nall; a++) {
+    if (hph[a] != RIFT_PHASE_ROCK || perm[a] >= nl) continue;
+    const PetscReal *ya = hot + a * HS;
+    PetscReal        v2 = 0;
+    for (PetscInt d = 0; d < D; d++) v2 += ya[HV + d] * ya[HV + d];
+    if (bkey[a] < 0) { /* broken: a rigid disc moved by contact and gravity only */
+      sigmax = PetscMax(sigmax, std::sqrt(v2));
+      continue;
+    }
+    const PetscInt   kb = bkey[a];
+    const PetscReal *sa = SR + (size_t)a * 2 * NS, ra = ya[HR];
+    PetscReal        Sa[D][D], Ra[D][D], acc[D], L[D][D], M[D][D], drho = 0;
+    SymToMat<D>(sa, Sa);
+    SymToMat<D>(sa + NS, Ra);
+    for (PetscInt d = 0; d < D; d++) {
+      acc[d] = 0;
+      for (PetscInt e = 0; e < D; e++) L[d][e] = M[d][e] = 0;
+    }
+    for (PetscInt k = off[a * NP + RIFT_PHASE_ROCK]; k < off[a * NP + RIFT_PHASE_ROCK + 1]; k++) {
+      const PetscInt b = nbr[k];
+      if (bkey[b] != kb) continue; /* psi_ab = 0: broken bond or another body (contact's business) */
+      const PetscReal *yb = hot + b * HS;
+      PetscReal        dx[D], dv[D], r2 = 0, vdx = 0;
+      for (PetscInt d = 0; d < D; d++) {
+        dx[d] = ya[d] - yb[d];
+        dv[d] = ya[HV + d] - yb[HV + d];
+        r2 += dx[d] * dx[d];
+        vdx += dv[d] * dx[d];
+      }
+      if (r2 >= rc2 || r2 <= 0) continue;
+      npair++;
+      const PetscReal rr = std::sqrt(r2), q = rr * ih, dWr = K::dW(q) * f1 / rr;
+      const PetscReal mb = yb[HM], Vb = yb[HVL];
+      const PetscReal mu = h * PetscMin(vdx, 0.0) / (r2 + eta2);
+      const PetscReal pi = 2.0 * (-alpha * c * mu + beta * mu * mu) / (ra + yb[HR]);
+      PetscReal       fn = 0;
+      if (eps > 0) {
+        fn = K::W(q) * f0 * iWdp;
+        if (n4) fn *= fn, fn *= fn;
+        else fn = std::pow(fn, asn);
+      }
+      PetscReal Sb[D][D], Rb[D][D];
+      SymToMat<D>(SR + (size_t)b * 2 * NS, Sb);
+      SymToMat<D>(SR + (size_t)b * 2 * NS + NS, Rb);
+      for (PetscInt d = 0; d < D; d++) {
+        PetscReal s = 0;
+        for (PetscInt e = 0; e < D; e++) s += (Sa[d][e] + Sb[d][e] + (Ra[d][e] + Rb[d][e]) * fn) * dx[e];
+        s -= pi * dx[d];
+        acc[d] += mb * s * dWr;
+        for (PetscInt e = 0; e < D; e++) L[d][e] -= Vb * dv[d] * dx[e] * dWr, M[d][e] -= Vb * dx[d] * dx[e] * dWr;
+      }
+      drho += mb * vdx * dWr;
+    }
+    PetscReal *fa = F + (size_t)perm[a] * bs;
+    for (PetscInt d = 0; d < D; d++) fa[vo + d] += acc[d];
+    fa[ro] += drho;
+    /* kernel gradient correction of the velocity gradient (Randles & Libersky 1996):
+       L = L_raw M^-1 with M = sum_b V_b (x_b - x_a) (x) grad W_ab, exact for linear velocity
+       fields also where the support is cut (free surfaces, cracks) */
+    if (r->gradcorr) {
+      PetscReal Mi[D][D], det;
+      if (D == 2) {
+        det = M[0][0] * M[1][1] - M[0][1] * M[1][0];
+        Mi[0][0] = M[1][1] / det, Mi[1][1] = M[0][0] / det, Mi[0][1] = -M[0][1] / det, Mi[1][0] = -M[1][0] / det;
+      } else {
+        Eigen::Matrix3d Me;
+        for (int d = 0; d < 3; d++)
+          for (int e = 0; e < 3; e++) Me(d, e) = M[d][e];
+        det                 = Me.determinant();
+        const Eigen::Matrix3d Mv = Me.inverse();
+        for (int d = 0; d < 3; d++)
+          for (int e = 0; e < 3; e++) Mi[d][e] = Mv(d, e);
+      }
+      if (det > 0.05) { /* a well-posed support (det = 1 for a full one); else keep the raw gradient */
+        PetscReal Lc[D][D];
+        for (PetscInt d = 0; d < D; d++)
+          for (PetscInt e = 0; e < D; e++) {
+            Lc[d][e] = 0;
+            for (PetscInt f = 0; f < D; f++) Lc[d][e] += L[d][f] * Mi[f][e];
+          }
+        for (PetscInt d = 0; d < D; d++)
+          for (PetscInt e = 0; e < D; e++) L[d][e] = Lc[d][e];
+      }
+    }
+    /* Jaumann rate of the deviatoric stress (plane strain keeps tau_zz) */
+    const PetscReal *tau = Y + (size_t)perm[a] * bs + r->off_tau;
+    PetscReal        T[D][D], Ed[D][D], Om[D][D], tr = 0;
+    SymToMat<D>(tau, T);
+    for (PetscInt d = 0; d < D; d++) {
+      tr += L[d][d];
+      for (PetscInt e = 0; e < D; e++) Ed[d][e] = 0.5 * (L[d][e] + L[e][d]), Om[d][e] = 0.5 * (L[d][e] - L[e][d]);
+    }
+    PetscReal dT[D][D];
+    for (PetscInt d = 0; d < D; d++)
+      for (PetscInt e = 0; e < D; e++) {
+        PetscReal s = G2 * (Ed[d][e] - (d == e ? tr / 3.0 : 0.0));
+        for (PetscInt f = 0; f < D; f++) s += T[d][f] * Om[e][f] + Om[d][f] * T[f][e];
+        dT[d][e] = s;
+      }
+    PetscReal *ft = fa + r->off_tau;
+    if (D == 2) {
+      ft[0] += dT[0][0], ft[1] += dT[1][1], ft[2] += dT[0][1];
+      ft[3] += -G2 * tr / 3.0; /* eps_dot_zz = 0 */
+    } else {
+      ft[0] += dT[0][0], ft[1] += dT[1][1], ft[2] += dT[D - 1][D - 1];
+      ft[3] += dT[0][1], ft[4] += dT[0][D - 1], ft[5] += dT[1][D - 1];
+    }
+    sigmax = PetscMax(sigmax, c + std::sqrt(v2));
+  }
+  rift->maxsignal = PetscMax(rift->maxsignal, sigmax);
+  rift->maxvisc   = PetscMax(rift->maxvisc, alpha * h * c / (2.0 * (D + 2)));
+  PetscCall(PetscLogFlops(90.0 * npair));
+  PetscFunctionReturn(0);
+}
+
+/* after every other module: prescribed particles keep their velocity; what the rest pushed on
+   them is their group's reaction (force = m (a - g)) */
+static PetscErrorCode RockPrescribed(Rift rift, Rock *r)
+{
+  const PetscInt   bs = rift->bs, vo = rift->voff, D = rift->dim;
+  const PetscReal *m  = rift->st->mass.data();
+
+  PetscFunctionBegin;
+  for (PetscInt g = 0; g < RIFT_MAX_GROUPS; g++)
+    for (PetscInt d = 0; d < RIFT_MAX_DIM; d++) r->react[g][d] = 0;
+  for (PetscInt i = 0; i < rift->nlocal; i++) {
+    if (rift->st->phase[i] != RIFT_PHASE_ROCK) continue;
+    const PetscInt g = (PetscInt)rift->Y[(size_t)i * bs + r->off_body + 1];
+    if (!g) continue;
+    PetscReal *fi = rift->F + (size_t)i * bs + vo;
+    for (PetscInt d = 0; d < D; d++) {
+      r->react[g][d] += m[i] * (fi[d] - rift->g[d]);
+      fi[d] = 0;
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode RHS_Rock(RiftPhysics p)
+{
+  Rock *r = (Rock *)p->data;
+
+  PetscFunctionBegin;
+  RIFT_DISPATCH(p->rift, RHS_Rock_Loop, p->rift, r);
+  PetscCall(RockPrescribed(p->rift, r));
+  PetscFunctionReturn(0);
+}
+
+/* Principal stresses s[0] >= s[1] >= s[2] of the stress of a particle (tension positive, with the
+   out-of-plane stress in 2D) */
+static void Principal(PetscInt D, const PetscReal *tau, PetscReal P, PetscReal s[3])
+{
+  if (D == 2) {
+    const PetscReal sxx = tau[0] - P, syy = tau[1] - P, sxy = tau[2], szz = tau[3] - P;
+    const PetscReal a = 0.5 * (sxx + syy), dd = 0.5 * (sxx - syy), b = std::sqrt(dd * dd + sxy * sxy);
+    s[0] = a + b, s[1] = a - b, s[2] = szz;
+  } else {
+    Eigen::Matrix3d A;
+    A << tau[0] - P, tau[3], tau[4], tau[3], tau[1] - P, tau[5], tau[4], tau[5], tau[2] - P;
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+    es.computeDirect(A, Eigen::EigenvaluesOnly);
+    for (int k = 0; k < 3; k++) s[k] = es.eigenvalues()(k);
+  }
+  std::sort(s, s + 3, [](PetscReal x, PetscReal y) { return x > y; });
+}
+
+/* PHYSICS.md §2, failure: tension cut-off sigma1 >= R_t, else Mohr-Coulomb
+   (sigma1 - sigma3)/2 >= c cos phi - (sigma1 + sigma3)/2 sin phi.  A failed particle drops its
+   deviatoric stress and any tension (brittle) and loses every bond. */
+static PetscErrorCode PostStep_Rock(RiftPhysics p)
+{
+  Rock      *r    = (Rock *)p->data;
+  Rift       rift = p->rift;
+  PetscReal *x, t;
+
+  PetscFunctionBegin;
+  if (!r->failure) PetscFunctionReturn(0);
+  PetscCall(RiftGetTime(rift, &t));
+  PetscCall(VecGetArray(rift->X, &x));
+  for (PetscInt i = 0; i < rift->nlocal; i++) {
+    if (rift->st->phase[i] != RIFT_PHASE_ROCK) continue;
+    PetscReal *xi = x + (size_t)i * rift->bs;
+    if (xi[r->off_dmg] != RIFT_ROCK_INTACT || xi[r->off_body + 1] != 0) continue;
+    const PetscReal P = r->K * (xi[rift->rhooff] / r->mat.rho0 - 1.0);
+    PetscReal       s[3];
+    Principal(rift->dim, xi + r->off_tau, P, s);
+    PetscInt mode = RIFT_ROCK_INTACT;
+    if (s[0] >= r->Rt) mode = RIFT_ROCK_TENSILE;
+    else if (0.5 * (s[0] - s[2]) >= r->c * r->cosphi - 0.5 * (s[0] + s[2]) * r->sinphi) mode = RIFT_ROCK_SHEAR;
+    if (mode == RIFT_ROCK_INTACT) continue;
+    xi[r->off_dmg]     = mode;
+    xi[r->off_dmg + 1] = t;
+    for (PetscInt c = 0; c < r->ntau; c++) xi[r->off_tau + c] = 0;
+    if (xi[rift->rhooff] < r->mat.rho0) xi[rift->rhooff] = r->mat.rho0;
+  }
+  PetscCall(VecRestoreArray(rift->X, &x));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode View_Rock(RiftPhysics p, PetscViewer viewer)
+{
+  Rock *r = (Rock *)p->data;
+
+  PetscFunctionBegin;
+  PetscCall(PetscViewerASCIIPrintf(viewer, "rock: rho0 %g, E %g, nu %g (K %g, G %g, c %g m/s); viscosity alpha %g beta %g; artificial stress %g (n %g)\n", (double)r->mat.rho0, (double)r->mat.E, (double)r->mat.nu, (double)r->K, (double)r->G, (double)std::sqrt((r->K + 4 * r->G / 3) / r->mat.rho0), (double)r->alpha, (double)r->beta, (double)r->as_eps, (double)r->as_n));
+  if (r->failure) PetscCall(PetscViewerASCIIPrintf(viewer, "rock failure: tension cut-off R_t %g, Mohr-Coulomb c %g, phi %g deg (strength reduction K %g), kernel-broken bonds\n", (double)r->Rt, (double)r->c, (double)r->mat.friction, (double)r->mat.strength_reduction));
+  else PetscCall(PetscViewerASCIIPrintf(viewer, "rock failure: off (elastic)\n"));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode Destroy_Rock(RiftPhysics p)
+{
+  PetscFunctionBegin;
+  delete (Rock *)p->data;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftRockGetData_Private(Rift rift, Rock **r)
+{
+  RiftPhysics p;
+
+  PetscFunctionBegin;
+  PetscCall(RiftGetPhysics(rift, RIFTPHYSICSROCK, &p));
+  PetscCheck(p, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_WRONGSTATE, "This scene has no rock (the rock module is off)");
+  *r = (Rock *)p->data;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftRockGetReaction(Rift rift, PetscInt g, PetscReal f[])
+{
+  Rock *r;
+
+  PetscFunctionBegin;
+  PetscCall(RiftRockGetData_Private(rift, &r));
+  PetscCheck(g > 0 && g < RIFT_MAX_GROUPS, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Motion group %" PetscInt_FMT " must lie in [1, %d)", g, RIFT_MAX_GROUPS);
+  PetscCallMPI(MPI_Allreduce(r->react[g], f, (PetscMPIInt)rift->dim, MPIU_REAL, MPI_SUM, PetscObjectComm((PetscObject)rift)));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftRockGetCrackCounts(Rift rift, PetscInt64 *nt, PetscInt64 *ns)
+{
+  Rock            *r;
+  const PetscReal *x;
+  PetscInt64       l[2] = {0, 0}, g[2];
+
+  PetscFunctionBegin;
+  PetscCall(RiftRockGetData_Private(rift, &r));
+  PetscCall(VecGetArrayRead(rift->X, &x));
+  for (PetscInt i = 0; i < rift->nlocal; i++) {
+    if (rift->st->phase[i] != RIFT_PHASE_ROCK) continue;
+    const PetscReal m = x[(size_t)i * rift->bs + r->off_dmg];
+    if (m == RIFT_ROCK_TENSILE) l[0]++;
+    if (m == RIFT_ROCK_SHEAR) l[1]++;
+  }
+  PetscCall(VecRestoreArrayRead(rift->X, &x));
+  PetscCallMPI(MPI_Allreduce(l, g, 2, MPIU_INT64, MPI_SUM, PetscObjectComm((PetscObject)rift)));
+  if (nt) *nt = g[0];
+  if (ns) *ns = g[1];
+  PetscFunctionReturn(0);
+}
+
+
+/* elastic energy V (P^2/(2K) + tau:tau/(4G)) of intact rock, plus the contact springs' */
+PetscErrorCode RiftRockComputeEnergy(Rift rift, PetscReal *eel, PetscReal *ec)
+{
+  Rock            *r;
+  const PetscReal *x;
+  PetscReal        l = 0, g, e = 0;
+  PetscBool        has;
+
+  PetscFunctionBegin;
+  PetscCall(RiftRockGetData_Private(rift, &r));
+  PetscCall(VecGetArrayRead(rift->X, &x));
+  for (PetscInt i = 0; i < rift->nlocal; i++) {
+    if (rift->st->phase[i] != RIFT_PHASE_ROCK) continue;
+    const PetscReal *xi = x + (size_t)i * rift->bs, *tau = xi + r->off_tau;
+    if (xi[r->off_dmg] != RIFT_ROCK_INTACT) continue;
+    const PetscReal rho = xi[rift->rhooff], P = r->K * (rho / r->mat.rho0 - 1.0);
+    PetscReal       tt  = 0;
+    if (rift->dim == 2) tt = tau[0] * tau[0] + tau[1] * tau[1] + 2 * tau[2] * tau[2] + tau[3] * tau[3];
+    else tt = tau[0] * tau[0] + tau[1] * tau[1] + tau[2] * tau[2] + 2 * (tau[3] * tau[3] + tau[4] * tau[4] + tau[5] * tau[5]);
+    l += rift->st->mass[i] / rho * (P * P / (2 * r->K) + tt / (4 * r->G));
+  }
+  PetscCall(VecRestoreArrayRead(rift->X, &x));
+  PetscCallMPI(MPI_Allreduce(&l, &g, 1, MPIU_REAL, MPI_SUM, PetscObjectComm((PetscObject)rift)));
+  PetscCall(RiftHasPhysics(rift, RIFTPHYSICSCONTACT, &has));
+  if (has) PetscCall(RiftContactGetEnergy_Private(rift, &e));
+  if (eel) *eel = g;
+  if (ec) *ec = e;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftRockGetStress(Rift rift, PetscReal sig[])
+{
+  Rock            *r;
+  const PetscReal *x;
+  const PetscInt   nt = rift->dim == 2 ? 4 : 6;
+
+  PetscFunctionBegin;
+  PetscCall(RiftRockGetData_Private(rift, &r));
+  PetscCall(VecGetArrayRead(rift->X, &x));
+  for (PetscInt i = 0; i < rift->nlocal; i++) {
+    const PetscReal *xi = x + (size_t)i * rift->bs;
+    PetscReal       *s  = sig + (size_t)i * nt;
+    for (PetscInt c = 0; c < nt; c++) s[c] = 0;
+    if (rift->st->phase[i] != RIFT_PHASE_ROCK || xi[r->off_dmg] != RIFT_ROCK_INTACT) continue;
+    const PetscReal P = r->K * (xi[rift->rhooff] / r->mat.rho0 - 1.0);
+    for (PetscInt c = 0; c < nt; c++) s[c] = xi[r->off_tau + c];
+    if (rift->dim == 2) s[0] -= P, s[1] -= P, s[3] -= P;
+    else s[0] -= P, s[1] -= P, s[2] -= P;
+  }
+  PetscCall(VecRestoreArrayRead(rift->X, &x));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftRockGetDamage(Rift rift, PetscInt dmg[])
+{
+  Rock            *r;
+  const PetscReal *x;
+
+  PetscFunctionBegin;
+  PetscCall(RiftRockGetData_Private(rift, &r));
+  PetscCall(VecGetArrayRead(rift->X, &x));
+  for (PetscInt i = 0; i < rift->nlocal; i++) dmg[i] = rift->st->phase[i] == RIFT_PHASE_ROCK ? 1 + (PetscInt)x[(size_t)i * rift->bs + r->off_dmg] : 0;
+  PetscCall(VecRestoreArrayRead(rift->X, &x));
+  PetscFunctionReturn(0);
+}
+
+PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Rock(RiftPhysics p)
+{
+  Rock *r = new Rock();
+
+  PetscFunctionBegin;
+  r->mat                 = {2650.0, 6e9, 0.2, 10e6, 3e6, 35.0, 1.0};
+  r->alpha               = 1.0;
+  r->beta                = 1.0;
+  r->as_eps              = 0.3;
+  r->as_n                = 4.0;
+  r->failure             = PETSC_TRUE;
+  r->gradcorr            = PETSC_TRUE;
+  p->data                = r;
+  p->priority            = 50; /* after contact and coupling: the prescribed-motion pass is last */
+  p->ops->setfromoptions = SetFromOptions_Rock;
+  p->ops->setup          = SetUp_Rock;
+  p->ops->initialize     = Initialize_Rock;
+  p->ops->prepare        = Prepare_Rock;
+  p->ops->rhs            = RHS_Rock;
+  p->ops->poststep       = PostStep_Rock;
+  p->ops->view           = View_Rock;
+  p->ops->destroy        = Destroy_Rock;
+  PetscFunctionReturn(0);
+}

@@ -1,0 +1,30 @@
+/* Private: what the rock module shares with the contact module (and the monitors). */
+#ifndef RIFT_ROCKIMPL_H
+#define RIFT_ROCKIMPL_H
+#include <riftimpl.h>
+#include <vector>
+
+/* damage codes stored in the "damage" state component, entry 0 */
+#define RIFT_ROCK_INTACT  0
+#define RIFT_ROCK_TENSILE 1
+#define RIFT_ROCK_SHEAR   2
+
+typedef struct {
+  RiftRockMaterial mat;
+  PetscReal        K, G, c, Rt, sinphi, cosphi; /* bulk and shear moduli; reduced strengths */
+  PetscReal        alpha, beta;                 /* artificial viscosity (PHYSICS.md §2) */
+  PetscReal        as_eps, as_n;                /* artificial stress epsilon and exponent */
+  PetscBool        failure;                     /* Mohr-Coulomb / tension cut-off on */
+  PetscBool        gradcorr;                    /* kernel gradient correction of the velocity gradient */
+  PetscInt         off_tau, off_dmg, off_body;  /* state offsets: deviatoric stress, [mode, t_fail], [body, group] */
+  PetscInt         ntau;                        /* 4 in 2D (xx, yy, xy, zz), 6 in 3D */
+  /* packed (cell-ordered) per-particle data from prepare, owned + ghosts */
+  std::vector<PetscReal> SR;   /* sigma/rho^2 and artificial stress R, NS each (NS = D(D+1)/2) */
+  std::vector<PetscInt>  bkey; /* body if intact rock, -1 if broken, -2 if not rock: bonded iff equal and >= 0 */
+  std::vector<PetscInt>  grp;  /* motion group (0 free) */
+  PetscReal              react[RIFT_MAX_GROUPS][RIFT_MAX_DIM]; /* local reaction of the last rhs */
+} Rock;
+
+PETSC_INTERN PetscErrorCode RiftRockGetData_Private(Rift, Rock **);
+PETSC_INTERN PetscErrorCode RiftContactGetEnergy_Private(Rift, PetscReal *);
+#endif

@@ -1,0 +1,60 @@
+/* Oscillating cantilever plate (Gray, Monaghan & Swift 2001; VALIDATION.md): a plate L long and H
+   thick clamped over its first `clamp` length (fixed rock particles, motion group 1, bonded to the
+   plate), started with the first bending mode v_y = Vf c0 f(x)/f(L), kL = 1.875, c0 = sqrt(K/rho).
+   No gravity, no failure. */
+#include <riftimpl.h>
+#include <cmath>
+
+PETSC_INTERN PetscErrorCode RiftSceneCreate_Plate(Rift rift)
+{
+  PetscReal L = 0.2, H = 0.02, Lc = 0.06, vf = 0.01, hfac = 1.3, tmax = 0.6;
+  PetscInt  nh = 10;
+  MPI_Comm  comm = PetscObjectComm((PetscObject)rift);
+  RiftRockMaterial m = {1000.0, 2e6, 0.3975, 0, 0, 0, 1.0};
+
+  PetscFunctionBegin;
+  PetscOptionsBegin(comm, ((PetscObject)rift)->prefix, "Rift cantilever plate scene", "RiftScene");
+  PetscCall(PetscOptionsReal("-rift_plate_length", "Free length L", "", L, &L, NULL));
+  PetscCall(PetscOptionsReal("-rift_plate_thickness", "Thickness H", "", H, &H, NULL));
+  PetscCall(PetscOptionsReal("-rift_plate_clamp", "Clamped length", "", Lc, &Lc, NULL));
+  PetscCall(PetscOptionsInt("-rift_plate_nh", "Particles through the thickness (H/dp)", "", nh, &nh, NULL));
+  PetscCall(PetscOptionsReal("-rift_plate_vf", "Initial tip speed in units of c0 = sqrt(K/rho)", "", vf, &vf, NULL));
+  PetscCall(PetscOptionsReal("-rift_plate_tmax", "Default final time", "", tmax, &tmax, NULL));
+  PetscOptionsEnd();
+  PetscCheck(L > 0 && H > 0 && Lc > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "Plate length %g, thickness %g and clamp %g must be positive", (double)L, (double)H, (double)Lc);
+  PetscCheck(nh >= 3, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_plate_nh %" PetscInt_FMT " must be at least 3", nh);
+  PetscCheck(vf >= 0 && vf < 0.2, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_plate_vf %g must lie in [0, 0.2): small oscillations", (double)vf);
+
+  PetscCall(RiftSetDimension(rift, 2));
+  PetscCall(RiftSetSpacing(rift, H / nh, hfac));
+  PetscCall(RiftAddPhysics(rift, RIFTPHYSICSROCK));
+  PetscCall(RiftRockSetMaterial(rift, &m));
+  PetscCall(RiftRockSetFailure(rift, PETSC_FALSE));
+  PetscCall(RiftSetDefaultFinalTime(rift, tmax));
+  PetscReal dp, h;
+  PetscCall(RiftGetSpacing(rift, &dp, &h));
+  const PetscReal amp = 0.5 * L + 4 * h, lo[2] = {-Lc - 4 * h, -amp}, hi[2] = {L + 4 * h, amp};
+  PetscCall(RiftSetDomain(rift, lo, hi));
+  /* first mode of a clamped-free beam */
+  const PetscReal kL = 1.875, k = kL / L, Q = (std::cos(kL) + std::cosh(kL)) / (std::sin(kL) + std::sinh(kL));
+  auto            f  = [&](PetscReal x) { return (std::cos(k * x) - std::cosh(k * x)) - Q * (std::sin(k * x) - std::sinh(k * x)); };
+  const PetscReal K = m.E / (3 * (1 - 2 * m.nu)), c0 = std::sqrt(K / m.rho0);
+  {
+    PetscReal clo[2] = {-Lc, -0.5 * H}, chi[2] = {0, 0.5 * H};
+    PetscCall(RiftSetBody(rift, 0, 1));
+    PetscCall(RiftAddLatticeBox(rift, RIFT_PHASE_ROCK, clo, chi, NULL));
+  }
+  {
+    const PetscInt         nx = (PetscInt)std::floor(L / dp + 1e-9);
+    std::vector<PetscReal> x, v;
+    for (PetscInt j = 0; j < nh; j++)
+      for (PetscInt i = 0; i < nx; i++) {
+        const PetscReal xx = (i + 0.5) * dp;
+        x.push_back(xx), x.push_back(-0.5 * H + (j + 0.5) * dp);
+        v.push_back(0), v.push_back(vf * c0 * f(xx) / f(L));
+      }
+    PetscCall(RiftSetBody(rift, 0, 0));
+    PetscCall(RiftAddParticles(rift, RIFT_PHASE_ROCK, (PetscInt)(x.size() / 2), x.data(), v.data(), NULL));
+  }
+  PetscFunctionReturn(0);
+}
