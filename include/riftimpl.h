@@ -17,7 +17,7 @@
 #define RIFT_MAX_PHYSICS 16
 #define RIFT_MAX_AUX     16
 #define RIFT_MAX_MONITORS 16
-#define RIFT_MAX_GHOST_UNIT 8
+#define RIFT_MAX_GHOST_UNIT 16
 #define RIFT_MAX_GROUPS  8 /* motion groups of RiftSetBody() */
 
 /* Kernel kinds that get a compiled (inlined) pair loop; anything else goes through function pointers. */

@@ -1,5 +1,6 @@
 static const char help[] = "Only what the scene calls for: a water scene registers only its fields and runs only the\n"
-                           "events of its modules; a scene without walls sets up no wall module.\n";
+                           "events of its modules; a scene without walls sets up no wall module; a dry rock scene has no\n"
+                           "water field, array or event; an elastic one (no cracking) has no contact module.\n";
 /* Asserts, for the dam break (water + wall + gravity) and a wall-less user scene (water + gravity):
    the exact set of swarm fields, that fields of other physics (stress, damage, wallstate) do not
    exist, and that every Rift physics event of an inactive module has a zero count in its log stage. */
@@ -23,7 +24,27 @@ static PetscErrorCode SceneDrop(Rift rift)
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode Check(const char *scene, std::set<std::string> expect_phys, PetscInt *fails)
+/* a dry scene with cracking: rock blocks on fixed rock, contact and gravity, no water */
+static PetscErrorCode SceneDry(Rift rift)
+{
+  PetscReal lo[2] = {-0.2, -0.2}, hi[2] = {1.2, 1.2}, g[2] = {0, -9.81}, flo[2] = {0, 0}, fhi[2] = {1, 0.2}, blo[2] = {0.3, 0.2}, bhi[2] = {0.7, 0.6};
+
+  PetscFunctionBegin;
+  PetscCall(RiftSetDimension(rift, 2));
+  PetscCall(RiftSetSpacing(rift, 0.05, 1.3));
+  PetscCall(RiftSetDomain(rift, lo, hi));
+  PetscCall(RiftSetGravity(rift, g));
+  PetscCall(RiftAddPhysics(rift, RIFTPHYSICSROCK));
+  PetscCall(RiftAddPhysics(rift, RIFTPHYSICSCONTACT));
+  PetscCall(RiftAddPhysics(rift, RIFTPHYSICSGRAVITY));
+  PetscCall(RiftSetBody(rift, 0, 1));
+  PetscCall(RiftAddLatticeBox(rift, RIFT_PHASE_ROCK, flo, fhi, NULL));
+  PetscCall(RiftSetBody(rift, 1, 0));
+  PetscCall(RiftAddLatticeBox(rift, RIFT_PHASE_ROCK, blo, bhi, NULL));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode Check(const char *scene, std::set<std::string> expect_phys, std::set<std::string> extra, PetscInt *fails)
 {
   Rift          rift;
   DM            sw;
@@ -48,6 +69,7 @@ static PetscErrorCode Check(const char *scene, std::set<std::string> expect_phys
 
   /* swarm fields: exactly DMSwarm's own, phase, mass and the state components of the modules */
   std::set<std::string> fields = {DMSwarmField_pid, DMSwarmField_rank, DMSwarmPICField_coor, DMSwarmPICField_cellid, "phase", "mass", "velocity", "density"};
+  fields.insert(extra.begin(), extra.end());
   std::set<std::string> have;
   {
     std::string names(rift->swarmfieldnames), tok;
@@ -58,7 +80,8 @@ static PetscErrorCode Check(const char *scene, std::set<std::string> expect_phys
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s: swarm fields %s: %s\n", scene, rift->swarmfieldnames, have == fields ? "PASS" : "FAIL"));
   if (have != fields) (*fails)++;
   PetscCall(RiftGetSwarm(rift, &sw));
-  for (const char *absent : {"stress", "damage", "wallstate", "bond"}) {
+  for (const char *absent : {"stress", "damage", "body", "contact", "wallstate", "pressure", "bond"}) {
+    if (extra.count(absent)) continue;
     void          *ptr;
     PetscErrorCode ierr;
     PetscCall(PetscPushErrorHandler(PetscReturnErrorHandler, NULL));
@@ -71,7 +94,18 @@ static PetscErrorCode Check(const char *scene, std::set<std::string> expect_phys
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s: no swarm field '%s': %s\n", scene, absent, ierr ? "PASS" : "FAIL"));
   }
   /* events: every registered physics type; active ones ran, others never did */
-  for (const char *t : {RIFTPHYSICSWATER, RIFTPHYSICSWALL, RIFTPHYSICSGRAVITY}) {
+  { /* per-particle work arrays: the water pressure and wall state exist only with water */
+    PetscBool wet = (PetscBool)(expect_phys.count(RIFTPHYSICSWATER) > 0), okaux = PETSC_TRUE;
+    for (PetscInt a = 0; a < rift->nAux; a++) {
+      PetscBool isp, isw;
+      PetscCall(PetscStrcmp(rift->aux[a].name, "pressure", &isp));
+      PetscCall(PetscStrcmp(rift->aux[a].name, "wallstate", &isw));
+      if ((isp || isw) && !wet) okaux = PETSC_FALSE;
+    }
+    if (!okaux) (*fails)++;
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s: %" PetscInt_FMT " work arrays, no water arrays without water: %s\n", scene, rift->nAux, okaux ? "PASS" : "FAIL"));
+  }
+  for (const char *t : {RIFTPHYSICSWATER, RIFTPHYSICSWALL, RIFTPHYSICSGRAVITY, RIFTPHYSICSROCK, RIFTPHYSICSCONTACT}) {
     PetscLogEvent      ev;
     PetscEventPerfInfo info;
     PetscBool          active = (PetscBool)(expect_phys.count(t) > 0), has;
@@ -94,8 +128,13 @@ int main(int argc, char **argv)
   PetscCall(PetscLogDefaultBegin());
   PetscCall(RiftSceneRegister("drop", SceneDrop));
   PetscCall(PetscOptionsSetValue(NULL, "-rift_dambreak_nx", "8"));
-  PetscCall(Check(RIFTSCENEDAMBREAK, {RIFTPHYSICSWATER, RIFTPHYSICSWALL, RIFTPHYSICSGRAVITY}, &fails));
-  PetscCall(Check("drop", {RIFTPHYSICSWATER, RIFTPHYSICSGRAVITY}, &fails));
+  PetscCall(RiftSceneRegister("dry", SceneDry));
+  PetscCall(PetscOptionsSetValue(NULL, "-rift_plate_nh", "4"));
+  PetscCall(Check(RIFTSCENEDAMBREAK, {RIFTPHYSICSWATER, RIFTPHYSICSWALL, RIFTPHYSICSGRAVITY}, {}, &fails));
+  PetscCall(Check("drop", {RIFTPHYSICSWATER, RIFTPHYSICSGRAVITY}, {}, &fails));
+  /* dry rock without cracking (elastic plate): no contact, no water; dry rock with contact */
+  PetscCall(Check(RIFTSCENEPLATE, {RIFTPHYSICSROCK}, {"stress", "damage", "body"}, &fails));
+  PetscCall(Check("dry", {RIFTPHYSICSROCK, RIFTPHYSICSCONTACT, RIFTPHYSICSGRAVITY}, {"stress", "damage", "body", "contact"}, &fails));
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "test_modules: %s\n", fails ? "FAIL" : "PASS"));
   PetscCall(PetscFinalize());
   return fails ? 1 : 0;

@@ -2,3 +2,6 @@
 add_executable(ex5_plate ex5_plate.cxx)
 target_link_libraries(ex5_plate PRIVATE rift)
 target_compile_definitions(ex5_plate PRIVATE RIFT_DATA_DIR="${RIFT_DATA}")
+rift_tutorial(ex5_plate ex5_plate 1 "-rift_plate_nh 10")
+rift_tutorial(ex5_plate_sphinxsys ex5_plate 1 "-rift_plate_nh 10 -rift_plate_vf 0.05")
+rift_tutorial(ex5_plate_np2 ex5_plate 2 "-rift_plate_nh 6 -plate_tol 0.2")

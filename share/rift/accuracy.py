@@ -43,6 +43,10 @@ CASES = [
          default_res=(20, 40, 80), args=(),
          error="|mean relative lead of the surge front| over the Martin-Moyce and Koshizuka-Oka "
                "experiments (dam break, t = 1.5 s)"),
+    Case(name="plate", exe="ex5_plate", res_option="-rift_plate_nh", res_name="H/dp",
+         default_res=(6, 10, 14), args=(),
+         error="|relative error of the period of the first bending mode| against linear beam "
+               "theory, T = 0.2541 s (oscillating cantilever plate, Gray et al. 2001)"),
 ]
 # -----------------------------------------------------------------------------------------------
 

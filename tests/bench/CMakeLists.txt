@@ -30,3 +30,16 @@ add_custom_target(bench_scaling
   USES_TERMINAL
   VERBATIM
   COMMENT "Rift dam break: strong scaling 1 -> 2 ranks, cost per particle-step vs N, halo volume on 4 and 8 ranks")
+
+# Rock throughput (not a test): `cmake --build <build> --target bench_rock`: an intact 70k-particle
+# rock block against the water (sphlimit) and rock (sphlimit_rock) ceilings, alternating.
+add_executable(bench_rock_block bench_rock.cxx)
+target_link_libraries(bench_rock_block PRIVATE rift)
+add_custom_target(bench_rock
+  COMMAND ${CMAKE_COMMAND} -E env RIFT_SHARED_DIR=${RIFT_SHARED_DIR}
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/run_bench_rock.sh --bench $<TARGET_FILE:bench_rock_block> --workdir ${CMAKE_CURRENT_BINARY_DIR}
+  DEPENDS bench_rock_block
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  USES_TERMINAL
+  VERBATIM
+  COMMENT "Rift rock block throughput vs the sphlimit and sphlimit_rock ceilings")

@@ -12,6 +12,8 @@
 #include <Eigen/Dense>
 #include <cmath>
 
+const char *const RiftRockCorrections[] = {"none", "velocity", "full", "RiftRockCorrection", "RIFT_ROCK_CORRECTION_", NULL};
+
 static PetscErrorCode RockMaterialCheck(MPI_Comm comm, const RiftRockMaterial *m)
 {
   PetscFunctionBegin;
@@ -71,7 +73,7 @@ static PetscErrorCode SetFromOptions_Rock(RiftPhysics p, PetscOptionItems *Petsc
   PetscCall(PetscOptionsReal("-rift_rock_beta", "Artificial viscosity beta", "", r->beta, &r->beta, NULL));
   PetscCall(PetscOptionsReal("-rift_rock_artificial_stress", "Artificial stress epsilon (0: off)", "", r->as_eps, &r->as_eps, NULL));
   PetscCall(PetscOptionsReal("-rift_rock_artificial_stress_exponent", "Artificial stress exponent n", "", r->as_n, &r->as_n, NULL));
-  PetscCall(PetscOptionsBool("-rift_rock_gradient_correction", "Kernel gradient correction of the velocity gradient", "", r->gradcorr, &r->gradcorr, NULL));
+  PetscCall(PetscOptionsEnum("-rift_rock_correction", "Kernel gradient correction: none, of the velocity gradient, or also of the stress divergence (full)", "", RiftRockCorrections, (PetscEnum)r->corr, (PetscEnum *)&r->corr, NULL));
   PetscCall(PetscOptionsBool("-rift_rock_failure", "Mohr-Coulomb failure with tension cut-off (kernel-broken cracking)", "", r->failure, &r->failure, NULL));
   PetscOptionsHeadEnd();
   PetscCall(RockMaterialCheck(PetscObjectComm((PetscObject)rift), m));
@@ -170,21 +172,83 @@ static inline void ArtificialStress(const PetscReal *sig, PetscReal irho2, Petsc
   }
 }
 
-/* per particle (owned + ghosts, packed order): sigma/rho^2, artificial stress, bond key, group */
+/* inverse of a D x D matrix; false when it is too close to singular (a particle with a cut-off
+   support) and the identity should be kept: det(M) = 1 for a full support */
+template <int D>
+static inline bool InvertSmall(const PetscReal M[D][D], PetscReal Mi[D][D])
+{
+  if (D == 2) {
+    const PetscReal det = M[0][0] * M[1][1] - M[0][1] * M[1][0];
+    if (!(det > 0.05)) return false;
+    Mi[0][0] = M[1][1] / det, Mi[1][1] = M[0][0] / det, Mi[0][1] = -M[0][1] / det, Mi[1][0] = -M[1][0] / det;
+    return true;
+  }
+  Eigen::Matrix3d Me;
+  for (int d = 0; d < 3; d++)
+    for (int e = 0; e < 3; e++) Me(d, e) = M[d][e];
+  if (!(Me.determinant() > 0.05)) return false;
+  const Eigen::Matrix3d Mv = Me.inverse();
+  for (int d = 0; d < 3; d++)
+    for (int e = 0; e < 3; e++) Mi[d][e] = Mv(d, e);
+  return true;
+}
+
+template <int D, class K>
+static PetscErrorCode RockCorrectionMatrices(Rift rift, Rock *r)
+{
+  const PetscInt   nl = rift->nlocal, nall = nl + rift->nghost, NP = RIFT_NUM_PHASES, HS = RIFT_HOT(D), HVL = RIFT_HOT_VOL(D), NS = D * (D + 1) / 2, W = RIFT_ROCK_SR(D);
+  const PetscReal *hot = rift->st->hot.data();
+  const PetscInt  *perm = rift->st->perm.data(), *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data(), *bkey = r->bkey.data();
+  const PetscReal  ih = 1.0 / rift->h, rc2 = rift->rc * rift->rc, f1 = 1.0 / std::pow(rift->h, (PetscReal)D + 1);
+
+  PetscFunctionBegin;
+  for (PetscInt a = 0; a < nall; a++) {
+    if (bkey[a] < 0 || perm[a] >= nl) continue;
+    const PetscReal *ya = hot + a * HS;
+    PetscReal        M[D][D], Mi[D][D];
+    for (PetscInt d = 0; d < D; d++)
+      for (PetscInt e = 0; e < D; e++) M[d][e] = 0;
+    for (PetscInt k = off[a * NP + RIFT_PHASE_ROCK]; k < off[a * NP + RIFT_PHASE_ROCK + 1]; k++) {
+      const PetscInt b = nbr[k];
+      if (bkey[b] != bkey[a]) continue;
+      const PetscReal *yb = hot + b * HS;
+      PetscReal        dx[D], r2 = 0;
+      for (PetscInt d = 0; d < D; d++) dx[d] = ya[d] - yb[d], r2 += dx[d] * dx[d];
+      if (r2 >= rc2 || r2 <= 0) continue;
+      const PetscReal rr = std::sqrt(r2), c = -yb[HVL] * K::dW(rr * ih) * f1 / rr;
+      for (PetscInt d = 0; d < D; d++)
+        for (PetscInt e = 0; e < D; e++) M[d][e] += c * dx[d] * dx[e];
+    }
+    PetscReal *sr = r->SR.data() + (size_t)a * W;
+    if (!InvertSmall<D>(M, Mi)) continue; /* keep B = I */
+    PetscReal SB[D][D];
+    for (PetscInt d = 0; d < D; d++)
+      for (PetscInt e = 0; e < D; e++) {
+        SB[d][e] = 0;
+        for (PetscInt f = 0; f < D; f++) SB[d][e] += sr[d * D + f] * Mi[f][e];
+      }
+    for (PetscInt d = 0; d < D; d++)
+      for (PetscInt e = 0; e < D; e++) sr[d * D + e] = SB[d][e], sr[D * D + NS + d * D + e] = Mi[d][e];
+  }
+  PetscFunctionReturn(0);
+}
+
+/* per particle (owned + ghosts, packed order): sigma/rho^2 (times the correction matrix B with the
+   full correction), artificial stress, bond key, group.  Row of SR: SB (D x D), R (NS), B (D x D). */
 template <int D>
 static PetscErrorCode Prepare_Rock_D(Rift rift, Rock *r)
 {
-  const PetscInt   nall = rift->nlocal + rift->nghost, HS = RIFT_HOT(D), NS = D * (D + 1) / 2, bs = rift->bs;
+  const PetscInt   nl = rift->nlocal, nall = nl + rift->nghost, HS = RIFT_HOT(D), NS = D * (D + 1) / 2, bs = rift->bs, W = RIFT_ROCK_SR(D);
   PetscReal       *hot  = rift->st->hot.data();
   const PetscInt  *perm = rift->st->perm.data(), *hph = rift->st->hph.data();
   const PetscReal *Y    = rift->Y;
 
   PetscFunctionBegin;
-  r->SR.resize((size_t)nall * 2 * NS);
+  r->SR.resize((size_t)nall * W);
   r->bkey.resize(nall);
   r->grp.resize(nall);
   for (PetscInt k = 0; k < nall; k++) {
-    PetscReal *sr = r->SR.data() + (size_t)k * 2 * NS;
+    PetscReal *sr = r->SR.data() + (size_t)k * W;
     if (hph[k] != RIFT_PHASE_ROCK) {
       r->bkey[k] = -2;
       r->grp[k]  = 0;
@@ -194,21 +258,27 @@ static PetscErrorCode Prepare_Rock_D(Rift rift, Rock *r)
     r->grp[k]          = (PetscInt)y[r->off_body + 1];
     if (y[r->off_dmg] != RIFT_ROCK_INTACT) {
       r->bkey[k] = -1;
-      for (PetscInt c = 0; c < 2 * NS; c++) sr[c] = 0;
+      for (PetscInt c = 0; c < W; c++) sr[c] = 0;
       hot[k * HS + RIFT_HOT_P(D)] = 0;
       continue;
     }
-    r->bkey[k]            = (PetscInt)y[r->off_body];
-    const PetscReal rho   = hot[k * HS + RIFT_HOT_RHO(D)], ir2 = 1.0 / (rho * rho);
-    const PetscReal P     = r->K * (rho / r->mat.rho0 - 1.0);
-    PetscReal       sig[6];
+    r->bkey[k]          = (PetscInt)y[r->off_body];
+    const PetscReal rho = hot[k * HS + RIFT_HOT_RHO(D)], ir2 = 1.0 / (rho * rho);
+    const PetscReal P   = r->K * (rho / r->mat.rho0 - 1.0);
+    PetscReal       sig[6], S[D][D];
     for (PetscInt c = 0; c < NS; c++) sig[c] = y[r->off_tau + c] - (c < D ? P : 0.0);
-    for (PetscInt c = 0; c < NS; c++) sr[c] = sig[c] * ir2;
-    if (r->as_eps > 0) ArtificialStress<D>(sig, ir2, r->as_eps, sr + NS);
+    SymToMat<D>(sig, S);
+    for (PetscInt d = 0; d < D; d++)
+      for (PetscInt e = 0; e < D; e++) sr[d * D + e] = S[d][e] * ir2, sr[D * D + NS + d * D + e] = d == e;
+    if (r->as_eps > 0) ArtificialStress<D>(sig, ir2, r->as_eps, sr + D * D);
     else
-      for (PetscInt c = 0; c < NS; c++) sr[NS + c] = 0;
+      for (PetscInt c = 0; c < NS; c++) sr[D * D + c] = 0;
     hot[k * HS + RIFT_HOT_P(D)] = P * ir2;
   }
+  if (r->corr != RIFT_ROCK_CORRECTION_FULL) PetscFunctionReturn(0);
+  /* B_a = M_a^-1, M_a = sum_b V_b (x_b - x_a) (x) grad W_ab over bonded neighbours; SB = S B */
+  RIFT_DISPATCH(rift, RockCorrectionMatrices, rift, r);
+  PetscCall(RiftGhostsUpdatePacked(rift, r->SR.data(), W, 0, D * D));
   PetscFunctionReturn(0);
 }
 
@@ -230,7 +300,7 @@ template <int D, class K>
 static PetscErrorCode RHS_Rock_Loop(Rift rift, Rock *r)
 {
   const PetscInt   bs = rift->bs, vo = rift->voff, ro = rift->rhooff, nl = rift->nlocal, nall = nl + rift->nghost, NP = RIFT_NUM_PHASES;
-  const PetscInt   HS = RIFT_HOT(D), HV = RIFT_HOT_V(D), HR = RIFT_HOT_RHO(D), HM = RIFT_HOT_M(D), HVL = RIFT_HOT_VOL(D), NS = D * (D + 1) / 2;
+  const PetscInt   HS = RIFT_HOT(D), HV = RIFT_HOT_V(D), HR = RIFT_HOT_RHO(D), HM = RIFT_HOT_M(D), HVL = RIFT_HOT_VOL(D), NS = D * (D + 1) / 2, WS = RIFT_ROCK_SR(D);
   const PetscReal *hot = rift->st->hot.data(), *SR = r->SR.data(), *Y = rift->Y;
   const PetscInt  *perm = rift->st->perm.data(), *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data(), *hph = rift->st->hph.data(), *bkey = r->bkey.data();
   PetscReal       *F = rift->F;
@@ -253,10 +323,11 @@ static PetscErrorCode RHS_Rock_Loop(Rift rift, Rock *r)
       continue;
     }
     const PetscInt   kb = bkey[a];
-    const PetscReal *sa = SR + (size_t)a * 2 * NS, ra = ya[HR];
+    const PetscReal *sa = SR + (size_t)a * WS, ra = ya[HR];
     PetscReal        Sa[D][D], Ra[D][D], acc[D], L[D][D], M[D][D], drho = 0;
-    SymToMat<D>(sa, Sa);
-    SymToMat<D>(sa + NS, Ra);
+    for (PetscInt d = 0; d < D; d++)
+      for (PetscInt e = 0; e < D; e++) Sa[d][e] = sa[d * D + e];
+    SymToMat<D>(sa + D * D, Ra);
     for (PetscInt d = 0; d < D; d++) {
       acc[d] = 0;
       for (PetscInt e = 0; e < D; e++) L[d][e] = M[d][e] = 0;
@@ -284,12 +355,12 @@ static PetscErrorCode RHS_Rock_Loop(Rift rift, Rock *r)
         if (n4) fn *= fn, fn *= fn;
         else fn = std::pow(fn, asn);
       }
-      PetscReal Sb[D][D], Rb[D][D];
-      SymToMat<D>(SR + (size_t)b * 2 * NS, Sb);
-      SymToMat<D>(SR + (size_t)b * 2 * NS + NS, Rb);
+      const PetscReal *sb = SR + (size_t)b * WS;
+      PetscReal        Rb[D][D];
+      SymToMat<D>(sb + D * D, Rb);
       for (PetscInt d = 0; d < D; d++) {
         PetscReal s = 0;
-        for (PetscInt e = 0; e < D; e++) s += (Sa[d][e] + Sb[d][e] + (Ra[d][e] + Rb[d][e]) * fn) * dx[e];
+        for (PetscInt e = 0; e < D; e++) s += (Sa[d][e] + sb[d * D + e] + (Ra[d][e] + Rb[d][e]) * fn) * dx[e];
         s -= pi * dx[d];
         acc[d] += mb * s * dWr;
         for (PetscInt e = 0; e < D; e++) L[d][e] -= Vb * dv[d] * dx[e] * dWr, M[d][e] -= Vb * dx[d] * dx[e] * dWr;
@@ -302,21 +373,14 @@ static PetscErrorCode RHS_Rock_Loop(Rift rift, Rock *r)
     /* kernel gradient correction of the velocity gradient (Randles & Libersky 1996):
        L = L_raw M^-1 with M = sum_b V_b (x_b - x_a) (x) grad W_ab, exact for linear velocity
        fields also where the support is cut (free surfaces, cracks) */
-    if (r->gradcorr) {
-      PetscReal Mi[D][D], det;
-      if (D == 2) {
-        det = M[0][0] * M[1][1] - M[0][1] * M[1][0];
-        Mi[0][0] = M[1][1] / det, Mi[1][1] = M[0][0] / det, Mi[0][1] = -M[0][1] / det, Mi[1][0] = -M[1][0] / det;
-      } else {
-        Eigen::Matrix3d Me;
-        for (int d = 0; d < 3; d++)
-          for (int e = 0; e < 3; e++) Me(d, e) = M[d][e];
-        det                 = Me.determinant();
-        const Eigen::Matrix3d Mv = Me.inverse();
-        for (int d = 0; d < 3; d++)
-          for (int e = 0; e < 3; e++) Mi[d][e] = Mv(d, e);
-      }
-      if (det > 0.05) { /* a well-posed support (det = 1 for a full one); else keep the raw gradient */
+    if (r->corr != RIFT_ROCK_CORRECTION_NONE) {
+      PetscReal Mi[D][D];
+      bool      ok = true;
+      if (r->corr == RIFT_ROCK_CORRECTION_FULL) /* B from the prepare pass */
+        for (PetscInt d = 0; d < D; d++)
+          for (PetscInt e = 0; e < D; e++) Mi[d][e] = sa[D * D + NS + d * D + e];
+      else ok = InvertSmall<D>(M, Mi);
+      if (ok) {
         PetscReal Lc[D][D];
         for (PetscInt d = 0; d < D; d++)
           for (PetscInt e = 0; e < D; e++) {
@@ -582,7 +646,7 @@ PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Rock(RiftPhysics p)
   r->as_eps              = 0.3;
   r->as_n                = 4.0;
   r->failure             = PETSC_TRUE;
-  r->gradcorr            = PETSC_TRUE;
+  r->corr                = RIFT_ROCK_CORRECTION_FULL;
   p->data                = r;
   p->priority            = 50; /* after contact and coupling: the prescribed-motion pass is last */
   p->ops->setfromoptions = SetFromOptions_Rock;

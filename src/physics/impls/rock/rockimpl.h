@@ -9,13 +9,19 @@
 #define RIFT_ROCK_TENSILE 1
 #define RIFT_ROCK_SHEAR   2
 
+/* kernel gradient correction (Randles & Libersky 1996; Bonet & Lok 1999): none, of the velocity
+   gradient only, or also of the stress divergence (sum_b m_b (S_a B_a + S_b B_b) grad W_ab) */
+typedef enum { RIFT_ROCK_CORRECTION_NONE, RIFT_ROCK_CORRECTION_VELOCITY, RIFT_ROCK_CORRECTION_FULL } RiftRockCorrection;
+/* per-particle row of the packed prepare array: S B (D x D), R (NS), B (D x D) */
+#define RIFT_ROCK_SR(D) ((D) * (D) + (D) * ((D) + 1) / 2 + (D) * (D))
+
 typedef struct {
   RiftRockMaterial mat;
   PetscReal        K, G, c, Rt, sinphi, cosphi; /* bulk and shear moduli; reduced strengths */
   PetscReal        alpha, beta;                 /* artificial viscosity (PHYSICS.md §2) */
   PetscReal        as_eps, as_n;                /* artificial stress epsilon and exponent */
   PetscBool        failure;                     /* Mohr-Coulomb / tension cut-off on */
-  PetscBool        gradcorr;                    /* kernel gradient correction of the velocity gradient */
+  RiftRockCorrection corr;                      /* kernel gradient correction */
   PetscInt         off_tau, off_dmg, off_body;  /* state offsets: deviatoric stress, [mode, t_fail], [body, group] */
   PetscInt         ntau;                        /* 4 in 2D (xx, yy, xy, zz), 6 in 3D */
   /* packed (cell-ordered) per-particle data from prepare, owned + ghosts */

@@ -33,7 +33,7 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Plate(Rift rift)
   PetscCall(RiftSetDefaultFinalTime(rift, tmax));
   PetscReal dp, h;
   PetscCall(RiftGetSpacing(rift, &dp, &h));
-  const PetscReal amp = 0.5 * L + 4 * h, lo[2] = {-Lc - 4 * h, -amp}, hi[2] = {L + 4 * h, amp};
+  const PetscReal amp = 0.8 * L + 4 * h, lo[2] = {-Lc - 4 * h, -amp}, hi[2] = {L + 4 * h, amp};
   PetscCall(RiftSetDomain(rift, lo, hi));
   /* first mode of a clamped-free beam */
   const PetscReal kL = 1.875, k = kL / L, Q = (std::cos(kL) + std::cosh(kL)) / (std::sin(kL) + std::sinh(kL));

@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# Rift rock throughput against the bare ceilings, in one run (machines are noisy: ratios only).
+#
+#   run_bench_rock.sh [--bench EXE] [--workdir DIR] [--n 265] [--steps 100] [--reps 3] [--cxx g++]
+#
+# Compiles ../shared/tools/sphlimit.cpp and sphlimit_rock.cpp (-O3 -march=native) into DIR, then
+# alternates, REPS times: sphlimit 187 374 1.5 (water ceiling, as `make bench`), sphlimit_rock N N 1.0
+# (the elastic rock loop), bench_rock -bench_nx N -bench_ny N (contact off) and with -bench_contact;
+# keeps the best of each and writes DIR/bench_rock.csv.
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+src=$(cd "$here/../.." && pwd)
+tools="${RIFT_SHARED_DIR:-$src/../shared}/tools"
+bench="" workdir=$PWD n=265 steps=100 reps=3 cxx=${CXX_SPHLIMIT:-g++}
+die() { echo "run_bench_rock.sh: error: $*" >&2; exit 1; }
+while [ $# -gt 0 ]; do
+  case $1 in
+    --bench) bench=$2; shift 2 ;;
+    --workdir) workdir=$2; shift 2 ;;
+    --n) n=$2; shift 2 ;;
+    --steps) steps=$2; shift 2 ;;
+    --reps) reps=$2; shift 2 ;;
+    --cxx) cxx=$2; shift 2 ;;
+    -h|--help) sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) die "unknown argument '$1'" ;;
+  esac
+done
+for v in n steps reps; do [[ ${!v} =~ ^[1-9][0-9]*$ ]] || die "--$v must be a positive integer, got '${!v}'"; done
+mkdir -p "$workdir"
+[ -x "$bench" ] || die "bench_rock '$bench' not found: build the target bench_rock_block"
+for t in sphlimit sphlimit_rock; do
+  [ -f "$tools/$t.cpp" ] || die "$tools/$t.cpp not found: set RIFT_SHARED_DIR"
+  if [ ! -x "$workdir/$t" ] || [ "$tools/$t.cpp" -nt "$workdir/$t" ]; then
+    "$cxx" -O3 -march=native -o "$workdir/$t" "$tools/$t.cpp" || die "compiling $t.cpp failed"
+  fi
+done
+rate() { sed -n 's/.*particle-steps\/s \([0-9.eE+-]*\).*/\1/p' | tail -1; }
+field() { sed -n "s/.* $1=\([^ ]*\).*/\1/p" | tail -1; }
+max() { awk -v a="$1" -v b="$2" 'BEGIN { print (b > a) ? b : a }'; }
+bw=0 br=0 b0=0 b1=0 N=0
+log=$workdir/bench_rock.log
+: >"$log"
+for ((r = 1; r <= reps; r++)); do
+  o=$("$workdir/sphlimit" 187 374 1.5 "$steps" 2>&1); echo "$o" >>"$log"; bw=$(max "$bw" "$(rate <<<"$o")")
+  o=$("$workdir/sphlimit_rock" "$n" "$n" 1.0 "$steps" 2>&1); echo "$o" >>"$log"; br=$(max "$br" "$(rate <<<"$o")")
+  o=$("$bench" -bench_nx "$n" -bench_ny "$n" -bench_steps "$steps" 2>&1); echo "$o" >>"$log"
+  b0=$(max "$b0" "$(grep '^BENCH' <<<"$o" | field psps_core)"); N=$(grep '^BENCH' <<<"$o" | field particles)
+  o=$("$bench" -bench_nx "$n" -bench_ny "$n" -bench_steps "$steps" -bench_contact 2>&1); echo "$o" >>"$log"
+  b1=$(max "$b1" "$(grep '^BENCH' <<<"$o" | field psps_core)")
+  echo "repetition $r/$reps: sphlimit $bw, sphlimit_rock $br, rift rock $b0, with contact $b1 (best so far)"
+done
+csv=$workdir/bench_rock.csv
+{
+  echo "code,particles,particle_steps_per_s_per_core,ratio_over_sphlimit,ratio_over_sphlimit_rock"
+  awk -v r="$bw" -v w="$bw" -v k="$br" 'BEGIN { printf "sphlimit (water),69938,%.4e,%.4f,%.4f\n", r, r / w, r / k }'
+  awk -v r="$br" -v w="$bw" -v k="$br" -v n="$n" 'BEGIN { printf "sphlimit_rock,%d,%.4e,%.4f,%.4f\n", n * n, r, r / w, r / k }'
+  awk -v r="$b0" -v w="$bw" -v k="$br" -v n="$N" 'BEGIN { printf "rift_rock,%d,%.4e,%.4f,%.4f\n", n, r, r / w, r / k }'
+  awk -v r="$b1" -v w="$bw" -v k="$br" -v n="$N" 'BEGIN { printf "rift_rock_contact,%d,%.4e,%.4f,%.4f\n", n, r, r / w, r / k }'
+} >"$csv"
+column -s, -t "$csv"
+echo "wrote $csv (log: $log)"
