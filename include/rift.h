@@ -81,6 +81,8 @@ PETSC_EXTERN PetscErrorCode RiftGetSwarm(Rift, DM *);
 PETSC_EXTERN PetscErrorCode RiftGetDimension(Rift, PetscInt *);
 PETSC_EXTERN PetscErrorCode RiftGetTime(Rift, PetscReal *);
 PETSC_EXTERN PetscErrorCode RiftGetStepNumber(Rift, PetscInt *);
+/* Ends RiftSolve() after the step in progress (for monitors: "the test is over"). */
+PETSC_EXTERN PetscErrorCode RiftStop(Rift);
 PETSC_EXTERN PetscErrorCode RiftHasPhysics(Rift, RiftPhysicsType, PetscBool *);
 
 /* ---- registries (users add their own) */
@@ -143,6 +145,10 @@ PETSC_EXTERN PetscErrorCode RiftRockSetMaterial(Rift, const RiftRockMaterial *);
 PETSC_EXTERN PetscErrorCode RiftRockGetMaterial(Rift, RiftRockMaterial *);
 /* Failure and cracking on (default) or off (elastic rock); -rift_rock_failure overrides. */
 PETSC_EXTERN PetscErrorCode RiftRockSetFailure(Rift, PetscBool);
+/* The scene's artificial-stress epsilon (default 0.3; 0: off); -rift_rock_artificial_stress overrides. */
+PETSC_EXTERN PetscErrorCode RiftRockSetArtificialStress(Rift, PetscReal eps);
+/* Body and motion group (RiftSetBody) of each owned particle; -1 for particles that are not rock. */
+PETSC_EXTERN PetscErrorCode RiftRockGetBodies(Rift, PetscInt body[], PetscInt group[]);
 /* Contact between broken particles and between bodies (PHYSICS.md §3): normal stiffness k_n (Pa/m),
    Coulomb friction angle of the contact (degrees); options -rift_contact_* override. */
 PETSC_EXTERN PetscErrorCode RiftContactSetParameters(Rift, PetscReal kn, PetscReal friction_deg);

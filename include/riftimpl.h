@@ -187,6 +187,8 @@ struct _p_Rift {
   RiftRockMaterial rockmat;
   PetscBool        rockmat_set;
   PetscBool        rock_failure; /* RiftRockSetFailure() */
+  PetscReal        rock_aseps;   /* RiftRockSetArtificialStress() (< 0: module default) */
+  PetscBool        stop;         /* RiftStop() */
   PetscReal        contact_kn, contact_friction;
   PetscInt         curbody, curgroup; /* RiftSetBody() */
 

@@ -139,7 +139,7 @@ int main(int argc, char **argv)
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "Cantilever plate: H/dp = %" PetscInt_FMT ", %" PetscInt_FMT " particles, initial tip speed %.3g c0, t = %.3g, %d rank%s\n", nh, N, (double)vf, (double)t, size, size > 1 ? "s" : ""));
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "largest tip deflection %.4f m\n", (double)amp));
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "period %.4f s vs beam theory %.4f s: error %+.1f %% (tolerance %.0f %%): %s\n", (double)T, (double)Tth, (double)(100 * err), (double)(100 * tol), T > 0 && PetscAbsReal(err) <= tol ? "PASS" : "FAIL"));
-    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "VALIDATION.md aim, within %.0f %% of beam theory at H/dp = 10: %s\n", (double)(100 * aim), PetscAbsReal(err) <= aim ? "met" : "not met"));
+    if (nh == 10) PetscCall(PetscPrintf(PETSC_COMM_WORLD, "VALIDATION.md aim, within %.0f %% of beam theory at H/dp = 10: %s\n", (double)(100 * aim), PetscAbsReal(err) <= aim ? "met" : "not met"));
     if (PetscAbsReal(vf - 0.05) < 1e-12) { /* the SPHinXsys run: same start, dp = H/10 */
       const PetscReal eT = (T - Tref) / Tref, ea = (amp - aref) / aref;
       PetscCall(PetscPrintf(PETSC_COMM_WORLD, "vs SPHinXsys (dp = H/10): period %.4f s vs %.4f s (%+.1f %%), tip amplitude %.4f m vs %.4f m (%+.1f %%) (tolerance 3 %%): %s\n", (double)T, (double)Tref, (double)(100 * eT), (double)amp, (double)aref, (double)(100 * ea), PetscAbsReal(eT) <= 0.03 && PetscAbsReal(ea) <= 0.03 ? "PASS" : "FAIL"));

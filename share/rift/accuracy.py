@@ -47,11 +47,20 @@ CASES = [
          default_res=(6, 10, 14), args=(),
          error="|relative error of the period of the first bending mode| against linear beam "
                "theory, T = 0.2541 s (oscillating cantilever plate, Gray et al. 2001)"),
+    Case(name="disc", exe="ex6_disc", res_option="-rift_disc_n", res_name="D/dp",
+         default_res=(20, 40, 80), args=(),
+         error="largest error of the stress along both diameters at half the failure load, in units "
+               "of sigma0 = 2P/(pi D), against elasticity (horizontal: point-load solution; vertical: "
+               "Hondros for the platen flats) (Brazilian disc)"),
+    Case(name="compression", exe="ex8_compression", res_option="-rift_compression_n", res_name="W/dp",
+         default_res=(10, 20, 40), args=(),
+         error="|relative error of the apparent modulus| from gauge rows against E/(1 - nu^2) "
+               "(uniaxial compression, plane strain)"),
 ]
 # -----------------------------------------------------------------------------------------------
 
 COLUMNS = ["case", "resolution", "particles", "steps", "wall_s", "error", "particle_steps_per_s"]
-RESULT_RE = re.compile(r"^RESULT error=(\S+) particles=(\d+) steps=(\d+) wall=(\S+)\s*$", re.M)
+RESULT_RE = re.compile(r"^RESULT error=(\S+)(?: \w+=\S+)*? particles=(\d+) steps=(\d+) wall=(\S+)\s*$", re.M)
 SUBDIRS = ("", "tutorials", "tests", os.path.join("tests", "bench"))
 
 

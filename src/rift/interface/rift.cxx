@@ -93,6 +93,7 @@ PetscErrorCode RiftCreate(MPI_Comm comm, Rift *out)
   rift->ckpt_last      = -1;
   rift->balance_threshold = 1.2;
   rift->rock_failure   = PETSC_TRUE;
+  rift->rock_aseps     = -1;
   rift->rowtype        = MPI_DATATYPE_NULL;
   rift->ptype          = MPI_DATATYPE_NULL;
   for (PetscInt k = 0; k < RIFT_MAX_GHOST_UNIT; k++) rift->unittype[k] = MPI_DATATYPE_NULL;
@@ -235,6 +236,7 @@ static PetscErrorCode RiftTSPostStep(TS ts)
   PetscFunctionBegin;
   PetscCall(TSGetApplicationContext(ts, &rift));
   PetscCall(RiftCheckState(rift, ts->steps));
+  if (rift->stop) PetscCall(TSSetConvergedReason(ts, TS_CONVERGED_USER));
   for (PetscInt k = 0; k < rift->nphys; k++)
     if (rift->phys[k]->ops->poststep) PetscCall((*rift->phys[k]->ops->poststep)(rift->phys[k]));
   if (rift->ckpt_interval > 0 && ts->steps % rift->ckpt_interval == 0) {
@@ -368,6 +370,7 @@ PetscErrorCode RiftSolve(Rift rift)
   PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
   PetscCall(RiftSetUp(rift));
   PetscCall(PetscLogEventBegin(RIFT_Solve, rift, 0, 0, 0));
+  rift->stop = PETSC_FALSE;
   PetscCall(TSSolve(rift->ts, NULL)); /* the TS owns the solution: a migration replaces it (and rift->X) */
   PetscCall(PetscLogEventEnd(RIFT_Solve, rift, 0, 0, 0));
   if (rift->ckpt_interval > 0 && rift->ckpt_last != rift->ts->steps) { /* the final state too, to continue later */
@@ -506,6 +509,16 @@ PetscErrorCode RiftGetStepNumber(Rift rift, PetscInt *s)
   PetscFunctionBegin;
   *s = 0;
   if (rift->ts) PetscCall(TSGetStepNumber(rift->ts, s));
+  PetscFunctionReturn(0);
+}
+
+/*@
+  RiftStop - ends RiftSolve() after the step in progress; a monitor calls it when its test is over.
+@*/
+PetscErrorCode RiftStop(Rift rift)
+{
+  PetscFunctionBegin;
+  rift->stop = PETSC_TRUE;
   PetscFunctionReturn(0);
 }
 

@@ -287,7 +287,7 @@ PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Contact(RiftPhysics p)
   c->friction            = 35.0;
   c->zeta                = 0.05;
   c->rfac                = 1.0;
-  c->nslot               = 8;
+  c->nslot               = 12;
   c->cdt                 = 0.2;
   p->data                = c;
   p->priority            = 40;

@@ -45,6 +45,14 @@ PetscErrorCode RiftRockSetFailure(Rift rift, PetscBool on)
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode RiftRockSetArtificialStress(Rift rift, PetscReal eps)
+{
+  PetscFunctionBegin;
+  PetscCheck(eps >= 0 && eps < 1, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Artificial stress epsilon %g must lie in [0, 1)", (double)eps);
+  rift->rock_aseps = eps;
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode RiftRockGetMaterial(Rift rift, RiftRockMaterial *m)
 {
   PetscFunctionBegin;
@@ -61,6 +69,7 @@ static PetscErrorCode SetFromOptions_Rock(RiftPhysics p, PetscOptionItems *Petsc
   PetscFunctionBegin;
   if (rift->rockmat_set) *m = rift->rockmat;
   r->failure = rift->rock_failure;
+  if (rift->rock_aseps >= 0) r->as_eps = rift->rock_aseps;
   PetscOptionsHeadBegin(PetscOptionsObject, "Rift rock (elastic-brittle SPH) options");
   PetscCall(PetscOptionsReal("-rift_rock_rho0", "Rock density (kg/m^3)", "RiftRockSetMaterial", m->rho0, &m->rho0, NULL));
   PetscCall(PetscOptionsReal("-rift_rock_E", "Young's modulus (Pa)", "RiftRockSetMaterial", m->E, &m->E, NULL));
@@ -296,8 +305,8 @@ static PetscErrorCode Prepare_Rock(RiftPhysics p)
      L_a       = sum_b (m_b/rho_b) (v_b - v_a) (x) grad W_ab
      dtau/dt   = 2G (eps_dot - tr(eps_dot)/3 I) + tau Omega^T + Omega tau          (Jaumann)
    The order of the sum is the list order, so results do not depend on the rank layout. */
-template <int D, class K>
-static PetscErrorCode RHS_Rock_Loop(Rift rift, Rock *r)
+template <int D, class K, bool VCORR, bool AS>
+static PetscErrorCode RHS_Rock_Impl(Rift rift, Rock *r)
 {
   const PetscInt   bs = rift->bs, vo = rift->voff, ro = rift->rhooff, nl = rift->nlocal, nall = nl + rift->nghost, NP = RIFT_NUM_PHASES;
   const PetscInt   HS = RIFT_HOT(D), HV = RIFT_HOT_V(D), HR = RIFT_HOT_RHO(D), HM = RIFT_HOT_M(D), HVL = RIFT_HOT_VOL(D), NS = D * (D + 1) / 2, WS = RIFT_ROCK_SR(D);
@@ -307,7 +316,7 @@ static PetscErrorCode RHS_Rock_Loop(Rift rift, Rock *r)
   const PetscReal  h = rift->h, ih = 1.0 / h, rc2 = rift->rc * rift->rc, eta2 = 0.01 * h * h;
   const PetscReal  f0 = 1.0 / std::pow(h, (PetscReal)D), f1 = f0 / h, G2 = 2.0 * r->G;
   const PetscReal  c = std::sqrt((r->K + 4.0 * r->G / 3.0) / r->mat.rho0), alpha = r->alpha, beta = r->beta;
-  const PetscReal  iWdp = 1.0 / (K::W(rift->dp * ih) * f0), asn = r->as_n, eps = r->as_eps;
+  const PetscReal  iWdp = 1.0 / (K::W(rift->dp * ih) * f0), asn = r->as_n;
   const PetscBool  n4 = (PetscBool)(asn == 4.0);
   PetscReal        sigmax = 0;
   PetscLogDouble   npair = 0;
@@ -350,7 +359,7 @@ static PetscErrorCode RHS_Rock_Loop(Rift rift, Rock *r)
       const PetscReal mu = h * PetscMin(vdx, 0.0) / (r2 + eta2);
       const PetscReal pi = 2.0 * (-alpha * c * mu + beta * mu * mu) / (ra + yb[HR]);
       PetscReal       fn = 0;
-      if (eps > 0) {
+      if (AS) {
         fn = K::W(q) * f0 * iWdp;
         if (n4) fn *= fn, fn *= fn;
         else fn = std::pow(fn, asn);
@@ -363,7 +372,9 @@ static PetscErrorCode RHS_Rock_Loop(Rift rift, Rock *r)
         for (PetscInt e = 0; e < D; e++) s += (Sa[d][e] + sb[d * D + e] + (Ra[d][e] + Rb[d][e]) * fn) * dx[e];
         s -= pi * dx[d];
         acc[d] += mb * s * dWr;
-        for (PetscInt e = 0; e < D; e++) L[d][e] -= Vb * dv[d] * dx[e] * dWr, M[d][e] -= Vb * dx[d] * dx[e] * dWr;
+        for (PetscInt e = 0; e < D; e++) L[d][e] -= Vb * dv[d] * dx[e] * dWr;
+        if (VCORR)
+          for (PetscInt e = 0; e < D; e++) M[d][e] -= Vb * dx[d] * dx[e] * dWr;
       }
       drho += mb * vdx * dWr;
     }
@@ -442,6 +453,20 @@ static PetscErrorCode RockPrescribed(Rift rift, Rock *r)
       fi[d] = 0;
     }
   }
+  PetscFunctionReturn(0);
+}
+
+/* the loop compiled for each combination of the per-pair switches (no test inside the loop) */
+template <int D, class K>
+static PetscErrorCode RHS_Rock_Loop(Rift rift, Rock *r)
+{
+  const bool vc = r->corr == RIFT_ROCK_CORRECTION_VELOCITY, as = r->as_eps > 0;
+
+  PetscFunctionBegin;
+  if (vc && as) PetscCall(RHS_Rock_Impl<D, K, true, true>(rift, r));
+  else if (vc) PetscCall(RHS_Rock_Impl<D, K, true, false>(rift, r));
+  else if (as) PetscCall(RHS_Rock_Impl<D, K, false, true>(rift, r));
+  else PetscCall(RHS_Rock_Impl<D, K, false, false>(rift, r));
   PetscFunctionReturn(0);
 }
 
@@ -617,6 +642,23 @@ PetscErrorCode RiftRockGetStress(Rift rift, PetscReal sig[])
     for (PetscInt c = 0; c < nt; c++) s[c] = xi[r->off_tau + c];
     if (rift->dim == 2) s[0] -= P, s[1] -= P, s[3] -= P;
     else s[0] -= P, s[1] -= P, s[2] -= P;
+  }
+  PetscCall(VecRestoreArrayRead(rift->X, &x));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftRockGetBodies(Rift rift, PetscInt body[], PetscInt group[])
+{
+  Rock            *r;
+  const PetscReal *x;
+
+  PetscFunctionBegin;
+  PetscCall(RiftRockGetData_Private(rift, &r));
+  PetscCall(VecGetArrayRead(rift->X, &x));
+  for (PetscInt i = 0; i < rift->nlocal; i++) {
+    const PetscBool rock = (PetscBool)(rift->st->phase[i] == RIFT_PHASE_ROCK);
+    if (body) body[i] = rock ? (PetscInt)x[(size_t)i * rift->bs + r->off_body] : -1;
+    if (group) group[i] = rock ? (PetscInt)x[(size_t)i * rift->bs + r->off_body + 1] : -1;
   }
   PetscCall(VecRestoreArrayRead(rift->X, &x));
   PetscFunctionReturn(0);

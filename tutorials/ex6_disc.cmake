@@ -1,0 +1,6 @@
+# ex6: Brazilian disc (elastic field vs the point-load solution, peak load vs R_t pi D/2, crack path)
+add_executable(ex6_disc ex6_disc.cxx)
+target_link_libraries(ex6_disc PRIVATE rift)
+target_compile_definitions(ex6_disc PRIVATE RIFT_DATA_DIR="${RIFT_DATA}")
+rift_tutorial(ex6_disc ex6_disc 1 "-rift_disc_n 40")
+rift_tutorial(ex6_disc_np2 ex6_disc 2 "-rift_disc_n 40")

@@ -1,0 +1,6 @@
+# ex8: uniaxial compression (apparent modulus vs E/(1 - nu^2), UCS vs Mohr-Coulomb)
+add_executable(ex8_compression ex8_compression.cxx)
+target_link_libraries(ex8_compression PRIVATE rift)
+target_compile_definitions(ex8_compression PRIVATE RIFT_DATA_DIR="${RIFT_DATA}")
+rift_tutorial(ex8_compression ex8_compression 1 "-rift_compression_n 20")
+rift_tutorial(ex8_compression_np2 ex8_compression 2 "-rift_compression_n 20")
