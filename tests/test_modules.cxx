@@ -133,8 +133,8 @@ int main(int argc, char **argv)
   PetscCall(Check(RIFTSCENEDAMBREAK, {RIFTPHYSICSWATER, RIFTPHYSICSWALL, RIFTPHYSICSGRAVITY}, {}, &fails));
   PetscCall(Check("drop", {RIFTPHYSICSWATER, RIFTPHYSICSGRAVITY}, {}, &fails));
   /* dry rock without cracking (elastic plate): no contact, no water; dry rock with contact */
-  PetscCall(Check(RIFTSCENEPLATE, {RIFTPHYSICSROCK}, {"stress", "damage", "body"}, &fails));
-  PetscCall(Check("dry", {RIFTPHYSICSROCK, RIFTPHYSICSCONTACT, RIFTPHYSICSGRAVITY}, {"stress", "damage", "body", "contact"}, &fails));
+  PetscCall(Check(RIFTSCENEPLATE, {RIFTPHYSICSROCK}, {"stress", "damage", "body", "kernelcorrection"}, &fails));
+  PetscCall(Check("dry", {RIFTPHYSICSROCK, RIFTPHYSICSCONTACT, RIFTPHYSICSGRAVITY}, {"stress", "damage", "body", "contact", "kernelcorrection"}, &fails));
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "test_modules: %s\n", fails ? "FAIL" : "PASS"));
   PetscCall(PetscFinalize());
   return fails ? 1 : 0;

@@ -331,6 +331,10 @@ PetscErrorCode RiftSetUp(Rift rift)
     PetscCall(VecDuplicate(rift->X, &F));
     PetscCall(RiftRHSFunction(rift->ts, 0.0, rift->X, F, rift));
     PetscCall(VecDestroy(&F));
+    /* what the modules do after a step, also for the initial state: failure of an overstressed
+       start, slots of the contacts present at t = 0, per-particle fields of the first step */
+    for (PetscInt k = 0; k < rift->nphys; k++)
+      if (rift->phys[k]->ops->poststep) PetscCall((*rift->phys[k]->ops->poststep)(rift->phys[k]));
     PetscCall(RiftComputeStableTimeStep(rift, &rift->dtstable));
     PetscCall(TSSetTimeStep(rift->ts, rift->dtstable));
   }

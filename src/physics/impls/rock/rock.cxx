@@ -111,6 +111,9 @@ static PetscErrorCode SetUp_Rock(RiftPhysics p)
   PetscCall(RiftStateAddComponent(rift, "stress", r->ntau, &r->off_tau)); /* deviatoric */
   PetscCall(RiftStateAddComponent(rift, "damage", 2, &r->off_dmg));       /* mode, failure time */
   PetscCall(RiftStateAddComponent(rift, "body", 2, &r->off_body));        /* body, motion group */
+  r->off_B = -1;
+  if (r->corr == RIFT_ROCK_CORRECTION_FULL) /* correction matrix of the stress divergence, from the last step */
+    PetscCall(RiftStateAddComponent(rift, "kernelcorrection", rift->dim * rift->dim, &r->off_B));
   rift->mobile[RIFT_PHASE_ROCK]                 = PETSC_TRUE;
   rift->phase_rho0[RIFT_PHASE_ROCK]             = r->mat.rho0;
   rift->pairs[RIFT_PHASE_ROCK][RIFT_PHASE_ROCK] = PETSC_TRUE;
@@ -136,6 +139,9 @@ static PetscErrorCode Initialize_Rock(RiftPhysics p)
     for (PetscInt c = 0; c < r->ntau; c++) xi[r->off_tau + c] = 0;
     xi[r->off_dmg] = RIFT_ROCK_INTACT;
     xi[r->off_dmg + 1] = -1;
+    if (r->off_B >= 0)
+      for (PetscInt d = 0; d < rift->dim; d++)
+        for (PetscInt e = 0; e < rift->dim; e++) xi[r->off_B + d * rift->dim + e] = d == e;
   }
   PetscCall(VecRestoreArray(rift->X, &x));
   PetscFunctionReturn(0);
@@ -202,48 +208,9 @@ static inline bool InvertSmall(const PetscReal M[D][D], PetscReal Mi[D][D])
   return true;
 }
 
-template <int D, class K>
-static PetscErrorCode RockCorrectionMatrices(Rift rift, Rock *r)
-{
-  const PetscInt   nl = rift->nlocal, nall = nl + rift->nghost, NP = RIFT_NUM_PHASES, HS = RIFT_HOT(D), HVL = RIFT_HOT_VOL(D), NS = D * (D + 1) / 2, W = RIFT_ROCK_SR(D);
-  const PetscReal *hot = rift->st->hot.data();
-  const PetscInt  *perm = rift->st->perm.data(), *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data(), *bkey = r->bkey.data();
-  const PetscReal  ih = 1.0 / rift->h, rc2 = rift->rc * rift->rc, f1 = 1.0 / std::pow(rift->h, (PetscReal)D + 1);
-
-  PetscFunctionBegin;
-  for (PetscInt a = 0; a < nall; a++) {
-    if (bkey[a] < 0 || perm[a] >= nl) continue;
-    const PetscReal *ya = hot + a * HS;
-    PetscReal        M[D][D], Mi[D][D];
-    for (PetscInt d = 0; d < D; d++)
-      for (PetscInt e = 0; e < D; e++) M[d][e] = 0;
-    for (PetscInt k = off[a * NP + RIFT_PHASE_ROCK]; k < off[a * NP + RIFT_PHASE_ROCK + 1]; k++) {
-      const PetscInt b = nbr[k];
-      if (bkey[b] != bkey[a]) continue;
-      const PetscReal *yb = hot + b * HS;
-      PetscReal        dx[D], r2 = 0;
-      for (PetscInt d = 0; d < D; d++) dx[d] = ya[d] - yb[d], r2 += dx[d] * dx[d];
-      if (r2 >= rc2 || r2 <= 0) continue;
-      const PetscReal rr = std::sqrt(r2), c = -yb[HVL] * K::dW(rr * ih) * f1 / rr;
-      for (PetscInt d = 0; d < D; d++)
-        for (PetscInt e = 0; e < D; e++) M[d][e] += c * dx[d] * dx[e];
-    }
-    PetscReal *sr = r->SR.data() + (size_t)a * W;
-    if (!InvertSmall<D>(M, Mi)) continue; /* keep B = I */
-    PetscReal SB[D][D];
-    for (PetscInt d = 0; d < D; d++)
-      for (PetscInt e = 0; e < D; e++) {
-        SB[d][e] = 0;
-        for (PetscInt f = 0; f < D; f++) SB[d][e] += sr[d * D + f] * Mi[f][e];
-      }
-    for (PetscInt d = 0; d < D; d++)
-      for (PetscInt e = 0; e < D; e++) sr[d * D + e] = SB[d][e], sr[D * D + NS + d * D + e] = Mi[d][e];
-  }
-  PetscFunctionReturn(0);
-}
-
-/* per particle (owned + ghosts, packed order): sigma/rho^2 (times the correction matrix B with the
-   full correction), artificial stress, bond key, group.  Row of SR: SB (D x D), R (NS), B (D x D). */
+/* per particle (owned + ghosts, packed order): sigma/rho^2 (times the correction matrix B of the
+   state with the full correction), artificial stress, bond key, group.  Row of SR: SB (D x D),
+   R (NS), B (D x D). */
 template <int D>
 static PetscErrorCode Prepare_Rock_D(Rift rift, Rock *r)
 {
@@ -277,17 +244,20 @@ static PetscErrorCode Prepare_Rock_D(Rift rift, Rock *r)
     PetscReal       sig[6], S[D][D];
     for (PetscInt c = 0; c < NS; c++) sig[c] = y[r->off_tau + c] - (c < D ? P : 0.0);
     SymToMat<D>(sig, S);
+    PetscReal B[D][D];
     for (PetscInt d = 0; d < D; d++)
-      for (PetscInt e = 0; e < D; e++) sr[d * D + e] = S[d][e] * ir2, sr[D * D + NS + d * D + e] = d == e;
+      for (PetscInt e = 0; e < D; e++) B[d][e] = r->off_B >= 0 ? y[r->off_B + d * D + e] : (PetscReal)(d == e);
+    for (PetscInt d = 0; d < D; d++)
+      for (PetscInt e = 0; e < D; e++) {
+        PetscReal sb = 0;
+        for (PetscInt f = 0; f < D; f++) sb += S[d][f] * B[f][e];
+        sr[d * D + e] = sb * ir2, sr[D * D + NS + d * D + e] = B[d][e];
+      }
     if (r->as_eps > 0) ArtificialStress<D>(sig, ir2, r->as_eps, sr + D * D);
     else
       for (PetscInt c = 0; c < NS; c++) sr[D * D + c] = 0;
     hot[k * HS + RIFT_HOT_P(D)] = P * ir2;
   }
-  if (r->corr != RIFT_ROCK_CORRECTION_FULL) PetscFunctionReturn(0);
-  /* B_a = M_a^-1, M_a = sum_b V_b (x_b - x_a) (x) grad W_ab over bonded neighbours; SB = S B */
-  RIFT_DISPATCH(rift, RockCorrectionMatrices, rift, r);
-  PetscCall(RiftGhostsUpdatePacked(rift, r->SR.data(), W, 0, D * D));
   PetscFunctionReturn(0);
 }
 
@@ -309,7 +279,7 @@ template <int D, class K, bool VCORR, bool AS>
 static PetscErrorCode RHS_Rock_Impl(Rift rift, Rock *r)
 {
   const PetscInt   bs = rift->bs, vo = rift->voff, ro = rift->rhooff, nl = rift->nlocal, nall = nl + rift->nghost, NP = RIFT_NUM_PHASES;
-  const PetscInt   HS = RIFT_HOT(D), HV = RIFT_HOT_V(D), HR = RIFT_HOT_RHO(D), HM = RIFT_HOT_M(D), HVL = RIFT_HOT_VOL(D), NS = D * (D + 1) / 2, WS = RIFT_ROCK_SR(D);
+  const PetscInt   HS = RIFT_HOT(D), HV = RIFT_HOT_V(D), HR = RIFT_HOT_RHO(D), HM = RIFT_HOT_M(D), HVL = RIFT_HOT_VOL(D), WS = RIFT_ROCK_SR(D);
   const PetscReal *hot = rift->st->hot.data(), *SR = r->SR.data(), *Y = rift->Y;
   const PetscInt  *perm = rift->st->perm.data(), *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data(), *hph = rift->st->hph.data(), *bkey = r->bkey.data();
   PetscReal       *F = rift->F;
@@ -318,10 +288,17 @@ static PetscErrorCode RHS_Rock_Impl(Rift rift, Rock *r)
   const PetscReal  c = std::sqrt((r->K + 4.0 * r->G / 3.0) / r->mat.rho0), alpha = r->alpha, beta = r->beta;
   const PetscReal  iWdp = 1.0 / (K::W(rift->dp * ih) * f0), asn = r->as_n;
   const PetscBool  n4 = (PetscBool)(asn == 4.0);
-  PetscReal        sigmax = 0;
+  PetscReal        sigmax = 0, *Bnew = NULL;
   PetscLogDouble   npair = 0;
 
   PetscFunctionBegin;
+  if (r->off_B >= 0) {
+    r->Bnew.resize((size_t)nl * D * D);
+    Bnew = r->Bnew.data();
+    for (PetscInt i = 0; i < nl; i++)
+      for (PetscInt d = 0; d < D; d++)
+        for (PetscInt e = 0; e < D; e++) Bnew[(size_t)i * D * D + d * D + e] = d == e;
+  }
   for (PetscInt a = 0; a < nall; a++) {
     if (hph[a] != RIFT_PHASE_ROCK || perm[a] >= nl) continue;
     const PetscReal *ya = hot + a * HS;
@@ -384,13 +361,14 @@ static PetscErrorCode RHS_Rock_Impl(Rift rift, Rock *r)
     /* kernel gradient correction of the velocity gradient (Randles & Libersky 1996):
        L = L_raw M^-1 with M = sum_b V_b (x_b - x_a) (x) grad W_ab, exact for linear velocity
        fields also where the support is cut (free surfaces, cracks) */
-    if (r->corr != RIFT_ROCK_CORRECTION_NONE) {
+    if (VCORR) {
       PetscReal Mi[D][D];
-      bool      ok = true;
-      if (r->corr == RIFT_ROCK_CORRECTION_FULL) /* B from the prepare pass */
+      const bool ok = InvertSmall<D>(M, Mi);
+      if (Bnew) { /* the stress divergence of the next right-hand side uses it (see PostStep_Rock) */
+        PetscReal *bn = Bnew + (size_t)perm[a] * D * D;
         for (PetscInt d = 0; d < D; d++)
-          for (PetscInt e = 0; e < D; e++) Mi[d][e] = sa[D * D + NS + d * D + e];
-      else ok = InvertSmall<D>(M, Mi);
+          for (PetscInt e = 0; e < D; e++) bn[d * D + e] = ok ? Mi[d][e] : (PetscReal)(d == e);
+      }
       if (ok) {
         PetscReal Lc[D][D];
         for (PetscInt d = 0; d < D; d++)
@@ -460,7 +438,7 @@ static PetscErrorCode RockPrescribed(Rift rift, Rock *r)
 template <int D, class K>
 static PetscErrorCode RHS_Rock_Loop(Rift rift, Rock *r)
 {
-  const bool vc = r->corr == RIFT_ROCK_CORRECTION_VELOCITY, as = r->as_eps > 0;
+  const bool vc = r->corr != RIFT_ROCK_CORRECTION_NONE, as = r->as_eps > 0;
 
   PetscFunctionBegin;
   if (vc && as) PetscCall(RHS_Rock_Impl<D, K, true, true>(rift, r));
@@ -508,6 +486,18 @@ static PetscErrorCode PostStep_Rock(RiftPhysics p)
   PetscReal *x, t;
 
   PetscFunctionBegin;
+  if (r->off_B >= 0 && (PetscInt)r->Bnew.size() == rift->nlocal * rift->dim * rift->dim) {
+    /* B = M^-1 of the last right-hand side: the stress divergence of the next step uses it.  Kept
+       in the state (zero rate), so it migrates and restarts with the particle, and the pair loop of
+       the step needs no separate pass to compute it for every neighbour first */
+    const PetscInt DD = rift->dim * rift->dim;
+    PetscCall(VecGetArray(rift->X, &x));
+    for (PetscInt i = 0; i < rift->nlocal; i++)
+      if (rift->st->phase[i] == RIFT_PHASE_ROCK)
+        for (PetscInt c = 0; c < DD; c++) x[(size_t)i * rift->bs + r->off_B + c] = r->Bnew[(size_t)i * DD + c];
+    PetscCall(VecRestoreArray(rift->X, &x));
+    r->Bnew.clear(); /* used once */
+  }
   if (!r->failure) PetscFunctionReturn(0);
   PetscCall(RiftGetTime(rift, &t));
   PetscCall(VecGetArray(rift->X, &x));

@@ -10,7 +10,8 @@
 #define RIFT_ROCK_SHEAR   2
 
 /* kernel gradient correction (Randles & Libersky 1996; Bonet & Lok 1999): none, of the velocity
-   gradient only, or also of the stress divergence (sum_b m_b (S_a B_a + S_b B_b) grad W_ab) */
+   gradient only, or also of the stress divergence (sum_b m_b (S_a B_a + S_b B_b) grad W_ab, with B
+   from the previous step, kept in the state) */
 typedef enum { RIFT_ROCK_CORRECTION_NONE, RIFT_ROCK_CORRECTION_VELOCITY, RIFT_ROCK_CORRECTION_FULL } RiftRockCorrection;
 /* per-particle row of the packed prepare array: S B (D x D), R (NS), B (D x D) */
 #define RIFT_ROCK_SR(D) ((D) * (D) + (D) * ((D) + 1) / 2 + (D) * (D))
@@ -24,6 +25,8 @@ typedef struct {
   RiftRockCorrection corr;                      /* kernel gradient correction */
   PetscInt         off_tau, off_dmg, off_body;  /* state offsets: deviatoric stress, [mode, t_fail], [body, group] */
   PetscInt         ntau;                        /* 4 in 2D (xx, yy, xy, zz), 6 in 3D */
+  PetscInt         off_B;                       /* state offset of the correction matrix B (full correction) or -1 */
+  std::vector<PetscReal> Bnew;                  /* B of the last rhs, by local index, for PostStep */
   /* packed (cell-ordered) per-particle data from prepare, owned + ghosts */
   std::vector<PetscReal> SR;   /* sigma/rho^2 and artificial stress R, NS each (NS = D(D+1)/2) */
   std::vector<PetscInt>  bkey; /* body if intact rock, -1 if broken, -2 if not rock: bonded iff equal and >= 0 */

@@ -1,8 +1,59 @@
-/* colliding rubber rings scene: to be written */
+/* Colliding rubber rings (Gray, Monaghan & Swift 2001; VALIDATION.md): two elastic rings, inner
+   radius r_in, outer r_out, centres at (-/+ d, 0), moving towards each other at -/+ vf c0 with
+   c0 = sqrt(K/rho).  Each ring is its own body, so they meet by contact; no failure, no gravity.
+   Particles on concentric circles of spacing dp (ring lattice), spacing dp along each circle. */
 #include <riftimpl.h>
+#include <cmath>
 
 PETSC_INTERN PetscErrorCode RiftSceneCreate_Rings(Rift rift)
 {
+  PetscReal        rin = 0.03, rout = 0.04, d = 0.041, vf = 0.059, dp = 1e-3, hfac = 1.5, kn = 0, tmax = 3e-4;
+  MPI_Comm         comm = PetscObjectComm((PetscObject)rift);
+  RiftRockMaterial m    = {1.0, 1e7, 0.3975, 0, 0, 0, 1.0};
+
   PetscFunctionBegin;
-  SETERRQ(PetscObjectComm((PetscObject)rift), PETSC_ERR_SUP, "Scene rings is not written yet");
+  PetscOptionsBegin(comm, ((PetscObject)rift)->prefix, "Rift colliding rings scene", "RiftScene");
+  PetscCall(PetscOptionsReal("-rift_rings_rin", "Inner radius", "", rin, &rin, NULL));
+  PetscCall(PetscOptionsReal("-rift_rings_rout", "Outer radius", "", rout, &rout, NULL));
+  PetscCall(PetscOptionsReal("-rift_rings_offset", "Centres at -/+ offset on the x axis", "", d, &d, NULL));
+  PetscCall(PetscOptionsReal("-rift_rings_vf", "Speed of each ring in units of c0 = sqrt(K/rho)", "", vf, &vf, NULL));
+  PetscCall(PetscOptionsReal("-rift_rings_dp", "Particle spacing (Gray et al.: 5e-4)", "", dp, &dp, NULL));
+  PetscCall(PetscOptionsReal("-rift_rings_kn", "Contact stiffness (Pa/m; 0: 2 E/dp)", "", kn, &kn, NULL));
+  PetscCall(PetscOptionsReal("-rift_rings_tmax", "Default final time (s)", "", tmax, &tmax, NULL));
+  PetscOptionsEnd();
+  PetscCheck(rin > 0 && rout > rin, comm, PETSC_ERR_ARG_OUTOFRANGE, "Ring radii must satisfy 0 < r_in %g < r_out %g", (double)rin, (double)rout);
+  PetscCheck(d >= rout, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_rings_offset %g must be at least r_out %g: the rings would overlap", (double)d, (double)rout);
+  PetscCheck(dp > 0 && dp <= 0.5 * (rout - rin), comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_rings_dp %g must lie in (0, (r_out - r_in)/2]", (double)dp);
+  PetscCheck(vf >= 0 && vf < 0.5, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_rings_vf %g must lie in [0, 0.5)", (double)vf);
+
+  PetscCall(RiftSetDimension(rift, 2));
+  PetscCall(RiftSetSpacing(rift, dp, hfac));
+  PetscCall(RiftAddPhysics(rift, RIFTPHYSICSROCK));
+  PetscCall(RiftAddPhysics(rift, RIFTPHYSICSCONTACT));
+  PetscCall(RiftRockSetMaterial(rift, &m));
+  PetscCall(RiftRockSetFailure(rift, PETSC_FALSE));
+  PetscCall(RiftContactSetParameters(rift, kn > 0 ? kn : 2 * m.E / dp, 0.0));
+  PetscCall(RiftSetDefaultFinalTime(rift, tmax));
+  PetscReal dpr, h;
+  PetscCall(RiftGetSpacing(rift, &dpr, &h));
+  const PetscReal K = m.E / (3 * (1 - 2 * m.nu)), c0 = std::sqrt(K / m.rho0), ext = d + rout + 0.5 * (rout - rin) + 4 * h;
+  const PetscReal lo[2] = {-ext - d, -ext}, hi[2] = {ext + d, ext};
+  PetscCall(RiftSetDomain(rift, lo, hi));
+  const PetscInt nr = (PetscInt)std::floor((rout - rin) / dpr + 1e-9);
+  for (PetscInt b = 0; b < 2; b++) {
+    const PetscReal        xc = b ? d : -d, vx = (b ? -1 : 1) * vf * c0;
+    std::vector<PetscReal> x, v;
+    for (PetscInt j = 0; j < nr; j++) {
+      const PetscReal r  = rin + (j + 0.5) * (rout - rin) / nr;
+      const PetscInt  na = (PetscInt)std::round(2 * M_PI * r / dpr);
+      for (PetscInt i = 0; i < na; i++) {
+        const PetscReal a = 2 * M_PI * (i + 0.5 * (j % 2)) / na;
+        x.push_back(xc + r * std::cos(a)), x.push_back(r * std::sin(a));
+        v.push_back(vx), v.push_back(0);
+      }
+    }
+    PetscCall(RiftSetBody(rift, b, 0));
+    PetscCall(RiftAddParticles(rift, RIFT_PHASE_ROCK, (PetscInt)(x.size() / 2), x.data(), v.data(), NULL));
+  }
+  PetscFunctionReturn(0);
 }

@@ -1,0 +1,6 @@
+# ex7: block on an incline (stick for mu >= tan theta, slide with a = g (sin theta - mu cos theta))
+add_executable(ex7_incline ex7_incline.cxx)
+target_link_libraries(ex7_incline PRIVATE rift)
+target_compile_definitions(ex7_incline PRIVATE RIFT_DATA_DIR="${RIFT_DATA}")
+rift_tutorial(ex7_incline ex7_incline 1 "-incline_mu 0,0.2,0.4,0.7 -rift_contact_damping 0")
+rift_tutorial(ex7_incline_np2 ex7_incline 2 "-incline_mu 0.2 -rift_contact_damping 0")
