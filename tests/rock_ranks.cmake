@@ -1,3 +1,9 @@
 # rock on many ranks: bitwise the same end state (stress, damage, contact history by global id)
 rift_ranks_test(ranks_plate_1to3 3 -rift_scene plate -rift_plate_nh 4 -ts_max_time 0.05)
 rift_ranks_test(restart_plate_2_to_3_ranks 3 -test restart -rift_scene plate -rift_plate_nh 4 -steps 300 -restart_sizes 2,3 -checkpoint restart_plate.h5)
+# contact history (slots keyed by global id) on 1-3 ranks and across a restart on another rank count
+rift_ranks_test(ranks_blocks_contact_1to3 3 -rift_scene blocks -ts_max_time 0.6)
+rift_ranks_test(restart_blocks_1_to_3_ranks 3 -test restart -rift_scene blocks -steps 8000 -restart_sizes 1,3 -checkpoint restart_blocks.h5)
+# cracking (kernel-broken bonds, damage) and broken particles in contact, through the peak load
+rift_ranks_test(ranks_disc_cracking_1to3 3 -rift_scene disc -rift_disc_n 30 -ts_max_time 0.003)
+rift_ranks_test(restart_disc_cracking_2_to_3_ranks 3 -test restart -rift_scene disc -rift_disc_n 30 -steps 3500 -restart_sizes 2,3 -checkpoint restart_disc.h5)
