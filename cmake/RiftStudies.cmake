@@ -6,7 +6,7 @@
 # share/rift/accuracy.py, e.g. "--tank-res 10,15,20 --dambreak-res 15,20,25 --mpiexec-np 2").
 
 # The executables the studies run: add the target of a new case of share/rift/accuracy.py here.
-set(RIFT_ACCURACY_TARGETS ex1_tank ex2_dambreak)
+set(RIFT_ACCURACY_TARGETS ex1_tank ex2_dambreak ex5_plate ex6_disc ex8_compression)
 
 # A Python 3 with matplotlib: the first python3 in PATH may lack it (pyenv, venv), Debian's has it.
 if(NOT RIFT_PYTHON)

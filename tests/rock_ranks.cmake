@@ -6,4 +6,4 @@ rift_ranks_test(ranks_blocks_contact_1to3 3 -rift_scene blocks -ts_max_time 0.6)
 rift_ranks_test(restart_blocks_1_to_3_ranks 3 -test restart -rift_scene blocks -steps 8000 -restart_sizes 1,3 -checkpoint restart_blocks.h5)
 # cracking (kernel-broken bonds, damage) and broken particles in contact, through the peak load
 rift_ranks_test(ranks_disc_cracking_1to3 3 -rift_scene disc -rift_disc_n 30 -ts_max_time 0.003)
-rift_ranks_test(restart_disc_cracking_2_to_3_ranks 3 -test restart -rift_scene disc -rift_disc_n 30 -steps 3500 -restart_sizes 2,3 -checkpoint restart_disc.h5)
+rift_ranks_test(restart_disc_cracking_2_to_3_ranks 3 -test restart -rift_scene disc -rift_disc_n 30 -steps 5500 -restart_sizes 2,3 -checkpoint restart_disc.h5)

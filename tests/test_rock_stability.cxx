@@ -168,8 +168,8 @@ static void Centres(const std::vector<P> &p, double v[2][2], double x[2][2])
 
 int main(int argc, char **argv)
 {
-  const char *const cases[] = {"rings", "blocks", "tension", "RiftStabilityCase", "", NULL};
-  PetscEnum         kase    = (PetscEnum)0;
+  const char *const cases[] = {"rings", "blocks", "tension"};
+  PetscInt          kase    = 0;
   PetscReal         etol = 0.01, otol = 0.2, stol = 1e-3, ctol = 0.5, nntol = 0.8, dp, h, t;
   PetscBool         expect_clump = PETSC_FALSE;
   Rift              rift;
@@ -180,8 +180,8 @@ int main(int argc, char **argv)
 
   PetscCall(PetscInitialize(&argc, &argv, NULL, help));
   PetscCallMPI(MPI_Comm_size(PETSC_COMM_WORLD, &size));
-  PetscCall(PetscOptionsGetEnum(NULL, NULL, "-case", cases, &kase, NULL));
-  m.kase  = (PetscInt)kase;
+  PetscCall(PetscOptionsGetEList(NULL, NULL, "-case", cases, 3, &kase, NULL));
+  m.kase  = kase;
   m.every = 10;
   PetscCall(PetscOptionsGetInt(NULL, NULL, "-every", &m.every, NULL));
   PetscCheck(m.every >= 1, PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "-every %" PetscInt_FMT " must be at least 1", m.every);
