@@ -81,7 +81,8 @@ PETSC_EXTERN PetscErrorCode RiftGetSwarm(Rift, DM *);
 PETSC_EXTERN PetscErrorCode RiftGetDimension(Rift, PetscInt *);
 PETSC_EXTERN PetscErrorCode RiftGetTime(Rift, PetscReal *);
 PETSC_EXTERN PetscErrorCode RiftGetStepNumber(Rift, PetscInt *);
-/* Ends RiftSolve() after the step in progress (for monitors: "the test is over"). */
+/* Ends RiftSolve() after the next completed step (a monitor's "the test is over"); a call on any
+   rank stops all of them. */
 PETSC_EXTERN PetscErrorCode RiftStop(Rift);
 PETSC_EXTERN PetscErrorCode RiftHasPhysics(Rift, RiftPhysicsType, PetscBool *);
 
@@ -113,6 +114,8 @@ PETSC_EXTERN PetscErrorCode RiftSetSpacing(Rift, PetscReal dp, PetscReal h_over_
 PETSC_EXTERN PetscErrorCode RiftGetSpacing(Rift, PetscReal *dp, PetscReal *h);
 PETSC_EXTERN PetscErrorCode RiftSetGravity(Rift, const PetscReal g[]);
 PETSC_EXTERN PetscErrorCode RiftGetGravity(Rift, PetscReal g[]);
+/* Time-dependent gravity: g = fn(t) at every right-hand side (loading ramps, tilting); NULL: constant. */
+PETSC_EXTERN PetscErrorCode RiftSetGravityFunction(Rift, PetscErrorCode (*fn)(PetscReal t, PetscReal g[], void *ctx), void *ctx, PetscErrorCode (*destroy)(void **));
 PETSC_EXTERN PetscErrorCode RiftAddPhysics(Rift, RiftPhysicsType);
 PETSC_EXTERN PetscErrorCode RiftGetPhysics(Rift, RiftPhysicsType, RiftPhysics *);
 /* Adds particles (collective; every rank passes the same list; gid = order of addition).
@@ -147,6 +150,10 @@ PETSC_EXTERN PetscErrorCode RiftRockGetMaterial(Rift, RiftRockMaterial *);
 PETSC_EXTERN PetscErrorCode RiftRockSetFailure(Rift, PetscBool);
 /* The scene's artificial-stress epsilon (default 0.3; 0: off); -rift_rock_artificial_stress overrides. */
 PETSC_EXTERN PetscErrorCode RiftRockSetArtificialStress(Rift, PetscReal eps);
+/* Initial stress of the rock particles (tension positive; 2D xx, yy, xy, zz; 3D xx, yy, zz, xy, xz,
+   yz) from a function of position, e.g. geostatic; it sets the density (pressure) and the
+   deviatoric stress.  Without it rock starts from the staged pressure p0 and no deviatoric stress. */
+PETSC_EXTERN PetscErrorCode RiftRockSetInitialStress(Rift, PetscErrorCode (*fn)(const PetscReal x[], PetscReal sigma[], void *ctx), void *ctx);
 /* Body and motion group (RiftSetBody) of each owned particle; -1 for particles that are not rock. */
 PETSC_EXTERN PetscErrorCode RiftRockGetBodies(Rift, PetscInt body[], PetscInt group[]);
 /* Contact between broken particles and between bodies (PHYSICS.md §3): normal stiffness k_n (Pa/m),

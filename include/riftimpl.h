@@ -189,6 +189,11 @@ struct _p_Rift {
   PetscBool        rock_failure; /* RiftRockSetFailure() */
   PetscReal        rock_aseps;   /* RiftRockSetArtificialStress() (< 0: module default) */
   PetscBool        stop;         /* RiftStop() */
+  PetscErrorCode (*gfun)(PetscReal, PetscReal[], void *); /* RiftSetGravityFunction() */
+  void            *gctx;
+  PetscErrorCode (*gdestroy)(void **);
+  PetscErrorCode (*sigma0)(const PetscReal[], PetscReal[], void *); /* RiftRockSetInitialStress() */
+  void            *sigma0ctx;
   PetscReal        contact_kn, contact_friction;
   PetscInt         curbody, curgroup; /* RiftSetBody() */
 

@@ -15,3 +15,8 @@ rift_stability_test(stability_blocks 1 -case blocks)
 rift_stability_test(stability_tension 1 -case tension)
 # without artificial stress the same plate clumps (smallest pair distance 0.44 dp against 0.87 dp with it)
 rift_stability_test(stability_tension_no_artificial_stress 1 -case tension -rift_rock_artificial_stress 0 -expect_clumping)
+# objective stress rate: a prestressed block turning rigidly keeps its stress turning with it
+add_executable(test_rock_jaumann test_rock_jaumann.cxx)
+target_link_libraries(test_rock_jaumann PRIVATE rift)
+add_test(NAME rock_jaumann_rigid_rotation COMMAND test_rock_jaumann)
+set_tests_properties(rock_jaumann_rigid_rotation PROPERTIES ENVIRONMENT "${RIFT_TEST_ENV}" LABELS unit)

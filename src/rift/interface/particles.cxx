@@ -121,6 +121,17 @@ PetscErrorCode RiftSetGravity(Rift rift, const PetscReal g[])
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode RiftSetGravityFunction(Rift rift, PetscErrorCode (*fn)(PetscReal, PetscReal[], void *), void *ctx, PetscErrorCode (*destroy)(void **))
+{
+  PetscFunctionBegin;
+  if (rift->gdestroy) PetscCall((*rift->gdestroy)(&rift->gctx));
+  rift->gfun     = fn;
+  rift->gctx     = ctx;
+  rift->gdestroy = destroy;
+  if (fn) PetscCall((*fn)(0.0, rift->g, ctx));
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode RiftGetGravity(Rift rift, PetscReal g[])
 {
   PetscFunctionBegin;

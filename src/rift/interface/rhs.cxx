@@ -22,6 +22,7 @@ PetscErrorCode RiftRHSFunction(TS ts, PetscReal t, Vec X, Vec F, void *ctx)
 
   PetscFunctionBegin;
   PetscCall(PetscLogEventBegin(RIFT_RHS, rift, 0, 0, 0));
+  if (rift->gfun) PetscCall((*rift->gfun)(t, rift->g, rift->gctx)); /* g(t) for every module of this evaluation */
   PetscCall(VecGetArrayRead(X, &x));
   PetscCall(VecGetArray(F, &f));
   if (rift->ghostsf) { /* owned rows, then the ghosts' rows from their owners */

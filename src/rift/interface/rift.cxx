@@ -236,7 +236,11 @@ static PetscErrorCode RiftTSPostStep(TS ts)
   PetscFunctionBegin;
   PetscCall(TSGetApplicationContext(ts, &rift));
   PetscCall(RiftCheckState(rift, ts->steps));
-  if (rift->stop) PetscCall(TSSetConvergedReason(ts, TS_CONVERGED_USER));
+  {
+    PetscBool stop = rift->stop, any;
+    PetscCallMPI(MPI_Allreduce(&stop, &any, 1, MPIU_BOOL, MPI_LOR, PetscObjectComm((PetscObject)rift)));
+    if (any) PetscCall(TSSetConvergedReason(ts, TS_CONVERGED_USER));
+  }
   for (PetscInt k = 0; k < rift->nphys; k++)
     if (rift->phys[k]->ops->poststep) PetscCall((*rift->phys[k]->ops->poststep)(rift->phys[k]));
   if (rift->ckpt_interval > 0 && ts->steps % rift->ckpt_interval == 0) {
@@ -263,6 +267,7 @@ PetscErrorCode RiftSetUp(Rift rift)
   PetscCall(PetscLogEventBegin(RIFT_SetUp, rift, 0, 0, 0));
   if (!rift->scene.setup) PetscCall(RiftSetSceneType(rift, rift->scenetype));
   PetscCall((*rift->scene.setup)(rift));
+  rift->curbody = rift->curgroup = 0; /* RiftSetBody() is the scene's business */
   PetscCheck(rift->dp > 0, comm, PETSC_ERR_ARG_WRONGSTATE, "Scene '%s' set no particle spacing: call RiftSetSpacing() with a positive dp", rift->scenetype);
   PetscCheck(rift->nstaged_global > 0, comm, PETSC_ERR_ARG_WRONGSTATE, "Scene '%s' added no particles: check its geometry options", rift->scenetype);
   for (PetscInt d = 0; d < rift->dim; d++)
@@ -465,6 +470,7 @@ PetscErrorCode RiftDestroy(Rift *rift)
   for (PetscInt k = 0; k < (*rift)->nmon; k++)
     if ((*rift)->mon[k].destroy) PetscCall((*(*rift)->mon[k].destroy)(&(*rift)->mon[k].ctx));
   for (PetscInt k = 0; k < (*rift)->nphys; k++) PetscCall(RiftPhysicsDestroy_Private(&(*rift)->phys[k]));
+  if ((*rift)->gdestroy) PetscCall((*(*rift)->gdestroy)(&(*rift)->gctx));
   PetscCall(TSDestroy(&(*rift)->ts));
   PetscCall(RiftParallelDestroy(*rift));
   PetscCall(VecDestroy(&(*rift)->X));
@@ -517,7 +523,8 @@ PetscErrorCode RiftGetStepNumber(Rift rift, PetscInt *s)
 }
 
 /*@
-  RiftStop - ends RiftSolve() after the step in progress; a monitor calls it when its test is over.
+  RiftStop - ends RiftSolve() after the next completed step (monitors run between steps); a call
+  on one rank stops every rank (the flag is reduced after each step).
 @*/
 PetscErrorCode RiftStop(Rift rift)
 {

@@ -10,7 +10,7 @@
    the rates integrate it with the TS.  Pairs are gathers from both sides: partner b's slot holds
    exactly -F_s (negation is exact), so the forces stay equal and opposite without communication.
    After each step the slots of pairs that separated are freed, new contacts take a free slot, and
-   every spring is turned into the current tangent plane and capped (sliding). */
+   every spring is turned into the current tangent plane (its magnitude kept) and capped (sliding). */
 #include "../rock/rockimpl.h"
 #include <cmath>
 
@@ -148,9 +148,14 @@ static PetscErrorCode RHS_Contact_Loop(Rift rift, Contact *c)
       for (PetscInt d = 0; d < D; d++) ft[d] = 0;
       if (s >= 0) {
         const PetscReal *fs = slots + s * W + 1;
-        PetscReal        fsn = 0;
-        for (PetscInt d = 0; d < D; d++) fsn += fs[d] * n[d];
+        PetscReal        fsn = 0, fs2 = 0;
+        for (PetscInt d = 0; d < D; d++) fsn += fs[d] * n[d], fs2 += fs[d] * fs[d];
         for (PetscInt d = 0; d < D; d++) ft[d] = fs[d] - fsn * n[d], ft2 += ft[d] * ft[d];
+        if (ft2 > 0 && ft2 < fs2) { /* turned into the tangent plane, magnitude kept (PHYSICS.md §3) */
+          const PetscReal sc = std::sqrt(fs2 / ft2);
+          for (PetscInt d = 0; d < D; d++) ft[d] *= sc;
+          ft2 = fs2;
+        }
         const PetscReal fmax = mu * fn;
         if (ft2 > fmax * fmax) {
           const PetscReal sc = fmax / std::sqrt(ft2);
@@ -191,9 +196,9 @@ static PetscErrorCode PostStep_Contact(RiftPhysics p)
   PetscInt       bad = -1, step;
 
   PetscFunctionBegin;
-  if ((PetscInt)c->act.size() != nl * S) PetscFunctionReturn(0); /* no rhs since the last migration */
+  const PetscBool fresh = (PetscBool)((PetscInt)c->act.size() == nl * S); /* a rhs since the last migration */
   PetscCall(VecGetArray(rift->X, &x));
-  for (PetscInt i = 0; i < nl; i++) {
+  for (PetscInt i = 0; i < nl && fresh; i++) {
     if (rift->st->phase[i] != RIFT_PHASE_ROCK) continue;
     PetscReal *slots = x + (size_t)i * rift->bs + c->off;
     for (PetscInt s = 0; s < S; s++) {
@@ -205,15 +210,21 @@ static PetscErrorCode PostStep_Contact(RiftPhysics p)
         continue;
       }
       const PetscReal *n = &c->nrm[((size_t)i * S + s) * D], fmax = c->cap[(size_t)i * S + s];
-      PetscReal        fsn = 0, f2 = 0;
-      for (PetscInt d = 0; d < D; d++) fsn += sl[1 + d] * n[d];
+      PetscReal        fsn = 0, f2 = 0, fs2 = 0;
+      for (PetscInt d = 0; d < D; d++) fsn += sl[1 + d] * n[d], fs2 += sl[1 + d] * sl[1 + d];
       for (PetscInt d = 0; d < D; d++) sl[1 + d] -= fsn * n[d], f2 += sl[1 + d] * sl[1 + d];
+      if (f2 > 0 && f2 < fs2) { /* rotated, not shortened */
+        const PetscReal sc = std::sqrt(fs2 / f2);
+        for (PetscInt d = 0; d < D; d++) sl[1 + d] *= sc;
+        f2 = fs2;
+      }
       if (f2 > fmax * fmax) {
         const PetscReal sc = fmax / std::sqrt(f2);
         for (PetscInt d = 0; d < D; d++) sl[1 + d] *= sc;
       }
     }
   }
+  if (!fresh) c->fresh.clear();
   for (const auto &fr : c->fresh) {
     PetscReal *slots = x + (size_t)fr.first * rift->bs + c->off;
     PetscInt   s     = 0;
@@ -234,7 +245,7 @@ static PetscErrorCode PostStep_Contact(RiftPhysics p)
   PetscFunctionReturn(0);
 }
 
-/* contact limit cdt sqrt(m_min/(k_n A)) (PHYSICS.md §6) */
+/* contact limit cdt sqrt(m_min/(max(k_n, k_s) A)) (PHYSICS.md §6); masses never change */
 static PetscErrorCode StableDt_Contact(RiftPhysics p, PetscReal *dt)
 {
   Contact *c    = (Contact *)p->data;
@@ -247,7 +258,7 @@ static PetscErrorCode StableDt_Contact(RiftPhysics p, PetscReal *dt)
       if (rift->st->phase[i] == RIFT_PHASE_ROCK) l = PetscMin(l, rift->st->mass[i]);
     c->mmin = l;
   }
-  *dt = c->mmin < PETSC_MAX_REAL ? c->cdt * std::sqrt(c->mmin / (c->kn * c->A)) : PETSC_MAX_REAL;
+  *dt = c->mmin < PETSC_MAX_REAL ? c->cdt * std::sqrt(c->mmin / (PetscMax(c->kn, c->ks) * c->A)) : PETSC_MAX_REAL;
   PetscFunctionReturn(0);
 }
 

@@ -53,6 +53,15 @@ PetscErrorCode RiftRockSetArtificialStress(Rift rift, PetscReal eps)
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode RiftRockSetInitialStress(Rift rift, PetscErrorCode (*fn)(const PetscReal[], PetscReal[], void *), void *ctx)
+{
+  PetscFunctionBegin;
+  PetscCheck(!rift->setupcalled, PetscObjectComm((PetscObject)rift), PETSC_ERR_ORDER, "Set the initial stress before RiftSetUp() completes (in the scene)");
+  rift->sigma0    = fn;
+  rift->sigma0ctx = ctx;
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode RiftRockGetMaterial(Rift rift, RiftRockMaterial *m)
 {
   PetscFunctionBegin;
@@ -93,6 +102,8 @@ static PetscErrorCode SetFromOptions_Rock(RiftPhysics p, PetscOptionItems *Petsc
   rift->rockmat_set = PETSC_TRUE;
   r->K      = m->E / (3.0 * (1.0 - 2.0 * m->nu));
   r->G      = m->E / (2.0 * (1.0 + m->nu));
+  if (r->failure)
+    PetscCheck(m->tensile > 0 && m->cohesion > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "With failure on, the tensile strength (%g) and cohesion (%g) must be positive, or every unstressed particle fails at once: set -rift_rock_tensile and -rift_rock_cohesion (Pa) or -rift_rock_failure 0", (double)m->tensile, (double)m->cohesion);
   r->c      = m->cohesion / m->strength_reduction;
   r->Rt     = m->tensile / m->strength_reduction;
   r->sinphi = std::sin(m->friction * M_PI / 180.0);
@@ -107,6 +118,7 @@ static PetscErrorCode SetUp_Rock(RiftPhysics p)
 
   PetscFunctionBegin;
   r->ntau = rift->dim == 2 ? 4 : 6;
+  PetscCheck(rift->rc > rift->dp, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "The kernel support %g does not reach the nearest neighbour at dp = %g: raise -rift_h_over_dp", (double)rift->rc, (double)rift->dp);
   PetscCall(RiftStateAddComponent(rift, "density", 1, &rift->rhooff));
   PetscCall(RiftStateAddComponent(rift, "stress", r->ntau, &r->off_tau)); /* deviatoric */
   PetscCall(RiftStateAddComponent(rift, "damage", 2, &r->off_dmg));       /* mode, failure time */
@@ -133,10 +145,20 @@ static PetscErrorCode Initialize_Rock(RiftPhysics p)
     if (rift->st->phase[i] != RIFT_PHASE_ROCK) continue;
     const RiftStagedParticle *s  = &rift->st->staged[i];
     PetscReal                *xi = x + i * rift->bs;
-    xi[rift->rhooff]     = r->mat.rho0 * (1.0 + s->p0 / r->K);
     xi[r->off_body]      = (PetscReal)s->body;
     xi[r->off_body + 1]  = (PetscReal)s->group;
     for (PetscInt c = 0; c < r->ntau; c++) xi[r->off_tau + c] = 0;
+    PetscReal P = s->p0;
+    if (rift->sigma0) { /* sigma = -P I + tau, P = -tr(sigma)/3 (with sigma_zz in 2D) */
+      PetscReal sig[6] = {0, 0, 0, 0, 0, 0};
+      PetscCall((*rift->sigma0)(s->x, sig, rift->sigma0ctx));
+      P = rift->dim == 2 ? -(sig[0] + sig[1] + sig[3]) / 3.0 : -(sig[0] + sig[1] + sig[2]) / 3.0;
+      for (PetscInt c = 0; c < r->ntau; c++) {
+        const PetscBool normal = (PetscBool)(rift->dim == 2 ? (c == 0 || c == 1 || c == 3) : c < 3); /* 2D: xx, yy, xy, zz */
+        xi[r->off_tau + c]     = sig[c] + (normal ? P : 0.0);
+      }
+    }
+    xi[rift->rhooff] = r->mat.rho0 * (1.0 + P / r->K);
     xi[r->off_dmg] = RIFT_ROCK_INTACT;
     xi[r->off_dmg + 1] = -1;
     if (r->off_B >= 0)
@@ -209,8 +231,7 @@ static inline bool InvertSmall(const PetscReal M[D][D], PetscReal Mi[D][D])
 }
 
 /* per particle (owned + ghosts, packed order): sigma/rho^2 (times the correction matrix B of the
-   state with the full correction), artificial stress, bond key, group.  Row of SR: SB (D x D),
-   R (NS), B (D x D). */
+   state with the full correction), artificial stress, bond key, group.  Row of SR: SB (D x D), R (NS). */
 template <int D>
 static PetscErrorCode Prepare_Rock_D(Rift rift, Rock *r)
 {
@@ -251,7 +272,7 @@ static PetscErrorCode Prepare_Rock_D(Rift rift, Rock *r)
       for (PetscInt e = 0; e < D; e++) {
         PetscReal sb = 0;
         for (PetscInt f = 0; f < D; f++) sb += S[d][f] * B[f][e];
-        sr[d * D + e] = sb * ir2, sr[D * D + NS + d * D + e] = B[d][e];
+        sr[d * D + e] = sb * ir2;
       }
     if (r->as_eps > 0) ArtificialStress<D>(sig, ir2, r->as_eps, sr + D * D);
     else
@@ -343,10 +364,12 @@ static PetscErrorCode RHS_Rock_Impl(Rift rift, Rock *r)
       }
       const PetscReal *sb = SR + (size_t)b * WS;
       PetscReal        Rb[D][D];
-      SymToMat<D>(sb + D * D, Rb);
+      if (AS) SymToMat<D>(sb + D * D, Rb);
       for (PetscInt d = 0; d < D; d++) {
         PetscReal s = 0;
-        for (PetscInt e = 0; e < D; e++) s += (Sa[d][e] + sb[d * D + e] + (Ra[d][e] + Rb[d][e]) * fn) * dx[e];
+        for (PetscInt e = 0; e < D; e++) s += (Sa[d][e] + sb[d * D + e]) * dx[e];
+        if (AS)
+          for (PetscInt e = 0; e < D; e++) s += (Ra[d][e] + Rb[d][e]) * fn * dx[e];
         s -= pi * dx[d];
         acc[d] += mb * s * dWr;
         for (PetscInt e = 0; e < D; e++) L[d][e] -= Vb * dv[d] * dx[e] * dWr;
@@ -417,17 +440,22 @@ static PetscErrorCode RockPrescribed(Rift rift, Rock *r)
 {
   const PetscInt   bs = rift->bs, vo = rift->voff, D = rift->dim;
   const PetscReal *m  = rift->st->mass.data();
+  PetscReal        g[RIFT_MAX_DIM] = {0, 0, 0};
+  PetscBool        grav;
 
   PetscFunctionBegin;
+  PetscCall(RiftHasPhysics(rift, RIFTPHYSICSGRAVITY, &grav));
+  if (grav)
+    for (PetscInt d = 0; d < D; d++) g[d] = rift->g[d];
   for (PetscInt g = 0; g < RIFT_MAX_GROUPS; g++)
     for (PetscInt d = 0; d < RIFT_MAX_DIM; d++) r->react[g][d] = 0;
   for (PetscInt i = 0; i < rift->nlocal; i++) {
     if (rift->st->phase[i] != RIFT_PHASE_ROCK) continue;
-    const PetscInt g = (PetscInt)rift->Y[(size_t)i * bs + r->off_body + 1];
-    if (!g) continue;
+    const PetscInt gr = (PetscInt)rift->Y[(size_t)i * bs + r->off_body + 1];
+    if (!gr) continue;
     PetscReal *fi = rift->F + (size_t)i * bs + vo;
     for (PetscInt d = 0; d < D; d++) {
-      r->react[g][d] += m[i] * (fi[d] - rift->g[d]);
+      r->react[gr][d] += m[i] * (fi[d] - g[d]);
       fi[d] = 0;
     }
   }
@@ -504,7 +532,11 @@ static PetscErrorCode PostStep_Rock(RiftPhysics p)
   for (PetscInt i = 0; i < rift->nlocal; i++) {
     if (rift->st->phase[i] != RIFT_PHASE_ROCK) continue;
     PetscReal *xi = x + (size_t)i * rift->bs;
-    if (xi[r->off_dmg] != RIFT_ROCK_INTACT || xi[r->off_body + 1] != 0) continue;
+    if (xi[r->off_dmg] != RIFT_ROCK_INTACT) { /* the first kick after failure applied the old stress rate (FSAL): a broken particle keeps none */
+      for (PetscInt c = 0; c < r->ntau; c++) xi[r->off_tau + c] = 0;
+      continue;
+    }
+    if (xi[r->off_body + 1] != 0) continue;
     const PetscReal P = r->K * (xi[rift->rhooff] / r->mat.rho0 - 1.0);
     PetscReal       s[3];
     Principal(rift->dim, xi + r->off_tau, P, s);

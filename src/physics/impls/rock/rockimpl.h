@@ -13,8 +13,8 @@
    gradient only, or also of the stress divergence (sum_b m_b (S_a B_a + S_b B_b) grad W_ab, with B
    from the previous step, kept in the state) */
 typedef enum { RIFT_ROCK_CORRECTION_NONE, RIFT_ROCK_CORRECTION_VELOCITY, RIFT_ROCK_CORRECTION_FULL } RiftRockCorrection;
-/* per-particle row of the packed prepare array: S B (D x D), R (NS), B (D x D) */
-#define RIFT_ROCK_SR(D) ((D) * (D) + (D) * ((D) + 1) / 2 + (D) * (D))
+/* per-particle row of the packed prepare array: S B (D x D), R (NS) */
+#define RIFT_ROCK_SR(D) ((D) * (D) + (D) * ((D) + 1) / 2)
 
 typedef struct {
   RiftRockMaterial mat;

@@ -76,7 +76,7 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Compression(Rift rift)
       const PetscReal xx = -0.5 * nx * dp + (i + 0.5) * dp, yy = -0.5 * ny * dp + (j + 0.5) * dp;
       const PetscInt  g  = j < 0 ? 2 : (j >= ny ? 1 : 0);
       x[g].push_back(xx), x[g].push_back(yy);
-      if (g == 0) vel[g].push_back(nu / (1 - nu) * erate * xx), vel[g].push_back(-erate * yy);
+      if (g == 0) vel[g].push_back(nups * erate * xx), vel[g].push_back(-erate * yy); /* the platens' lateral rate: no start-up shock */
       else vel[g].push_back(nups * erate * xx), vel[g].push_back(g == 1 ? -v : v);
     }
   for (PetscInt g = 0; g < 3; g++) { /* one body: the platens are bonded to the sample */

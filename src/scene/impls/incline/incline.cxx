@@ -26,14 +26,11 @@ static void InclineG(const InclineCtx *c, PetscReal t, PetscReal g[2])
   g[0] = gm * std::sin(th), g[1] = -gm * std::cos(th);
 }
 
-static PetscErrorCode InclineGravity(Rift rift, PetscInt step, PetscReal t, void *ctx)
+/* gravity at every right-hand side (so a restart sees the same g(t)) */
+static PetscErrorCode InclineGravity(PetscReal t, PetscReal g[], void *ctx)
 {
-  PetscReal g[2];
-
   PetscFunctionBegin;
-  (void)step;
   InclineG((const InclineCtx *)ctx, t, g);
-  PetscCall(RiftSetGravity(rift, g));
   PetscFunctionReturn(0);
 }
 
@@ -93,12 +90,7 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Incline(Rift rift)
 
   PetscCall(PetscNew(&ctx));
   ctx->g = g, ctx->theta = theta * M_PI / 180.0, ctx->tsettle = tsettle, ctx->tramp = tramp;
-  {
-    PetscReal g0[2];
-    InclineG(ctx, 0.0, g0);
-    PetscCall(RiftSetGravity(rift, g0));
-  }
-  PetscCall(RiftMonitorSet(rift, InclineGravity, ctx, InclineDestroy));
+  PetscCall(RiftSetGravityFunction(rift, InclineGravity, ctx, InclineDestroy));
 
   /* floor: top row at y = -dp/2 (so the block's bottom row at y = dp/2 just touches it) */
   const PetscReal sf = fs * dpr, x0 = -4 * h;
