@@ -162,10 +162,8 @@ static PetscErrorCode DiscMonitor(Rift rift, PetscInt step, PetscReal t, void *c
   }
   /* the disc has split: the load fell below half its peak; stop after the next step */
   if (!c->stop && c->Pmax > 0.2 * c->Pf && P < 0.5 * c->Pmax) {
-    TS ts;
     c->stop = 1;
-    PetscCall(RiftGetTS(rift, &ts));
-    PetscCall(TSSetMaxSteps(ts, step + 1));
+    PetscCall(RiftStop(rift));
   }
   PetscFunctionReturn(0);
 }

@@ -80,10 +80,8 @@ static PetscErrorCode CompMonitor(Rift rift, PetscInt step, PetscReal t, void *c
   if (c->csv) PetscCall(PetscFPrintf(PETSC_COMM_WORLD, c->csv, "%.6e,%.6e,%.6e,%.6e\n", (double)t, (double)e, (double)ex, (double)s));
   if (s > c->smax) c->smax = s, c->epsmax = e;
   if (!c->stop && c->smax > 0 && s < 0.5 * c->smax) { /* past the peak (the sample collapsed): stop after the next step */
-    TS ts;
     c->stop = 1;
-    PetscCall(RiftGetTS(rift, &ts));
-    PetscCall(TSSetMaxSteps(ts, step + 1));
+    PetscCall(RiftStop(rift));
   }
   PetscFunctionReturn(0);
 }
