@@ -36,6 +36,7 @@ typedef const char *RiftSceneType;
 #define RIFTSCENEDAMBREAK "dambreak"
 #define RIFTSCENECHANNEL  "channel"
 #define RIFTSCENEPLATE    "plate"
+#define RIFTSCENEWATERPLATE "waterplate"
 #define RIFTSCENETENSION "tension"
 #define RIFTSCENEBLOCKS "blocks"
 #define RIFTSCENERINGS "rings"
@@ -54,6 +55,7 @@ typedef const char *RiftPhysicsType;
 #define RIFTPHYSICSGRAVITY "gravity"
 #define RIFTPHYSICSROCK    "rock"
 #define RIFTPHYSICSCONTACT "contact"
+#define RIFTPHYSICSCOUPLING "coupling" /* added by RiftSetUp() when a scene has both water and rock */
 
 /* TS and TSAdapt types Rift registers */
 #define TSRIFTKDK    "riftkdk"

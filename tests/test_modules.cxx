@@ -95,17 +95,19 @@ static PetscErrorCode Check(const char *scene, std::set<std::string> expect_phys
   }
   /* events: every registered physics type; active ones ran, others never did */
   { /* per-particle work arrays: the water pressure and wall state exist only with water */
-    PetscBool wet = (PetscBool)(expect_phys.count(RIFTPHYSICSWATER) > 0), okaux = PETSC_TRUE;
+    PetscBool wet = (PetscBool)(expect_phys.count(RIFTPHYSICSWATER) > 0), okaux = PETSC_TRUE, coupled = (PetscBool)(expect_phys.count(RIFTPHYSICSCOUPLING) > 0);
     for (PetscInt a = 0; a < rift->nAux; a++) {
-      PetscBool isp, isw;
+      PetscBool isp, isw, isf;
       PetscCall(PetscStrcmp(rift->aux[a].name, "pressure", &isp));
       PetscCall(PetscStrcmp(rift->aux[a].name, "wallstate", &isw));
+      PetscCall(PetscStrcmp(rift->aux[a].name, "fluidpressure", &isf));
       if ((isp || isw) && !wet) okaux = PETSC_FALSE;
+      if (isf && !coupled) okaux = PETSC_FALSE;
     }
     if (!okaux) (*fails)++;
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s: %" PetscInt_FMT " work arrays, no water arrays without water: %s\n", scene, rift->nAux, okaux ? "PASS" : "FAIL"));
   }
-  for (const char *t : {RIFTPHYSICSWATER, RIFTPHYSICSWALL, RIFTPHYSICSGRAVITY, RIFTPHYSICSROCK, RIFTPHYSICSCONTACT}) {
+  for (const char *t : {RIFTPHYSICSWATER, RIFTPHYSICSWALL, RIFTPHYSICSGRAVITY, RIFTPHYSICSROCK, RIFTPHYSICSCONTACT, RIFTPHYSICSCOUPLING}) {
     PetscLogEvent      ev;
     PetscEventPerfInfo info;
     PetscBool          active = (PetscBool)(expect_phys.count(t) > 0), has;
@@ -135,6 +137,9 @@ int main(int argc, char **argv)
   /* dry rock without cracking (elastic plate): no contact, no water; dry rock with contact */
   PetscCall(Check(RIFTSCENEPLATE, {RIFTPHYSICSROCK}, {"stress", "damage", "body", "kernelcorrection"}, &fails));
   PetscCall(Check("dry", {RIFTPHYSICSROCK, RIFTPHYSICSCONTACT, RIFTPHYSICSGRAVITY}, {"stress", "damage", "body", "contact", "kernelcorrection"}, &fails));
+  /* water and rock: the coupling module joins them (and runs), no contact without cracking */
+  PetscCall(PetscOptionsSetValue(NULL, "-rift_waterplate_nt", "3"));
+  PetscCall(Check(RIFTSCENEWATERPLATE, {RIFTPHYSICSWATER, RIFTPHYSICSWALL, RIFTPHYSICSROCK, RIFTPHYSICSGRAVITY, RIFTPHYSICSCOUPLING}, {"stress", "damage", "body", "kernelcorrection"}, &fails));
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "test_modules: %s\n", fails ? "FAIL" : "PASS"));
   PetscCall(PetscFinalize());
   return fails ? 1 : 0;

@@ -7,6 +7,7 @@ PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Wall(RiftPhysics);
 PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Gravity(RiftPhysics);
 PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Rock(RiftPhysics);
 PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Contact(RiftPhysics);
+PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Coupling(RiftPhysics);
 
 /*@C
   RiftPhysicsRegister - adds a physics module that scenes switch on with RiftAddPhysics().
@@ -27,6 +28,7 @@ PetscErrorCode RiftPhysicsRegisterAll(void)
   PetscCall(PetscFunctionListAdd(&RiftPhysicsList, RIFTPHYSICSGRAVITY, RiftPhysicsCreate_Gravity));
   PetscCall(PetscFunctionListAdd(&RiftPhysicsList, RIFTPHYSICSROCK, RiftPhysicsCreate_Rock));
   PetscCall(PetscFunctionListAdd(&RiftPhysicsList, RIFTPHYSICSCONTACT, RiftPhysicsCreate_Contact));
+  PetscCall(PetscFunctionListAdd(&RiftPhysicsList, RIFTPHYSICSCOUPLING, RiftPhysicsCreate_Coupling));
   PetscFunctionReturn(0);
 }
 

@@ -273,6 +273,12 @@ PetscErrorCode RiftSetUp(Rift rift)
   for (PetscInt d = 0; d < rift->dim; d++)
     PetscCheck(rift->hi[d] > rift->lo[d], comm, PETSC_ERR_ARG_WRONG, "Domain of scene '%s' is empty in direction %" PetscInt_FMT " ([%g, %g]): set RiftSetDomain() with lo < hi", rift->scenetype, d, (double)rift->lo[d], (double)rift->hi[d]);
 
+  { /* water and rock together: the fluid-solid coupling (PHYSICS.md §5), and only then */
+    PetscBool w, r;
+    PetscCall(RiftHasPhysics(rift, RIFTPHYSICSWATER, &w));
+    PetscCall(RiftHasPhysics(rift, RIFTPHYSICSROCK, &r));
+    if (w && r) PetscCall(RiftAddPhysics(rift, RIFTPHYSICSCOUPLING));
+  }
   /* physics modules: options, order, set-up (declares state components, fields and aux arrays) */
   for (PetscInt k = 0; k < rift->nphys; k++) {
     RiftPhysics p = rift->phys[k];

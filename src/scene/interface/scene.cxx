@@ -5,6 +5,7 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Tank(Rift);
 PETSC_INTERN PetscErrorCode RiftSceneCreate_DamBreak(Rift);
 PETSC_INTERN PetscErrorCode RiftSceneCreate_Channel(Rift);
 PETSC_INTERN PetscErrorCode RiftSceneCreate_Plate(Rift);
+PETSC_INTERN PetscErrorCode RiftSceneCreate_WaterPlate(Rift);
 PETSC_INTERN PetscErrorCode RiftSceneCreate_Tension(Rift);
 PETSC_INTERN PetscErrorCode RiftSceneCreate_Blocks(Rift);
 PETSC_INTERN PetscErrorCode RiftSceneCreate_Rings(Rift);
@@ -19,6 +20,7 @@ PetscErrorCode RiftSceneRegisterAll(void)
   PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENEDAMBREAK, RiftSceneCreate_DamBreak));
   PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENECHANNEL, RiftSceneCreate_Channel));
   PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENEPLATE, RiftSceneCreate_Plate));
+  PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENEWATERPLATE, RiftSceneCreate_WaterPlate));
   PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENETENSION, RiftSceneCreate_Tension));
   PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENEBLOCKS, RiftSceneCreate_Blocks));
   PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENERINGS, RiftSceneCreate_Rings));

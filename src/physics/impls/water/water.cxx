@@ -321,3 +321,13 @@ PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Water(RiftPhysics p)
   p->ops->destroy        = Destroy_Water;
   PetscFunctionReturn(0);
 }
+
+/* the coupling module uses the water's EOS and viscosity */
+PETSC_INTERN PetscErrorCode RiftWaterGetParameters_Private(RiftPhysics p, PetscReal *rho0, PetscReal *c0, PetscReal *alpha, PetscReal *beta)
+{
+  Water *w = (Water *)p->data;
+
+  PetscFunctionBegin;
+  *rho0 = w->rho0, *c0 = w->c0, *alpha = w->alpha, *beta = w->beta;
+  PetscFunctionReturn(0);
+}

@@ -1,0 +1,231 @@
+/* Fluid-solid coupling (PHYSICS.md §5), one SPH framework, no second solver: each particle's
+   neighbour set is split by phase and each pair type has its own law.
+   - Water <-> intact rock: the rock particles near water are a moving, deformable wall
+     (Adami et al. 2012): each takes the pressure extrapolated from its water neighbours,
+       P_i^f = [sum_a P_a W_ia + g . sum_a rho_a x_ia W_ia] / sum_a W_ia   (clamped at 0 by default),
+     the density rho_i^f of the water EOS at P_i^f and the fluid mass m_i^f = rho_i^f V_i; the pair
+     force on the water is  f_a = -m_a m_i^f (P_a/rho_a^2 + P_i^f/rho_i^f^2 + Pi_ai) grad_a W_ai
+     with the rock's velocity in Pi_ai, and f_i = -f_a.  The water's continuity equation sees the
+     rock's velocity.  (The wall acceleration a_i of Adami's term is not included: the rock moves
+     slowly next to the water in the cases of this project; see the README.)
+   - Water <-> broken particles (DP): the repulsive force of Monaghan (1994),
+       f_ad = chi [(r0/r)^q1 - (r0/r)^q2] x_ad / r^2 per unit water mass for r < r0,
+     on the water and minus m_a f_ad on the DP: water entering a crack pushes the pieces apart.
+   Both sides of every pair are gathers by their owners (bitwise independent of the rank layout). */
+#include "../rock/rockimpl.h"
+#include <cmath>
+
+PETSC_INTERN PetscErrorCode RiftWaterDensityFromPressure(RiftPhysics, PetscReal, PetscReal *);
+PETSC_INTERN PetscErrorCode RiftWaterGetParameters_Private(RiftPhysics, PetscReal *, PetscReal *, PetscReal *, PetscReal *);
+
+typedef struct {
+  PetscReal   chi, r0fac, q1, q2;
+  PetscBool   clamp;
+  RiftPhysics water;
+  Rock       *rock;
+  PetscReal   rho0, c0, alpha, beta; /* of the water */
+  /* packed, owned + ghosts: rock as wall [P^f/rho^f^2, m^f] */
+  std::vector<PetscReal> wall;
+  PetscInt    aux_pf;                /* output: the fluid pressure on the rock */
+} Coupling;
+
+static PetscErrorCode SetFromOptions_Coupling(RiftPhysics p, PetscOptionItems *PetscOptionsObject)
+{
+  Coupling *c    = (Coupling *)p->data;
+  Rift      rift = p->rift;
+  MPI_Comm  comm = PetscObjectComm((PetscObject)rift);
+
+  PetscFunctionBegin;
+  PetscOptionsHeadBegin(PetscOptionsObject, "Rift fluid-solid coupling options");
+  PetscCall(PetscOptionsReal("-rift_coupling_chi", "Water-DP repulsion strength chi (m^2/s^2; 0: c0^2)", "", c->chi, &c->chi, NULL));
+  PetscCall(PetscOptionsReal("-rift_coupling_r0", "Water-DP repulsion range r0 in units of dp", "", c->r0fac, &c->r0fac, NULL));
+  PetscCall(PetscOptionsReal("-rift_coupling_q1", "Water-DP repulsion exponent q1", "", c->q1, &c->q1, NULL));
+  PetscCall(PetscOptionsReal("-rift_coupling_q2", "Water-DP repulsion exponent q2 (< q1)", "", c->q2, &c->q2, NULL));
+  PetscCall(PetscOptionsBool("-rift_coupling_clamp", "Clamp the pressure the water puts on the rock at zero (water never pulls)", "", c->clamp, &c->clamp, NULL));
+  PetscOptionsHeadEnd();
+  PetscCheck(c->chi >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_coupling_chi %g must be non-negative (0: the water's c0^2)", (double)c->chi);
+  PetscCheck(c->r0fac > 0 && c->r0fac * rift->dp <= rift->rc, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_coupling_r0 %g must be positive and within the kernel support (%g dp)", (double)c->r0fac, (double)(rift->rc / rift->dp));
+  PetscCheck(c->q1 > c->q2 && c->q2 > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_coupling_q1 %g must exceed -rift_coupling_q2 %g > 0", (double)c->q1, (double)c->q2);
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode SetUp_Coupling(RiftPhysics p)
+{
+  Coupling *c    = (Coupling *)p->data;
+  Rift      rift = p->rift;
+
+  PetscFunctionBegin;
+  PetscCall(RiftGetPhysics(rift, RIFTPHYSICSWATER, &c->water));
+  PetscCheck(c->water, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_WRONGSTATE, "The coupling module joins water and rock: the scene must add the water module");
+  PetscCall(RiftRockGetData_Private(rift, &c->rock));
+  PetscCall(RiftWaterGetParameters_Private(c->water, &c->rho0, &c->c0, &c->alpha, &c->beta));
+  if (c->chi == 0) c->chi = c->c0 * c->c0;
+  PetscCall(RiftAuxAdd(rift, "fluidpressure", 1, PETSC_TRUE, &c->aux_pf));
+  rift->pairs[RIFT_PHASE_WATER][RIFT_PHASE_ROCK] = PETSC_TRUE;
+  rift->pairs[RIFT_PHASE_ROCK][RIFT_PHASE_WATER] = PETSC_TRUE;
+  PetscFunctionReturn(0);
+}
+
+/* the wall pressure of the rock particles next to water (owned), then to their ghosts */
+template <int D, class K>
+static PetscErrorCode Prepare2_Coupling_Loop(Rift rift, Coupling *c)
+{
+  const PetscInt   nl = rift->nlocal, nall = nl + rift->nghost, NP = RIFT_NUM_PHASES;
+  const PetscInt   HS = RIFT_HOT(D), HR = RIFT_HOT_RHO(D), HP = RIFT_HOT_P(D), HVL = RIFT_HOT_VOL(D);
+  const PetscReal *hot  = rift->st->hot.data();
+  const PetscInt  *perm = rift->st->perm.data(), *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data(), *bkey = c->rock->bkey.data();
+  const PetscReal  ih = 1.0 / rift->h, rc2 = rift->rc * rift->rc, f0 = 1.0 / std::pow(rift->h, (PetscReal)D);
+  PetscReal       *Pf = RiftAuxData(rift, c->aux_pf);
+
+  PetscFunctionBegin;
+  c->wall.assign((size_t)nall * 2, 0.0);
+  for (PetscInt i = 0; i < nall; i++) {
+    if (bkey[i] < 0 || perm[i] >= nl) continue; /* intact rock, owned */
+    const PetscReal *yi = hot + i * HS;
+    PetscReal        sw = 0, sp = 0;
+    for (PetscInt k = off[i * NP + RIFT_PHASE_WATER]; k < off[i * NP + RIFT_PHASE_WATER + 1]; k++) {
+      const PetscReal *ya = hot + nbr[k] * HS;
+      PetscReal        r2 = 0, gx = 0;
+      for (PetscInt d = 0; d < D; d++) {
+        const PetscReal dx = yi[d] - ya[d]; /* x_ia */
+        r2 += dx * dx, gx += rift->g[d] * dx;
+      }
+      if (r2 >= rc2) continue;
+      const PetscReal W = K::W(std::sqrt(r2) * ih) * f0;
+      sw += W;
+      sp += (ya[HP] * ya[HR] * ya[HR] + ya[HR] * gx) * W; /* hot holds P/rho^2 of the water */
+    }
+    PetscReal P = sw > 0 ? sp / sw : 0.0, rf;
+    if (c->clamp) P = PetscMax(P, 0.0);
+    PetscCall(RiftWaterDensityFromPressure(c->water, P, &rf));
+    Pf[perm[i]]        = P;
+    c->wall[2 * i]     = sw > 0 ? P / (rf * rf) : 0.0;
+    c->wall[2 * i + 1] = rf * yi[HVL]; /* m_i^f = rho_i^f V_i */
+  }
+  PetscCall(RiftGhostsUpdatePacked(rift, c->wall.data(), 2, 0, 2));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode Prepare2_Coupling(RiftPhysics p)
+{
+  PetscFunctionBegin;
+  RIFT_DISPATCH(p->rift, Prepare2_Coupling_Loop, p->rift, (Coupling *)p->data);
+  PetscFunctionReturn(0);
+}
+
+/* one water-rock pair seen from the water particle a and the rock particle i (x = x_a - x_i,
+   v = v_a - v_i): the acceleration of a into acc and its density rate; both owners evaluate the
+   same expression, so the pair forces are equal and opposite */
+template <int D, class K>
+static inline void PairForce(const Coupling *c, const PetscReal *ya, const PetscReal *yi, PetscInt bi, const PetscReal *wi, PetscReal h, PetscReal ih, PetscReal f1, PetscReal rc2, PetscReal r0, PetscReal acc[D], PetscReal *drho)
+{
+  const PetscInt HV = RIFT_HOT_V(D), HR = RIFT_HOT_RHO(D), HP = RIFT_HOT_P(D), HVL = RIFT_HOT_VOL(D);
+  PetscReal      dx[D], r2 = 0, vdx = 0;
+  for (PetscInt d = 0; d < D; d++) {
+    dx[d] = ya[d] - yi[d];
+    r2 += dx[d] * dx[d];
+    vdx += (ya[HV + d] - yi[HV + d]) * dx[d];
+  }
+  for (PetscInt d = 0; d < D; d++) acc[d] = 0;
+  *drho = 0;
+  if (r2 <= 0) return;
+  if (bi >= 0) { /* intact rock: a moving wall with P_i^f, rho_i^f = m_i^f / V_i */
+    if (r2 >= rc2) return;
+    const PetscReal r = std::sqrt(r2), dWr = K::dW(r * ih) * f1 / r, mf = wi[1], rfl = mf / yi[HVL];
+    const PetscReal mu   = h * PetscMin(vdx, 0.0) / (r2 + 0.01 * h * h);
+    const PetscReal pi   = 2.0 * (-c->alpha * c->c0 * mu + c->beta * mu * mu) / (ya[HR] + rfl);
+    const PetscReal coef = mf * (ya[HP] + wi[0] + pi) * dWr;
+    for (PetscInt d = 0; d < D; d++) acc[d] = -coef * dx[d];
+    *drho = mf * vdx * dWr;
+  } else if (r2 < r0 * r0) { /* broken particle: Monaghan's repulsion, per unit water mass */
+    const PetscReal q = r0 / std::sqrt(r2), f = c->chi * (std::pow(q, c->q1) - std::pow(q, c->q2)) / r2;
+    for (PetscInt d = 0; d < D; d++) acc[d] = f * dx[d];
+  }
+}
+
+template <int D, class K>
+static PetscErrorCode RHS_Coupling_Loop(Rift rift, Coupling *c)
+{
+  const PetscInt   bs = rift->bs, vo = rift->voff, ro = rift->rhooff, nl = rift->nlocal, nall = nl + rift->nghost, NP = RIFT_NUM_PHASES, HS = RIFT_HOT(D), HM = RIFT_HOT_M(D);
+  const PetscReal *hot = rift->st->hot.data(), *WL = c->wall.data();
+  const PetscInt  *perm = rift->st->perm.data(), *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data(), *hph = rift->st->hph.data(), *bkey = c->rock->bkey.data();
+  PetscReal       *F = rift->F;
+  const PetscReal  h = rift->h, ih = 1.0 / h, f1 = 1.0 / std::pow(h, (PetscReal)D + 1), r0 = c->r0fac * rift->dp, rc2 = rift->rc * rift->rc;
+
+  PetscFunctionBegin;
+  for (PetscInt a = 0; a < nall; a++) {
+    const PetscInt i = perm[a];
+    if (i >= nl) continue;
+    if (hph[a] == RIFT_PHASE_WATER) { /* water a over its rock neighbours b */
+      PetscReal acc[D], drho = 0;
+      for (PetscInt d = 0; d < D; d++) acc[d] = 0;
+      for (PetscInt k = off[a * NP + RIFT_PHASE_ROCK]; k < off[a * NP + RIFT_PHASE_ROCK + 1]; k++) {
+        const PetscInt b = nbr[k];
+        PetscReal      pa[D], pr;
+        PairForce<D, K>(c, hot + a * HS, hot + b * HS, bkey[b], WL + 2 * b, h, ih, f1, rc2, r0, pa, &pr);
+        for (PetscInt d = 0; d < D; d++) acc[d] += pa[d];
+        drho += pr;
+      }
+      PetscReal *fa = F + (size_t)i * bs;
+      for (PetscInt d = 0; d < D; d++) fa[vo + d] += acc[d];
+      fa[ro] += drho;
+    } else if (hph[a] == RIFT_PHASE_ROCK) { /* rock a over its water neighbours b: minus the force on b */
+      PetscReal force[D];
+      for (PetscInt d = 0; d < D; d++) force[d] = 0;
+      for (PetscInt k = off[a * NP + RIFT_PHASE_WATER]; k < off[a * NP + RIFT_PHASE_WATER + 1]; k++) {
+        const PetscInt b = nbr[k];
+        PetscReal      pa[D], pr;
+        PairForce<D, K>(c, hot + b * HS, hot + a * HS, bkey[a], WL + 2 * a, h, ih, f1, rc2, r0, pa, &pr);
+        for (PetscInt d = 0; d < D; d++) force[d] -= hot[b * HS + HM] * pa[d];
+      }
+      PetscReal *fi = F + (size_t)i * bs;
+      for (PetscInt d = 0; d < D; d++) fi[vo + d] += force[d] / hot[a * HS + HM];
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode RHS_Coupling(RiftPhysics p)
+{
+  PetscFunctionBegin;
+  RIFT_DISPATCH(p->rift, RHS_Coupling_Loop, p->rift, (Coupling *)p->data);
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode View_Coupling(RiftPhysics p, PetscViewer viewer)
+{
+  Coupling *c = (Coupling *)p->data;
+
+  PetscFunctionBegin;
+  PetscCall(PetscViewerASCIIPrintf(viewer, "coupling: intact rock is an Adami wall for the water (pressure %s); water-DP repulsion chi %g, r0 %g dp, q1 %g, q2 %g\n", c->clamp ? "clamped at 0" : "unclamped", (double)c->chi, (double)c->r0fac, (double)c->q1, (double)c->q2));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode Destroy_Coupling(RiftPhysics p)
+{
+  PetscFunctionBegin;
+  delete (Coupling *)p->data;
+  PetscFunctionReturn(0);
+}
+
+PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Coupling(RiftPhysics p)
+{
+  Coupling *c = new Coupling();
+
+  PetscFunctionBegin;
+  c->chi                 = 0;
+  c->r0fac               = 1.0;
+  c->q1                  = 12;
+  c->q2                  = 4;
+  c->clamp               = PETSC_TRUE;
+  c->aux_pf              = -1;
+  p->data                = c;
+  p->priority            = 45; /* before the rock's prescribed-motion pass */
+  p->ops->setfromoptions = SetFromOptions_Coupling;
+  p->ops->setup          = SetUp_Coupling;
+  p->ops->prepare2       = Prepare2_Coupling;
+  p->ops->rhs            = RHS_Coupling;
+  p->ops->view           = View_Coupling;
+  p->ops->destroy        = Destroy_Coupling;
+  PetscFunctionReturn(0);
+}

@@ -1,0 +1,5 @@
+# ex9: elastic plate clamped at both ends under a still water column (coupling; deflection vs theory)
+add_executable(ex9_waterplate ex9_waterplate.cxx)
+target_link_libraries(ex9_waterplate PRIVATE rift)
+rift_tutorial(ex9_waterplate ex9_waterplate 1 "-rift_waterplate_nt 5")
+rift_tutorial(ex9_waterplate_np2 ex9_waterplate 2 "-rift_waterplate_nt 5")
