@@ -43,6 +43,7 @@ typedef const char *RiftSceneType;
 #define RIFTSCENEINCLINE "incline"
 #define RIFTSCENECOMPRESSION "compression"
 #define RIFTSCENEDISC "disc"
+#define RIFTSCENEHYDROFRAC "hydrofrac"
 
 typedef const char *RiftKernelType;
 #define RIFTKERNELCUBIC    "cubic"
@@ -138,6 +139,8 @@ PETSC_EXTERN PetscErrorCode RiftSetDefaultFinalTime(Rift, PetscReal);
 /* Water (delta-WCSPH) parameters; defaults the scene sets, options override. */
 PETSC_EXTERN PetscErrorCode RiftWaterSetReference(Rift, PetscReal rho0, PetscReal c0);
 PETSC_EXTERN PetscErrorCode RiftWaterGetReference(Rift, PetscReal *rho0, PetscReal *c0);
+/* The scene's artificial viscosity of water (alpha, beta; default 0.02, 0); -rift_water_alpha|beta override. */
+PETSC_EXTERN PetscErrorCode RiftWaterSetViscosity(Rift, PetscReal alpha, PetscReal beta);
 
 /* ---- rock (PHYSICS.md §2-3).  Material of the rock phase; the scene sets defaults, options
    (-rift_rock_E, ...) override.  Angles in degrees; strength_reduction K divides c and R_t. */
@@ -150,6 +153,10 @@ PETSC_EXTERN PetscErrorCode RiftRockSetMaterial(Rift, const RiftRockMaterial *);
 PETSC_EXTERN PetscErrorCode RiftRockGetMaterial(Rift, RiftRockMaterial *);
 /* Failure and cracking on (default) or off (elastic rock); -rift_rock_failure overrides. */
 PETSC_EXTERN PetscErrorCode RiftRockSetFailure(Rift, PetscBool);
+/* The scene's artificial viscosity of rock (Monaghan alpha, beta; default 1, 1); -rift_rock_alpha|beta override. */
+PETSC_EXTERN PetscErrorCode RiftRockSetViscosity(Rift, PetscReal alpha, PetscReal beta);
+/* The scene's water-DP repulsion strength chi (m^2/s^2; default the water's c0^2); -rift_coupling_chi overrides. */
+PETSC_EXTERN PetscErrorCode RiftCouplingSetRepulsion(Rift, PetscReal chi);
 /* The scene's artificial-stress epsilon (default 0.3; 0: off); -rift_rock_artificial_stress overrides. */
 PETSC_EXTERN PetscErrorCode RiftRockSetArtificialStress(Rift, PetscReal eps);
 /* Initial stress of the rock particles (tension positive; 2D xx, yy, xy, zz; 3D xx, yy, zz, xy, xz,

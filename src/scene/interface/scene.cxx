@@ -12,6 +12,7 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Rings(Rift);
 PETSC_INTERN PetscErrorCode RiftSceneCreate_Incline(Rift);
 PETSC_INTERN PetscErrorCode RiftSceneCreate_Compression(Rift);
 PETSC_INTERN PetscErrorCode RiftSceneCreate_Disc(Rift);
+PETSC_INTERN PetscErrorCode RiftSceneCreate_Hydrofrac(Rift);
 
 PetscErrorCode RiftSceneRegisterAll(void)
 {
@@ -27,6 +28,7 @@ PetscErrorCode RiftSceneRegisterAll(void)
   PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENEINCLINE, RiftSceneCreate_Incline));
   PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENECOMPRESSION, RiftSceneCreate_Compression));
   PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENEDISC, RiftSceneCreate_Disc));
+  PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENEHYDROFRAC, RiftSceneCreate_Hydrofrac));
   PetscFunctionReturn(0);
 }
 

@@ -29,6 +29,14 @@ typedef struct {
   PetscInt    aux_pf;                /* output: the fluid pressure on the rock */
 } Coupling;
 
+PetscErrorCode RiftCouplingSetRepulsion(Rift rift, PetscReal chi)
+{
+  PetscFunctionBegin;
+  PetscCheck(chi >= 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Water-DP repulsion chi %g must be non-negative (0: the water's c0^2)", (double)chi);
+  rift->coupling_chi = chi;
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode SetFromOptions_Coupling(RiftPhysics p, PetscOptionItems *PetscOptionsObject)
 {
   Coupling *c    = (Coupling *)p->data;
@@ -36,6 +44,7 @@ static PetscErrorCode SetFromOptions_Coupling(RiftPhysics p, PetscOptionItems *P
   MPI_Comm  comm = PetscObjectComm((PetscObject)rift);
 
   PetscFunctionBegin;
+  if (rift->coupling_chi >= 0) c->chi = rift->coupling_chi;
   PetscOptionsHeadBegin(PetscOptionsObject, "Rift fluid-solid coupling options");
   PetscCall(PetscOptionsReal("-rift_coupling_chi", "Water-DP repulsion strength chi (m^2/s^2; 0: c0^2)", "", c->chi, &c->chi, NULL));
   PetscCall(PetscOptionsReal("-rift_coupling_r0", "Water-DP repulsion range r0 in units of dp", "", c->r0fac, &c->r0fac, NULL));

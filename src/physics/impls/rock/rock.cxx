@@ -45,6 +45,14 @@ PetscErrorCode RiftRockSetFailure(Rift rift, PetscBool on)
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode RiftRockSetViscosity(Rift rift, PetscReal alpha, PetscReal beta)
+{
+  PetscFunctionBegin;
+  PetscCheck(alpha >= 0 && beta >= 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Artificial viscosity alpha %g and beta %g must be non-negative", (double)alpha, (double)beta);
+  rift->rock_visc[0] = alpha, rift->rock_visc[1] = beta;
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode RiftRockSetArtificialStress(Rift rift, PetscReal eps)
 {
   PetscFunctionBegin;
@@ -79,6 +87,7 @@ static PetscErrorCode SetFromOptions_Rock(RiftPhysics p, PetscOptionItems *Petsc
   if (rift->rockmat_set) *m = rift->rockmat;
   r->failure = rift->rock_failure;
   if (rift->rock_aseps >= 0) r->as_eps = rift->rock_aseps;
+  if (rift->rock_visc[0] >= 0) r->alpha = rift->rock_visc[0], r->beta = rift->rock_visc[1];
   PetscOptionsHeadBegin(PetscOptionsObject, "Rift rock (elastic-brittle SPH) options");
   PetscCall(PetscOptionsReal("-rift_rock_rho0", "Rock density (kg/m^3)", "RiftRockSetMaterial", m->rho0, &m->rho0, NULL));
   PetscCall(PetscOptionsReal("-rift_rock_E", "Young's modulus (Pa)", "RiftRockSetMaterial", m->E, &m->E, NULL));

@@ -36,6 +36,14 @@ PetscErrorCode RiftWaterSetReference(Rift rift, PetscReal rho0, PetscReal c0)
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode RiftWaterSetViscosity(Rift rift, PetscReal alpha, PetscReal beta)
+{
+  PetscFunctionBegin;
+  PetscCheck(alpha >= 0 && beta >= 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Artificial viscosity alpha %g and beta %g must be non-negative", (double)alpha, (double)beta);
+  rift->water_visc[0] = alpha, rift->water_visc[1] = beta;
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode RiftWaterGetReference(Rift rift, PetscReal *rho0, PetscReal *c0)
 {
   PetscFunctionBegin;
@@ -53,6 +61,7 @@ static PetscErrorCode SetFromOptions_Water(RiftPhysics p, PetscOptionItems *Pets
   PetscFunctionBegin;
   w->rho0 = rift->water_rho0 > 0 ? rift->water_rho0 : 1000.0;
   w->c0   = rift->water_c0 > 0 ? rift->water_c0 : 0;
+  if (rift->water_visc[0] >= 0) w->alpha = rift->water_visc[0], w->beta = rift->water_visc[1];
   PetscOptionsHeadBegin(PetscOptionsObject, "Rift water (delta-WCSPH) options");
   PetscCall(PetscOptionsReal("-rift_water_rho0", "Reference density of water (kg/m^3)", "RiftWaterSetReference", w->rho0, &w->rho0, NULL));
   PetscCheck(w->rho0 > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_water_rho0 %g must be positive: it is the water density in kg/m^3", (double)w->rho0);

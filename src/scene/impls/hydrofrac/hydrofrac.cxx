@@ -1,0 +1,244 @@
+/* Hydraulic fracturing of a rock sample with two pre-existing water-filled flaws under uniaxial
+   compression (the paper's §3 case, PHYSICS.md §8.1; issue 5, item 3).
+
+   Sample W x H (default 76.2 x 152.4 mm) on the lattice of spacing dp, centred at the origin,
+   between two bonded platens of nl rows (motion groups 1: top, moving down at v; 2: bottom, moving
+   up at v), as in the compression scene (-rift_hydrofrac_ends smooth|rough as there).
+
+   Flaws.  Two parallel flaws of length L, inclination beta (from the x axis), centro-symmetric
+   about the sample centre: the inner tips are T1 = +B/2 d and T2 = -B/2 d with d the direction at
+   angle beta + alpha, so the line joining the inner tips makes the bridge angle alpha with the flaw
+   direction u and |T1 T2| = B (the bridge).  Flaw 1 runs from T1 to T1 + L u, flaw 2 from T2 to
+   T2 - L u.  The lattice sites within a*dp/2 of a flaw segment (a = -rift_hydrofrac_aperture, in
+   dp, default 1: one particle) are WATER particles at the pressure P (-rift_hydrofrac_pressure)
+   instead of rock; the water module sets their density by the inverse Tait EOS.
+
+   No kernel bond across a flaw.  A flaw only is a flaw if no intact rock pair on its two sides
+   interacts through it.  On a lattice an inclined one-site band leaves such pairs (at 45 degrees
+   the sites (i+1, j) and (i, j+1) across a single diagonal are sqrt(2) dp < 2h = 1.75 dp apart):
+   every rock pair closer than the kernel support whose joining segment crosses a flaw segment has
+   its site nearer the flaw line (ties: the one on the positive side) turned into water, until none
+   is left.  At 45 degrees this makes the flaw the two-diagonal zigzag of the lattice (perpendicular
+   thickness sqrt(2) dp).  The scene prints the water particle count.
+
+   Material (Table 1 where given): rho 2650, E 6 GPa, nu 0.2, phi 35 deg; c and R_t are not in the
+   paper (defaults below, -rift_rock_cohesion / -rift_rock_tensile); contact k_n 0.2 GPa/m and
+   friction 35 deg (RiftContactSetParameters); rock artificial viscosity alpha 2, beta 4 (Table 1;
+   RiftRockSetViscosity, -rift_rock_alpha/-rift_rock_beta override); artificial stress 0.3, exponent 4 (the paper's; the README explains that it
+   biases loaded stress fields, which the validation scenes avoid by switching it off: here it is on
+   because this is the paper's case; -rift_rock_artificial_stress 0 switches it off).
+   Strength: c = 24 MPa, R_t = 18 MPa (options -rift_rock_cohesion, -rift_rock_tensile), a rough first
+   choice (not a calibration) so that the UCS at P = 4 MPa and dp = 0.8 mm is of the order of the
+   paper's 17.6 MPa: the flawed sample fails far below the intact Mohr-Coulomb UCS 2c cos phi/(1 - sin phi)
+   because the one-particle slit concentrates the tension at its tips (c = R_t = 10 MPa gives about
+   8-10 MPa), so c and R_t are well above a gypsum's; calibration (TAO) is a later task.
+   Water-rock parameters of this scene (options override): RiftCouplingSetRepulsion, chi = 1e4 m^2/s^2 (the water-DP repulsion; the module's default c0^2 = 2.25e6 threw a
+   water particle out of a closing crack at dp = 0.8 mm: the step fell to 1e-12 s and the water left
+   [0.5, 2] rho0; 1e4 is of the order of P/rho0 = 4e3 for the flaw pressure the repulsion must hold),
+   RiftWaterSetViscosity, alpha = 0.1 (artificial viscosity of the flaw water, damps the pressure waves of the
+   suddenly loaded flaws; the module's default is 0.02).
+   Spacing: dp 0.8 mm, h/dp 0.875 (the paper's h = 0.7 mm); the kernel support 2h = 1.75 dp reaches
+   the nearest neighbour and contains the contact distance dp (both checked by the modules).
+   Water: rho0 1000, c0 = max(1500 m/s, sqrt(100 P/rho0)) (PHYSICS.md §4: c0^2 >= 100 P/rho0 for the
+   flaw pressure, and >> 10 x the platen speed; 1500 m/s, just below the rock's 1586 m/s so the step is
+   not cut; the first runs at dp = 0.8 mm, with 1000 m/s and the default chi, stopped with water outside
+   [0.5, 2] rho0); -rift_water_c0 overrides.  The sample and the water
+   start with the homogeneous velocity field of the loading (no start-up shock from the platens);
+   the flaw pressure is applied suddenly at t = 0 (the water starts at P, the rock unstressed).
+   The flaws are closed volumes: as the rock gives way to the water the flaw opens and the water
+   loses most of its pressure within some ten microseconds (no pump keeps P; the tutorial prints the
+   mean water pressure at the peak stress).  -rift_hydrofrac_dry leaves the flaws empty (no water
+   module): the dry reference. */
+#include <riftimpl.h>
+#include <cmath>
+#include <vector>
+
+static const char *const HydrofracEnds[] = {"smooth", "rough", "RiftHydrofracEnds", "RIFT_HYDROFRAC_", NULL};
+
+/* distance from point p to segment [a, b], and the signed distance to its line (normal n) */
+static PetscReal SegDist(const PetscReal p[2], const PetscReal a[2], const PetscReal b[2])
+{
+  const PetscReal ux = b[0] - a[0], uy = b[1] - a[1], l2 = ux * ux + uy * uy;
+  PetscReal       s = l2 > 0 ? ((p[0] - a[0]) * ux + (p[1] - a[1]) * uy) / l2 : 0;
+  s = PetscMax(0.0, PetscMin(1.0, s));
+  const PetscReal dx = p[0] - a[0] - s * ux, dy = p[1] - a[1] - s * uy;
+  return std::sqrt(dx * dx + dy * dy);
+}
+
+static inline PetscReal Orient(const PetscReal a[2], const PetscReal b[2], const PetscReal c[2])
+{
+  return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+}
+
+/* do the segments [p, q] and [a, b] cross or touch? */
+static PetscBool SegCross(const PetscReal p[2], const PetscReal q[2], const PetscReal a[2], const PetscReal b[2], PetscReal tol)
+{
+  const PetscReal o1 = Orient(a, b, p), o2 = Orient(a, b, q), o3 = Orient(p, q, a), o4 = Orient(p, q, b);
+  return (PetscBool)(o1 * o2 <= tol && o3 * o4 <= tol);
+}
+
+/* segment-segment distance (for non-crossing segments: the least endpoint-to-segment distance) */
+static PetscReal SegSegDist(const PetscReal a[2], const PetscReal b[2], const PetscReal c[2], const PetscReal d[2])
+{
+  if (SegCross(a, b, c, d, 0)) return 0;
+  return PetscMin(PetscMin(SegDist(a, c, d), SegDist(b, c, d)), PetscMin(SegDist(c, a, b), SegDist(d, a, b)));
+}
+
+PETSC_INTERN PetscErrorCode RiftSceneCreate_Hydrofrac(Rift rift)
+{
+  PetscReal        W = 0.0762, H = 0.1524, beta = 45, alpha = 45, L = 0.02, B = 0.02, ap = 1, P = 4e6, v = 0.5, tmax = -1, dp0 = 0.8e-3, hfac = 0.875;
+  PetscInt         nl = 3, ends = 0;
+  PetscBool        dry = PETSC_FALSE;
+  MPI_Comm         comm = PetscObjectComm((PetscObject)rift);
+  RiftRockMaterial m    = {2650.0, 6e9, 0.2, 24e6, 18e6, 35.0, 1.0}; /* c, R_t: see the header */
+  PetscMPIInt      rank;
+
+  PetscFunctionBegin;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  PetscOptionsBegin(comm, ((PetscObject)rift)->prefix, "Rift hydraulic fracturing scene (two water-filled flaws under compression)", "RiftScene");
+  PetscCall(PetscOptionsReal("-rift_hydrofrac_width", "Sample width W (m)", "", W, &W, NULL));
+  PetscCall(PetscOptionsReal("-rift_hydrofrac_height", "Sample height H (m)", "", H, &H, NULL));
+  PetscCall(PetscOptionsReal("-rift_hydrofrac_beta", "Flaw inclination beta from the x axis (degrees)", "", beta, &beta, NULL));
+  PetscCall(PetscOptionsReal("-rift_hydrofrac_alpha", "Bridge angle alpha between the line joining the inner tips and the flaws (degrees)", "", alpha, &alpha, NULL));
+  PetscCall(PetscOptionsReal("-rift_hydrofrac_flaw_length", "Flaw length L (m)", "", L, &L, NULL));
+  PetscCall(PetscOptionsReal("-rift_hydrofrac_bridge", "Bridge length B, inner tip to inner tip (m)", "", B, &B, NULL));
+  PetscCall(PetscOptionsReal("-rift_hydrofrac_aperture", "Flaw aperture in units of dp (lattice sites within aperture/2 of a flaw are water)", "", ap, &ap, NULL));
+  PetscCall(PetscOptionsReal("-rift_hydrofrac_pressure", "Water pressure P in the flaws (Pa)", "", P, &P, NULL));
+  PetscCall(PetscOptionsReal("-rift_hydrofrac_speed", "Speed of each platen v (m/s)", "", v, &v, NULL));
+  PetscCall(PetscOptionsEList("-rift_hydrofrac_ends", "Platen ends: smooth (lateral Poisson velocity) or rough (clamped)", "", HydrofracEnds, 2, HydrofracEnds[ends], &ends, NULL));
+  PetscCall(PetscOptionsInt("-rift_hydrofrac_platen_layers", "Particle layers of each platen (>= support/dp)", "", nl, &nl, NULL));
+  PetscCall(PetscOptionsBool("-rift_hydrofrac_dry", "Empty flaws (no water, no water module): the dry reference", "", dry, &dry, NULL));
+  PetscCall(PetscOptionsReal("-rift_hydrofrac_tmax", "Default final time (s; negative: twice the time to the intact Mohr-Coulomb UCS)", "", tmax, &tmax, NULL));
+  PetscOptionsEnd();
+  PetscCheck(W > 0 && H > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "Sample width %g and height %g must be positive (m)", (double)W, (double)H);
+  PetscCheck(L > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_hydrofrac_flaw_length %g must be positive (m)", (double)L);
+  PetscCheck(B > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_hydrofrac_bridge %g must be positive (m): the flaws would touch or overlap", (double)B);
+  PetscCheck(ap > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_hydrofrac_aperture %g must be positive (units of dp)", (double)ap);
+  PetscCheck(P >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_hydrofrac_pressure %g must be non-negative (Pa, compression positive)", (double)P);
+  PetscCheck(v > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_hydrofrac_speed %g must be positive (m/s)", (double)v);
+  PetscCheck(nl >= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_hydrofrac_platen_layers %" PetscInt_FMT " must be positive", nl);
+
+  PetscCall(RiftSetDimension(rift, 2));
+  PetscCall(RiftSetSpacing(rift, dp0, hfac));
+  if (!dry) {
+    const PetscReal rho0 = 1000.0, c0 = PetscMax(1500.0, std::sqrt(100.0 * P / rho0));
+    PetscCall(RiftWaterSetReference(rift, rho0, c0));
+    PetscCall(RiftAddPhysics(rift, RIFTPHYSICSWATER));
+  }
+  PetscCall(RiftAddPhysics(rift, RIFTPHYSICSROCK));
+  PetscCall(RiftAddPhysics(rift, RIFTPHYSICSCONTACT)); /* broken particles move by contact (PHYSICS.md §3) */
+  PetscCall(RiftRockSetMaterial(rift, &m));
+  PetscCall(RiftRockSetArtificialStress(rift, 0.3)); /* the paper's (Table 1), see the header */
+  PetscCall(RiftContactSetParameters(rift, 0.2e9, 35.0));
+  PetscCall(RiftRockSetViscosity(rift, 2.0, 4.0)); /* Table 1 */
+  PetscCall(RiftCouplingSetRepulsion(rift, 1e4)); /* see the header */
+  PetscCall(RiftWaterSetViscosity(rift, 0.1, 0.0));
+
+  PetscReal dp, h, nu = m.nu;
+  PetscCall(RiftGetSpacing(rift, &dp, &h)); /* -rift_dp, -rift_h_over_dp may override */
+  PetscCheck(2 * h > dp, comm, PETSC_ERR_ARG_OUTOFRANGE, "The kernel support 2h = %g dp does not reach the nearest neighbour: raise -rift_h_over_dp", (double)(2 * h / dp));
+  PetscCheck(nl * dp >= 2 * h - 1e-12 * dp, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_hydrofrac_platen_layers %" PetscInt_FMT " is thinner than the kernel support 2h = %g dp", nl, (double)(2 * h / dp));
+  PetscCall(PetscOptionsGetReal(NULL, ((PetscObject)rift)->prefix, "-rift_rock_nu", &nu, NULL));
+
+  /* the lattice sample */
+  const PetscInt  nx = (PetscInt)std::floor(W / dp + 0.5), ny = (PetscInt)std::floor(H / dp + 1e-9);
+  const PetscReal Ws = nx * dp, Hs = ny * dp;
+  PetscCheck(nx >= 8 && ny >= 8, comm, PETSC_ERR_ARG_OUTOFRANGE, "The sample %g x %g m has only %" PetscInt_FMT " x %" PetscInt_FMT " particles at dp = %g: refine -rift_dp", (double)W, (double)H, nx, ny, (double)dp);
+
+  /* the flaws */
+  const PetscReal b = beta * M_PI / 180, ab = (beta + alpha) * M_PI / 180;
+  const PetscReal u[2] = {std::cos(b), std::sin(b)}, d[2] = {std::cos(ab), std::sin(ab)};
+  PetscReal       F[2][2][2]; /* flaw k, end e (0: inner tip, 1: outer tip), coordinate */
+  for (PetscInt c = 0; c < 2; c++) {
+    F[0][0][c] = 0.5 * B * d[c], F[0][1][c] = F[0][0][c] + L * u[c];
+    F[1][0][c] = -0.5 * B * d[c], F[1][1][c] = F[1][0][c] - L * u[c];
+  }
+  PetscCheck(std::cos(alpha * M_PI / 180) > -1 + 1e-12, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_hydrofrac_alpha %g puts the flaws on top of each other", (double)alpha);
+  for (PetscInt k = 0; k < 2; k++)
+    for (PetscInt e = 0; e < 2; e++) {
+      const PetscReal *t = F[k][e], mg = 2 * dp + 0.5 * ap * dp;
+      PetscCheck(PetscAbsReal(t[0]) <= 0.5 * Ws - mg && PetscAbsReal(t[1]) <= 0.5 * Hs - mg, comm, PETSC_ERR_ARG_OUTOFRANGE,
+                 "Flaw %" PetscInt_FMT " (%s tip at (%g, %g) mm) lies outside the sample [%g, %g] x [%g, %g] mm less a margin of %g mm: shorten -rift_hydrofrac_flaw_length or -rift_hydrofrac_bridge, or change the angles", k + 1,
+                 e ? "outer" : "inner", (double)(1e3 * t[0]), (double)(1e3 * t[1]), (double)(-500 * Ws), (double)(500 * Ws), (double)(-500 * Hs), (double)(500 * Hs), (double)(1e3 * mg));
+    }
+  {
+    const PetscReal sd = SegSegDist(F[0][0], F[0][1], F[1][0], F[1][1]), need = ap * dp + 2 * h + dp;
+    PetscCheck(sd >= need, comm, PETSC_ERR_ARG_OUTOFRANGE,
+               "The two flaws overlap or nearly touch: their distance %g mm is below aperture + kernel support + dp = %g mm (no intact rock between them); lengthen -rift_hydrofrac_bridge, shorten -rift_hydrofrac_flaw_length or change -rift_hydrofrac_alpha",
+               (double)(1e3 * sd), (double)(1e3 * need));
+  }
+
+  if (tmax < 0) { /* twice the time to the intact sample's Mohr-Coulomb UCS (the flawed one fails earlier) */
+    PetscReal E = m.E, c = m.cohesion, phi = m.friction, K = m.strength_reduction;
+    PetscCall(PetscOptionsGetReal(NULL, ((PetscObject)rift)->prefix, "-rift_rock_E", &E, NULL));
+    PetscCall(PetscOptionsGetReal(NULL, ((PetscObject)rift)->prefix, "-rift_rock_cohesion", &c, NULL));
+    PetscCall(PetscOptionsGetReal(NULL, ((PetscObject)rift)->prefix, "-rift_rock_friction", &phi, NULL));
+    PetscCall(PetscOptionsGetReal(NULL, ((PetscObject)rift)->prefix, "-rift_rock_strength_reduction", &K, NULL));
+    const PetscReal s = std::sin(phi * M_PI / 180), ucs = 2 * c / K * std::cos(phi * M_PI / 180) / (1 - s), eps = ucs * (1 - nu * nu) / E;
+    tmax = 2.0 * eps * Hs / (2 * v);
+  }
+  PetscCall(RiftSetDefaultFinalTime(rift, tmax));
+  {
+    /* room for the broken particles the failing sample ejects past the platens (the paper's soft
+       contact, k_n dp = 160 kPa, holds them back only weakly) */
+    const PetscReal lo[2] = {-Ws - 4 * h, -0.75 * Hs - (nl + 4) * dp - 4 * h}, hi[2] = {Ws + 4 * h, 0.75 * Hs + (nl + 4) * dp + 4 * h};
+    PetscCall(RiftSetDomain(rift, lo, hi));
+  }
+
+  /* lattice sites of the sample: which are water */
+  const PetscReal        erate = 2 * v / Hs, nups = ends == 0 ? nu / (1 - nu) : 0;
+  std::vector<PetscReal> sx((size_t)2 * nx * ny);
+  std::vector<char>      wet((size_t)nx * ny, 0);
+  for (PetscInt j = 0; j < ny; j++)
+    for (PetscInt i = 0; i < nx; i++) {
+      PetscReal *p = &sx[(size_t)2 * (j * nx + i)];
+      p[0] = -0.5 * Ws + (i + 0.5) * dp, p[1] = -0.5 * Hs + (j + 0.5) * dp;
+      for (PetscInt k = 0; k < 2; k++)
+        if (SegDist(p, F[k][0], F[k][1]) < 0.5 * ap * dp) wet[(size_t)j * nx + i] = 1;
+    }
+  PetscInt nclose = 0;
+  for (PetscInt k = 0; k < 2; k++) { /* no kernel bond across a flaw */
+    const PetscReal rc = 2 * h, reach = rc + ap * dp, nrm[2] = {-u[1], u[0]};
+    std::vector<PetscInt> cand;
+    for (PetscInt s = 0; s < nx * ny; s++)
+      if (SegDist(&sx[2 * s], F[k][0], F[k][1]) < reach) cand.push_back(s);
+    for (PetscBool changed = PETSC_TRUE; changed;) {
+      changed = PETSC_FALSE;
+      for (size_t A = 0; A < cand.size(); A++)
+        for (size_t Bq = A + 1; Bq < cand.size(); Bq++) {
+          const PetscInt   p = cand[A], q = cand[Bq];
+          const PetscReal *xp = &sx[2 * p], *xq = &sx[2 * q];
+          if (wet[p] || wet[q]) continue;
+          const PetscReal dx = xp[0] - xq[0], dy = xp[1] - xq[1];
+          if (dx * dx + dy * dy >= rc * rc) continue;
+          if (!SegCross(xp, xq, F[k][0], F[k][1], 1e-12 * dp * dp * dp * dp)) continue;
+          const PetscReal dpn = SegDist(xp, F[k][0], F[k][1]), dqn = SegDist(xq, F[k][0], F[k][1]);
+          PetscInt        w;
+          if (PetscAbsReal(dpn - dqn) > 1e-9 * dp) w = dpn < dqn ? p : q;
+          else w = ((xp[0] - F[k][0][0]) * nrm[0] + (xp[1] - F[k][0][1]) * nrm[1]) > 0 ? p : q;
+          wet[w] = 1, changed = PETSC_TRUE, nclose++;
+        }
+    }
+  }
+
+  std::vector<PetscReal> x[4], vel[4], p0; /* sample rock, top platen, bottom platen, water */
+  for (PetscInt j = -nl; j < ny + nl; j++)
+    for (PetscInt i = 0; i < nx; i++) {
+      const PetscReal xx = -0.5 * Ws + (i + 0.5) * dp, yy = -0.5 * Hs + (j + 0.5) * dp;
+      PetscInt        g  = j < 0 ? 2 : (j >= ny ? 1 : 0);
+      if (g == 0 && wet[(size_t)j * nx + i]) g = 3;
+      x[g].push_back(xx), x[g].push_back(yy);
+      if (g == 0 || g == 3) vel[g].push_back(nups * erate * xx), vel[g].push_back(-erate * yy);
+      else vel[g].push_back(nups * erate * xx), vel[g].push_back(g == 1 ? -v : v);
+      if (g == 3) p0.push_back(P);
+    }
+  PetscCheck(p0.size() > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "No lattice site lies in the flaws: raise -rift_hydrofrac_aperture or refine -rift_dp");
+  PetscCall(PetscInfo(NULL, "hydrofrac: %zu water particles (%" PetscInt_FMT " added to close bonds across the flaws)\n", p0.size(), nclose));
+  if (!dry) PetscCall(RiftAddParticles(rift, RIFT_PHASE_WATER, (PetscInt)p0.size(), x[3].data(), vel[3].data(), p0.data()));
+  for (PetscInt g = 0; g < 3; g++) { /* one body: the platens are bonded to the sample */
+    PetscCall(RiftSetBody(rift, 0, g));
+    PetscCall(RiftAddParticles(rift, RIFT_PHASE_ROCK, (PetscInt)(x[g].size() / 2), x[g].data(), vel[g].data(), NULL));
+  }
+  PetscCall(RiftSetBody(rift, 0, 0));
+  PetscFunctionReturn(0);
+}
