@@ -316,6 +316,7 @@ PETSC_INTERN PetscErrorCode RiftSyncStateToSwarm(Rift);
 PETSC_INTERN PetscErrorCode RiftStateCreate(Rift, PetscInt n, Vec *);
 PETSC_INTERN PetscErrorCode RiftParticleError(Rift, PetscInt bad, const PetscReal *x, PetscErrorCode, const char what[], PetscInt step);
 PETSC_INTERN PetscErrorCode RiftMonitorSetFromOptions(Rift);
+PETSC_INTERN PetscErrorCode RiftRockGetReactions_Private(Rift, PetscReal f[]);
 PETSC_INTERN PetscErrorCode RiftCSVOpenContinue(Rift, const char file[], const char header[], PetscInt tcol, FILE **fp);
 
 /* The cell grid of the neighbour search: cells of size support + skin anchored one cell below the
@@ -422,6 +423,37 @@ struct RiftUserKernel {
   static inline PetscReal W(PetscReal q) { return RiftUserKernelRef::f->W(q, D); }
   static inline PetscReal dW(PetscReal q) { return RiftUserKernelRef::f->dW(q, D); }
 };
+
+/* The generalised wall of Adami, Hu & Adams (2012), shared by the fixed walls and by rock next to
+   water (PHYSICS.md §4, §5): over the water neighbours a of the packed particle i,
+   sw = sum W_ia, sp = sum (P_a + rho_a g.x_ia) W_ia and, if sv, sv = sum v_a W_ia; the wall pressure
+   is sp/sw.  The hot array holds P/rho^2 of the water. */
+template <int D, class K>
+static inline void RiftAdamiSums(Rift rift, const PetscReal *hot, PetscInt i, PetscReal *sw, PetscReal *sp, PetscReal *sv)
+{
+  const PetscInt   NP = RIFT_NUM_PHASES, HS = RIFT_HOT(D), HV = RIFT_HOT_V(D), HR = RIFT_HOT_RHO(D), HP = RIFT_HOT_P(D);
+  const PetscInt  *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data();
+  const PetscReal  ih = 1.0 / rift->h, rc2 = rift->rc * rift->rc, f0 = 1.0 / std::pow(rift->h, (PetscReal)D), *yi = hot + i * HS;
+  PetscReal        w = 0, p = 0;
+  if (sv)
+    for (PetscInt d = 0; d < D; d++) sv[d] = 0;
+  for (PetscInt k = off[i * NP + RIFT_PHASE_WATER]; k < off[i * NP + RIFT_PHASE_WATER + 1]; k++) {
+    const PetscReal *ya = hot + nbr[k] * HS;
+    PetscReal        r2 = 0, gx = 0;
+    for (PetscInt d = 0; d < D; d++) {
+      const PetscReal dx = yi[d] - ya[d]; /* x_ia */
+      r2 += dx * dx;
+      gx += rift->g[d] * dx; /* the wall's own acceleration is left out */
+    }
+    if (r2 >= rc2) continue;
+    const PetscReal W = K::W(std::sqrt(r2) * ih) * f0;
+    w += W;
+    p += (ya[HP] * ya[HR] * ya[HR] + ya[HR] * gx) * W;
+    if (sv)
+      for (PetscInt d = 0; d < D; d++) sv[d] += ya[HV + d] * W;
+  }
+  *sw = w, *sp = p;
+}
 
 /* Calls FUNC<D, Kernel>(args) for the run's dimension and kernel: one switch outside the hot loop. */
 #define RIFT_DISPATCH(rift, FUNC, ...) \

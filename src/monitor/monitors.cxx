@@ -66,12 +66,11 @@ static PetscErrorCode RiftCSVMonitorRun(Rift rift, PetscInt step, PetscReal t, v
     if (m->fp) fprintf(m->fp, "%.10e,%" PetscInt64_FMT ",%" PetscInt64_FMT "\n", (double)t, nt, ns);
   } else if (m->kind == 4) {
     if (m->fp) fprintf(m->fp, "%.10e", (double)t);
-    for (PetscInt g = 1; g < RIFT_MAX_GROUPS; g++) {
-      PetscReal f[RIFT_MAX_DIM];
-      PetscCall(RiftRockGetReaction(rift, g, f));
+    PetscReal f[RIFT_MAX_GROUPS * RIFT_MAX_DIM];
+    PetscCall(RiftRockGetReactions_Private(rift, f));
+    for (PetscInt g = 1; g < RIFT_MAX_GROUPS; g++)
       for (PetscInt d = 0; d < rift->dim; d++)
-        if (m->fp) fprintf(m->fp, ",%.10e", (double)f[d]);
-    }
+        if (m->fp) fprintf(m->fp, ",%.10e", (double)f[g * rift->dim + d]);
     if (m->fp) fprintf(m->fp, "\n");
   } else if (m->kind == 1) {
     PetscReal e[RIFT_MAX_DIM];

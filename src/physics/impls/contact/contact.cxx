@@ -99,6 +99,27 @@ static PetscErrorCode Initialize_Contact(RiftPhysics p)
   PetscFunctionReturn(0);
 }
 
+/* The spring fs turned into the tangent plane of n, keeping its length (PHYSICS.md §3), then capped
+   by Coulomb at fmax; out may be fs.  Returns |out|^2. */
+template <int D>
+static inline PetscReal TurnAndCap(const PetscReal *fs, const PetscReal *n, PetscReal fmax, PetscReal *out)
+{
+  PetscReal fsn = 0, fs2 = 0, f2 = 0;
+  for (PetscInt d = 0; d < D; d++) fsn += fs[d] * n[d], fs2 += fs[d] * fs[d];
+  for (PetscInt d = 0; d < D; d++) out[d] = fs[d] - fsn * n[d], f2 += out[d] * out[d];
+  if (f2 > 0 && f2 < fs2) {
+    const PetscReal sc = std::sqrt(fs2 / f2);
+    for (PetscInt d = 0; d < D; d++) out[d] *= sc;
+    f2 = fs2;
+  }
+  if (f2 > fmax * fmax) { /* sliding */
+    const PetscReal sc = fmax / std::sqrt(f2);
+    for (PetscInt d = 0; d < D; d++) out[d] *= sc;
+    f2 = fmax * fmax;
+  }
+  return f2;
+}
+
 template <int D, class K>
 static PetscErrorCode RHS_Contact_Loop(Rift rift, Contact *c)
 {
@@ -147,21 +168,8 @@ static PetscErrorCode RHS_Contact_Loop(Rift rift, Contact *c)
       PetscReal ft[D], ft2 = 0;
       for (PetscInt d = 0; d < D; d++) ft[d] = 0;
       if (s >= 0) {
-        const PetscReal *fs = slots + s * W + 1;
-        PetscReal        fsn = 0, fs2 = 0;
-        for (PetscInt d = 0; d < D; d++) fsn += fs[d] * n[d], fs2 += fs[d] * fs[d];
-        for (PetscInt d = 0; d < D; d++) ft[d] = fs[d] - fsn * n[d], ft2 += ft[d] * ft[d];
-        if (ft2 > 0 && ft2 < fs2) { /* turned into the tangent plane, magnitude kept (PHYSICS.md §3) */
-          const PetscReal sc = std::sqrt(fs2 / ft2);
-          for (PetscInt d = 0; d < D; d++) ft[d] *= sc;
-          ft2 = fs2;
-        }
         const PetscReal fmax = mu * fn;
-        if (ft2 > fmax * fmax) {
-          const PetscReal sc = fmax / std::sqrt(ft2);
-          for (PetscInt d = 0; d < D; d++) ft[d] *= sc;
-          ft2 = fmax * fmax;
-        }
+        ft2                  = TurnAndCap<D>(slots + s * W + 1, n, fmax, ft);
         PetscReal *rate = F + (size_t)i * bs + c->off + s * W + 1;
         for (PetscInt d = 0; d < D; d++) rate[d] = -ksA * (dv[d] - vn * n[d]);
         c->act[(size_t)i * S + s] = 1;
@@ -209,19 +217,8 @@ static PetscErrorCode PostStep_Contact(RiftPhysics p)
         for (PetscInt d = 0; d < D; d++) sl[1 + d] = 0;
         continue;
       }
-      const PetscReal *n = &c->nrm[((size_t)i * S + s) * D], fmax = c->cap[(size_t)i * S + s];
-      PetscReal        fsn = 0, f2 = 0, fs2 = 0;
-      for (PetscInt d = 0; d < D; d++) fsn += sl[1 + d] * n[d], fs2 += sl[1 + d] * sl[1 + d];
-      for (PetscInt d = 0; d < D; d++) sl[1 + d] -= fsn * n[d], f2 += sl[1 + d] * sl[1 + d];
-      if (f2 > 0 && f2 < fs2) { /* rotated, not shortened */
-        const PetscReal sc = std::sqrt(fs2 / f2);
-        for (PetscInt d = 0; d < D; d++) sl[1 + d] *= sc;
-        f2 = fs2;
-      }
-      if (f2 > fmax * fmax) {
-        const PetscReal sc = fmax / std::sqrt(f2);
-        for (PetscInt d = 0; d < D; d++) sl[1 + d] *= sc;
-      }
+      if (D == 2) (void)TurnAndCap<2>(sl + 1, &c->nrm[((size_t)i * S + s) * D], c->cap[(size_t)i * S + s], sl + 1);
+      else (void)TurnAndCap<3>(sl + 1, &c->nrm[((size_t)i * S + s) * D], c->cap[(size_t)i * S + s], sl + 1);
     }
   }
   if (!fresh) c->fresh.clear();

@@ -79,11 +79,9 @@ static PetscErrorCode SetUp_Coupling(RiftPhysics p)
 template <int D, class K>
 static PetscErrorCode Prepare2_Coupling_Loop(Rift rift, Coupling *c)
 {
-  const PetscInt   nl = rift->nlocal, nall = nl + rift->nghost, NP = RIFT_NUM_PHASES;
-  const PetscInt   HS = RIFT_HOT(D), HR = RIFT_HOT_RHO(D), HP = RIFT_HOT_P(D), HVL = RIFT_HOT_VOL(D);
+  const PetscInt   nl = rift->nlocal, nall = nl + rift->nghost, HS = RIFT_HOT(D), HVL = RIFT_HOT_VOL(D);
   const PetscReal *hot  = rift->st->hot.data();
-  const PetscInt  *perm = rift->st->perm.data(), *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data(), *bkey = c->rock->bkey.data();
-  const PetscReal  ih = 1.0 / rift->h, rc2 = rift->rc * rift->rc, f0 = 1.0 / std::pow(rift->h, (PetscReal)D);
+  const PetscInt  *perm = rift->st->perm.data(), *bkey = c->rock->bkey.data();
   PetscReal       *Pf = RiftAuxData(rift, c->aux_pf);
 
   PetscFunctionBegin;
@@ -91,19 +89,8 @@ static PetscErrorCode Prepare2_Coupling_Loop(Rift rift, Coupling *c)
   for (PetscInt i = 0; i < nall; i++) {
     if (bkey[i] < 0 || perm[i] >= nl) continue; /* intact rock, owned */
     const PetscReal *yi = hot + i * HS;
-    PetscReal        sw = 0, sp = 0;
-    for (PetscInt k = off[i * NP + RIFT_PHASE_WATER]; k < off[i * NP + RIFT_PHASE_WATER + 1]; k++) {
-      const PetscReal *ya = hot + nbr[k] * HS;
-      PetscReal        r2 = 0, gx = 0;
-      for (PetscInt d = 0; d < D; d++) {
-        const PetscReal dx = yi[d] - ya[d]; /* x_ia */
-        r2 += dx * dx, gx += rift->g[d] * dx;
-      }
-      if (r2 >= rc2) continue;
-      const PetscReal W = K::W(std::sqrt(r2) * ih) * f0;
-      sw += W;
-      sp += (ya[HP] * ya[HR] * ya[HR] + ya[HR] * gx) * W; /* hot holds P/rho^2 of the water */
-    }
+    PetscReal        sw, sp;
+    RiftAdamiSums<D, K>(rift, hot, i, &sw, &sp, NULL);
     PetscReal P = sw > 0 ? sp / sw : 0.0, rf;
     if (c->clamp) P = PetscMax(P, 0.0);
     PetscCall(RiftWaterDensityFromPressure(c->water, P, &rf));

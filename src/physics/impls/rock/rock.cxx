@@ -70,10 +70,25 @@ PetscErrorCode RiftRockSetInitialStress(Rift rift, PetscErrorCode (*fn)(const Pe
   PetscFunctionReturn(0);
 }
 
+/*@
+  RiftRockGetMaterial - the rock material the run uses.  Before RiftSetUp() completes (in a scene
+  that sizes its loading from it) that is the scene's material with the -rift_rock_* options applied,
+  as the rock module will apply them.
+@*/
 PetscErrorCode RiftRockGetMaterial(Rift rift, RiftRockMaterial *m)
 {
+  const char *pre = ((PetscObject)rift)->prefix;
+
   PetscFunctionBegin;
   *m = rift->rockmat;
+  if (rift->setupcalled) PetscFunctionReturn(0);
+  PetscCall(PetscOptionsGetReal(NULL, pre, "-rift_rock_rho0", &m->rho0, NULL));
+  PetscCall(PetscOptionsGetReal(NULL, pre, "-rift_rock_E", &m->E, NULL));
+  PetscCall(PetscOptionsGetReal(NULL, pre, "-rift_rock_nu", &m->nu, NULL));
+  PetscCall(PetscOptionsGetReal(NULL, pre, "-rift_rock_cohesion", &m->cohesion, NULL));
+  PetscCall(PetscOptionsGetReal(NULL, pre, "-rift_rock_tensile", &m->tensile, NULL));
+  PetscCall(PetscOptionsGetReal(NULL, pre, "-rift_rock_friction", &m->friction, NULL));
+  PetscCall(PetscOptionsGetReal(NULL, pre, "-rift_rock_strength_reduction", &m->strength_reduction, NULL));
   PetscFunctionReturn(0);
 }
 
@@ -132,6 +147,7 @@ static PetscErrorCode SetUp_Rock(RiftPhysics p)
   PetscCall(RiftStateAddComponent(rift, "stress", r->ntau, &r->off_tau)); /* deviatoric */
   PetscCall(RiftStateAddComponent(rift, "damage", 2, &r->off_dmg));       /* mode, failure time */
   PetscCall(RiftStateAddComponent(rift, "body", 2, &r->off_body));        /* body, motion group */
+  PetscCall(RiftHasPhysics(rift, RIFTPHYSICSGRAVITY, &r->gravity)); /* the reaction is m (a - g) only with gravity */
   r->off_B = -1;
   if (r->corr == RIFT_ROCK_CORRECTION_FULL) /* correction matrix of the stress divergence, from the last step */
     PetscCall(RiftStateAddComponent(rift, "kernelcorrection", rift->dim * rift->dim, &r->off_B));
@@ -265,7 +281,6 @@ static PetscErrorCode Prepare_Rock_D(Rift rift, Rock *r)
     if (y[r->off_dmg] != RIFT_ROCK_INTACT) {
       r->bkey[k] = -1;
       for (PetscInt c = 0; c < W; c++) sr[c] = 0;
-      hot[k * HS + RIFT_HOT_P(D)] = 0;
       continue;
     }
     r->bkey[k]          = (PetscInt)y[r->off_body];
@@ -286,7 +301,6 @@ static PetscErrorCode Prepare_Rock_D(Rift rift, Rock *r)
     if (r->as_eps > 0) ArtificialStress<D>(sig, ir2, r->as_eps, sr + D * D);
     else
       for (PetscInt c = 0; c < NS; c++) sr[D * D + c] = 0;
-    hot[k * HS + RIFT_HOT_P(D)] = P * ir2;
   }
   PetscFunctionReturn(0);
 }
@@ -450,11 +464,9 @@ static PetscErrorCode RockPrescribed(Rift rift, Rock *r)
   const PetscInt   bs = rift->bs, vo = rift->voff, D = rift->dim;
   const PetscReal *m  = rift->st->mass.data();
   PetscReal        g[RIFT_MAX_DIM] = {0, 0, 0};
-  PetscBool        grav;
 
   PetscFunctionBegin;
-  PetscCall(RiftHasPhysics(rift, RIFTPHYSICSGRAVITY, &grav));
-  if (grav)
+  if (r->gravity)
     for (PetscInt d = 0; d < D; d++) g[d] = rift->g[d];
   for (PetscInt g = 0; g < RIFT_MAX_GROUPS; g++)
     for (PetscInt d = 0; d < RIFT_MAX_DIM; d++) r->react[g][d] = 0;
@@ -591,14 +603,28 @@ PetscErrorCode RiftRockGetData_Private(Rift rift, Rock **r)
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode RiftRockGetReaction(Rift rift, PetscInt g, PetscReal f[])
+/* the reactions of all motion groups in one reduction: f[g * dim + d] */
+PetscErrorCode RiftRockGetReactions_Private(Rift rift, PetscReal f[])
 {
-  Rock *r;
+  Rock     *r;
+  PetscReal l[RIFT_MAX_GROUPS * RIFT_MAX_DIM];
 
   PetscFunctionBegin;
   PetscCall(RiftRockGetData_Private(rift, &r));
+  for (PetscInt g = 0; g < RIFT_MAX_GROUPS; g++)
+    for (PetscInt d = 0; d < rift->dim; d++) l[g * rift->dim + d] = r->react[g][d];
+  PetscCallMPI(MPI_Allreduce(l, f, (PetscMPIInt)(RIFT_MAX_GROUPS * rift->dim), MPIU_REAL, MPI_SUM, PetscObjectComm((PetscObject)rift)));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftRockGetReaction(Rift rift, PetscInt g, PetscReal f[])
+{
+  PetscReal all[RIFT_MAX_GROUPS * RIFT_MAX_DIM];
+
+  PetscFunctionBegin;
   PetscCheck(g > 0 && g < RIFT_MAX_GROUPS, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Motion group %" PetscInt_FMT " must lie in [1, %d)", g, RIFT_MAX_GROUPS);
-  PetscCallMPI(MPI_Allreduce(r->react[g], f, (PetscMPIInt)rift->dim, MPIU_REAL, MPI_SUM, PetscObjectComm((PetscObject)rift)));
+  PetscCall(RiftRockGetReactions_Private(rift, all));
+  for (PetscInt d = 0; d < rift->dim; d++) f[d] = all[g * rift->dim + d];
   PetscFunctionReturn(0);
 }
 

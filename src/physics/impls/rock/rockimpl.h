@@ -22,6 +22,7 @@ typedef struct {
   PetscReal        alpha, beta;                 /* artificial viscosity (PHYSICS.md §2) */
   PetscReal        as_eps, as_n;                /* artificial stress epsilon and exponent */
   PetscBool        failure;                     /* Mohr-Coulomb / tension cut-off on */
+  PetscBool        gravity;                     /* the gravity module runs (reactions subtract m g) */
   RiftRockCorrection corr;                      /* kernel gradient correction */
   PetscInt         off_tau, off_dmg, off_body;  /* state offsets: deviatoric stress, [mode, t_fail], [body, group] */
   PetscInt         ntau;                        /* 4 in 2D (xx, yy, xy, zz), 6 in 3D */

@@ -49,12 +49,11 @@ static PetscErrorCode SetUp_Wall(RiftPhysics p)
 template <int D, class K>
 static PetscErrorCode Prepare2_Wall_Loop(Rift rift, Wall *w)
 {
-  const PetscInt   nl = rift->nlocal, nall = nl + rift->nghost, NP = RIFT_NUM_PHASES;
+  const PetscInt   nl = rift->nlocal, nall = nl + rift->nghost;
   const PetscInt   HS = RIFT_HOT(D), HV = RIFT_HOT_V(D), HR = RIFT_HOT_RHO(D), HP = RIFT_HOT_P(D), HVL = RIFT_HOT_VOL(D), HM = RIFT_HOT_M(D);
   PetscReal       *hot = rift->st->hot.data();
   PetscReal       *P = RiftAuxData(rift, w->aux_p), *S;
-  const PetscInt  *perm = rift->st->perm.data(), *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data(), *hph = rift->st->hph.data();
-  const PetscReal  h = rift->h, ih = 1.0 / h, rc2 = rift->rc * rift->rc, f0 = 1.0 / std::pow(h, (PetscReal)D);
+  const PetscInt  *perm = rift->st->perm.data(), *hph = rift->st->hph.data();
 
   PetscFunctionBegin;
   rift->st->aux[w->aux_state].resize((size_t)nall * (D + 1)); /* packed order: [v_w(D), noslip] */
@@ -62,22 +61,8 @@ static PetscErrorCode Prepare2_Wall_Loop(Rift rift, Wall *w)
   for (PetscInt i = 0; i < nall; i++) {
     PetscReal *yi = hot + i * HS;
     if (hph[i] != RIFT_PHASE_WALL || perm[i] >= nl) continue;
-    PetscReal sw = 0, sp = 0, sv[D];
-    for (PetscInt d = 0; d < D; d++) sv[d] = 0;
-    for (PetscInt k = off[i * NP + RIFT_PHASE_WATER]; k < off[i * NP + RIFT_PHASE_WATER + 1]; k++) {
-      const PetscReal *ya = hot + nbr[k] * HS;
-      PetscReal        dx[D], r2 = 0, gx = 0;
-      for (PetscInt d = 0; d < D; d++) {
-        dx[d] = yi[d] - ya[d]; /* x_wa */
-        r2 += dx[d] * dx[d];
-        gx += rift->g[d] * dx[d]; /* fixed wall: a_w = 0 */
-      }
-      if (r2 >= rc2) continue;
-      const PetscReal W = K::W(std::sqrt(r2) * ih) * f0;
-      sw += W;
-      sp += (ya[HP] * ya[HR] * ya[HR] + ya[HR] * gx) * W; /* hot holds P/rho^2 */
-      for (PetscInt d = 0; d < D; d++) sv[d] += ya[HV + d] * W;
-    }
+    PetscReal sw, sp, sv[D];
+    RiftAdamiSums<D, K>(rift, hot, i, &sw, &sp, sv);
     PetscReal *si = S + i * (D + 1);
     PetscReal  Pw = sw > 0 ? sp / sw : 0.0;
     if (w->clamp) Pw = PetscMax(Pw, 0.0);

@@ -50,16 +50,13 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Compression(Rift rift)
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSCONTACT)); /* broken particles (DP) move by contact (PHYSICS.md §3) */
   PetscCall(RiftRockSetMaterial(rift, &m));
   PetscCall(RiftRockSetArtificialStress(rift, 0.0)); /* this scene's default -rift_rock_artificial_stress (see the disc scene) */
-  PetscReal dp, h, nu = m.nu;
+  RiftRockMaterial mo; /* with the -rift_rock_* options */
+  PetscCall(RiftRockGetMaterial(rift, &mo));
+  PetscReal dp, h, nu = mo.nu;
   PetscCall(RiftGetSpacing(rift, &dp, &h)); /* -rift_dp may override W/n */
   PetscCheck(nl * dp >= 2 * h - 1e-12 * dp, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_compression_platen_layers %" PetscInt_FMT " is thinner than the kernel support 2h = %g dp", nl, (double)(2 * h / dp));
-  PetscCall(PetscOptionsGetReal(NULL, ((PetscObject)rift)->prefix, "-rift_rock_nu", &nu, NULL));
   if (tmax < 0) {
-    PetscReal E = m.E, c = m.cohesion, phi = m.friction, K = m.strength_reduction;
-    PetscCall(PetscOptionsGetReal(NULL, ((PetscObject)rift)->prefix, "-rift_rock_E", &E, NULL));
-    PetscCall(PetscOptionsGetReal(NULL, ((PetscObject)rift)->prefix, "-rift_rock_cohesion", &c, NULL));
-    PetscCall(PetscOptionsGetReal(NULL, ((PetscObject)rift)->prefix, "-rift_rock_friction", &phi, NULL));
-    PetscCall(PetscOptionsGetReal(NULL, ((PetscObject)rift)->prefix, "-rift_rock_strength_reduction", &K, NULL));
+    const PetscReal E = mo.E, c = mo.cohesion, phi = mo.friction, K = mo.strength_reduction;
     const PetscReal s = std::sin(phi * M_PI / 180), ucs = 2 * c / K * std::cos(phi * M_PI / 180) / (1 - s), eps = ucs * (1 - nu * nu) / E;
     tmax = 2.0 * eps * H / (2 * v);
   }

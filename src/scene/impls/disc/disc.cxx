@@ -62,10 +62,9 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Disc(Rift rift)
   const PetscReal R = 0.5 * D, ca = std::cos(alpha * M_PI / 180), yf = R * ca, b = R * std::sin(alpha * M_PI / 180);
   PetscCheck(b >= dp, comm, PETSC_ERR_ARG_OUTOFRANGE, "Loading flat half-width R sin(alpha) = %g is below dp = %g: raise -rift_disc_flat_angle or -rift_disc_n", (double)b, (double)dp);
   if (tmax < 0) { /* each platen moves ~3 x the estimated displacement at failure, P_f ~ R_t pi D/2, delta ~ 4 P_f (1 - nu^2)/E */
-    PetscReal E = m.E, nu = m.nu, Rt = m.tensile;
-    PetscCall(PetscOptionsGetReal(NULL, ((PetscObject)rift)->prefix, "-rift_rock_E", &E, NULL));
-    PetscCall(PetscOptionsGetReal(NULL, ((PetscObject)rift)->prefix, "-rift_rock_nu", &nu, NULL));
-    PetscCall(PetscOptionsGetReal(NULL, ((PetscObject)rift)->prefix, "-rift_rock_tensile", &Rt, NULL));
+    RiftRockMaterial mo; /* with the -rift_rock_* options */
+    PetscCall(RiftRockGetMaterial(rift, &mo));
+    const PetscReal E = mo.E, nu = mo.nu, Rt = mo.tensile;
     tmax = 3.0 * 4.0 * Rt * M_PI * D / 2 * (1 - nu * nu) / E / (2 * v);
   }
   PetscCall(RiftSetDefaultFinalTime(rift, tmax));

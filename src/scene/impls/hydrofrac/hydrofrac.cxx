@@ -134,11 +134,12 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Hydrofrac(Rift rift)
   PetscCall(RiftCouplingSetRepulsion(rift, 1e4)); /* see the header */
   PetscCall(RiftWaterSetViscosity(rift, 0.1, 0.0));
 
-  PetscReal dp, h, nu = m.nu;
+  RiftRockMaterial mo; /* with the -rift_rock_* options */
+  PetscCall(RiftRockGetMaterial(rift, &mo));
+  PetscReal dp, h, nu = mo.nu;
   PetscCall(RiftGetSpacing(rift, &dp, &h)); /* -rift_dp, -rift_h_over_dp may override */
   PetscCheck(2 * h > dp, comm, PETSC_ERR_ARG_OUTOFRANGE, "The kernel support 2h = %g dp does not reach the nearest neighbour: raise -rift_h_over_dp", (double)(2 * h / dp));
   PetscCheck(nl * dp >= 2 * h - 1e-12 * dp, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_hydrofrac_platen_layers %" PetscInt_FMT " is thinner than the kernel support 2h = %g dp", nl, (double)(2 * h / dp));
-  PetscCall(PetscOptionsGetReal(NULL, ((PetscObject)rift)->prefix, "-rift_rock_nu", &nu, NULL));
 
   /* the lattice sample */
   const PetscInt  nx = (PetscInt)std::floor(W / dp + 0.5), ny = (PetscInt)std::floor(H / dp + 1e-9);
@@ -169,11 +170,7 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Hydrofrac(Rift rift)
   }
 
   if (tmax < 0) { /* twice the time to the intact sample's Mohr-Coulomb UCS (the flawed one fails earlier) */
-    PetscReal E = m.E, c = m.cohesion, phi = m.friction, K = m.strength_reduction;
-    PetscCall(PetscOptionsGetReal(NULL, ((PetscObject)rift)->prefix, "-rift_rock_E", &E, NULL));
-    PetscCall(PetscOptionsGetReal(NULL, ((PetscObject)rift)->prefix, "-rift_rock_cohesion", &c, NULL));
-    PetscCall(PetscOptionsGetReal(NULL, ((PetscObject)rift)->prefix, "-rift_rock_friction", &phi, NULL));
-    PetscCall(PetscOptionsGetReal(NULL, ((PetscObject)rift)->prefix, "-rift_rock_strength_reduction", &K, NULL));
+    const PetscReal E = mo.E, c = mo.cohesion, phi = mo.friction, K = mo.strength_reduction;
     const PetscReal s = std::sin(phi * M_PI / 180), ucs = 2 * c / K * std::cos(phi * M_PI / 180) / (1 - s), eps = ucs * (1 - nu * nu) / E;
     tmax = 2.0 * eps * Hs / (2 * v);
   }
