@@ -87,17 +87,22 @@ if(TARGET ex10_hydrofrac)
 endif()
 
 # The karst-tunnel study of Table 3 (12 cases, PHYSICS.md §8.2): share/rift/tunnel_study.py runs ex13_tunnel per case
-# and tabulates the hazard summaries (tunnel_study.md / .csv) with per-scenario plots.  The paper's dp = 0.2 m takes
-# hours per case: set RIFT_TUNNEL_STUDY_DP (e.g. 0.5, about 7 minutes per case on 2 ranks).
+# and tabulates the hazard summaries (tunnel_study.md / .csv), checks the paper's trends (tunnel_trends.md) and draws
+# per-scenario plots.  The paper's dp = 0.2 m takes hours per case: set RIFT_TUNNEL_STUDY_DP (0.5: about 5 minutes
+# per case on one rank).  RIFT_TUNNEL_STUDY_SCALE is the factor S on Table 2's particle strengths (README, Karst tunnel:
+# with S = 1 no case cracks).
 if(NOT RIFT_PYTHON)
   find_program(RIFT_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 endif()
 set(RIFT_TUNNEL_STUDY_DP 0.2 CACHE STRING "Particle spacing (m) of the tunnel_study target")
-set(RIFT_TUNNEL_STUDY_NP 2 CACHE STRING "MPI ranks per case of the tunnel_study target")
+set(RIFT_TUNNEL_STUDY_NP 1 CACHE STRING "MPI ranks per case of the tunnel_study target")
+set(RIFT_TUNNEL_STUDY_JOBS 2 CACHE STRING "Cases the tunnel_study target runs at once")
+set(RIFT_TUNNEL_STUDY_SCALE 0.0666667 CACHE STRING "Factor S on Table 2's particle strengths in the tunnel_study target (-rift_tunnel_strength_scale)")
 add_custom_target(tunnel_study
   COMMAND ${CMAKE_COMMAND} -E env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
           ${RIFT_PYTHON} ${PROJECT_SOURCE_DIR}/share/rift/tunnel_study.py run $<TARGET_FILE:ex13_tunnel> ${CMAKE_BINARY_DIR}/tunnel_study
-          --dp ${RIFT_TUNNEL_STUDY_DP} --np ${RIFT_TUNNEL_STUDY_NP} --mpiexec ${MPIEXEC_EXECUTABLE}
+          --dp ${RIFT_TUNNEL_STUDY_DP} --np ${RIFT_TUNNEL_STUDY_NP} --jobs ${RIFT_TUNNEL_STUDY_JOBS}
+          --strength-scale ${RIFT_TUNNEL_STUDY_SCALE} --mpiexec ${MPIEXEC_EXECUTABLE}
   DEPENDS ex13_tunnel
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
   USES_TERMINAL

@@ -52,7 +52,7 @@ typedef const char *RiftSceneType;
    fill fraction, tunnel axis x_c, crown top y_crown = y_f + h_w + r_c, cave centre y_cave = y_crown + D + R,
    initial water surface y_fill, strength reduction K. */
 typedef struct {
-  PetscReal W, H, yf, rc, hw, R, D, fill, xc, ycrown, ycave, yfill, K;
+  PetscReal W, H, yf, rc, hw, R, D, fill, xc, ycrown, ycave, yfill, K, S; /* S: factor on the particle strengths (-rift_tunnel_strength_scale) */
 } RiftTunnelGeometry;
 PETSC_EXTERN PetscErrorCode RiftTunnelGetGeometry(Rift, RiftTunnelGeometry *);
 
@@ -168,6 +168,8 @@ PETSC_EXTERN PetscErrorCode RiftRockSetFailure(Rift, PetscBool);
 PETSC_EXTERN PetscErrorCode RiftRockSetViscosity(Rift, PetscReal alpha, PetscReal beta);
 /* The scene's water-DP repulsion strength chi (m^2/s^2; default the water's c0^2); -rift_coupling_chi overrides. */
 PETSC_EXTERN PetscErrorCode RiftCouplingSetRepulsion(Rift, PetscReal chi);
+/* Range r0 of that repulsion in units of dp (default 1; -rift_coupling_r0 overrides). */
+PETSC_EXTERN PetscErrorCode RiftCouplingSetRange(Rift, PetscReal r0);
 /* The scene's artificial-stress epsilon (default 0.3; 0: off); -rift_rock_artificial_stress overrides. */
 PETSC_EXTERN PetscErrorCode RiftRockSetArtificialStress(Rift, PetscReal eps);
 /* Initial stress of the rock particles (tension positive; 2D xx, yy, xy, zz; 3D xx, yy, zz, xy, xz,
@@ -211,6 +213,9 @@ PETSC_EXTERN PetscErrorCode RiftRockComputeEnergy(Rift, PetscReal *elastic, Pets
 PETSC_EXTERN PetscErrorCode RiftRockGetStress(Rift, PetscReal sigma[]);
 /* Per owned particle: 0 not rock, 1 intact, 2 broken in tension, 3 broken in shear, 4 debris (broken from the start). */
 PETSC_EXTERN PetscErrorCode RiftRockGetDamage(Rift, PetscInt damage[]);
+/* Per owned particle: max(sigma1/R_t, Mohr-Coulomb ratio) with the reduced strengths, 1 = failure surface; 0 for
+   non-rock and broken particles. */
+PETSC_EXTERN PetscErrorCode RiftRockGetFailureIndex(Rift, PetscReal index[]);
 
 /* ---- particle access (owned particles; valid between steps) */
 PETSC_EXTERN PetscErrorCode RiftGetLocalSize(Rift, PetscInt *);

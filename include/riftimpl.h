@@ -191,7 +191,7 @@ struct _p_Rift {
   PetscBool        rock_failure; /* RiftRockSetFailure() */
   PetscReal        rock_aseps;   /* RiftRockSetArtificialStress() (< 0: module default) */
   PetscReal        rock_damping; /* RiftRockSetDamping() (< 0: module default) */
-  PetscReal        rock_visc[2], water_visc[2], coupling_chi; /* scene defaults (< 0: the module's) */
+  PetscReal        rock_visc[2], water_visc[2], coupling_chi, coupling_r0; /* scene defaults (< 0: the module's) */
   PetscBool        stop;         /* RiftStop() */
   PetscErrorCode (*gfun)(PetscReal, PetscReal[], void *); /* RiftSetGravityFunction() */
   void            *gctx;

@@ -5,7 +5,8 @@ static const char help[] = "Water inrush into the Jigongling karst tunnel (scene
                            "  circle), cave_water_fraction, max_speed_water, max_speed_tunnel, mean_speed_tunnel, n_water_tunnel (water\n"
                            "  inside the tunnel opening), tensile, shear (cumulative crack counts), Pt_kPa = (rho_w g H_c + rho_w vbar^2)/1000\n"
                            "  (Eq. 18, vbar the mean speed of the water in the tunnel, H_c the channel width; 0 while no water is in the\n"
-                           "  tunnel), max_speed_rock (free rock).\n"
+                           "  tunnel), max_speed_rock (free rock), failure_index and failure_index_wall (largest RiftRockGetFailureIndex,\n"
+                           "  1 = failure, of the intact free rock and of the water-resistant wall above the crown).\n"
                            "At the end a hazard summary (also P_summary.md): inrush, first crack, tunnel face filled, peak velocity, level\n"
                            "drop, crack counts, peak P_t and the time above the limit, and the inrush stages I-V.  Checks (PASS/FAIL):\n"
                            "finite state, water count and mass conserved; with -tunnel_expect_stable no crack and quiet rock and water.\n"
@@ -25,7 +26,7 @@ static const char help[] = "Water inrush into the Jigongling karst tunnel (scene
 #include <string>
 #include <vector>
 
-#define NCOL 11
+#define NCOL 13
 typedef struct {
   RiftTunnelGeometry     geo;
   PetscReal              dp, rhow, g, Hc, vff, drop;
@@ -38,7 +39,7 @@ typedef struct {
   FILE                  *csv;
 } Ctx;
 
-enum { LEVEL, FRAC, VMAX, VTMAX, VTMEAN, NTUN, TENS, SHEAR, PT, VROCK, YTUN };
+enum { LEVEL, FRAC, VMAX, VTMAX, VTMEAN, NTUN, TENS, SHEAR, PT, VROCK, FIMAX, FIWALL, YTUN };
 
 static inline bool InTunnel(const RiftTunnelGeometry *g, PetscReal x, PetscReal y)
 {
@@ -51,23 +52,31 @@ static inline bool InCave(const RiftTunnelGeometry *g, PetscReal x, PetscReal y)
   return dx * dx + dy * dy < g->R * g->R;
 }
 
+/* The water-resistant rock: above the centre of the crown, below the centre of the cave, within the tunnel's width */
+static inline bool InWall(const RiftTunnelGeometry *g, PetscReal x, PetscReal y)
+{
+  return PetscAbsReal(x - g->xc) < g->rc && y > g->yf + g->hw && y < g->ycave && !InTunnel(g, x, y) && !InCave(g, x, y);
+}
+
 static PetscErrorCode Measure(Rift rift, Ctx *c, PetscInt step, PetscReal t)
 {
   PetscInt          n, bs, xo, vo;
   const PetscReal  *X, *m;
   const PetscInt   *ph;
   std::vector<PetscInt> grp;
+  std::vector<PetscReal> fi;
 
   PetscFunctionBegin;
   PetscCall(RiftGetLocalSize(rift, &n));
   PetscCall(RiftGetStateLayout(rift, &bs, &xo, &vo, NULL));
   PetscCall(RiftGetPhases(rift, &ph));
   PetscCall(RiftGetMasses(rift, &m));
-  grp.resize(n);
+  grp.resize(n), fi.resize(n);
   PetscCall(RiftRockGetBodies(rift, NULL, grp.data()));
+  PetscCall(RiftRockGetFailureIndex(rift, fi.data()));
   PetscCall(RiftGetState(rift, &X));
   /* pass 1: maxima (speed of water, of water in the tunnel, of free rock, highest cave water) and sums */
-  PetscReal lmax[5] = {0, 0, 0, -PETSC_MAX_REAL, -PETSC_MAX_REAL}, gmax[5]; /* [4]: minus the lowest tunnel water */
+  PetscReal lmax[7] = {0, 0, 0, -PETSC_MAX_REAL, -PETSC_MAX_REAL, 0, 0}, gmax[7]; /* [4]: minus the lowest tunnel water; [5], [6]: failure index, all free rock and the wall */
   PetscReal lsum[6] = {0, 0, 0, 0, 0, 0}, gsum[6]; /* n water, mass water, n cave, n tunnel, sum speed tunnel, nonfinite */
   for (PetscInt i = 0; i < n; i++) {
     const PetscReal *p = X + i * bs;
@@ -83,9 +92,12 @@ static PetscErrorCode Measure(Rift rift, Ctx *c, PetscInt step, PetscReal t)
       lmax[0] = PetscMax(lmax[0], s);
       if (InCave(&c->geo, x, y)) lsum[2] += 1, lmax[3] = PetscMax(lmax[3], y);
       if (InTunnel(&c->geo, x, y)) lsum[3] += 1, lsum[4] += s, lmax[1] = PetscMax(lmax[1], s), lmax[4] = PetscMax(lmax[4], -y);
-    } else if (ph[i] == RIFT_PHASE_ROCK && grp[i] == 0) lmax[2] = PetscMax(lmax[2], s);
+    } else if (ph[i] == RIFT_PHASE_ROCK && grp[i] == 0) {
+      lmax[2] = PetscMax(lmax[2], s), lmax[5] = PetscMax(lmax[5], fi[i]);
+      if (InWall(&c->geo, x, y)) lmax[6] = PetscMax(lmax[6], fi[i]);
+    }
   }
-  PetscCallMPI(MPI_Allreduce(lmax, gmax, 5, MPIU_REAL, MPI_MAX, PETSC_COMM_WORLD));
+  PetscCallMPI(MPI_Allreduce(lmax, gmax, 7, MPIU_REAL, MPI_MAX, PETSC_COMM_WORLD));
   PetscCallMPI(MPI_Allreduce(lsum, gsum, 6, MPIU_REAL, MPI_SUM, PETSC_COMM_WORLD));
   /* pass 2: the top layer of the cave water (within dp of the highest) */
   PetscReal l2[2] = {0, 0}, g2[2];
@@ -108,11 +120,11 @@ static PetscErrorCode Measure(Rift rift, Ctx *c, PetscInt step, PetscReal t)
   const PetscReal level = g2[1] > 0 ? g2[0] / g2[1] : c->geo.ycave - c->geo.R; /* empty cave: its bottom */
   const PetscReal vbar  = ntun > 0 ? gsum[4] / ntun : 0;
   const PetscReal Pt    = ntun > 0 ? (c->rhow * c->g * c->Hc + c->rhow * vbar * vbar) / 1000 : 0;
-  const PetscReal row[NCOL] = {level, c->nwater0 > 0 ? gsum[2] / c->nwater0 : 0, gmax[0], gmax[1], vbar, (PetscReal)ntun, (PetscReal)nt, (PetscReal)ns, Pt, gmax[2], ntun > 0 ? -gmax[4] : PETSC_MAX_REAL};
+  const PetscReal row[NCOL] = {level, c->nwater0 > 0 ? gsum[2] / c->nwater0 : 0, gmax[0], gmax[1], vbar, (PetscReal)ntun, (PetscReal)nt, (PetscReal)ns, Pt, gmax[2], gmax[5], gmax[6], ntun > 0 ? -gmax[4] : PETSC_MAX_REAL};
   c->t.push_back(t);
   for (int k = 0; k < NCOL; k++) c->col[k].push_back(row[k]);
   if (c->csv)
-    PetscCall(PetscFPrintf(PETSC_COMM_WORLD, c->csv, "%.6e,%.6e,%.6e,%.6e,%.6e,%.6e,%" PetscInt_FMT ",%lld,%lld,%.6e,%.6e\n", (double)t, (double)level, (double)row[FRAC], (double)gmax[0], (double)gmax[1], (double)vbar, ntun, (long long)nt, (long long)ns, (double)Pt, (double)gmax[2]));
+    PetscCall(PetscFPrintf(PETSC_COMM_WORLD, c->csv, "%.6e,%.6e,%.6e,%.6e,%.6e,%.6e,%" PetscInt_FMT ",%lld,%lld,%.6e,%.6e,%.6e,%.6e\n", (double)t, (double)level, (double)row[FRAC], (double)gmax[0], (double)gmax[1], (double)vbar, ntun, (long long)nt, (long long)ns, (double)Pt, (double)gmax[2], (double)gmax[5], (double)gmax[6]));
   if (c->csv) fflush(c->csv);
   PetscFunctionReturn(0);
 }
@@ -246,7 +258,7 @@ int main(int argc, char **argv)
   c.g   = std::sqrt(gv[0] * gv[0] + gv[1] * gv[1]);
   c.vff = std::sqrt(2 * c.g * (c.geo.ycave - c.geo.R - c.geo.yf));
   PetscCall(PetscSNPrintf(file, sizeof(file), "%s_monitor.csv", prefix));
-  PetscCall(RiftCSVOpen(PETSC_COMM_WORLD, file, "t,water_level_m,cave_water_fraction,max_speed_water,max_speed_tunnel,mean_speed_tunnel,n_water_tunnel,tensile,shear,Pt_kPa,max_speed_rock", &c.csv));
+  PetscCall(RiftCSVOpen(PETSC_COMM_WORLD, file, "t,water_level_m,cave_water_fraction,max_speed_water,max_speed_tunnel,mean_speed_tunnel,n_water_tunnel,tensile,shear,Pt_kPa,max_speed_rock,failure_index,failure_index_wall", &c.csv));
   PetscCall(RiftMonitorSet(rift, TunnelMonitor, &c, NULL));
   PetscCall(PetscTime(&w0));
   PetscCall(RiftSolve(rift));
@@ -259,7 +271,7 @@ int main(int argc, char **argv)
 
   /* ---- hazard summary */
   const size_t K = c.t.size();
-  PetscReal    tcrack = -1, tfill = -1, vpk = 0, tvpk = 0, vtpk = 0, tvtpk = 0, ptpk = 0, tptpk = 0, tabove = 0, lvmin = c.col[LEVEL][0];
+  PetscReal    tcrack = -1, tfill = -1, vpk = 0, tvpk = 0, vtpk = 0, tvtpk = 0, ptpk = 0, tptpk = 0, tabove = 0, lvmin = c.col[LEVEL][0], fimax = 0, tfimax = 0, fiwall = 0, tfiwall = 0;
   PetscInt     ntunmax = 0;
   for (size_t k = 0; k < K; k++) {
     if (tcrack < 0 && c.col[TENS][k] + c.col[SHEAR][k] > 0) tcrack = c.t[k];
@@ -269,6 +281,8 @@ int main(int argc, char **argv)
     if (k > 0 && c.col[PT][k] > plimit) tabove += c.t[k] - c.t[k - 1];
     ntunmax = PetscMax(ntunmax, (PetscInt)c.col[NTUN][k]);
     lvmin = PetscMin(lvmin, c.col[LEVEL][k]);
+    if (c.col[FIMAX][k] > fimax) fimax = c.col[FIMAX][k], tfimax = c.t[k];
+    if (c.col[FIWALL][k] > fiwall) fiwall = c.col[FIWALL][k], tfiwall = c.t[k];
   }
   /* the tunnel face fills: the first monitor sample with water at the tunnel floor (a particle centre within dp of it) */
   for (size_t k = 0; k < K && tfill < 0; k++)
@@ -276,20 +290,25 @@ int main(int argc, char **argv)
   Stages st;
   DetectStages(&c, fast, decay, window, &st);
   const PetscBool inrush = (PetscBool)(ntunmax > finrush * c.nwater0);
+  PetscReal       tinrush = -1; /* the first sample with more than finrush of the cave water in the tunnel */
+  for (size_t k = 0; k < K && tinrush < 0; k++)
+    if (c.col[NTUN][k] > finrush * c.nwater0) tinrush = c.t[k];
   const PetscReal lv0 = c.col[LEVEL][0], lvend = c.col[LEVEL][K - 1];
   const long long nt = (long long)c.col[TENS][K - 1], ns = (long long)c.col[SHEAR][K - 1];
   const char     *names[5] = {"I equilibrium", "II hydraulic fracturing", "III local inrush", "IV overall inrush", "V stable"};
   std::string     out;
   char            line[512];
 #define ADD(...) (snprintf(line, sizeof(line), __VA_ARGS__), out += line)
-  ADD("Karst tunnel: cave R = %g m, thickness D = %g m, strength reduction K = %g, fill %g; dp = %g m, %" PetscInt_FMT " particles (%" PetscInt_FMT " water), t = %.3g s, %d rank%s\n", (double)c.geo.R, (double)c.geo.D, (double)c.geo.K, (double)c.geo.fill, (double)c.dp, N, c.nwater0, (double)tend, size, size > 1 ? "s" : "");
+  ADD("Karst tunnel: cave R = %g m, thickness D = %g m, strength reduction K = %g, strength scale S = %g, fill %g; dp = %g m, %" PetscInt_FMT " particles (%" PetscInt_FMT " water), t = %.3g s, %d rank%s\n", (double)c.geo.R, (double)c.geo.D, (double)c.geo.K, (double)c.geo.S, (double)c.geo.fill, (double)c.dp, N, c.nwater0, (double)tend, size, size > 1 ? "s" : "");
   ADD("free-fall speed cave bottom -> tunnel floor v_ff = %.3g m/s; channel width H = %g m\n", (double)c.vff, (double)c.Hc);
   ADD("inrush (water in the tunnel above %g %% of the cave water at some time): %s (at most %" PetscInt_FMT " water particles, %.2f %%, in the tunnel)\n", (double)(100 * finrush), inrush ? "yes" : "no", ntunmax, (double)(c.nwater0 > 0 ? 100.0 * ntunmax / c.nwater0 : 0));
+  ADD("inrush starts (that fraction first exceeded): %s\n", Tm(tinrush).c_str());
   ADD("first crack: %s\n", Tm(tcrack).c_str());
   ADD("tunnel face filled (water at the tunnel floor): %s\n", Tm(tfill).c_str());
   ADD("peak max water speed %.3g m/s at %.3f s; peak max speed in the tunnel %.3g m/s at %.3f s\n", (double)vpk, (double)tvpk, (double)vtpk, (double)tvtpk);
   ADD("water level: %.3f m at the start, %.3f m at the end, lowest %.3f m: drop %.3f m; water left in the cave %.1f %%\n", (double)lv0, (double)lvend, (double)lvmin, (double)(lv0 - lvmin), (double)(100 * c.col[FRAC][K - 1]));
   ADD("cracks: %lld tensile, %lld shear\n", nt, ns);
+  ADD("closest to failure (failure index, 1 = failure): %.2g at %.3f s in all free rock, %.2g at %.3f s in the wall above the crown\n", (double)fimax, (double)tfimax, (double)fiwall, (double)tfiwall);
   ADD("impact pressure P_t (Eq. 18): peak %.4g kPa at %.3f s; time above %g kPa: %.3f s\n", (double)ptpk, (double)tptpk, (double)plimit, (double)tabove);
   ADD("stages:\n");
   for (int k = 0; k < 5; k++) ADD("  %-24s starts %s\n", names[k], Tm(st.t[k]).c_str());

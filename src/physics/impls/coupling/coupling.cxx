@@ -21,7 +21,7 @@ PETSC_INTERN PetscErrorCode RiftWaterGetParameters_Private(RiftPhysics, PetscRea
 
 typedef struct {
   PetscReal   chi, r0fac, q1, q2;
-  PetscBool   clamp;
+  PetscBool   clamp, wallacc;
   RiftPhysics water;
   Rock       *rock;
   PetscReal   rho0, c0, alpha, beta; /* of the water */
@@ -38,6 +38,14 @@ PetscErrorCode RiftCouplingSetRepulsion(Rift rift, PetscReal chi)
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode RiftCouplingSetRange(Rift rift, PetscReal r0)
+{
+  PetscFunctionBegin;
+  PetscCheck(r0 > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Water-DP repulsion range r0 %g must be positive (units of dp)", (double)r0);
+  rift->coupling_r0 = r0;
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode SetFromOptions_Coupling(RiftPhysics p, PetscOptionItems *PetscOptionsObject)
 {
   Coupling *c    = (Coupling *)p->data;
@@ -46,11 +54,13 @@ static PetscErrorCode SetFromOptions_Coupling(RiftPhysics p, PetscOptionItems *P
 
   PetscFunctionBegin;
   if (rift->coupling_chi >= 0) c->chi = rift->coupling_chi;
+  if (rift->coupling_r0 > 0) c->r0fac = rift->coupling_r0;
   PetscOptionsHeadBegin(PetscOptionsObject, "Rift fluid-solid coupling options");
   PetscCall(PetscOptionsReal("-rift_coupling_chi", "Water-DP repulsion strength chi (m^2/s^2; 0: c0^2)", "", c->chi, &c->chi, NULL));
   PetscCall(PetscOptionsReal("-rift_coupling_r0", "Water-DP repulsion range r0 in units of dp", "", c->r0fac, &c->r0fac, NULL));
   PetscCall(PetscOptionsReal("-rift_coupling_q1", "Water-DP repulsion exponent q1", "", c->q1, &c->q1, NULL));
   PetscCall(PetscOptionsReal("-rift_coupling_q2", "Water-DP repulsion exponent q2 (< q1)", "", c->q2, &c->q2, NULL));
+  PetscCall(PetscOptionsBool("-rift_coupling_wall_acceleration", "Extrapolate the wall pressure with g - a_i, a_i the rock particle's acceleration of the previous step (false: g)", "", c->wallacc, &c->wallacc, NULL));
   PetscCall(PetscOptionsBool("-rift_coupling_clamp", "Clamp the pressures of the water-rock pair force at zero (water never pulls on rock)", "", c->clamp, &c->clamp, NULL));
   PetscOptionsHeadEnd();
   PetscCheck(c->chi >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_coupling_chi %g must be non-negative (0: the water's c0^2)", (double)c->chi);
@@ -91,7 +101,7 @@ static PetscErrorCode Prepare2_Coupling_Loop(Rift rift, Coupling *c)
     if (bkey[i] < 0 || perm[i] >= nl) continue; /* intact rock, owned */
     const PetscReal *yi = hot + i * HS;
     PetscReal        sw, sp;
-    RiftAdamiSums<D, K>(rift, hot, i, Y + (size_t)perm[i] * bs + c->rock->off_acc, &sw, &sp, NULL);
+    RiftAdamiSums<D, K>(rift, hot, i, c->wallacc ? Y + (size_t)perm[i] * bs + c->rock->off_acc : NULL, &sw, &sp, NULL);
     PetscReal P = sw > 0 ? sp / sw : 0.0, rf;
     if (c->clamp) P = PetscMax(P, 0.0);
     PetscCall(RiftWaterDensityFromPressure(c->water, P, &rf));
@@ -216,6 +226,7 @@ PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Coupling(RiftPhysics p)
   c->q1                  = 12;
   c->q2                  = 4;
   c->clamp               = PETSC_TRUE;
+  c->wallacc             = PETSC_TRUE;
   c->aux_pf              = -1;
   p->data                = c;
   p->priority            = 45; /* before the rock's prescribed-motion pass */

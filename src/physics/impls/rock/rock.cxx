@@ -815,6 +815,36 @@ PetscErrorCode RiftRockGetStress(Rift rift, PetscReal sig[])
   PetscFunctionReturn(0);
 }
 
+/*@C
+  RiftRockGetFailureIndex - how close each intact rock particle is to failure (PHYSICS.md §2): the larger of
+  sigma1/R_t (tension cut-off) and the Mohr-Coulomb ratio ((sigma1 - sigma3)/2)/(c cos phi - (sigma1 + sigma3)/2 sin phi),
+  with the reduced strengths c/K, R_t/K; 1 is the failure surface.  0 for water and broken particles;
+  PETSC_MAX_REAL where the Mohr-Coulomb strength is not positive (tension beyond the apex).
+@*/
+PetscErrorCode RiftRockGetFailureIndex(Rift rift, PetscReal fi[])
+{
+  Rock            *r;
+  const PetscReal *x;
+
+  PetscFunctionBegin;
+  PetscCall(RiftRockGetData_Private(rift, &r));
+  PetscCall(VecGetArrayRead(rift->X, &x));
+  for (PetscInt i = 0; i < rift->nlocal; i++) {
+    const PetscReal *xi = x + (size_t)i * rift->bs;
+    fi[i]               = 0;
+    if (rift->st->phase[i] != RIFT_PHASE_ROCK || xi[r->off_dmg] != RIFT_ROCK_INTACT) continue;
+    const PetscReal P = r->K * (xi[rift->rhooff] / r->mat.rho0 - 1.0);
+    PetscReal       s[3];
+    Principal(rift->dim, xi + r->off_tau, P, s);
+    const PetscReal ft = r->Rt > 0 ? s[0] / r->Rt : (s[0] > 0 ? PETSC_MAX_REAL : 0);
+    const PetscReal sm = r->c * r->cosphi - 0.5 * (s[0] + s[2]) * r->sinphi;
+    const PetscReal fs = sm > 0 ? 0.5 * (s[0] - s[2]) / sm : PETSC_MAX_REAL;
+    fi[i]              = PetscMax(ft, fs);
+  }
+  PetscCall(VecRestoreArrayRead(rift->X, &x));
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode RiftRockGetBodies(Rift rift, PetscInt body[], PetscInt group[])
 {
   Rock            *r;

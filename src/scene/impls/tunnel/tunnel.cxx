@@ -7,7 +7,7 @@
    p_top), sigma_xx = sigma_zz = K0 sigma_yy, K0 = nu/(1 - nu) by default.  The outer boundary is
    `nl` layers of fixed rock (motion group 1) bonded to the section.  Material: Table 2 (E 3 GPa,
    nu 0.3, rho 2500, phi 35 deg, c 25 MPa, R_t 12.5 MPa, k_n 9.6 MPa/m, contact friction 30 deg),
-   strength reduction K (c/K, R_t/K); artificial viscosity 2/4 and artificial stress 0.3 as in
+   strength reduction K (c/K, R_t/K) and a calibration factor S on Table 2's strengths; artificial viscosity 2/4 and artificial stress 0.3 as in
    Table 2.  Every dimension is an option (-rift_tunnel_*). */
 #include <riftimpl.h>
 #include <cmath>
@@ -31,8 +31,9 @@ static PetscErrorCode Geostatic(const PetscReal x[], PetscReal sigma[], void *ct
 
 PETSC_INTERN PetscErrorCode RiftSceneCreate_Tunnel(Rift rift)
 {
-  PetscReal        W = 70, H = 70, yf = 20, rc = 5, hw = 4, R = 6, D = 1, fill = 1, pcave = 0, ptop = 0, K = 1, K0 = -1, dp0 = 0.2, hfac = 1.3, c0 = 0, tmax = 2, gmag = 9.8;
+  PetscReal        W = 70, H = 70, yf = 20, rc = 5, hw = 4, R = 6, D = 1, fill = 1, pcave = 0, ptop = 0, K = 1, S = 1.0 / 15, K0 = -1, dp0 = 0.2, hfac = 1.3, c0 = 0, tmax = 2, gmag = 9.8;
   PetscInt         nl = -1;
+  PetscBool        geostatic = PETSC_TRUE;
   RiftRockMaterial m    = {2500.0, 3e9, 0.3, 25e6, 12.5e6, 35.0, 1.0};
   MPI_Comm         comm = PetscObjectComm((PetscObject)rift);
   TunnelStress    *st;
@@ -50,6 +51,8 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Tunnel(Rift rift)
   PetscCall(PetscOptionsReal("-rift_tunnel_cave_pressure", "Extra water pressure in the cave (Pa; the field event had 0.2 MPa)", "", pcave, &pcave, NULL));
   PetscCall(PetscOptionsReal("-rift_tunnel_overburden", "Vertical stress on the top of the section (Pa)", "", ptop, &ptop, NULL));
   PetscCall(PetscOptionsReal("-rift_tunnel_strength_reduction", "Strength-reduction factor K (c/K, R_t/K; Table 3)", "", K, &K, NULL));
+  PetscCall(PetscOptionsBool("-rift_tunnel_geostatic", "Start from the geostatic stress (false: stress-free rock loaded by gravity at t = 0)", "", geostatic, &geostatic, NULL));
+  PetscCall(PetscOptionsReal("-rift_tunnel_strength_scale", "Factor S on Table 2's particle strengths c and R_t (calibration of the particle strengths; with K: c S/K, R_t S/K)", "", S, &S, NULL));
   PetscCall(PetscOptionsReal("-rift_tunnel_K0", "Horizontal-to-vertical ratio of the geostatic stress (negative: nu/(1 - nu))", "", K0, &K0, NULL));
   PetscCall(PetscOptionsReal("-rift_tunnel_c0", "Sound speed of the water (m/s; 0: 10 times the free-fall speed from the cave top to the tunnel floor)", "", c0, &c0, NULL));
   PetscCall(PetscOptionsInt("-rift_tunnel_boundary_layers", "Layers of fixed rock around the section (negative: the kernel support)", "", nl, &nl, NULL));
@@ -59,11 +62,12 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Tunnel(Rift rift)
   PetscCheck(rc > 0 && hw >= 0 && R > 0 && D > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_tunnel_crown_radius %g, -rift_tunnel_cave_radius %g and -rift_tunnel_thickness %g must be positive, -rift_tunnel_wall_height %g non-negative (m)", (double)rc, (double)R, (double)D, (double)hw);
   PetscCheck(fill > 0 && fill <= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_tunnel_fill %g must lie in (0, 1]", (double)fill);
   PetscCheck(pcave >= 0 && ptop >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_tunnel_cave_pressure %g and -rift_tunnel_overburden %g must be non-negative (Pa)", (double)pcave, (double)ptop);
-  PetscCheck(K > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_tunnel_strength_reduction %g must be positive", (double)K);
+  PetscCheck(K > 0 && S > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_tunnel_strength_reduction %g and -rift_tunnel_strength_scale %g must be positive", (double)K, (double)S);
   PetscCheck(c0 >= 0 && tmax > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_tunnel_c0 %g must be non-negative and -rift_tunnel_tmax %g positive", (double)c0, (double)tmax);
   const PetscReal xc = 0.5 * W, ycr = yf + hw + rc, ycv = ycr + D + R; /* crown top, cave centre */
   PetscCheck(yf > 0 && 2 * rc < W, comm, PETSC_ERR_ARG_OUTOFRANGE, "The tunnel (floor at %g m, %g m wide) must lie inside the section (%g x %g m): rock below its floor and beside it", (double)yf, (double)(2 * rc), (double)W, (double)H);
   PetscCheck(ycv + R < H && 2 * R < W, comm, PETSC_ERR_ARG_OUTOFRANGE, "The cave (top at %g m, %g m wide) must lie inside the section (height %g m, width %g m): lower -rift_tunnel_floor, -rift_tunnel_thickness or -rift_tunnel_cave_radius, or enlarge the section", (double)(ycv + R), (double)(2 * R), (double)H, (double)W);
+  m.cohesion *= S, m.tensile *= S;
   m.strength_reduction = K;
 
   PetscCall(RiftSetDimension(rift, 2));
@@ -77,6 +81,12 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Tunnel(Rift rift)
   PetscCall(RiftRockSetArtificialStress(rift, 0.3)); /* Table 2 */
   PetscCall(RiftContactSetParameters(rift, 9.6e6, 30.0));
   if (c0 == 0) c0 = 10 * std::sqrt(2 * gmag * (ycv + R - yf));
+  /* Water-DP repulsion (PHYSICS.md §5): chi = 10 g H_max (H_max from the cave top to the tunnel floor) and
+     r0 = 0.75 dp.  With the module's c0^2 and r0 = dp, water that sat at 0.75 dp of an intact wall particle
+     (the Adami wall lets it) was thrown at 200 m/s the step that particle broke, and the run blew up
+     (R 6, D 1, K 1.4 at 1.45 s); options override. */
+  PetscCall(RiftCouplingSetRepulsion(rift, 10 * gmag * (ycv + R - yf)));
+  PetscCall(RiftCouplingSetRange(rift, 0.75));
   PetscCall(RiftWaterSetReference(rift, 1000.0, c0));
   PetscCall(RiftSetDefaultFinalTime(rift, tmax));
   {
@@ -93,7 +103,7 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Tunnel(Rift rift)
   PetscCheck(nl * dp >= 2 * h - 1e-9 * dp, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_tunnel_boundary_layers %" PetscInt_FMT " is thinner than the kernel support 2h = %g dp", nl, (double)(2 * h / dp));
   PetscCall(PetscNew(&st));
   st->rho = mo.rho0, st->g = gmag, st->H = H, st->ptop = ptop, st->K0 = K0 < 0 ? mo.nu / (1 - mo.nu) : K0;
-  PetscCall(RiftRockSetInitialStress(rift, Geostatic, st));
+  if (geostatic) PetscCall(RiftRockSetInitialStress(rift, Geostatic, st));
   { /* the Rift owns the context of the initial stress */
     PetscContainer cont;
     PetscCall(PetscContainerCreate(comm, &cont));
@@ -114,7 +124,7 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Tunnel(Rift rift)
     PetscContainer      cont;
     PetscCall(PetscNew(&geo));
     geo->W = W, geo->H = H, geo->yf = yf, geo->rc = rc, geo->hw = hw, geo->R = R, geo->D = D, geo->fill = fill;
-    geo->xc = xc, geo->ycrown = ycr, geo->ycave = ycv, geo->yfill = yfill, geo->K = K;
+    geo->xc = xc, geo->ycrown = ycr, geo->ycave = ycv, geo->yfill = yfill, geo->K = K, geo->S = S;
     PetscCall(PetscContainerCreate(comm, &cont));
     PetscCall(PetscContainerSetPointer(cont, geo));
     PetscCall(PetscContainerSetUserDestroy(cont, PetscContainerUserDestroyDefault));
