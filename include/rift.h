@@ -125,6 +125,8 @@ PETSC_EXTERN PetscErrorCode RiftSetDimension(Rift, PetscInt);
 PETSC_EXTERN PetscErrorCode RiftSetDomain(Rift, const PetscReal lo[], const PetscReal hi[]);
 PETSC_EXTERN PetscErrorCode RiftGetDomain(Rift, PetscReal lo[], PetscReal hi[]);
 PETSC_EXTERN PetscErrorCode RiftSetSpacing(Rift, PetscReal dp, PetscReal h_over_dp);
+/* The scene's h/dp of the water or the rock phase (pairs use the mean h); -rift_h_over_dp_water|rock override. */
+PETSC_EXTERN PetscErrorCode RiftSetPhaseSmoothing(Rift, RiftPhase, PetscReal h_over_dp);
 PETSC_EXTERN PetscErrorCode RiftGetSpacing(Rift, PetscReal *dp, PetscReal *h);
 PETSC_EXTERN PetscErrorCode RiftSetGravity(Rift, const PetscReal g[]);
 PETSC_EXTERN PetscErrorCode RiftGetGravity(Rift, PetscReal g[]);
@@ -170,6 +172,8 @@ PETSC_EXTERN PetscErrorCode RiftRockSetViscosity(Rift, PetscReal alpha, PetscRea
 PETSC_EXTERN PetscErrorCode RiftCouplingSetRepulsion(Rift, PetscReal chi);
 /* Range r0 of that repulsion in units of dp (default 1; -rift_coupling_r0 overrides). */
 PETSC_EXTERN PetscErrorCode RiftCouplingSetRange(Rift, PetscReal r0);
+/* Broken particles meet the water as moving walls like intact rock (no repulsion); -rift_coupling_broken_wall. */
+PETSC_EXTERN PetscErrorCode RiftCouplingSetBrokenAsWall(Rift, PetscBool);
 /* The scene's artificial-stress epsilon (default 0.3; 0: off); -rift_rock_artificial_stress overrides. */
 PETSC_EXTERN PetscErrorCode RiftRockSetArtificialStress(Rift, PetscReal eps);
 /* Initial stress of the rock particles (tension positive; 2D xx, yy, xy, zz; 3D xx, yy, zz, xy, xz,

@@ -178,7 +178,8 @@ struct _p_Rift {
   /* geometry and discretisation */
   PetscInt  dim;
   PetscReal lo[RIFT_MAX_DIM], hi[RIFT_MAX_DIM];
-  PetscReal dp, hfac, h, rc; /* spacing, h/dp, smoothing length, support radius */
+  PetscReal dp, hfac, h, rc; /* spacing, h/dp, smoothing length (the largest of the phases'), support radius of h */
+  PetscReal hph[RIFT_NUM_PHASES], hphfac[RIFT_NUM_PHASES]; /* h of each phase (a pair uses the mean); the scene's h/dp per phase (0: hfac) */
   PetscReal g[RIFT_MAX_DIM];
   PetscInt  nlayers; /* wall layers needed for a full support */
   RiftKernel kernel;
@@ -191,7 +192,8 @@ struct _p_Rift {
   PetscBool        rock_failure; /* RiftRockSetFailure() */
   PetscReal        rock_aseps;   /* RiftRockSetArtificialStress() (< 0: module default) */
   PetscReal        rock_damping; /* RiftRockSetDamping() (< 0: module default) */
-  PetscReal        rock_visc[2], water_visc[2], coupling_chi, coupling_r0; /* scene defaults (< 0: the module's) */
+  PetscReal        rock_visc[2], water_visc[2], coupling_chi, coupling_r0;
+  PetscInt         coupling_dpwall; /* < 0: the module's default */ /* scene defaults (< 0: the module's) */
   PetscBool        stop;         /* RiftStop() */
   PetscErrorCode (*gfun)(PetscReal, PetscReal[], void *); /* RiftSetGravityFunction() */
   void            *gctx;
@@ -281,10 +283,16 @@ struct _p_Rift {
   size_t    swarmbytes;
   char      swarmfieldnames[512];
   /* user overrides read in RiftSetFromOptions (0: scene default) */
-  PetscReal user_dp, user_hfac;
+  PetscReal user_dp, user_hfac, user_hphfac[RIFT_NUM_PHASES];
   PetscReal default_tmax;
   PetscInt  last_monitor_step;
 };
+
+/* Smoothing length of a pair of phases (PHYSICS.md §1: the mean of the two): exactly h when the phases share it */
+static inline PetscReal RiftPairH(const struct _p_Rift *rift, PetscInt a, PetscInt b)
+{
+  return 0.5 * (rift->hph[a] + rift->hph[b]);
+}
 
 /* log events */
 PETSC_EXTERN PetscLogEvent RIFT_SetUp, RIFT_Solve, RIFT_RHS, RIFT_Neighbors, RIFT_Ghosts, RIFT_GhostUpdate, RIFT_Migrate, RIFT_Balance, RIFT_Output, RIFT_Monitor, RIFT_Checks, RIFT_Checkpoint;
@@ -434,13 +442,13 @@ struct RiftUserKernel {
    pressure is sp/sw.  a_i is the wall's own acceleration (NULL: a fixed wall).  The hot array holds
    P/rho^2 of the water. */
 template <int D, class K>
-static inline void RiftAdamiSums(Rift rift, const PetscReal *hot, PetscInt i, const PetscReal *ai, PetscReal *sw, PetscReal *sp, PetscReal *sv)
+static inline void RiftAdamiSums(Rift rift, PetscReal h, const PetscReal *hot, PetscInt i, const PetscReal *ai, PetscReal *sw, PetscReal *sp, PetscReal *sv)
 {
   PetscReal ga[D];
   for (PetscInt d = 0; d < D; d++) ga[d] = rift->g[d] - (ai ? ai[d] : 0.0);
   const PetscInt   NP = RIFT_NUM_PHASES, HS = RIFT_HOT(D), HV = RIFT_HOT_V(D), HR = RIFT_HOT_RHO(D), HP = RIFT_HOT_P(D);
   const PetscInt  *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data();
-  const PetscReal  ih = 1.0 / rift->h, rc2 = rift->rc * rift->rc, f0 = 1.0 / std::pow(rift->h, (PetscReal)D), *yi = hot + i * HS;
+  const PetscReal  ih = 1.0 / h, rch = rift->kernel.f.support * h, rc2 = rch * rch, f0 = 1.0 / std::pow(h, (PetscReal)D), *yi = hot + i * HS;
   PetscReal        w = 0, p = 0;
   if (sv)
     for (PetscInt d = 0; d < D; d++) sv[d] = 0;

@@ -9,7 +9,9 @@ static const char help[] = "Water inrush into the Jigongling karst tunnel (scene
                            "  1 = failure, of the intact free rock and of the water-resistant wall above the crown).\n"
                            "At the end a hazard summary (also P_summary.md): inrush, first crack, tunnel face filled, peak velocity, level\n"
                            "drop, crack counts, peak P_t and the time above the limit, and the inrush stages I-V.  Checks (PASS/FAIL):\n"
-                           "finite state, water count and mass conserved; with -tunnel_expect_stable no crack and quiet rock and water.\n"
+                           "finite state, water count and mass conserved, speeds below -tunnel_speed_bound 5 v_ff (a blow-up check: the blow-ups\n"
+                           "seen were at 10^2-10^4 m/s; water falling from the cave top reaches 1.3-1.6 v_ff); with -tunnel_expect_stable\n"
+                           "no crack and quiet rock and water.\n"
                            "Options: -tunnel_prefix P (tunnel), -tunnel_monitor_interval N (10 steps), -tunnel_channel_width H_c (3 m,\n"
                            "  1.5-6), -tunnel_pt_limit (100 kPa), -tunnel_inrush_fraction (0.01 of the cave water in the tunnel),\n"
                            "  -tunnel_stage_fast (0.2: stage III once the max water speed exceeds this fraction of the free-fall speed\n"
@@ -206,7 +208,7 @@ int main(int argc, char **argv)
   Rift           rift;
   Ctx            c;
   char           prefix[PETSC_MAX_PATH_LEN] = "tunnel", file[PETSC_MAX_PATH_LEN + 32];
-  PetscReal      plimit = 100, finrush = 0.01, fast = 0.2, decay = 0.5, window = 0.1, quiet = 0.05, tend, h, gv[2];
+  PetscReal      plimit = 100, finrush = 0.01, fast = 0.2, decay = 0.5, window = 0.1, quiet = 0.05, vbound = 5, tend, h, gv[2];
   PetscReal      snaps[64];
   PetscInt       nsnap = 64, steps, N;
   PetscBool      stable = PETSC_FALSE, hassnap;
@@ -227,10 +229,12 @@ int main(int argc, char **argv)
   PetscCall(PetscOptionsGetReal(NULL, NULL, "-tunnel_stage_window", &window, NULL));
   PetscCall(PetscOptionsGetReal(NULL, NULL, "-tunnel_quiet_fraction", &quiet, NULL));
   PetscCall(PetscOptionsGetBool(NULL, NULL, "-tunnel_expect_stable", &stable, NULL));
+  PetscCall(PetscOptionsGetReal(NULL, NULL, "-tunnel_speed_bound", &vbound, NULL));
   PetscCall(PetscOptionsGetRealArray(NULL, NULL, "-tunnel_snapshot_times", snaps, &nsnap, &hassnap));
   PetscCheck(c.every > 0, PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "-tunnel_monitor_interval %" PetscInt_FMT " must be positive (steps)", c.every);
   PetscCheck(c.Hc >= 1.5 && c.Hc <= 6, PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "-tunnel_channel_width %g must lie in [1.5, 6] m (PHYSICS.md §7, Eq. 18)", (double)c.Hc);
   PetscCheck(plimit > 0 && finrush > 0 && finrush < 1, PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "-tunnel_pt_limit %g must be positive (kPa) and -tunnel_inrush_fraction %g in (0, 1)", (double)plimit, (double)finrush);
+  PetscCheck(vbound > 0, PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "-tunnel_speed_bound %g must be positive (in v_ff)", (double)vbound);
   PetscCheck(c.drop > 0, PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "-tunnel_stage_drop %g must be positive (in dp)", (double)c.drop);
   PetscCheck(fast > 0 && decay > 0 && decay < 1 && window >= 0 && quiet > 0, PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "-tunnel_stage_fast %g and -tunnel_quiet_fraction %g must be positive, -tunnel_stage_decay %g in (0, 1), -tunnel_stage_window %g non-negative", (double)fast, (double)quiet, (double)decay, (double)window);
   if (hassnap) {
@@ -306,6 +310,10 @@ int main(int argc, char **argv)
   ADD("first crack: %s\n", Tm(tcrack).c_str());
   ADD("tunnel face filled (water at the tunnel floor): %s\n", Tm(tfill).c_str());
   ADD("peak max water speed %.3g m/s at %.3f s; peak max speed in the tunnel %.3g m/s at %.3f s\n", (double)vpk, (double)tvpk, (double)vtpk, (double)tvtpk);
+  {
+    const PetscReal vtop = std::sqrt(2 * c.g * (c.geo.ycave + c.geo.R - c.geo.yf));
+    ADD("free fall from the cave top to the tunnel floor: %.3g m/s; the peak water speed is %.2f of it\n", (double)vtop, (double)(vpk / vtop));
+  }
   ADD("water level: %.3f m at the start, %.3f m at the end, lowest %.3f m: drop %.3f m; water left in the cave %.1f %%\n", (double)lv0, (double)lvend, (double)lvmin, (double)(lv0 - lvmin), (double)(100 * c.col[FRAC][K - 1]));
   ADD("cracks: %lld tensile, %lld shear\n", nt, ns);
   ADD("closest to failure (failure index, 1 = failure): %.2g at %.3f s in all free rock, %.2g at %.3f s in the wall above the crown\n", (double)fimax, (double)tfimax, (double)fiwall, (double)tfiwall);
@@ -319,6 +327,11 @@ int main(int argc, char **argv)
 #define CHK(...) (snprintf(line, sizeof(line), __VA_ARGS__), chk += line)
   CHK("finite state (every state component of every particle at every monitor sample): %" PetscInt_FMT " non-finite: %s\n", c.nonfinite, c.nonfinite == 0 ? "PASS" : "FAIL");
   CHK("water conserved: %" PetscInt_FMT " particles at the start, between %" PetscInt_FMT " and %" PetscInt_FMT " later, mass change at most %.1e (tolerance 1e-12): %s\n", c.nwater0, c.nwater_min, c.nwater_max, (double)c.dmass_max, c.nwater_min == c.nwater0 && c.nwater_max == c.nwater0 && c.dmass_max <= 1e-12 ? "PASS" : "FAIL");
+  {
+    PetscReal vr = 0, vw = 0;
+    for (size_t k = 0; k < K; k++) vr = PetscMax(vr, c.col[VROCK][k]), vw = PetscMax(vw, c.col[VMAX][k]);
+    CHK("bounded speeds (no blow-up): max water speed %.3g m/s, max free-rock speed %.3g m/s, both below %g v_ff = %.3g m/s: %s\n", (double)vw, (double)vr, (double)vbound, (double)(vbound * c.vff), vw < vbound * c.vff && vr < vbound * c.vff ? "PASS" : "FAIL");
+  }
   if (stable) {
     PetscReal vr = 0, vw = 0;
     for (size_t k = 0; k < K; k++) vr = PetscMax(vr, c.col[VROCK][k]), vw = PetscMax(vw, c.col[VMAX][k]);

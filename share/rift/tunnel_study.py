@@ -50,6 +50,7 @@ def parse_summary(path):
          "first_crack": g(r"^first crack: (.*)$"),
          "face_filled": g(r"^tunnel face filled .*?: (.*)$"),
          "peak_speed_m_s": g(r"^peak max water speed (\S+) m/s"), "peak_time_s": g(r"^peak max water speed \S+ m/s at (\S+) s"),
+         "peak_over_free_fall": g(r"the peak water speed is (\S+) of it"),
          "level_drop_m": g(r"drop (\S+) m;"), "tensile": g(r"^cracks: (\d+) tensile"), "shear": g(r"(\d+) shear"),
          "peak_Pt_kPa": g(r"peak (\S+) kPa"), "peak_Pt_time_s": g(r"peak \S+ kPa at (\S+) s"),
          "time_above_limit_s": g(r"time above \S+ kPa: (\S+) s"),
@@ -155,7 +156,8 @@ def trends(outdir, rows):
     s = series([(1, K, 6) for K in (0.6, 0.8, 1, 1.2, 1.4, 1.6)])
     if len(s) >= 2:
         t = [num(r["first_crack"]) for r in s]
-        say("III: weaker rock (larger K) cracks earlier", nondecreasing(t[::-1]), ", ".join("K %s: %s" % (r["K"], r["first_crack"]) for r in s))
+        fin = set(v for v in t if v < float("inf"))  # all cracking at the same sample resolves no trend
+        say("III: weaker rock (larger K) cracks earlier", nondecreasing(t[::-1]) and len(fin) > 1, ", ".join("K %s: %s" % (r["K"], r["first_crack"]) for r in s))
         n = [num(r["tensile"], 0) for r in s]
         say("III: tensile cracks increase as the strength decreases (K up)", nondecreasing(n), ", ".join("K %s: %s" % (r["K"], r["tensile"]) for r in s))
     s = series([(1, 1.4, R) for R in (2, 4, 6, 8)])
@@ -171,9 +173,9 @@ def trends(outdir, rows):
         say("I: R = 2 m: P_t stays below 100 kPa", num(r2["peak_Pt_kPa"], 0) < 100, "peak P_t %s kPa" % r2["peak_Pt_kPa"])
     wet = [r for r in rows if r["inrush"] == "yes"]
     if wet:
-        ok = all(num(r["peak_Pt_kPa"], 0) > 100 and num(r["peak_Pt_time_s"]) <= 1.0 + 1e-9 for r in wet)
-        say("once inrush occurs P_t exceeds 100 kPa and peaks within 1 s", ok,
-            "; ".join("D %s K %s R %s: %s kPa at %s s" % (r["D_m"], r["K"], r["R_m"], r["peak_Pt_kPa"], r["peak_Pt_time_s"]) for r in wet))
+        ok = all(num(r["peak_Pt_kPa"], 0) > 100 and num(r["peak_Pt_time_s"]) - num(r["inrush_starts"]) <= 1.0 + 1e-9 for r in wet)
+        say("once inrush occurs P_t exceeds 100 kPa and peaks within 1 s (of the start of the inrush)", ok,
+            "; ".join("D %s K %s R %s: %s kPa at %s s (inrush from %s)" % (r["D_m"], r["K"], r["R_m"], r["peak_Pt_kPa"], r["peak_Pt_time_s"], r["inrush_starts"]) for r in wet))
     with open(os.path.join(outdir, "tunnel_trends.md"), "w") as f:
         f.write("| paper's trend (PHYSICS.md §8.2) | Rift | figures |\n|---|---|---|\n" + "\n".join(out) + "\n")
 

@@ -61,7 +61,12 @@ PetscErrorCode RiftNeighborsBuild(Rift rift)
   RiftStore      *st = rift->st;
   RiftNeighbors  &nb = st->nb;
   const PetscInt  dim = rift->dim, nl = rift->nlocal, nall = rift->nlocal + rift->nghost;
-  const PetscReal cs = rift->rc + nb.skin * rift->dp, cs2 = cs * cs;
+  PetscReal       cs2[RIFT_NUM_PHASES][RIFT_NUM_PHASES]; /* per pair of phases: its support (mean h) + skin */
+  for (PetscInt a = 0; a < RIFT_NUM_PHASES; a++)
+    for (PetscInt b = 0; b < RIFT_NUM_PHASES; b++) {
+      const PetscReal cs = rift->kernel.f.support * RiftPairH(rift, a, b) + nb.skin * rift->dp;
+      cs2[a][b]          = cs * cs;
+    }
 
   PetscFunctionBegin;
   PetscCall(PetscLogEventBegin(RIFT_Neighbors, rift, 0, 0, 0));
@@ -116,7 +121,7 @@ PetscErrorCode RiftNeighborsBuild(Rift rift)
               const PetscReal *xj = hx + j * HS;
               PetscReal        r2 = 0;
               for (PetscInt d = 0; d < dim; d++) r2 += (xi[d] - xj[d]) * (xi[d] - xj[d]);
-              if (r2 < cs2) tmp[pph[j]].push_back(j);
+              if (r2 < cs2[pi][pph[j]]) tmp[pph[j]].push_back(j);
             }
           }
     }

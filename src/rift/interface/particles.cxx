@@ -48,12 +48,39 @@ PetscErrorCode RiftSetSpacing(Rift rift, PetscReal dp, PetscReal hfac)
   PetscCheck(hfac > 0 && std::isfinite(hfac), comm, PETSC_ERR_ARG_OUTOFRANGE, "Smoothing length h = %g dp must be positive (-rift_h_over_dp)", (double)hfac);
   PetscCheck(hfac >= 0.5 && hfac <= 4, comm, PETSC_ERR_ARG_OUTOFRANGE, "h/dp = %g is outside [0.5, 4]: a kernel support must hold neighbours but not the whole domain", (double)hfac);
   PetscCheck(rift->st->staged.empty() && !rift->nstaged_global, comm, PETSC_ERR_ORDER, "Set the spacing before adding particles");
-  rift->dp      = dp;
-  rift->hfac    = hfac;
-  rift->h       = hfac * dp;
+  rift->dp   = dp;
+  rift->hfac = hfac;
+  rift->h    = 0;
+  for (PetscInt p = 0; p < RIFT_NUM_PHASES; p++) {
+    const PetscInt q = p == RIFT_PHASE_WALL ? RIFT_PHASE_WATER : p; /* walls bound the water: its h */
+    /* the user's per-phase option, else the user's -rift_h_over_dp, else the scene's per-phase value, else hfac */
+    const PetscReal f = rift->user_hphfac[q] > 0 ? rift->user_hphfac[q] : (rift->user_hfac > 0 || rift->hphfac[q] <= 0 ? hfac : rift->hphfac[q]);
+    PetscCheck(f >= 0.5 && f <= 4, comm, PETSC_ERR_ARG_OUTOFRANGE, "h/dp = %g of the %s phase is outside [0.5, 4] (-rift_h_over_dp_water|rock)", (double)f, q == RIFT_PHASE_WATER ? "water" : "rock");
+    rift->hph[p] = f * dp;
+    rift->h      = PetscMax(rift->h, rift->hph[p]);
+  }
   rift->rc      = rift->kernel.f.support * rift->h;
   rift->nlayers = (PetscInt)std::ceil(rift->rc / dp - 1e-9);
   if (rift->st->nb.skin < 0) rift->st->nb.skin = 0.3;
+  PetscFunctionReturn(0);
+}
+
+/*@
+  RiftSetPhaseSmoothing - the scene's h/dp of one phase (water or rock; walls take the water's), after
+  RiftSetSpacing and before adding particles.  A pair of phases uses the mean h.  The paper's tunnel uses
+  h = dp for rock and 1.5 dp for water.  -rift_h_over_dp_water|rock override it, and -rift_h_over_dp sets
+  all phases alike.  0 restores the spacing's h/dp.
+@*/
+PetscErrorCode RiftSetPhaseSmoothing(Rift rift, RiftPhase phase, PetscReal hfac)
+{
+  MPI_Comm comm = PetscObjectComm((PetscObject)rift);
+
+  PetscFunctionBegin;
+  PetscCheck(phase == RIFT_PHASE_WATER || phase == RIFT_PHASE_ROCK, comm, PETSC_ERR_ARG_OUTOFRANGE, "RiftSetPhaseSmoothing: the phase must be water or rock (walls take the water's h)");
+  PetscCheck(hfac >= 0 && std::isfinite(hfac), comm, PETSC_ERR_ARG_OUTOFRANGE, "RiftSetPhaseSmoothing: h/dp %g must be non-negative (0: the spacing's)", (double)hfac);
+  PetscCheck(rift->dp > 0, comm, PETSC_ERR_ORDER, "Call RiftSetSpacing before RiftSetPhaseSmoothing");
+  rift->hphfac[phase] = hfac;
+  PetscCall(RiftSetSpacing(rift, rift->dp, rift->hfac));
   PetscFunctionReturn(0);
 }
 

@@ -104,9 +104,10 @@ PetscErrorCode RiftComputeStableTimeStep(Rift rift, PetscReal *dt)
   PetscReal l = PETSC_MAX_REAL, g;
 
   PetscFunctionBegin;
-  if (rift->maxsignal > 0) l = PetscMin(l, rift->cfl * rift->h / rift->maxsignal);
-  if (rift->maxacc > 0) l = PetscMin(l, rift->cforce * std::sqrt(rift->h / rift->maxacc));
-  if (rift->maxvisc > 0) l = PetscMin(l, rift->cvisc * rift->h * rift->h / rift->maxvisc);
+  const PetscReal h = PetscMin(rift->hph[RIFT_PHASE_WATER], rift->hph[RIFT_PHASE_ROCK]); /* the smaller h of the phases binds */
+  if (rift->maxsignal > 0) l = PetscMin(l, rift->cfl * h / rift->maxsignal);
+  if (rift->maxacc > 0) l = PetscMin(l, rift->cforce * std::sqrt(h / rift->maxacc));
+  if (rift->maxvisc > 0) l = PetscMin(l, rift->cvisc * h * h / rift->maxvisc);
   for (PetscInt k = 0; k < rift->nphys; k++)
     if (rift->phys[k]->ops->stabledt) {
       PetscReal m = PETSC_MAX_REAL;

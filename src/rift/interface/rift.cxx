@@ -96,6 +96,7 @@ PetscErrorCode RiftCreate(MPI_Comm comm, Rift *out)
   rift->rock_aseps     = -1;
   rift->rock_damping   = -1;
   rift->rock_visc[0] = rift->rock_visc[1] = rift->water_visc[0] = rift->water_visc[1] = rift->coupling_chi = rift->coupling_r0 = -1;
+  rift->coupling_dpwall = -1;
   rift->rowtype        = MPI_DATATYPE_NULL;
   rift->ptype          = MPI_DATATYPE_NULL;
   for (PetscInt k = 0; k < RIFT_MAX_GHOST_UNIT; k++) rift->unittype[k] = MPI_DATATYPE_NULL;
@@ -155,6 +156,10 @@ PetscErrorCode RiftSetFromOptions(Rift rift)
   if (flg) PetscCheck(rift->user_dp > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_dp %g must be positive: it is the particle spacing", (double)rift->user_dp);
   PetscCall(PetscOptionsReal("-rift_h_over_dp", "Smoothing length over spacing (overrides the scene's default)", "RiftSetSpacing", rift->user_hfac, &rift->user_hfac, &flg));
   if (flg) PetscCheck(rift->user_hfac > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_h_over_dp %g must be positive: h = h_over_dp * dp", (double)rift->user_hfac);
+  PetscCall(PetscOptionsReal("-rift_h_over_dp_water", "Smoothing length over spacing of the water (and walls); pairs use the mean h", "RiftSetPhaseSmoothing", rift->user_hphfac[RIFT_PHASE_WATER], &rift->user_hphfac[RIFT_PHASE_WATER], &flg));
+  if (flg) PetscCheck(rift->user_hphfac[RIFT_PHASE_WATER] > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_h_over_dp_water %g must be positive", (double)rift->user_hphfac[RIFT_PHASE_WATER]);
+  PetscCall(PetscOptionsReal("-rift_h_over_dp_rock", "Smoothing length over spacing of the rock; pairs use the mean h", "RiftSetPhaseSmoothing", rift->user_hphfac[RIFT_PHASE_ROCK], &rift->user_hphfac[RIFT_PHASE_ROCK], &flg));
+  if (flg) PetscCheck(rift->user_hphfac[RIFT_PHASE_ROCK] > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_h_over_dp_rock %g must be positive", (double)rift->user_hphfac[RIFT_PHASE_ROCK]);
   PetscCall(PetscOptionsReal("-rift_cfl", "CFL number: dt <= cfl h/(c + |v|)", "RiftComputeStableTimeStep", rift->cfl, &rift->cfl, NULL));
   PetscCheck(rift->cfl > 0 && rift->cfl <= 1, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_cfl %g must lie in (0, 1]", (double)rift->cfl);
   PetscCall(PetscOptionsReal("-rift_cforce", "Force number: dt <= cforce sqrt(h/|a|)", "RiftComputeStableTimeStep", rift->cforce, &rift->cforce, NULL));
@@ -421,7 +426,8 @@ PetscErrorCode RiftView(Rift rift, PetscViewer viewer)
   PetscCall(PetscViewerASCIIPushTab(viewer));
   PetscCall(PetscViewerASCIIPrintf(viewer, "scene: %s, dimension %" PetscInt_FMT ", kernel %s (support %g h)\n", rift->scenetype, rift->dim, rift->kernel.name, (double)rift->kernel.f.support));
   PetscCall(PetscViewerASCIIPrintf(viewer, "domain: [%g, %g] x [%g, %g]%s\n", (double)rift->lo[0], (double)rift->hi[0], (double)rift->lo[1], (double)rift->hi[1], rift->dim == 3 ? " x [..]" : ""));
-  PetscCall(PetscViewerASCIIPrintf(viewer, "dp = %g, h = %g (h/dp = %g), support radius %g, wall layers %" PetscInt_FMT "\n", (double)rift->dp, (double)rift->h, (double)rift->hfac, (double)rift->rc, rift->nlayers));
+  PetscCall(PetscViewerASCIIPrintf(viewer, "dp = %g, h = %g (h/dp = %g), support radius %g, wall layers %" PetscInt_FMT "\n", (double)rift->dp, (double)rift->h, (double)(rift->h / rift->dp), (double)rift->rc, rift->nlayers));
+  if (rift->hph[RIFT_PHASE_WATER] != rift->hph[RIFT_PHASE_ROCK]) PetscCall(PetscViewerASCIIPrintf(viewer, "h per phase: water %g (h/dp %g), rock %g (h/dp %g); a water-rock pair uses the mean\n", (double)rift->hph[RIFT_PHASE_WATER], (double)(rift->hph[RIFT_PHASE_WATER] / rift->dp), (double)rift->hph[RIFT_PHASE_ROCK], (double)(rift->hph[RIFT_PHASE_ROCK] / rift->dp)));
   if (rift->setupcalled) {
     size_t      bytes = 0;
     char line[1024], piece[256];

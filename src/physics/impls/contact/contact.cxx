@@ -86,7 +86,7 @@ static PetscErrorCode SetUp_Contact(RiftPhysics p)
   PetscCall(RiftStateAddComponent(rift, "contact", c->nslot * (1 + rift->dim), &c->off));
   c->A    = rift->dim == 2 ? rift->dp : rift->dp * rift->dp;
   c->rcon = c->rfac * rift->dp;
-  PetscCheck(c->rcon <= rift->rc, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Contact distance %g exceeds the kernel support %g: the neighbour lists would miss contacts; lower -rift_contact_distance or raise -rift_h_over_dp", (double)c->rcon, (double)rift->rc);
+  PetscCheck(c->rcon <= rift->kernel.f.support * rift->hph[RIFT_PHASE_ROCK], PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Contact distance %g exceeds the rock's kernel support %g: the neighbour lists would miss contacts; lower -rift_contact_distance or raise -rift_h_over_dp (-rift_h_over_dp_rock)", (double)c->rcon, (double)(rift->kernel.f.support * rift->hph[RIFT_PHASE_ROCK]));
   PetscFunctionReturn(0);
 }
 

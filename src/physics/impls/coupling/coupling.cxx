@@ -21,7 +21,7 @@ PETSC_INTERN PetscErrorCode RiftWaterGetParameters_Private(RiftPhysics, PetscRea
 
 typedef struct {
   PetscReal   chi, r0fac, q1, q2;
-  PetscBool   clamp, wallacc;
+  PetscBool   clamp, wallacc, dpwall; /* dpwall: broken particles are Adami walls too (no repulsion) */
   RiftPhysics water;
   Rock       *rock;
   PetscReal   rho0, c0, alpha, beta; /* of the water */
@@ -35,6 +35,20 @@ PetscErrorCode RiftCouplingSetRepulsion(Rift rift, PetscReal chi)
   PetscFunctionBegin;
   PetscCheck(chi >= 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Water-DP repulsion chi %g must be non-negative (0: the water's c0^2)", (double)chi);
   rift->coupling_chi = chi;
+  PetscFunctionReturn(0);
+}
+
+/*@
+  RiftCouplingSetBrokenAsWall - whether broken particles (DP) meet the water as moving Adami walls, like intact
+  rock, instead of by Monaghan's repulsion (PHYSICS.md §5).  The repulsion switches on the step a particle
+  breaks, and water that the wall law let sit at 0.3 dp of it is then thrown off at thousands of m/s (the
+  karst tunnel blew up so); with the wall law nothing changes for the water when the rock breaks.  Default
+  false; -rift_coupling_broken_wall overrides.
+@*/
+PetscErrorCode RiftCouplingSetBrokenAsWall(Rift rift, PetscBool on)
+{
+  PetscFunctionBegin;
+  rift->coupling_dpwall = on ? 1 : 0;
   PetscFunctionReturn(0);
 }
 
@@ -55,16 +69,19 @@ static PetscErrorCode SetFromOptions_Coupling(RiftPhysics p, PetscOptionItems *P
   PetscFunctionBegin;
   if (rift->coupling_chi >= 0) c->chi = rift->coupling_chi;
   if (rift->coupling_r0 > 0) c->r0fac = rift->coupling_r0;
+  if (rift->coupling_dpwall >= 0) c->dpwall = (PetscBool)rift->coupling_dpwall;
   PetscOptionsHeadBegin(PetscOptionsObject, "Rift fluid-solid coupling options");
   PetscCall(PetscOptionsReal("-rift_coupling_chi", "Water-DP repulsion strength chi (m^2/s^2; 0: c0^2)", "", c->chi, &c->chi, NULL));
   PetscCall(PetscOptionsReal("-rift_coupling_r0", "Water-DP repulsion range r0 in units of dp", "", c->r0fac, &c->r0fac, NULL));
   PetscCall(PetscOptionsReal("-rift_coupling_q1", "Water-DP repulsion exponent q1", "", c->q1, &c->q1, NULL));
   PetscCall(PetscOptionsReal("-rift_coupling_q2", "Water-DP repulsion exponent q2 (< q1)", "", c->q2, &c->q2, NULL));
   PetscCall(PetscOptionsBool("-rift_coupling_wall_acceleration", "Extrapolate the wall pressure with g - a_i, a_i the rock particle's acceleration of the previous step (false: g)", "", c->wallacc, &c->wallacc, NULL));
+  PetscCall(PetscOptionsBool("-rift_coupling_broken_wall", "Broken particles are moving walls for the water like intact rock (no repulsion; no change of law when a particle breaks)", "RiftCouplingSetBrokenAsWall", c->dpwall, &c->dpwall, NULL));
   PetscCall(PetscOptionsBool("-rift_coupling_clamp", "Clamp the pressures of the water-rock pair force at zero (water never pulls on rock)", "", c->clamp, &c->clamp, NULL));
   PetscOptionsHeadEnd();
   PetscCheck(c->chi >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_coupling_chi %g must be non-negative (0: the water's c0^2)", (double)c->chi);
-  PetscCheck(c->r0fac > 0 && c->r0fac * rift->dp <= rift->rc, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_coupling_r0 %g must be positive and within the kernel support (%g dp)", (double)c->r0fac, (double)(rift->rc / rift->dp));
+  const PetscReal rcp = rift->kernel.f.support * RiftPairH(rift, RIFT_PHASE_WATER, RIFT_PHASE_ROCK);
+  PetscCheck(c->r0fac > 0 && c->r0fac * rift->dp <= rcp, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_coupling_r0 %g must be positive and within the water-rock kernel support (%g dp)", (double)c->r0fac, (double)(rcp / rift->dp));
   PetscCheck(c->q1 > c->q2 && c->q2 > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_coupling_q1 %g must exceed -rift_coupling_q2 %g > 0", (double)c->q1, (double)c->q2);
   PetscFunctionReturn(0);
 }
@@ -98,10 +115,10 @@ static PetscErrorCode Prepare2_Coupling_Loop(Rift rift, Coupling *c)
   PetscFunctionBegin;
   c->wall.assign((size_t)nall * 2, 0.0);
   for (PetscInt i = 0; i < nall; i++) {
-    if (bkey[i] < 0 || perm[i] >= nl) continue; /* intact rock, owned */
+    if (bkey[i] < (c->dpwall ? -1 : 0) || perm[i] >= nl) continue; /* intact rock (and broken with dpwall), owned */
     const PetscReal *yi = hot + i * HS;
     PetscReal        sw, sp;
-    RiftAdamiSums<D, K>(rift, hot, i, c->wallacc ? Y + (size_t)perm[i] * bs + c->rock->off_acc : NULL, &sw, &sp, NULL);
+    RiftAdamiSums<D, K>(rift, RiftPairH(rift, RIFT_PHASE_WATER, RIFT_PHASE_ROCK), hot, i, c->wallacc ? Y + (size_t)perm[i] * bs + c->rock->off_acc : NULL, &sw, &sp, NULL);
     PetscReal P = sw > 0 ? sp / sw : 0.0, rf;
     if (c->clamp) P = PetscMax(P, 0.0);
     PetscCall(RiftWaterDensityFromPressure(c->water, P, &rf));
@@ -136,7 +153,7 @@ static inline void PairForce(const Coupling *c, const PetscReal *ya, const Petsc
   for (PetscInt d = 0; d < D; d++) acc[d] = 0;
   *drho = 0;
   if (r2 <= 0) return;
-  if (bi >= 0) { /* intact rock: a moving wall with P_i^f, rho_i^f = m_i^f / V_i */
+  if (bi >= 0 || (c->dpwall && bi == -1)) { /* intact rock (and broken with dpwall): a moving wall with P_i^f, rho_i^f = m_i^f / V_i */
     if (r2 >= rc2) return;
     const PetscReal r = std::sqrt(r2), dWr = K::dW(r * ih) * f1 / r, mf = wi[1], rfl = mf / yi[HVL];
     const PetscReal mu   = h * PetscMin(vdx, 0.0) / (r2 + 0.01 * h * h);
@@ -158,7 +175,7 @@ static PetscErrorCode RHS_Coupling_Loop(Rift rift, Coupling *c)
   const PetscReal *hot = rift->st->hot.data(), *WL = c->wall.data();
   const PetscInt  *perm = rift->st->perm.data(), *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data(), *hph = rift->st->hph.data(), *bkey = c->rock->bkey.data();
   PetscReal       *F = rift->F;
-  const PetscReal  h = rift->h, ih = 1.0 / h, f1 = 1.0 / std::pow(h, (PetscReal)D + 1), r0 = c->r0fac * rift->dp, rc2 = rift->rc * rift->rc;
+  const PetscReal  h = RiftPairH(rift, RIFT_PHASE_WATER, RIFT_PHASE_ROCK), ih = 1.0 / h, f1 = 1.0 / std::pow(h, (PetscReal)D + 1), r0 = c->r0fac * rift->dp, rcp = rift->kernel.f.support * h, rc2 = rcp * rcp;
 
   PetscFunctionBegin;
   for (PetscInt a = 0; a < nall; a++) {
@@ -205,7 +222,8 @@ static PetscErrorCode View_Coupling(RiftPhysics p, PetscViewer viewer)
   Coupling *c = (Coupling *)p->data;
 
   PetscFunctionBegin;
-  PetscCall(PetscViewerASCIIPrintf(viewer, "coupling: intact rock is an Adami wall for the water (pressure %s); water-DP repulsion chi %g, r0 %g dp, q1 %g, q2 %g\n", c->clamp ? "clamped at 0" : "unclamped", (double)c->chi, (double)c->r0fac, (double)c->q1, (double)c->q2));
+  if (c->dpwall) PetscCall(PetscViewerASCIIPrintf(viewer, "coupling: intact and broken rock are Adami walls for the water (pressure %s%s)\n", c->clamp ? "clamped at 0" : "unclamped", c->wallacc ? ", with the wall acceleration" : ""));
+  else PetscCall(PetscViewerASCIIPrintf(viewer, "coupling: intact rock is an Adami wall for the water (pressure %s%s); water-DP repulsion chi %g, r0 %g dp, q1 %g, q2 %g\n", c->clamp ? "clamped at 0" : "unclamped", c->wallacc ? ", with the wall acceleration" : "", (double)c->chi, (double)c->r0fac, (double)c->q1, (double)c->q2));
   PetscFunctionReturn(0);
 }
 
@@ -227,6 +245,7 @@ PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Coupling(RiftPhysics p)
   c->q2                  = 4;
   c->clamp               = PETSC_TRUE;
   c->wallacc             = PETSC_TRUE;
+  c->dpwall              = PETSC_FALSE;
   c->aux_pf              = -1;
   p->data                = c;
   p->priority            = 45; /* before the rock's prescribed-motion pass */

@@ -184,7 +184,7 @@ static PetscErrorCode SetUp_Rock(RiftPhysics p)
   r->cutload = PETSC_FALSE;
   for (PetscInt k = 0; k < r->ncut; k++)
     if (rift->st->cuts[5 * k + 4] > 0) r->cutload = PETSC_TRUE;
-  PetscCheck(rift->rc > rift->dp, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "The kernel support %g does not reach the nearest neighbour at dp = %g: raise -rift_h_over_dp", (double)rift->rc, (double)rift->dp);
+  PetscCheck(rift->kernel.f.support * rift->hph[RIFT_PHASE_ROCK] > rift->dp, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "The rock's kernel support %g does not reach the nearest neighbour at dp = %g: raise -rift_h_over_dp (or -rift_h_over_dp_rock)", (double)(rift->kernel.f.support * rift->hph[RIFT_PHASE_ROCK]), (double)rift->dp);
   PetscCall(RiftStateAddComponent(rift, "density", 1, &rift->rhooff));
   PetscCall(RiftStateAddComponent(rift, "stress", r->ntau, &r->off_tau)); /* deviatoric */
   PetscCall(RiftStateAddComponent(rift, "damage", 2, &r->off_dmg));       /* mode, failure time */
@@ -380,7 +380,7 @@ static PetscErrorCode RHS_Rock_Impl(Rift rift, Rock *r)
   const PetscReal *cuts = rift->st->cuts.data();
   const PetscInt   ncut = r->ncut;
   PetscReal       *F = rift->F;
-  const PetscReal  h = rift->h, ih = 1.0 / h, rc2 = rift->rc * rift->rc, eta2 = 0.01 * h * h;
+  const PetscReal  h = rift->hph[RIFT_PHASE_ROCK], ih = 1.0 / h, rcr = rift->kernel.f.support * h, rc2 = rcr * rcr, eta2 = 0.01 * h * h;
   const PetscReal  f0 = 1.0 / std::pow(h, (PetscReal)D), f1 = f0 / h, G2 = 2.0 * r->G;
   const PetscReal  c = std::sqrt((r->K + 4.0 * r->G / 3.0) / r->mat.rho0), alpha = r->alpha, beta = r->beta;
   const PetscReal  iWdp = 1.0 / (K::W(rift->dp * ih) * f0), asn = r->as_n;

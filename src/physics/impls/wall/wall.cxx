@@ -62,7 +62,7 @@ static PetscErrorCode Prepare2_Wall_Loop(Rift rift, Wall *w)
     PetscReal *yi = hot + i * HS;
     if (hph[i] != RIFT_PHASE_WALL || perm[i] >= nl) continue;
     PetscReal sw, sp, sv[D];
-    RiftAdamiSums<D, K>(rift, hot, i, NULL, &sw, &sp, sv);
+    RiftAdamiSums<D, K>(rift, rift->hph[RIFT_PHASE_WATER], hot, i, NULL, &sw, &sp, sv);
     PetscReal *si = S + i * (D + 1);
     PetscReal  Pw = sw > 0 ? sp / sw : 0.0;
     if (w->clamp) Pw = PetscMax(Pw, 0.0);

@@ -152,7 +152,7 @@ static PetscErrorCode RHS_Water_Loop(Rift rift, const Water *w)
   const PetscReal *WS  = w->aux_wall >= 0 ? RiftAuxData(rift, w->aux_wall) : NULL; /* packed: [v_w(D), noslip] */
   PetscReal       *F   = rift->F;
   const PetscInt  *perm = rift->st->perm.data(), *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data(), *hph = rift->st->hph.data();
-  const PetscReal  h = rift->h, ih = 1.0 / h, rc2 = rift->rc * rift->rc, eta2 = 0.01 * h * h;
+  const PetscReal  h = rift->hph[RIFT_PHASE_WATER], ih = 1.0 / h, rcw = rift->kernel.f.support * h, rc2 = rcw * rcw, eta2 = 0.01 * h * h; /* walls share the water's h */
   const PetscReal  f0 = 1.0 / std::pow(h, (PetscReal)D), f1 = f0 / h;
   const PetscReal  alpha = w->alpha, beta = w->beta, c0 = w->c0, rho0 = w->rho0;
   const PetscReal  dcoef = w->diffusion == WATER_DIFF_NONE ? 0.0 : 2.0 * w->delta * h * c0, eps = w->xsph;

@@ -81,12 +81,10 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Tunnel(Rift rift)
   PetscCall(RiftRockSetArtificialStress(rift, 0.3)); /* Table 2 */
   PetscCall(RiftContactSetParameters(rift, 9.6e6, 30.0));
   if (c0 == 0) c0 = 10 * std::sqrt(2 * gmag * (ycv + R - yf));
-  /* Water-DP repulsion (PHYSICS.md §5): chi = 10 g H_max (H_max from the cave top to the tunnel floor) and
-     r0 = 0.75 dp.  With the module's c0^2 and r0 = dp, water that sat at 0.75 dp of an intact wall particle
-     (the Adami wall lets it) was thrown at 200 m/s the step that particle broke, and the run blew up
-     (R 6, D 1, K 1.4 at 1.45 s); options override. */
-  PetscCall(RiftCouplingSetRepulsion(rift, 10 * gmag * (ycv + R - yf)));
-  PetscCall(RiftCouplingSetRange(rift, 0.75));
+  /* Broken rock meets the water as a moving wall, like intact rock (RiftCouplingSetBrokenAsWall): with
+     Monaghan's repulsion switching on as a wall particle breaks, water the wall law had let within 0.3-0.75 dp
+     of it was thrown at 10^2-10^4 m/s and runs blew up (R 6, D 1, K 1.4 at 1.45 s; R 8 at 0.19 s) */
+  PetscCall(RiftCouplingSetBrokenAsWall(rift, PETSC_TRUE));
   PetscCall(RiftWaterSetReference(rift, 1000.0, c0));
   PetscCall(RiftSetDefaultFinalTime(rift, tmax));
   {
