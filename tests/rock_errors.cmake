@@ -13,6 +13,6 @@ rift_error_test(bad_slit_pressure "-rift_slit_pressure -1. must be positive" ex1
 rift_error_test(bad_slit_convergence "-slit_convergence needs an even -rift_slit_na" ex12_slit -rift_slit_na 7)
 rift_error_test(bad_tunnel_thin_wall "less than two particle layers" ex13_tunnel -rift_dp 1.0 -rift_tunnel_thickness 1)
 rift_error_test(bad_tunnel_cave_outside "must lie inside the section" ex13_tunnel -rift_dp 1.0 -rift_tunnel_cave_radius 40)
-rift_error_test(bad_tunnel_strength_scale "-rift_tunnel_strength_scale -1 must be positive" ex13_tunnel -rift_dp 1.0 -rift_tunnel_thickness 2 -rift_tunnel_strength_scale -1)
+rift_error_test(bad_tunnel_strength_scale "-rift_tunnel_strength_scale -1. +must be positive" ex13_tunnel -rift_dp 1.0 -rift_tunnel_thickness 2 -rift_tunnel_strength_scale -1)
 rift_error_test(bad_phase_h "h/dp = 0.3 of the rock phase is outside" ex13_tunnel -rift_dp 1.0 -rift_tunnel_thickness 2 -rift_h_over_dp_rock 0.3)
 rift_error_test(bad_tunnel_speed_bound "-tunnel_speed_bound -2. must be positive" ex13_tunnel -tunnel_speed_bound -2)
