@@ -12,6 +12,8 @@
    - Water <-> broken particles (DP): the repulsive force of Monaghan (1994),
        f_ad = chi [(r0/r)^q1 - (r0/r)^q2] x_ad / r^2 per unit water mass for r < r0,
      on the water and minus m_a f_ad on the DP: water entering a crack pushes the pieces apart.
+     With RiftCouplingSetBrokenAsWall the DPs are Adami walls like intact rock instead (the tunnel scene):
+     the repulsion switches on the step a particle breaks, with water possibly deep inside r0.
    Both sides of every pair are gathers by their owners (bitwise independent of the rank layout). */
 #include "../rock/rockimpl.h"
 #include <cmath>
