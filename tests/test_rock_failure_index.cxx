@@ -2,13 +2,14 @@ static const char help[] = "RiftRockGetFailureIndex against its closed form (PHY
                            "stress, read at t = 0.  Three stress states (uniaxial tension, uniaxial compression, pure shear) with\n"
                            "c = 20 MPa, R_t = 10 MPa, phi = 30 deg and strength reduction K = 2: the index is max(sigma1 K/R_t,\n"
                            "tau/(c/K cos phi - sigma_m sin phi)).  A fourth state beyond the failure surface must break every particle\n"
-                           "on the initial check (index 0 afterwards: broken particles carry none).\n";
+                           "on the initial check (index 0 afterwards: broken particles carry none).  Then the rock's own h (RiftSetPhaseSmoothing).\n";
 #include <rift.h>
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
-static PetscReal sig0[4]; /* xx, yy, xy, zz */
+static PetscReal sig0[4];      /* xx, yy, xy, zz */
+static PetscReal hrock = 0; /* > 0: RiftSetPhaseSmoothing of the rock */
 
 static PetscErrorCode Sigma0(const PetscReal x[], PetscReal sig[], void *ctx)
 {
@@ -28,6 +29,7 @@ static PetscErrorCode SceneBlock(Rift rift)
   PetscFunctionBegin;
   PetscCall(RiftSetDimension(rift, 2));
   PetscCall(RiftSetSpacing(rift, dp, 1.3));
+  if (hrock > 0) PetscCall(RiftSetPhaseSmoothing(rift, RIFT_PHASE_ROCK, hrock));
   const PetscReal lo[2] = {-1, -1}, hi[2] = {2, 2};
   PetscCall(RiftSetDomain(rift, lo, hi));
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSROCK));
@@ -40,7 +42,7 @@ static PetscErrorCode SceneBlock(Rift rift)
 }
 
 /* smallest and largest index over the particles after set-up (collective) */
-static PetscErrorCode Index(PetscReal *lo, PetscReal *hi)
+static PetscErrorCode Index(PetscReal *lo, PetscReal *hi, PetscReal *h)
 {
   Rift     rift;
   PetscInt n;
@@ -51,6 +53,7 @@ static PetscErrorCode Index(PetscReal *lo, PetscReal *hi)
   PetscCall(RiftSetFromOptions(rift));
   PetscCall(RiftSetUp(rift));
   PetscCall(RiftGetLocalSize(rift, &n));
+  PetscCall(RiftGetSpacing(rift, NULL, h));
   std::vector<PetscReal> fi((size_t)n);
   PetscCall(RiftRockGetFailureIndex(rift, fi.data()));
   PetscReal l[2] = {PETSC_MAX_REAL, PETSC_MAX_REAL}, g[2];
@@ -81,12 +84,24 @@ int main(int argc, char **argv)
   }
   expect[3] = 0; /* broken on the initial check */
   for (int k = 0; k < 4; k++) {
-    PetscReal lo, hi;
+    PetscReal lo, hi, h;
     for (int q = 0; q < 4; q++) sig0[q] = states[k][q];
-    PetscCall(Index(&lo, &hi));
+    PetscCall(Index(&lo, &hi, &h));
     const PetscBool ok = (PetscBool)(PetscAbsReal(lo - expect[k]) <= 1e-12 * PetscMax(1.0, expect[k]) && PetscAbsReal(hi - expect[k]) <= 1e-12 * PetscMax(1.0, expect[k]));
     fails += !ok;
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%-28s failure index %.4f (closed form %.4f): %s\n", names[k], (double)hi, (double)expect[k], ok ? "PASS" : "FAIL"));
+  }
+  { /* the rock's own h (RiftSetPhaseSmoothing): the run's h is the largest phase's, the index is unchanged */
+    const PetscReal hr[2] = {1.0, 2.0}, expect_h[2] = {1.3 * 0.1, 2.0 * 0.1};
+    for (int k = 0; k < 2; k++) {
+      PetscReal lo, hi, h;
+      hrock = hr[k];
+      for (int q = 0; q < 4; q++) sig0[q] = states[0][q];
+      PetscCall(Index(&lo, &hi, &h));
+      const PetscBool ok = (PetscBool)(PetscAbsReal(h - expect_h[k]) <= 1e-14 && PetscAbsReal(hi - expect[0]) <= 1e-12 && PetscAbsReal(lo - expect[0]) <= 1e-12);
+      fails += !ok;
+      PetscCall(PetscPrintf(PETSC_COMM_WORLD, "rock h/dp %.1f (water 1.3): run's h %.3f (expected %.3f), index %.4f: %s\n", (double)hr[k], (double)h, (double)expect_h[k], (double)hi, ok ? "PASS" : "FAIL"));
+    }
   }
   PetscCall(PetscFinalize());
   return fails ? 1 : 0;
