@@ -91,9 +91,6 @@ endif()
 # per-scenario plots.  The paper's dp = 0.2 m takes hours per case: set RIFT_TUNNEL_STUDY_DP (0.5: about 5 minutes
 # per case on one rank).  RIFT_TUNNEL_STUDY_SCALE is the factor S on Table 2's particle strengths (README, Karst tunnel:
 # with S = 1 no case cracks).
-if(NOT RIFT_PYTHON)
-  find_program(RIFT_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
-endif()
 set(RIFT_TUNNEL_STUDY_DP 0.2 CACHE STRING "Particle spacing (m) of the tunnel_study target")
 set(RIFT_TUNNEL_STUDY_NP 1 CACHE STRING "MPI ranks per case of the tunnel_study target")
 set(RIFT_TUNNEL_STUDY_JOBS 2 CACHE STRING "Cases the tunnel_study target runs at once")
