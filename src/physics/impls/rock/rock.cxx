@@ -285,6 +285,12 @@ static inline void ArtificialStress(const PetscReal *sig, PetscReal irho2, Petsc
   }
 }
 
+/* The rock's pressure from its density (PHYSICS.md §2, linear EOS with the bulk modulus K) */
+static inline PetscReal RockPressure(const Rock *r, PetscReal rho)
+{
+  return r->K * (rho / r->mat.rho0 - 1.0);
+}
+
 /* inverse of a D x D matrix; false when it is too close to singular (a particle with a cut-off
    support) and the identity should be kept: det(M) = 1 for a full support */
 template <int D>
@@ -336,7 +342,7 @@ static PetscErrorCode Prepare_Rock_D(Rift rift, Rock *r)
     }
     r->bkey[k]          = (PetscInt)y[r->off_body];
     const PetscReal rho = hot[k * HS + RIFT_HOT_RHO(D)], ir2 = 1.0 / (rho * rho);
-    const PetscReal P   = r->K * (rho / r->mat.rho0 - 1.0);
+    const PetscReal P   = RockPressure(r, rho);
     PetscReal       sig[6], S[D][D];
     for (PetscInt c = 0; c < NS; c++) sig[c] = y[r->off_tau + c] - (c < D ? P : 0.0);
     SymToMat<D>(sig, S);
@@ -615,6 +621,16 @@ static void Principal(PetscInt D, const PetscReal *tau, PetscReal P, PetscReal s
   std::sort(s, s + 3, [](PetscReal x, PetscReal y) { return x > y; });
 }
 
+/* PHYSICS.md §2, the failure criteria of an intact particle: its principal stresses s, and the two sides of
+   Mohr-Coulomb, tau = (s1 - s3)/2 against the strength c cos phi - (s1 + s3)/2 sin phi (the tension cut-off
+   compares s[0] with R_t).  One place for the failure check and for RiftRockGetFailureIndex. */
+static inline void FailureState(const Rock *r, PetscInt D, const PetscReal *xi, PetscReal rho, PetscReal s[3], PetscReal *tau, PetscReal *strength)
+{
+  Principal(D, xi + r->off_tau, RockPressure(r, rho), s);
+  *tau      = 0.5 * (s[0] - s[2]);
+  *strength = r->c * r->cosphi - 0.5 * (s[0] + s[2]) * r->sinphi;
+}
+
 /* Per-particle values of the last right-hand side (w per local particle) into the state component at
    off, for the rock particles; used once */
 static PetscErrorCode KeepInState(Rift rift, std::vector<PetscReal> &v, PetscInt off, PetscInt w)
@@ -664,12 +680,11 @@ static PetscErrorCode PostStep_Rock(RiftPhysics p)
       continue;
     }
     if (xi[r->off_body + 1] != 0) continue;
-    const PetscReal P = r->K * (xi[rift->rhooff] / r->mat.rho0 - 1.0);
-    PetscReal       s[3];
-    Principal(rift->dim, xi + r->off_tau, P, s);
+    PetscReal s[3], tau, strength;
+    FailureState(r, rift->dim, xi, xi[rift->rhooff], s, &tau, &strength);
     PetscInt mode = RIFT_ROCK_INTACT;
     if (s[0] >= r->Rt) mode = RIFT_ROCK_TENSILE;
-    else if (0.5 * (s[0] - s[2]) >= r->c * r->cosphi - 0.5 * (s[0] + s[2]) * r->sinphi) mode = RIFT_ROCK_SHEAR;
+    else if (tau >= strength) mode = RIFT_ROCK_SHEAR;
     if (mode == RIFT_ROCK_INTACT) continue;
     xi[r->off_dmg]     = mode;
     xi[r->off_dmg + 1] = t;
@@ -777,7 +792,7 @@ PetscErrorCode RiftRockComputeEnergy(Rift rift, PetscReal *eel, PetscReal *ec)
     if (rift->st->phase[i] != RIFT_PHASE_ROCK) continue;
     const PetscReal *xi = x + (size_t)i * rift->bs, *tau = xi + r->off_tau;
     if (xi[r->off_dmg] != RIFT_ROCK_INTACT) continue;
-    const PetscReal rho = xi[rift->rhooff], P = r->K * (rho / r->mat.rho0 - 1.0);
+    const PetscReal rho = xi[rift->rhooff], P = RockPressure(r, rho);
     PetscReal       tt  = 0;
     if (rift->dim == 2) tt = tau[0] * tau[0] + tau[1] * tau[1] + 2 * tau[2] * tau[2] + tau[3] * tau[3];
     else tt = tau[0] * tau[0] + tau[1] * tau[1] + tau[2] * tau[2] + 2 * (tau[3] * tau[3] + tau[4] * tau[4] + tau[5] * tau[5]);
@@ -806,7 +821,7 @@ PetscErrorCode RiftRockGetStress(Rift rift, PetscReal sig[])
     PetscReal       *s  = sig + (size_t)i * nt;
     for (PetscInt c = 0; c < nt; c++) s[c] = 0;
     if (rift->st->phase[i] != RIFT_PHASE_ROCK || xi[r->off_dmg] != RIFT_ROCK_INTACT) continue;
-    const PetscReal P = r->K * (xi[rift->rhooff] / r->mat.rho0 - 1.0);
+    const PetscReal P = RockPressure(r, xi[rift->rhooff]);
     for (PetscInt c = 0; c < nt; c++) s[c] = xi[r->off_tau + c];
     if (rift->dim == 2) s[0] -= P, s[1] -= P, s[3] -= P;
     else s[0] -= P, s[1] -= P, s[2] -= P;
@@ -833,12 +848,10 @@ PetscErrorCode RiftRockGetFailureIndex(Rift rift, PetscReal fi[])
     const PetscReal *xi = x + (size_t)i * rift->bs;
     fi[i]               = 0;
     if (rift->st->phase[i] != RIFT_PHASE_ROCK || xi[r->off_dmg] != RIFT_ROCK_INTACT) continue;
-    const PetscReal P = r->K * (xi[rift->rhooff] / r->mat.rho0 - 1.0);
-    PetscReal       s[3];
-    Principal(rift->dim, xi + r->off_tau, P, s);
+    PetscReal s[3], tau, strength;
+    FailureState(r, rift->dim, xi, xi[rift->rhooff], s, &tau, &strength);
     const PetscReal ft = r->Rt > 0 ? s[0] / r->Rt : (s[0] > 0 ? PETSC_MAX_REAL : 0);
-    const PetscReal sm = r->c * r->cosphi - 0.5 * (s[0] + s[2]) * r->sinphi;
-    const PetscReal fs = sm > 0 ? 0.5 * (s[0] - s[2]) / sm : PETSC_MAX_REAL;
+    const PetscReal fs = strength > 0 ? tau / strength : PETSC_MAX_REAL;
     fi[i]              = PetscMax(ft, fs);
   }
   PetscCall(VecRestoreArrayRead(rift->X, &x));
