@@ -55,6 +55,18 @@ typedef struct {
   PetscReal W, H, yf, rc, hw, R, D, fill, xc, ycrown, ycave, yfill, K, S; /* S: factor on the particle strengths (-rift_tunnel_strength_scale) */
 } RiftTunnelGeometry;
 PETSC_EXTERN PetscErrorCode RiftTunnelGetGeometry(Rift, RiftTunnelGeometry *);
+/* Whether (x, y) lies inside the horseshoe tunnel opening, or inside the cave circle: the scene builds its
+   lattice with these, and monitors classify particles with them. */
+static inline PetscBool RiftTunnelInOpening(const RiftTunnelGeometry *g, PetscReal x, PetscReal y)
+{
+  const PetscReal dx = x - g->xc, dy = y - (g->yf + g->hw);
+  return (PetscBool)((PetscAbsReal(dx) < g->rc && y > g->yf && y < g->yf + g->hw) || (y >= g->yf + g->hw && dx * dx + dy * dy < g->rc * g->rc));
+}
+static inline PetscBool RiftTunnelInCave(const RiftTunnelGeometry *g, PetscReal x, PetscReal y)
+{
+  const PetscReal dx = x - g->xc, dy = y - g->ycave;
+  return (PetscBool)(dx * dx + dy * dy < g->R * g->R);
+}
 
 typedef const char *RiftKernelType;
 #define RIFTKERNELCUBIC    "cubic"
@@ -170,8 +182,6 @@ PETSC_EXTERN PetscErrorCode RiftRockSetFailure(Rift, PetscBool);
 PETSC_EXTERN PetscErrorCode RiftRockSetViscosity(Rift, PetscReal alpha, PetscReal beta);
 /* The scene's water-DP repulsion strength chi (m^2/s^2; default the water's c0^2); -rift_coupling_chi overrides. */
 PETSC_EXTERN PetscErrorCode RiftCouplingSetRepulsion(Rift, PetscReal chi);
-/* Range r0 of that repulsion in units of dp (default 1; -rift_coupling_r0 overrides). */
-PETSC_EXTERN PetscErrorCode RiftCouplingSetRange(Rift, PetscReal r0);
 /* Broken particles meet the water as moving walls like intact rock (no repulsion); -rift_coupling_broken_wall. */
 PETSC_EXTERN PetscErrorCode RiftCouplingSetBrokenAsWall(Rift, PetscBool);
 /* The scene's artificial-stress epsilon (default 0.3; 0: off); -rift_rock_artificial_stress overrides. */

@@ -43,21 +43,11 @@ typedef struct {
 
 enum { LEVEL, FRAC, VMAX, VTMAX, VTMEAN, NTUN, TENS, SHEAR, PT, VROCK, FIMAX, FIWALL, YTUN };
 
-static inline bool InTunnel(const RiftTunnelGeometry *g, PetscReal x, PetscReal y)
-{
-  const PetscReal dx = x - g->xc, dy = y - (g->yf + g->hw);
-  return (PetscAbsReal(dx) < g->rc && y > g->yf && y < g->yf + g->hw) || (y >= g->yf + g->hw && dx * dx + dy * dy < g->rc * g->rc);
-}
-static inline bool InCave(const RiftTunnelGeometry *g, PetscReal x, PetscReal y)
-{
-  const PetscReal dx = x - g->xc, dy = y - g->ycave;
-  return dx * dx + dy * dy < g->R * g->R;
-}
 
 /* The water-resistant rock: above the centre of the crown, below the centre of the cave, within the tunnel's width */
 static inline bool InWall(const RiftTunnelGeometry *g, PetscReal x, PetscReal y)
 {
-  return PetscAbsReal(x - g->xc) < g->rc && y > g->yf + g->hw && y < g->ycave && !InTunnel(g, x, y) && !InCave(g, x, y);
+  return PetscAbsReal(x - g->xc) < g->rc && y > g->yf + g->hw && y < g->ycave && !RiftTunnelInOpening(g, x, y) && !RiftTunnelInCave(g, x, y);
 }
 
 static PetscErrorCode Measure(Rift rift, Ctx *c, PetscInt step, PetscReal t)
@@ -92,8 +82,8 @@ static PetscErrorCode Measure(Rift rift, Ctx *c, PetscInt step, PetscReal t)
     if (ph[i] == RIFT_PHASE_WATER) {
       lsum[0] += 1, lsum[1] += m[i];
       lmax[0] = PetscMax(lmax[0], s);
-      if (InCave(&c->geo, x, y)) lsum[2] += 1, lmax[3] = PetscMax(lmax[3], y);
-      if (InTunnel(&c->geo, x, y)) lsum[3] += 1, lsum[4] += s, lmax[1] = PetscMax(lmax[1], s), lmax[4] = PetscMax(lmax[4], -y);
+      if (RiftTunnelInCave(&c->geo, x, y)) lsum[2] += 1, lmax[3] = PetscMax(lmax[3], y);
+      if (RiftTunnelInOpening(&c->geo, x, y)) lsum[3] += 1, lsum[4] += s, lmax[1] = PetscMax(lmax[1], s), lmax[4] = PetscMax(lmax[4], -y);
     } else if (ph[i] == RIFT_PHASE_ROCK && grp[i] == 0) {
       lmax[2] = PetscMax(lmax[2], s), lmax[5] = PetscMax(lmax[5], fi[i]);
       if (InWall(&c->geo, x, y)) lmax[6] = PetscMax(lmax[6], fi[i]);
@@ -106,7 +96,7 @@ static PetscErrorCode Measure(Rift rift, Ctx *c, PetscInt step, PetscReal t)
   for (PetscInt i = 0; i < n; i++) {
     const PetscReal *p = X + i * bs;
     if (ph[i] != RIFT_PHASE_WATER || !std::isfinite(p[xo]) || !std::isfinite(p[xo + 1])) continue;
-    if (InCave(&c->geo, p[xo], p[xo + 1]) && p[xo + 1] > gmax[3] - c->dp) l2[0] += p[xo + 1], l2[1] += 1;
+    if (RiftTunnelInCave(&c->geo, p[xo], p[xo + 1]) && p[xo + 1] > gmax[3] - c->dp) l2[0] += p[xo + 1], l2[1] += 1;
   }
   PetscCall(RiftRestoreState(rift, &X));
   PetscCallMPI(MPI_Allreduce(l2, g2, 2, MPIU_REAL, MPI_SUM, PETSC_COMM_WORLD));

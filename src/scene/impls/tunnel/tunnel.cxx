@@ -117,9 +117,9 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Tunnel(Rift rift)
   /* the lattice: rock outside the openings, water in the filled part of the cave */
   const PetscInt         nx = (PetscInt)std::floor(W / dp + 0.5), ny = (PetscInt)std::floor(H / dp + 0.5);
   const PetscReal        yfill = ycv - R + fill * 2 * R, rhow = 1000.0;
-  { /* the geometry as built, for the monitors (RiftTunnelGetGeometry) */
-    RiftTunnelGeometry *geo;
-    PetscContainer      cont;
+  RiftTunnelGeometry *geo; /* the geometry as built, for the lattice and the monitors (RiftTunnelGetGeometry) */
+  {
+    PetscContainer cont;
     PetscCall(PetscNew(&geo));
     geo->W = W, geo->H = H, geo->yf = yf, geo->rc = rc, geo->hw = hw, geo->R = R, geo->D = D, geo->fill = fill;
     geo->xc = xc, geo->ycrown = ycr, geo->ycave = ycv, geo->yfill = yfill, geo->K = K, geo->S = S;
@@ -137,11 +137,8 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Tunnel(Rift rift)
         xb.push_back(x), xb.push_back(y);
         continue;
       }
-      const PetscReal dxc = x - xc, dyc = y - (yf + hw), dyv = y - ycv;
-      const bool      tunnel = (PetscAbsReal(dxc) < rc && y > yf && y < yf + hw) || (y >= yf + hw && dxc * dxc + dyc * dyc < rc * rc);
-      const bool      cave   = dxc * dxc + dyv * dyv < R * R;
-      if (tunnel) continue;
-      if (cave) {
+      if (RiftTunnelInOpening(geo, x, y)) continue;
+      if (RiftTunnelInCave(geo, x, y)) {
         if (y < yfill) xw.push_back(x), xw.push_back(y), pw.push_back(rhow * gmag * (yfill - y) + pcave);
         continue;
       }
