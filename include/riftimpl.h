@@ -192,7 +192,7 @@ struct _p_Rift {
   PetscBool        rock_failure; /* RiftRockSetFailure() */
   PetscReal        rock_aseps;   /* RiftRockSetArtificialStress() (< 0: module default) */
   PetscReal        rock_damping; /* RiftRockSetDamping() (< 0: module default) */
-  PetscReal        rock_visc[2], water_visc[2], coupling_chi, coupling_r0;
+  PetscReal        rock_visc[2], water_visc[2], coupling_chi;
   PetscInt         coupling_dpwall; /* < 0: the module's default */ /* scene defaults (< 0: the module's) */
   PetscBool        stop;         /* RiftStop() */
   PetscErrorCode (*gfun)(PetscReal, PetscReal[], void *); /* RiftSetGravityFunction() */

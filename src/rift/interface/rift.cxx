@@ -95,7 +95,7 @@ PetscErrorCode RiftCreate(MPI_Comm comm, Rift *out)
   rift->rock_failure   = PETSC_TRUE;
   rift->rock_aseps     = -1;
   rift->rock_damping   = -1;
-  rift->rock_visc[0] = rift->rock_visc[1] = rift->water_visc[0] = rift->water_visc[1] = rift->coupling_chi = rift->coupling_r0 = -1;
+  rift->rock_visc[0] = rift->rock_visc[1] = rift->water_visc[0] = rift->water_visc[1] = rift->coupling_chi = -1;
   rift->coupling_dpwall = -1;
   rift->rowtype        = MPI_DATATYPE_NULL;
   rift->ptype          = MPI_DATATYPE_NULL;

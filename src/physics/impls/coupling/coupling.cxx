@@ -54,14 +54,6 @@ PetscErrorCode RiftCouplingSetBrokenAsWall(Rift rift, PetscBool on)
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode RiftCouplingSetRange(Rift rift, PetscReal r0)
-{
-  PetscFunctionBegin;
-  PetscCheck(r0 > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Water-DP repulsion range r0 %g must be positive (units of dp)", (double)r0);
-  rift->coupling_r0 = r0;
-  PetscFunctionReturn(0);
-}
-
 static PetscErrorCode SetFromOptions_Coupling(RiftPhysics p, PetscOptionItems *PetscOptionsObject)
 {
   Coupling *c    = (Coupling *)p->data;
@@ -70,7 +62,6 @@ static PetscErrorCode SetFromOptions_Coupling(RiftPhysics p, PetscOptionItems *P
 
   PetscFunctionBegin;
   if (rift->coupling_chi >= 0) c->chi = rift->coupling_chi;
-  if (rift->coupling_r0 > 0) c->r0fac = rift->coupling_r0;
   if (rift->coupling_dpwall >= 0) c->dpwall = (PetscBool)rift->coupling_dpwall;
   PetscOptionsHeadBegin(PetscOptionsObject, "Rift fluid-solid coupling options");
   PetscCall(PetscOptionsReal("-rift_coupling_chi", "Water-DP repulsion strength chi (m^2/s^2; 0: c0^2)", "", c->chi, &c->chi, NULL));
