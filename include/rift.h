@@ -241,6 +241,23 @@ PETSC_EXTERN PetscErrorCode RiftGetPhases(Rift, const PetscInt **);
 PETSC_EXTERN PetscErrorCode RiftGetGlobalIds(Rift, const PetscInt64 **);
 PETSC_EXTERN PetscErrorCode RiftGetMasses(Rift, const PetscReal **);
 PETSC_EXTERN PetscErrorCode RiftGetPressures(Rift, const PetscReal **);
+/* The particle store (docs/particles.md): every per-particle field with what it is.  The integrated fields
+   are components of the state (RiftGetState, at offset *off of each block); the others are arrays of bs values
+   per owned particle in local order (RiftGetField).  Sparse per-pair history (the contact springs) lives in
+   pair stores: the entries of owned particle i are [start[i], start[i+1]), each with a partner global id and
+   nv values. */
+typedef enum {
+  RIFT_FIELD_INTEGRATED   = 1 << 0, /* a component of the TS solution (it has a rate) */
+  RIFT_FIELD_MIGRATED     = 1 << 1, /* follows its particle through migration and reordering */
+  RIFT_FIELD_GHOSTED      = 1 << 2, /* ghost rows carry it (neighbours read it) */
+  RIFT_FIELD_CHECKPOINTED = 1 << 3, /* in checkpoints */
+  RIFT_FIELD_WRITTEN      = 1 << 4  /* in the HDF5 output */
+} RiftFieldFlag;
+PETSC_EXTERN PetscErrorCode RiftGetNumFields(Rift, PetscInt *);
+PETSC_EXTERN PetscErrorCode RiftGetFieldInfo(Rift, PetscInt k, const char **name, PetscInt *bs, PetscInt *flags, PetscInt *off);
+PETSC_EXTERN PetscErrorCode RiftGetField(Rift, const char name[], PetscInt *bs, const PetscReal **values);
+PETSC_EXTERN PetscErrorCode RiftGetNumPairStores(Rift, PetscInt *);
+PETSC_EXTERN PetscErrorCode RiftGetPairStore(Rift, PetscInt k, const char **name, PetscInt *nv, const PetscInt **start, const PetscInt64 **partner, const PetscReal **values);
 /* Shepard-normalised SPH interpolation of the water pressure at a point (collective). */
 PETSC_EXTERN PetscErrorCode RiftProbePressure(Rift, const PetscReal x[], PetscReal *p);
 /* Kinetic and gravitational energy of all mobile particles (collective). */

@@ -12,10 +12,12 @@
 #include <cstdint>
 #include <cmath>
 #include <new>
+#include <utility>
 
 #define RIFT_MAX_DIM     3
 #define RIFT_MAX_PHYSICS 16
-#define RIFT_MAX_AUX     16
+#define RIFT_MAX_FIELDS  32
+#define RIFT_MAX_PAIRSTORES 4
 #define RIFT_MAX_MONITORS 16
 #define RIFT_MAX_GHOST_UNIT 16
 #define RIFT_MAX_GROUPS  8 /* motion groups of RiftSetBody() */
@@ -65,12 +67,34 @@ typedef struct {
   PetscInt   body, group; /* RiftSetBody() */
 } RiftStagedParticle;
 
-/* Per-particle auxiliary arrays (not integrated): sized nall = owned + ghosts. */
+/* ---- the particle store (docs/particles.md): every per-particle field is registered once, by the core
+   or by the module that owns it, with what it is (RiftFieldFlag, rift.h) */
+#define RIFT_FIELD_KEPT (RIFT_FIELD_MIGRATED | RIFT_FIELD_CHECKPOINTED) /* per-particle history: travels and restarts */
 typedef struct {
-  char      name[64];
-  PetscInt  bs;
-  PetscBool output; /* written to HDF5 */
-} RiftAux;
+  char     name[64];
+  PetscInt bs;
+  PetscInt flags; /* RiftFieldFlag */
+  PetscInt off;   /* integrated: offset in the state block; else -1 (the values live in RiftStore::field[id]) */
+} RiftField;
+
+/* Sparse per-pair history (PHYSICS.md §3, the contact springs): entries keyed by their owner (an owned particle)
+   and the partner's global id, nv reals each, in CSR by owner local index: particle i has the entries
+   [start[i], start[i+1]).  Only particles that have entries cost more than one index.  Entries migrate,
+   reorder and checkpoint with their owners; they are never ghosted. */
+struct RiftPairStore {
+  char                    name[64];
+  PetscInt                nv;
+  std::vector<PetscInt>   start;   /* nlocal + 1 */
+  std::vector<PetscInt64> partner; /* per entry */
+  std::vector<PetscReal>  val;     /* per entry, nv each */
+  PetscInt                Find(PetscInt i, PetscInt64 g) const
+  {
+    for (PetscInt e = start[i]; e < start[i + 1]; e++)
+      if (partner[e] == g) return e;
+    return -1;
+  }
+  PetscInt Size() const { return (PetscInt)partner.size(); }
+};
 
 typedef struct {
   PetscErrorCode (*fn)(Rift, PetscInt, PetscReal, void *);
@@ -134,7 +158,9 @@ struct RiftStore {
   std::vector<PetscInt>           phase; /* owned + ghosts */
   std::vector<PetscReal>          mass;  /* owned + ghosts */
   std::vector<PetscReal>          Yall;  /* state of owned + ghosts when there are ghosts */
-  std::vector<PetscReal>          aux[RIFT_MAX_AUX]; /* nall * bs each */
+  std::vector<PetscReal>          field[RIFT_MAX_FIELDS]; /* non-integrated fields, (owned + ghosts) * bs each, local order */
+  std::vector<PetscReal>          gfbuf[2];               /* scratch of the ghost update of the ghosted fields */
+  RiftPairStore                   pairs[RIFT_MAX_PAIRSTORES];
   RiftNeighbors                   nb;
   /* pair-loop copy of every particle, in cell order (one cache line per particle in 2D):
      hot[k*RIFT_HOT(dim) + ...] = x[dim], v[dim], rho, P/rho^2, m/rho, m; perm[k] = local index
@@ -161,7 +187,7 @@ struct RiftStore {
 #define RIFT_HOT_P(dim)   (2 * (dim) + 1)
 #define RIFT_HOT_VOL(dim) (2 * (dim) + 2)
 #define RIFT_HOT_M(dim)   (2 * (dim) + 3)
-#define RiftAuxData(rift, id) ((rift)->st->aux[id].data())
+#define RiftFieldArray(rift, id) ((rift)->st->field[id].data())
 
 struct _RiftOps {
   PetscErrorCode (*dummy)(Rift);
@@ -220,19 +246,19 @@ struct _p_Rift {
   PetscReal  phase_rho0[RIFT_NUM_PHASES]; /* reference density: particle mass = rho0 dp^dim */
   PetscBool  pairs[RIFT_NUM_PHASES][RIFT_NUM_PHASES]; /* neighbour groups the modules need */
 
-  /* packed state: bs values per particle: x[dim], v[dim], then module components */
-  PetscInt bs, xoff, voff, rhooff;
-  char     compname[32][32];
-  PetscInt compbs[32], compoff[32], ncomp;
+  /* the particle store: registered fields; the integrated ones make the packed TS state, bs values per
+     particle: x[dim], v[dim], then the modules' integrated fields */
+  PetscInt  bs, xoff, voff, rhooff;
+  RiftField field[RIFT_MAX_FIELDS];
+  PetscInt  nfield, gfbs; /* fields; reals per particle of the ghosted non-integrated fields */
+  PetscInt  npairstore;
   Vec      X;                 /* TS solution, owned particles */
   const PetscReal *Y; /* during rhs: state of owned + ghost particles */
   PetscReal       *F; /* during rhs: rates of owned particles */
   PetscReal        tnow;
+  PetscBool        stepping; /* between the pre-step and the post-step of a TS step */
 
-  /* auxiliary per-particle arrays */
-  PetscInt nAux;
-  RiftAux  aux[RIFT_MAX_AUX];
-  PetscInt aux_pressure; /* index or -1 */
+  PetscInt aux_pressure; /* field id of the water pressure, or -1 */
 
   /* statistics of the last rhs, for the time step limits */
   PetscReal maxsignal; /* max_i (c_i + |v_i|) */
@@ -260,7 +286,7 @@ struct _p_Rift {
   PetscReal         balance_threshold; /* rebalance (RCB) when max/mean particles exceeds it */
   PetscBool         periodic[RIFT_MAX_DIM];
   PetscSF           ghostsf;            /* roots: owned particles; leaves: ghost slots */
-  MPI_Datatype      rowtype, ptype;     /* bs reals (a state row), dim reals (a position) */
+  MPI_Datatype      rowtype, ptype, fieldtype; /* bs reals (a state row), dim reals (a position), gfbs reals (the ghosted fields of a particle) */
   MPI_Datatype      unittype[RIFT_MAX_GHOST_UNIT]; /* k+1 reals, for RiftGhostsUpdatePacked */
   PetscBool         decomp_ready;
   PetscInt          nmigrate, nrebalance, nbuildcalls;
@@ -302,7 +328,15 @@ PETSC_INTERN PetscErrorCode RiftKernelSetType_Private(Rift, const char[]);
 PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Private(Rift, const char[], RiftPhysics *);
 PETSC_INTERN PetscErrorCode RiftPhysicsDestroy_Private(RiftPhysics *);
 PETSC_INTERN PetscErrorCode RiftStateAddComponent(Rift, const char[], PetscInt bs, PetscInt *off);
-PETSC_INTERN PetscErrorCode RiftAuxAdd(Rift, const char[], PetscInt bs, PetscBool output, PetscInt *id);
+PETSC_INTERN PetscErrorCode RiftFieldRegister(Rift, const char[], PetscInt bs, PetscInt flags, PetscInt *id);
+PETSC_INTERN PetscErrorCode RiftFieldFind(Rift, const char[], PetscInt *id);
+PETSC_INTERN PetscErrorCode RiftPairStoreRegister(Rift, const char[], PetscInt nv, PetscInt *id);
+PETSC_INTERN PetscErrorCode RiftPairStoreUpdate(Rift, PetscInt id, const char keep[], const std::vector<std::pair<PetscInt, PetscInt64>> &fresh);
+PETSC_INTERN PetscErrorCode RiftStoreResize(Rift, PetscInt nl, PetscInt nall);
+PETSC_INTERN PetscErrorCode RiftStorePermute(Rift, const PetscInt order[]);
+PETSC_INTERN PetscErrorCode RiftStoreMigratePairs(Rift, const std::vector<PetscMPIInt> &owner, const std::vector<PetscInt64> &oldgid);
+PETSC_INTERN PetscErrorCode RiftGhostsUpdateFields(Rift);
+PETSC_INTERN size_t         RiftStoreBytes(Rift, size_t *integrated);
 PETSC_INTERN PetscErrorCode RiftParticlesSetUp(Rift);
 PETSC_INTERN PetscErrorCode RiftNeighborsBuild(Rift);
 PETSC_INTERN PetscErrorCode RiftRedistribute(Rift, PetscBool fromxref);

@@ -5,7 +5,7 @@ rift_error_test(bad_rock_correction "Unknown option nosuch for -rift_rock_correc
 rift_error_test(bad_rock_artificial_stress "-rift_rock_artificial_stress 2. must lie in" ex5_plate -rift_rock_artificial_stress 2)
 rift_error_test(bad_plate_geometry "must be positive" ex5_plate -rift_plate_thickness -0.01)
 rift_error_test(rock_fixed_dt_too_large "exceeds the stable limit" ex5_plate -rift_plate_nh 4 -ts_adapt_type none -ts_dt 1e-3)
-rift_error_test(contact_slots_overflow "contacts \\(raise -rift_contact_slots\\)" test_rock_stability -case blocks -rift_contact_slots 1)
+rift_error_test(contact_slots_overflow "has more than 1 contacts .*raise -rift_contact_slots" test_rock_stability -case blocks -rift_contact_slots 1)
 rift_error_test(bad_contact_distance "-rift_contact_distance 3. must lie in" test_rock_stability -case blocks -rift_contact_distance 3)
 rift_error_test(rock_failure_without_strength "the tensile strength .* and cohesion .* must be positive" ex5_plate -rift_rock_failure)
 rift_error_test(bad_rock_damping "-rift_rock_damping -1. must be non-negative" ex12_slit -rift_rock_damping -1)

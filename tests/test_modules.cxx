@@ -96,16 +96,26 @@ static PetscErrorCode Check(const char *scene, std::set<std::string> expect_phys
   /* events: every registered physics type; active ones ran, others never did */
   { /* per-particle work arrays: the water pressure and wall state exist only with water */
     PetscBool wet = (PetscBool)(expect_phys.count(RIFTPHYSICSWATER) > 0), okaux = PETSC_TRUE, coupled = (PetscBool)(expect_phys.count(RIFTPHYSICSCOUPLING) > 0);
-    for (PetscInt a = 0; a < rift->nAux; a++) {
+    PetscInt  nwork = 0;
+    for (PetscInt a = 0; a < rift->nfield; a++) {
       PetscBool isp, isw, isf;
-      PetscCall(PetscStrcmp(rift->aux[a].name, "pressure", &isp));
-      PetscCall(PetscStrcmp(rift->aux[a].name, "wallstate", &isw));
-      PetscCall(PetscStrcmp(rift->aux[a].name, "fluidpressure", &isf));
+      if (rift->field[a].flags & RIFT_FIELD_INTEGRATED) continue;
+      nwork++;
+      PetscCall(PetscStrcmp(rift->field[a].name, "pressure", &isp));
+      PetscCall(PetscStrcmp(rift->field[a].name, "wallstate", &isw));
+      PetscCall(PetscStrcmp(rift->field[a].name, "fluidpressure", &isf));
       if ((isp || isw) && !wet) okaux = PETSC_FALSE;
       if (isf && !coupled) okaux = PETSC_FALSE;
     }
     if (!okaux) (*fails)++;
-    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s: %" PetscInt_FMT " work arrays, no water arrays without water: %s\n", scene, rift->nAux, okaux ? "PASS" : "FAIL"));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s: %" PetscInt_FMT " per-particle fields besides the state, no water fields without water: %s\n", scene, nwork, okaux ? "PASS" : "FAIL"));
+  }
+  { /* the contact springs live in a sparse pair store, there only with contact */
+    const PetscBool contact = (PetscBool)(expect_phys.count(RIFTPHYSICSCONTACT) > 0);
+    PetscBool       ok      = (PetscBool)(rift->npairstore == (contact ? 1 : 0));
+    if (ok && contact) PetscCall(PetscStrcmp(rift->st->pairs[0].name, "contact", &ok));
+    if (!ok) (*fails)++;
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s: %" PetscInt_FMT " pair store(s)%s: %s\n", scene, rift->npairstore, contact ? " (contact springs)" : "", ok ? "PASS" : "FAIL"));
   }
   for (const char *t : {RIFTPHYSICSWATER, RIFTPHYSICSWALL, RIFTPHYSICSGRAVITY, RIFTPHYSICSROCK, RIFTPHYSICSCONTACT, RIFTPHYSICSCOUPLING}) {
     PetscLogEvent      ev;
@@ -136,7 +146,7 @@ int main(int argc, char **argv)
   PetscCall(Check("drop", {RIFTPHYSICSWATER, RIFTPHYSICSGRAVITY}, {}, &fails));
   /* dry rock without cracking (elastic plate): no contact, no water; dry rock with contact */
   PetscCall(Check(RIFTSCENEPLATE, {RIFTPHYSICSROCK}, {"stress", "damage", "body", "kernelcorrection"}, &fails));
-  PetscCall(Check("dry", {RIFTPHYSICSROCK, RIFTPHYSICSCONTACT, RIFTPHYSICSGRAVITY}, {"stress", "damage", "body", "contact", "kernelcorrection"}, &fails));
+  PetscCall(Check("dry", {RIFTPHYSICSROCK, RIFTPHYSICSCONTACT, RIFTPHYSICSGRAVITY}, {"stress", "damage", "body", "kernelcorrection"}, &fails));
   /* water and rock: the coupling module joins them (and runs), no contact without cracking */
   PetscCall(PetscOptionsSetValue(NULL, "-rift_waterplate_nt", "3"));
   PetscCall(Check(RIFTSCENEWATERPLATE, {RIFTPHYSICSWATER, RIFTPHYSICSWALL, RIFTPHYSICSROCK, RIFTPHYSICSGRAVITY, RIFTPHYSICSCOUPLING}, {"stress", "damage", "body", "acceleration", "kernelcorrection"}, &fails));

@@ -18,7 +18,8 @@ static const char help[] = "Same answer on any number of ranks, and restarts tha
 /* end state of a run on the first k ranks of the world, gathered on world rank 0 by global id */
 struct State {
   std::vector<PetscInt64> gid;
-  std::vector<PetscReal>  x; /* bs per particle, in gid order */
+  std::vector<PetscReal>  x; /* bs per particle, in gid order: the state, then every other checkpointed field */
+  std::vector<PetscReal>  pairs; /* every pair-store entry [store, owner gid, partner gid, values...], sorted */
   PetscInt                bs = 0, steps = 0, nghost = 0, start = 0;
   PetscReal               t = 0;
   PetscInt64              moved = 0;
@@ -40,6 +41,51 @@ static PetscErrorCode Gather(Rift rift, MPI_Comm comm, State *s)
   PetscCall(RiftGetStateLayout(rift, &bs, NULL, NULL, NULL));
   PetscCall(RiftGetState(rift, &x));
   PetscCall(RiftGetGlobalIds(rift, &g));
+  /* a row per particle: the state and the fields that make its history (checkpointed, not integrated) */
+  PetscInt                      nfield, bsx = bs;
+  std::vector<const PetscReal *> fv;
+  std::vector<PetscInt>          fb;
+  PetscCall(RiftGetNumFields(rift, &nfield));
+  for (PetscInt k = 0; k < nfield; k++) {
+    const char *name;
+    PetscInt    fbs, flags;
+    PetscCall(RiftGetFieldInfo(rift, k, &name, &fbs, &flags, NULL));
+    if ((flags & RIFT_FIELD_INTEGRATED) || !(flags & RIFT_FIELD_CHECKPOINTED)) continue;
+    const PetscReal *v;
+    PetscCall(RiftGetField(rift, name, NULL, &v));
+    fv.push_back(v), fb.push_back(fbs), bsx += fbs;
+  }
+  std::vector<PetscReal> rows((size_t)n * bsx);
+  for (PetscInt i = 0; i < n; i++) {
+    PetscReal *r = &rows[(size_t)i * bsx];
+    for (PetscInt c = 0; c < bs; c++) *r++ = x[(size_t)i * bs + c];
+    for (size_t k = 0; k < fv.size(); k++)
+      for (PetscInt c = 0; c < fb[k]; c++) *r++ = fv[k][(size_t)i * fb[k] + c];
+  }
+  PetscCall(RiftRestoreState(rift, &x));
+  bs = bsx;
+  /* the pair entries, as rows [store, owner gid, partner gid, values] padded to the widest store */
+  PetscInt               nps, pw = 3;
+  std::vector<PetscReal> prow;
+  PetscCall(RiftGetNumPairStores(rift, &nps));
+  for (PetscInt k = 0; k < nps; k++) {
+    PetscInt nv;
+    PetscCall(RiftGetPairStore(rift, k, NULL, &nv, NULL, NULL, NULL));
+    pw = PetscMax(pw, 3 + nv);
+  }
+  for (PetscInt k = 0; k < nps; k++) {
+    PetscInt          nv;
+    const PetscInt   *start;
+    const PetscInt64 *partner;
+    const PetscReal  *val;
+    PetscCall(RiftGetPairStore(rift, k, NULL, &nv, &start, &partner, &val));
+    for (PetscInt i = 0; i < n; i++)
+      for (PetscInt e = start[i]; e < start[i + 1]; e++) {
+        prow.push_back((PetscReal)k), prow.push_back((PetscReal)g[i]), prow.push_back((PetscReal)partner[e]);
+        for (PetscInt c = 0; c < pw - 3; c++) prow.push_back(c < nv ? val[(size_t)e * nv + c] : 0.0);
+      }
+  }
+  PetscCall(RiftGetGlobalIds(rift, &g));
   PetscCall(RiftGetTime(rift, &s->t));
   PetscCall(RiftGetStepNumber(rift, &s->steps));
   PetscCall(RiftGetGhostCount(rift, &s->nghost, &s->moved));
@@ -51,8 +97,24 @@ static PetscErrorCode Gather(Rift rift, MPI_Comm comm, State *s)
   std::vector<PetscInt64> ag(rank ? 0 : off[size]);
   std::vector<PetscReal>  ax(rank ? 0 : offx[size]);
   PetscCallMPI(MPI_Gatherv(g, ni, MPIU_INT64, ag.data(), cnt.data(), off.data(), MPIU_INT64, 0, comm));
-  PetscCallMPI(MPI_Gatherv(x, ni * (int)bs, MPIU_REAL, ax.data(), cntx.data(), offx.data(), MPIU_REAL, 0, comm));
-  PetscCall(RiftRestoreState(rift, &x));
+  PetscCallMPI(MPI_Gatherv(rows.data(), ni * (int)bs, MPIU_REAL, ax.data(), cntx.data(), offx.data(), MPIU_REAL, 0, comm));
+  {
+    int              np = (int)prow.size();
+    std::vector<int> pc(size), po(size + 1, 0);
+    PetscCallMPI(MPI_Gather(&np, 1, MPI_INT, pc.data(), 1, MPI_INT, 0, comm));
+    for (int r = 0; r < size; r++) po[r + 1] = po[r] + pc[r];
+    std::vector<PetscReal> ap(rank ? 0 : po[size]);
+    PetscCallMPI(MPI_Gatherv(prow.data(), np, MPIU_REAL, ap.data(), pc.data(), po.data(), MPIU_REAL, 0, comm));
+    if (rank == 0) { /* sorted by (store, owner, partner): independent of where the entries lived */
+      const size_t        ne = ap.size() / pw;
+      std::vector<size_t> o(ne);
+      for (size_t e = 0; e < ne; e++) o[e] = e;
+      std::sort(o.begin(), o.end(), [&](size_t a, size_t b) { return std::lexicographical_compare(&ap[a * pw], &ap[a * pw + 3], &ap[b * pw], &ap[b * pw + 3]); });
+      s->pairs.resize(ap.size());
+      for (size_t e = 0; e < ne; e++)
+        for (PetscInt c = 0; c < pw; c++) s->pairs[e * pw + c] = ap[o[e] * pw + c];
+    }
+  }
   PetscInt ghosts = s->nghost;
   PetscCallMPI(MPI_Reduce(&ghosts, &s->nghost, 1, MPIU_INT, MPI_SUM, 0, comm));
   if (rank == 0) {
@@ -119,15 +181,24 @@ static PetscBool Compare(const State &a, const State &b, PetscReal tol, const ch
     PetscPrintf(PETSC_COMM_SELF, "%s: particle sets differ (%zu vs %zu particles): FAIL\n", what, a.gid.size(), b.gid.size());
     return PETSC_FALSE;
   }
+  if (a.pairs.size() != b.pairs.size()) {
+    PetscPrintf(PETSC_COMM_SELF, "%s: pair entries differ (%zu vs %zu values): FAIL\n", what, a.pairs.size(), b.pairs.size());
+    return PETSC_FALSE;
+  }
   PetscReal dmax = 0;
   size_t    ndiff = 0;
+  for (size_t i = 0; i < a.pairs.size(); i++) { /* pair entries (contact springs) */
+    const PetscReal d = std::fabs(a.pairs[i] - b.pairs[i]) / (std::fabs(a.pairs[i]) + 1.0);
+    if (a.pairs[i] != b.pairs[i]) ndiff++;
+    if (!(d <= dmax)) dmax = std::isfinite(d) ? d : PETSC_MAX_REAL;
+  }
   for (size_t i = 0; i < a.x.size(); i++) {
     const PetscReal d = std::fabs(a.x[i] - b.x[i]) / (std::fabs(a.x[i]) + 1.0);
     if (a.x[i] != b.x[i] && ndiff++ < 8 && getenv("RIFT_TEST_VERBOSE")) PetscPrintf(PETSC_COMM_SELF, "  gid %lld component %d: %.17g vs %.17g\n", (long long)a.gid[i / a.bs], (int)(i % a.bs), (double)a.x[i], (double)b.x[i]);
     if (!(d <= dmax)) dmax = std::isfinite(d) ? d : PETSC_MAX_REAL;
   }
   const PetscBool ok = (PetscBool)(a.steps == b.steps && (tol == 0 ? ndiff == 0 : dmax <= tol));
-  PetscPrintf(PETSC_COMM_SELF, "%s: %zu particles, steps %d vs %d, %zu of %zu values differ, max relative difference %.1e (bound %s): %s\n", what, a.gid.size(), (int)a.steps, (int)b.steps, ndiff, a.x.size(), (double)dmax, tol == 0 ? "bitwise" : "round-off", ok ? "PASS" : "FAIL");
+  PetscPrintf(PETSC_COMM_SELF, "%s: %zu particles, steps %d vs %d, %zu of %zu values differ (state, history fields and %zu pair-entry values), max relative difference %.1e (bound %s): %s\n", what, a.gid.size(), (int)a.steps, (int)b.steps, ndiff, a.x.size() + a.pairs.size(), a.pairs.size(), (double)dmax, tol == 0 ? "bitwise" : "round-off", ok ? "PASS" : "FAIL");
   return ok;
 }
 

@@ -12,22 +12,29 @@
 #include <cstdio>
 #include <string>
 #include <vector>
+#include <algorithm>
 #include <unistd.h>
 #include <fcntl.h>
 
-#define RIFT_CKPT_VERSION 1
+#define RIFT_CKPT_VERSION 2 /* 2: the particle store (fields besides the state, sparse pair entries) */
 
 namespace
 {
 
-/* "position[2] velocity[2] density[1]": the state layout, to refuse a checkpoint of another layout */
+/* "position[2] velocity[2] density[1] | damage[2] body[2] | contact[4]": the integrated state, the other
+   checkpointed fields and the pair stores, to refuse a checkpoint of another layout */
 std::string Layout(Rift rift)
 {
-  std::string s;
-  for (PetscInt c = 0; c < rift->ncomp; c++) {
-    if (c) s += " ";
-    s += std::string(rift->compname[c]) + "[" + std::to_string((long long)rift->compbs[c]) + "]";
+  std::string s, t;
+  for (PetscInt c = 0; c < rift->nfield; c++) {
+    const RiftField &f = rift->field[c];
+    if (!(f.flags & RIFT_FIELD_CHECKPOINTED)) continue;
+    std::string &o = (f.flags & RIFT_FIELD_INTEGRATED) ? s : t;
+    if (!o.empty()) o += " ";
+    o += std::string(f.name) + "[" + std::to_string((long long)f.bs) + "]";
   }
+  if (!t.empty()) s += " | " + t;
+  for (PetscInt p = 0; p < rift->npairstore; p++) s += std::string(p ? " " : " | pairs ") + rift->st->pairs[p].name + "[" + std::to_string((long long)rift->st->pairs[p].nv) + "]";
   return s;
 }
 
@@ -179,6 +186,31 @@ PetscErrorCode RiftCheckpointWrite(Rift rift, const char file[])
     PetscCall(VecGetArrayRead(rift->X, &x));
     PetscCall(RiftIOWriteDataset(comm, fh.id, dxpl.id, "state", H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, N, bs, false, off, nl, x));
     PetscCall(VecRestoreArrayRead(rift->X, &x));
+    for (PetscInt c = 0; c < rift->nfield; c++) { /* the other checkpointed fields, owned rows */
+      const RiftField &f = rift->field[c];
+      if ((f.flags & RIFT_FIELD_INTEGRATED) || !(f.flags & RIFT_FIELD_CHECKPOINTED)) continue;
+      const std::string dn = std::string("field_") + f.name;
+      PetscCall(RiftIOWriteDataset(comm, fh.id, dxpl.id, dn.c_str(), H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, N, f.bs, false, off, nl, rift->st->field[c].data()));
+    }
+    for (PetscInt p = 0; p < rift->npairstore; p++) { /* pair entries: owner gid, partner gid, values */
+      const RiftPairStore   &ps = rift->st->pairs[p];
+      const PetscInt         W  = 2 + ps.nv;
+      std::vector<PetscReal> rows((size_t)ps.Size() * W);
+      for (PetscInt i = 0; i < nl; i++)
+        for (PetscInt e = ps.start[i]; e < ps.start[i + 1]; e++) {
+          rows[(size_t)e * W]     = (PetscReal)rift->st->gid[i];
+          rows[(size_t)e * W + 1] = (PetscReal)ps.partner[e];
+          for (PetscInt k = 0; k < ps.nv; k++) rows[(size_t)e * W + 2 + k] = ps.val[(size_t)e * ps.nv + k];
+        }
+      PetscInt64 ne = ps.Size(), eoff = 0, NE = 0;
+      PetscCallMPI(MPI_Exscan(&ne, &eoff, 1, MPIU_INT64, MPI_SUM, comm));
+      if (rank == 0) eoff = 0;
+      PetscCallMPI(MPI_Allreduce(&ne, &NE, 1, MPIU_INT64, MPI_SUM, comm));
+      const std::string dn = std::string("pairs_") + ps.name;
+      PetscCall(RiftIOWriteDataset(comm, fh.id, dxpl.id, dn.c_str(), H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, NE, W, false, eoff, ne, rows.data()));
+      int64_t NE64 = NE;
+      PetscCall(RiftIOWriteAttribute(comm, fh.id, (dn + "_count").c_str(), H5T_NATIVE_INT64, H5T_STD_I64LE, &NE64));
+    }
     if (fsal) {
       const PetscReal *f, *y;
       PetscCall(VecGetArrayRead(F0, &f));
@@ -310,6 +342,49 @@ PetscErrorCode RiftCheckpointLoad(Rift rift)
       for (int k = 0; k < 2; k++)
         if (!m2[0] && e2[k][0]) PetscCall(PetscStrncpy(m2, e2[k], sizeof(m2)));
     }
+    for (PetscInt c = 0; c < rift->nfield; c++) { /* the other checkpointed fields */
+      const RiftField &f = rift->field[c];
+      if ((f.flags & RIFT_FIELD_INTEGRATED) || !(f.flags & RIFT_FIELD_CHECKPOINTED)) continue;
+      const std::string dn = std::string("field_") + f.name;
+      char              e3[768] = "";
+      st->field[c].assign((size_t)n * f.bs, 0.0);
+      PetscCall(ReadRows(comm, fh.id, dxpl.id, dn.c_str(), H5T_NATIVE_DOUBLE, N, f.bs, s0, n, st->field[c].data(), e3, sizeof(e3)));
+      if (!m2[0] && e3[0]) PetscCall(PetscStrncpy(m2, e3, sizeof(m2)));
+    }
+    for (PetscInt p = 0; p < rift->npairstore; p++) { /* every rank reads all pair entries and keeps its particles' */
+      RiftPairStore    &ps = st->pairs[p];
+      const PetscInt    W  = 2 + ps.nv;
+      const std::string dn = std::string("pairs_") + ps.name;
+      int64_t           NE = 0;
+      char              e3[768] = "";
+      /* the attribute is the same on every rank, so every rank makes the same collective read or none */
+      if (!ReadScalar(fh.id, (dn + "_count").c_str(), H5T_NATIVE_INT64, &NE) || NE < 0) {
+        std::snprintf(e3, sizeof(e3), "lacks the entry count of the pair store %s (truncated or not written by this version of Rift)", ps.name);
+        NE = 0;
+      }
+      std::vector<PetscReal> rows((size_t)NE * W);
+      if (!e3[0]) PetscCall(ReadRows(comm, fh.id, dxpl.id, dn.c_str(), H5T_NATIVE_DOUBLE, (hsize_t)NE, W, 0, (hsize_t)NE, rows.data(), e3, sizeof(e3)));
+      if (!m2[0] && e3[0]) PetscCall(PetscStrncpy(m2, e3, sizeof(m2)));
+      std::vector<std::pair<PetscInt64, PetscInt>> mine(n); /* (gid, local index), sorted */
+      for (PetscInt i = 0; i < n; i++) mine[i] = {st->gid[i], i};
+      std::sort(mine.begin(), mine.end());
+      std::vector<std::pair<std::pair<PetscInt, PetscInt64>, PetscInt>> keep; /* ((local, partner), row) */
+      for (PetscInt64 r = 0; r < NE; r++) {
+        const PetscInt64 g  = (PetscInt64)rows[(size_t)r * W];
+        auto             it = std::lower_bound(mine.begin(), mine.end(), std::make_pair(g, (PetscInt)-1));
+        if (it != mine.end() && it->first == g) keep.push_back({{it->second, (PetscInt64)rows[(size_t)r * W + 1]}, (PetscInt)r});
+      }
+      std::sort(keep.begin(), keep.end());
+      ps.start.assign((size_t)n + 1, 0);
+      ps.partner.resize(keep.size());
+      ps.val.resize(keep.size() * ps.nv);
+      for (size_t k = 0; k < keep.size(); k++) {
+        ps.start[keep[k].first.first + 1]++;
+        ps.partner[k] = keep[k].first.second;
+        for (PetscInt c = 0; c < ps.nv; c++) ps.val[k * ps.nv + c] = rows[(size_t)keep[k].second * W + 2 + c];
+      }
+      for (PetscInt i = 0; i < n; i++) ps.start[i + 1] += ps.start[i];
+    }
     for (int k = 5; k >= 0; k--)
       if (e[k][0]) PetscCall(PetscStrncpy(m2, e[k], sizeof(m2)));
     H5Eset_auto2(H5E_DEFAULT, efunc, edata);
@@ -330,7 +405,8 @@ PetscErrorCode RiftCheckpointLoad(Rift rift)
   rift->X      = Xn;
   rift->nlocal = n;
   rift->nghost = 0;
-  for (PetscInt a = 0; a < rift->nAux; a++) st->aux[a].assign((size_t)n * rift->aux[a].bs, 0.0);
+  for (PetscInt c = 0; c < rift->nfield; c++) /* per-step fields: recomputed by the first rhs */
+    if (!(rift->field[c].flags & RIFT_FIELD_CHECKPOINTED)) st->field[c].assign((size_t)n * rift->field[c].bs, 0.0);
   PetscCall(DMSwarmSetLocalSizes(rift->swarm, n, 4));
   PetscCall(RiftCensus(rift, "in the restart file (damaged file)")); /* every id exactly once */
   rift->restarted     = PETSC_TRUE;

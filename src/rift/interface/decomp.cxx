@@ -379,6 +379,7 @@ static PetscErrorCode RiftMigrate(Rift rift, const std::vector<PetscMPIInt> &own
         break;
       }
   }
+  const std::vector<PetscInt64> oldgid(st->gid.begin(), st->gid.begin() + nl); /* the pair entries follow their owners */
   PetscCall(DMSwarmMigrate(sw, PETSC_TRUE));
   PetscCall(DMSwarmGetLocalSize(sw, &n));
 
@@ -410,12 +411,20 @@ static PetscErrorCode RiftMigrate(Rift rift, const std::vector<PetscMPIInt> &own
   {
     PetscReal *x;
     PetscCall(VecGetArray(Xn, &x));
-    for (PetscInt c = 0; c < rift->ncomp; c++) {
-      const char *name = rift->compoff[c] == rift->xoff ? DMSwarmPICField_coor : rift->compname[c];
-      PetscInt    cbs = rift->compbs[c], off = rift->compoff[c];
+    for (PetscInt c = 0; c < rift->nfield; c++) {
+      const RiftField *fd = &rift->field[c];
+      if (!(fd->flags & RIFT_FIELD_MIGRATED)) continue;
+      const char *name = fd->off == rift->xoff ? DMSwarmPICField_coor : fd->name;
+      PetscInt    cbs = fd->bs, off = fd->off;
       PetscCall(DMSwarmGetField(sw, name, NULL, NULL, (void **)&f));
-      for (PetscInt i = 0; i < n; i++)
-        for (PetscInt k = 0; k < cbs; k++) x[i * bs + off + k] = f[order[i] * cbs + k];
+      if (fd->flags & RIFT_FIELD_INTEGRATED)
+        for (PetscInt i = 0; i < n; i++)
+          for (PetscInt k = 0; k < cbs; k++) x[i * bs + off + k] = f[order[i] * cbs + k];
+      else {
+        st->field[c].resize((size_t)n * cbs);
+        for (PetscInt i = 0; i < n; i++)
+          for (PetscInt k = 0; k < cbs; k++) st->field[c][(size_t)i * cbs + k] = f[order[i] * cbs + k];
+      }
       PetscCall(DMSwarmRestoreField(sw, name, NULL, NULL, (void **)&f));
     }
     PetscCall(VecRestoreArray(Xn, &x));
@@ -434,7 +443,9 @@ static PetscErrorCode RiftMigrate(Rift rift, const std::vector<PetscMPIInt> &own
   rift->X      = Xn;
   rift->nlocal = n;
   rift->nghost = 0;
-  for (PetscInt a = 0; a < rift->nAux; a++) st->aux[a].assign((size_t)n * rift->aux[a].bs, 0.0);
+  for (PetscInt c = 0; c < rift->nfield; c++) /* per-step fields are recomputed by the next rhs */
+    if (!(rift->field[c].flags & RIFT_FIELD_MIGRATED)) st->field[c].assign((size_t)n * rift->field[c].bs, 0.0);
+  PetscCall(RiftStoreMigratePairs(rift, owner, oldgid));
 
   /* the global count after every migration; a census names the culprit */
   {
@@ -499,8 +510,7 @@ static PetscErrorCode RiftReorderLocal(Rift rift)
   permute(st->phase.data(), 1);
   permute(st->mass.data(), 1);
   permute(st->nb.xref.data(), dim);
-  for (PetscInt a = 0; a < rift->nAux; a++)
-    if ((PetscInt)st->aux[a].size() >= nl * rift->aux[a].bs) permute(st->aux[a].data(), rift->aux[a].bs);
+  PetscCall(RiftStorePermute(rift, order.data()));
   if (!st->rates.empty()) permute(st->rates.data(), bs), permute(st->ratept.data(), bs);
   PetscReal *x;
   PetscCall(VecGetArray(rift->X, &x));
@@ -649,7 +659,7 @@ static PetscErrorCode RiftGhostsBuild(Rift rift)
   st->mass.resize(nall);
   st->nb.xref.resize((size_t)nall * dim);
   st->Yall.resize((size_t)nall * rift->bs);
-  for (PetscInt a = 0; a < rift->nAux; a++) st->aux[a].resize((size_t)nall * rift->aux[a].bs, 0.0);
+  PetscCall(RiftStoreResize(rift, nl, nall));
   PetscCall(PetscSFBcastBegin(rift->ghostsf, MPIU_INT64, st->gid.data(), st->gid.data() + nl, MPI_REPLACE));
   PetscCall(PetscSFBcastEnd(rift->ghostsf, MPIU_INT64, st->gid.data(), st->gid.data() + nl, MPI_REPLACE));
   PetscCall(PetscSFBcastBegin(rift->ghostsf, MPIU_INT, st->phase.data(), st->phase.data() + nl, MPI_REPLACE));
@@ -790,6 +800,7 @@ PetscErrorCode RiftRedistribute(Rift rift, PetscBool fromxref)
   else {
     rift->nghost = 0;
     PetscCall(PetscSFDestroy(&rift->ghostsf));
+    PetscCall(RiftStoreResize(rift, rift->nlocal, rift->nlocal));
   }
   rift->nbuildcalls++;
   PetscCall(RiftNeighborsBuild(rift));
@@ -822,6 +833,7 @@ PetscErrorCode RiftParallelDestroy(Rift rift)
   PetscFunctionBegin;
   PetscCall(PetscSFDestroy(&rift->ghostsf));
   if (rift->rowtype != MPI_DATATYPE_NULL) PetscCallMPI(MPI_Type_free(&rift->rowtype));
+  if (rift->fieldtype != MPI_DATATYPE_NULL) PetscCallMPI(MPI_Type_free(&rift->fieldtype));
   if (rift->ptype != MPI_DATATYPE_NULL) PetscCallMPI(MPI_Type_free(&rift->ptype));
   for (PetscInt k = 0; k < RIFT_MAX_GHOST_UNIT; k++)
     if (rift->unittype[k] != MPI_DATATYPE_NULL) PetscCallMPI(MPI_Type_free(&rift->unittype[k]));

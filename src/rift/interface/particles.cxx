@@ -299,48 +299,6 @@ PetscErrorCode RiftAddWallLayers(Rift rift, const PetscReal lo[], const PetscRea
   PetscFunctionReturn(0);
 }
 
-/* ---- packed state and auxiliary arrays */
-PetscErrorCode RiftStateAddComponent(Rift rift, const char name[], PetscInt bs, PetscInt *off)
-{
-  PetscFunctionBegin;
-  for (PetscInt c = 0; c < rift->ncomp; c++) {
-    PetscBool same;
-    PetscCall(PetscStrcmp(rift->compname[c], name, &same));
-    if (same) {
-      PetscCheck(rift->compbs[c] == bs, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_INCOMP, "State component %s registered with sizes %" PetscInt_FMT " and %" PetscInt_FMT, name, rift->compbs[c], bs);
-      *off = rift->compoff[c];
-      PetscFunctionReturn(0);
-    }
-  }
-  PetscCheck(rift->ncomp < 32, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Too many state components");
-  PetscCall(PetscStrncpy(rift->compname[rift->ncomp], name, sizeof(rift->compname[0])));
-  rift->compbs[rift->ncomp]  = bs;
-  rift->compoff[rift->ncomp] = rift->bs;
-  *off                       = rift->bs;
-  rift->bs += bs;
-  rift->ncomp++;
-  PetscFunctionReturn(0);
-}
-
-PetscErrorCode RiftAuxAdd(Rift rift, const char name[], PetscInt bs, PetscBool output, PetscInt *id)
-{
-  PetscFunctionBegin;
-  for (PetscInt a = 0; a < rift->nAux; a++) {
-    PetscBool same;
-    PetscCall(PetscStrcmp(rift->aux[a].name, name, &same));
-    if (same) {
-      *id = a;
-      PetscFunctionReturn(0);
-    }
-  }
-  PetscCheck(rift->nAux < RIFT_MAX_AUX, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Too many auxiliary arrays");
-  PetscCall(PetscStrncpy(rift->aux[rift->nAux].name, name, sizeof(rift->aux[0].name)));
-  rift->aux[rift->nAux].bs     = bs;
-  rift->aux[rift->nAux].output = output;
-  *id                          = rift->nAux++;
-  PetscFunctionReturn(0);
-}
-
 /* Stops every rank with the same message about the first (lowest gid) offending particle.
    bad: this rank's offending local index or -1. */
 PetscErrorCode RiftParticleError(Rift rift, PetscInt bad, const PetscReal *x, PetscErrorCode code, const char what[], PetscInt step)
@@ -407,16 +365,17 @@ PetscErrorCode RiftParticlesSetUp(Rift rift)
   PetscCall(DMSwarmInitializeFieldRegister(rift->swarm));
   PetscCall(DMSwarmRegisterPetscDatatypeField(rift->swarm, "phase", 1, PETSC_INT));
   PetscCall(DMSwarmRegisterPetscDatatypeField(rift->swarm, "mass", 1, PETSC_REAL));
-  for (PetscInt c = 0; c < rift->ncomp; c++) {
-    if (rift->compoff[c] == rift->xoff) continue; /* positions live in DMSwarmPIC_coor */
-    PetscCall(DMSwarmRegisterPetscDatatypeField(rift->swarm, rift->compname[c], rift->compbs[c], PETSC_REAL));
+  for (PetscInt f = 0; f < rift->nfield; f++) { /* what a migration carries: the integrated and the migrated fields */
+    const RiftField *fd = &rift->field[f];
+    if (fd->off == rift->xoff || !(fd->flags & RIFT_FIELD_MIGRATED)) continue; /* positions live in DMSwarmPIC_coor */
+    PetscCall(DMSwarmRegisterPetscDatatypeField(rift->swarm, fd->name, fd->bs, PETSC_REAL));
   }
   {
     PetscMPIInt size;
     PetscCallMPI(MPI_Comm_size(comm, &size));
     rift->migrate_fields = (PetscBool)(size > 1);
   }
-  if (rift->migrate_fields) { /* what a migration carries besides the state: positions at build, integrator rates */
+  if (rift->migrate_fields) { /* what a migration carries besides: positions at build, integrator rates */
     PetscCall(DMSwarmRegisterPetscDatatypeField(rift->swarm, "rift_xref", dim, PETSC_REAL));
     PetscCall(DMSwarmRegisterPetscDatatypeField(rift->swarm, "rift_rates", rift->bs, PETSC_REAL));
     PetscCall(DMSwarmRegisterPetscDatatypeField(rift->swarm, "rift_ratept", rift->bs, PETSC_REAL));
@@ -429,10 +388,10 @@ PetscErrorCode RiftParticlesSetUp(Rift rift)
   ((DM_Swarm *)rift->swarm->data)->migrate_type = DMSWARM_MIGRATE_BASIC;
   {
     /* what the swarm holds: DMSwarm's own fields plus ours (sizes queried from the swarm) */
-    const char *names[40] = {DMSwarmField_pid, DMSwarmField_rank, DMSwarmPICField_coor, DMSwarmPICField_cellid, "phase", "mass"};
-    PetscInt    nf        = 6;
-    for (PetscInt c = 0; c < rift->ncomp; c++)
-      if (rift->compoff[c] != rift->xoff) names[nf++] = rift->compname[c];
+    const char *names[RIFT_MAX_FIELDS + 12] = {DMSwarmField_pid, DMSwarmField_rank, DMSwarmPICField_coor, DMSwarmPICField_cellid, "phase", "mass"};
+    PetscInt    nf                         = 6;
+    for (PetscInt f = 0; f < rift->nfield; f++)
+      if (rift->field[f].off != rift->xoff && (rift->field[f].flags & RIFT_FIELD_MIGRATED)) names[nf++] = rift->field[f].name;
     if (rift->migrate_fields) names[nf++] = "rift_xref", names[nf++] = "rift_rates", names[nf++] = "rift_ratept";
     rift->nswarmfields       = nf;
     rift->swarmbytes         = 0;
@@ -478,7 +437,11 @@ PetscErrorCode RiftParticlesSetUp(Rift rift)
     }
     PetscCall(VecRestoreArray(rift->X, &x));
   }
-  for (PetscInt a = 0; a < rift->nAux; a++) st->aux[a].assign((size_t)nl * rift->aux[a].bs, 0.0);
+  PetscCall(RiftStoreResize(rift, nl, nl));
+  rift->gfbs = 0;
+  for (PetscInt f = 0; f < rift->nfield; f++)
+    if (!(rift->field[f].flags & RIFT_FIELD_INTEGRATED) && (rift->field[f].flags & RIFT_FIELD_GHOSTED)) rift->gfbs += rift->field[f].bs;
+  for (PetscInt p = 0; p < rift->npairstore; p++) st->pairs[p].start.assign((size_t)nl + 1, 0);
   PetscFunctionReturn(0);
 }
 
@@ -494,7 +457,7 @@ PetscErrorCode RiftStateCreate(Rift rift, PetscInt n, Vec *X)
   PetscFunctionReturn(0);
 }
 
-/* Copies the packed state into the swarm fields (for output, migration, RiftGetSwarm). */
+/* Copies the integrated and the migrated fields into the swarm (for a migration and RiftGetSwarm). */
 PetscErrorCode RiftSyncStateToSwarm(Rift rift)
 {
   const PetscReal *x;
@@ -506,12 +469,16 @@ PetscErrorCode RiftSyncStateToSwarm(Rift rift)
 
   PetscFunctionBegin;
   PetscCall(VecGetArrayRead(rift->X, &x));
-  for (PetscInt c = 0; c < rift->ncomp; c++) {
-    const char *name = rift->compoff[c] == rift->xoff ? DMSwarmPICField_coor : rift->compname[c];
-    PetscInt    cbs  = rift->compbs[c], off = rift->compoff[c];
+  for (PetscInt c = 0; c < rift->nfield; c++) {
+    const RiftField *fd = &rift->field[c];
+    if (!(fd->flags & RIFT_FIELD_MIGRATED)) continue;
+    const char *name = fd->off == rift->xoff ? DMSwarmPICField_coor : fd->name;
     PetscCall(DMSwarmGetField(rift->swarm, name, NULL, NULL, (void **)&f));
-    for (PetscInt i = 0; i < n; i++)
-      for (PetscInt k = 0; k < cbs; k++) f[i * cbs + k] = x[i * bs + off + k];
+    if (fd->flags & RIFT_FIELD_INTEGRATED)
+      for (PetscInt i = 0; i < n; i++)
+        for (PetscInt k = 0; k < fd->bs; k++) f[i * fd->bs + k] = x[i * bs + fd->off + k];
+    else
+      for (PetscInt i = 0; i < n * fd->bs; i++) f[i] = rift->st->field[c][i];
     PetscCall(DMSwarmRestoreField(rift->swarm, name, NULL, NULL, (void **)&f));
   }
   PetscCall(VecRestoreArrayRead(rift->X, &x));
@@ -593,7 +560,7 @@ PetscErrorCode RiftGetPressures(Rift rift, const PetscReal **p)
 {
   PetscFunctionBegin;
   PetscCheck(rift->aux_pressure >= 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_WRONGSTATE, "This scene has no pressure field (no water)");
-  *p = RiftAuxData(rift, rift->aux_pressure);
+  *p = RiftFieldArray(rift, rift->aux_pressure);
   PetscFunctionReturn(0);
 }
 

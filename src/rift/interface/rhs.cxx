@@ -29,6 +29,7 @@ PetscErrorCode RiftRHSFunction(TS ts, PetscReal t, Vec X, Vec F, void *ctx)
     PetscReal *Y = rift->st->Yall.data();
     for (PetscInt k = 0; k < nl * bs; k++) Y[k] = x[k];
     PetscCall(RiftGhostsUpdateState(rift, x, Y + (size_t)nl * bs));
+    PetscCall(RiftGhostsUpdateFields(rift));
     rift->Y = Y;
   } else rift->Y = x;
   rift->F         = f;
@@ -140,7 +141,7 @@ PetscErrorCode RiftWriteOutput(Rift rift)
 {
   const PetscReal       *x;
   std::vector<PetscReal> coords((size_t)rift->nlocal * rift->dim);
-  std::vector<std::vector<PetscReal>> comp(rift->ncomp);
+  std::vector<std::vector<PetscReal>> comp(rift->nfield);
   RiftIOField            fields[64];
   PetscInt               nf = 0, step;
   PetscReal              t;
@@ -153,16 +154,17 @@ PetscErrorCode RiftWriteOutput(Rift rift)
     for (PetscInt d = 0; d < rift->dim; d++) coords[i * rift->dim + d] = x[i * rift->bs + rift->xoff + d];
   fields[nf++] = {"gid", 1, RIFT_IO_INT64, rift->st->gid.data()};
   fields[nf++] = {"phase", 1, RIFT_IO_INT, rift->st->phase.data()};
-  for (PetscInt c = 0; c < rift->ncomp; c++) {
-    if (rift->compoff[c] == rift->xoff) continue;
-    comp[c].resize((size_t)rift->nlocal * rift->compbs[c]);
-    for (PetscInt i = 0; i < rift->nlocal; i++)
-      for (PetscInt k = 0; k < rift->compbs[c]; k++) comp[c][i * rift->compbs[c] + k] = x[i * rift->bs + rift->compoff[c] + k];
-    fields[nf++] = {rift->compname[c], rift->compbs[c], RIFT_IO_REAL, comp[c].data()};
+  for (PetscInt c = 0; c < rift->nfield; c++) { /* the written fields (positions are the coordinates) */
+    const RiftField *fd = &rift->field[c];
+    if (fd->off == rift->xoff || !(fd->flags & RIFT_FIELD_WRITTEN)) continue;
+    if (fd->flags & RIFT_FIELD_INTEGRATED) {
+      comp[c].resize((size_t)rift->nlocal * fd->bs);
+      for (PetscInt i = 0; i < rift->nlocal; i++)
+        for (PetscInt k = 0; k < fd->bs; k++) comp[c][i * fd->bs + k] = x[i * rift->bs + fd->off + k];
+      fields[nf++] = {fd->name, fd->bs, RIFT_IO_REAL, comp[c].data()};
+    } else fields[nf++] = {fd->name, fd->bs, RIFT_IO_REAL, RiftFieldArray(rift, c)};
   }
   PetscCall(VecRestoreArrayRead(rift->X, &x));
-  for (PetscInt a = 0; a < rift->nAux; a++)
-    if (rift->aux[a].output) fields[nf++] = {rift->aux[a].name, rift->aux[a].bs, RIFT_IO_REAL, RiftAuxData(rift, a)};
   PetscCall(RiftGetTime(rift, &t));
   PetscCall(RiftGetStepNumber(rift, &step));
   PetscCall(RiftIOSeriesWrite(rift->series, t, step, rift->dim, rift->nlocal, coords.data(), nf, fields));

@@ -98,6 +98,7 @@ PetscErrorCode RiftCreate(MPI_Comm comm, Rift *out)
   rift->rock_visc[0] = rift->rock_visc[1] = rift->water_visc[0] = rift->water_visc[1] = rift->coupling_chi = -1;
   rift->coupling_dpwall = -1;
   rift->rowtype        = MPI_DATATYPE_NULL;
+  rift->fieldtype      = MPI_DATATYPE_NULL;
   rift->ptype          = MPI_DATATYPE_NULL;
   for (PetscInt k = 0; k < RIFT_MAX_GHOST_UNIT; k++) rift->unittype[k] = MPI_DATATYPE_NULL;
   for (PetscInt d = 0; d < RIFT_MAX_DIM; d++) rift->lo[d] = rift->hi[d] = 0;
@@ -233,6 +234,7 @@ static PetscErrorCode RiftTSPreStep(TS ts)
       PetscCall(TSSetTimeStep(ts, rift->dtstable));
     }
   }
+  rift->stepping = PETSC_TRUE;
   PetscFunctionReturn(0);
 }
 
@@ -250,6 +252,7 @@ static PetscErrorCode RiftTSPostStep(TS ts)
   }
   for (PetscInt k = 0; k < rift->nphys; k++)
     if (rift->phys[k]->ops->poststep) PetscCall((*rift->phys[k]->ops->poststep)(rift->phys[k]));
+  rift->stepping = PETSC_FALSE;
   if (rift->ckpt_interval > 0 && ts->steps % rift->ckpt_interval == 0) {
     PetscCall(RiftCheckpointWrite(rift, NULL));
     rift->ckpt_last = ts->steps;
@@ -301,7 +304,11 @@ PetscErrorCode RiftSetUp(Rift rift)
       rift->phys[j]     = rift->phys[j - 1];
       rift->phys[j - 1] = t;
     }
-  PetscCall(RiftStateAddComponent(rift, "position", rift->dim, &rift->xoff));
+  {
+    PetscInt id;
+    PetscCall(RiftFieldRegister(rift, "position", rift->dim, RIFT_FIELD_INTEGRATED, &id)); /* written as the coordinates */
+    rift->xoff = rift->field[id].off;
+  }
   PetscCall(RiftStateAddComponent(rift, "velocity", rift->dim, &rift->voff));
   for (PetscInt k = 0; k < rift->nphys; k++)
     if (rift->phys[k]->ops->setup) PetscCall((*rift->phys[k]->ops->setup)(rift->phys[k]));
@@ -312,6 +319,10 @@ PetscErrorCode RiftSetUp(Rift rift)
   std::vector<RiftStagedParticle>().swap(rift->st->staged); /* initial values are in the state now */
   PetscCallMPI(MPI_Type_contiguous((PetscMPIInt)rift->bs, MPIU_REAL, &rift->rowtype));
   PetscCallMPI(MPI_Type_commit(&rift->rowtype));
+  if (rift->gfbs) {
+    PetscCallMPI(MPI_Type_contiguous((PetscMPIInt)rift->gfbs, MPIU_REAL, &rift->fieldtype));
+    PetscCallMPI(MPI_Type_commit(&rift->fieldtype));
+  }
   PetscCallMPI(MPI_Type_contiguous((PetscMPIInt)rift->dim, MPIU_REAL, &rift->ptype));
   PetscCallMPI(MPI_Type_commit(&rift->ptype));
   for (PetscInt d = 0; d < rift->dim; d++)
@@ -449,20 +460,31 @@ PetscErrorCode RiftView(Rift rift, PetscViewer viewer)
     for (PetscInt k = 0; k < rift->nphys; k++)
       if (rift->phys[k]->ops->view) PetscCall((*rift->phys[k]->ops->view)(rift->phys[k], viewer));
     PetscCall(PetscViewerASCIIPopTab(viewer));
-    PetscCall(PetscSNPrintf(line, sizeof(line), "state: %" PetscInt_FMT " values per particle:", rift->bs));
-    for (PetscInt c = 0; c < rift->ncomp; c++) {
-      PetscCall(PetscSNPrintf(piece, sizeof(piece), " %s[%" PetscInt_FMT "]", rift->compname[c], rift->compbs[c]));
+    PetscCall(PetscSNPrintf(line, sizeof(line), "state (integrated): %" PetscInt_FMT " values per particle:", rift->bs));
+    for (PetscInt c = 0; c < rift->nfield; c++)
+      if (rift->field[c].flags & RIFT_FIELD_INTEGRATED) {
+        PetscCall(PetscSNPrintf(piece, sizeof(piece), " %s[%" PetscInt_FMT "]", rift->field[c].name, rift->field[c].bs));
+        PetscCall(PetscStrlcat(line, piece, sizeof(line)));
+      }
+    PetscCall(PetscViewerASCIIPrintf(viewer, "%s\n", line));
+    PetscCall(PetscSNPrintf(line, sizeof(line), "fields (not integrated; m migrated, g ghosted, c checkpointed, w written):"));
+    for (PetscInt c = 0; c < rift->nfield; c++) {
+      const PetscInt fl = rift->field[c].flags;
+      if (fl & RIFT_FIELD_INTEGRATED) continue;
+      PetscCall(PetscSNPrintf(piece, sizeof(piece), " %s[%" PetscInt_FMT "]%s%s%s%s%s", rift->field[c].name, rift->field[c].bs, fl ? " " : "", fl & RIFT_FIELD_MIGRATED ? "m" : "", fl & RIFT_FIELD_GHOSTED ? "g" : "", fl & RIFT_FIELD_CHECKPOINTED ? "c" : "", fl & RIFT_FIELD_WRITTEN ? "w" : ""));
+      PetscCall(PetscStrlcat(line, piece, sizeof(line)));
+    }
+    for (PetscInt p = 0; p < rift->npairstore; p++) {
+      PetscCall(PetscSNPrintf(piece, sizeof(piece), "; pair store %s[%" PetscInt_FMT " per entry]", rift->st->pairs[p].name, rift->st->pairs[p].nv));
       PetscCall(PetscStrlcat(line, piece, sizeof(line)));
     }
     PetscCall(PetscViewerASCIIPrintf(viewer, "%s\n", line));
     bytes = rift->swarmbytes;
     PetscCall(PetscViewerASCIIPrintf(viewer, "swarm fields: %" PetscInt_FMT " (%s), %zu bytes per particle\n", rift->nswarmfields, rift->swarmfieldnames, bytes));
     {
-      /* state in X, TS work (3 more vectors), aux arrays, neighbour list entries */
-      size_t    per = bytes + 4 * rift->bs * sizeof(PetscReal) + sizeof(PetscInt64) + sizeof(PetscInt) + sizeof(PetscReal);
-      PetscReal nbr = rift->nlocal ? (PetscReal)rift->st->nb.nbr.size() / rift->nlocal : 0;
-      for (PetscInt a = 0; a < rift->nAux; a++) per += rift->aux[a].bs * sizeof(PetscReal);
-      PetscCall(PetscViewerASCIIPrintf(viewer, "memory: about %.0f bytes per particle (%.1f neighbour entries each)\n", (double)(per + nbr * sizeof(PetscInt) + RIFT_NUM_PHASES * sizeof(PetscInt)), (double)nbr));
+      size_t    integ, per = RiftStoreBytes(rift, &integ);
+      PetscReal nbr        = rift->nlocal ? (PetscReal)rift->st->nb.nbr.size() / rift->nlocal : 0;
+      PetscCall(PetscViewerASCIIPrintf(viewer, "memory: %zu bytes per particle on rank 0 (%zu B of integrated state; %.1f neighbour entries each)\n", per, integ, (double)nbr));
     }
     PetscCall(PetscViewerASCIIPrintf(viewer, "gravity: (%g, %g%s); stable dt %g (CFL %g, force %g)\n", (double)rift->g[0], (double)rift->g[1], rift->dim == 3 ? ", ..." : "", (double)rift->dtstable, (double)rift->cfl, (double)rift->cforce));
     if (rift->output) PetscCall(PetscViewerASCIIPrintf(viewer, "output: HDF5 + XDMF in %s every %g\n", rift->outdir, (double)rift->outinterval));

@@ -6,26 +6,32 @@
    pre-cut of RiftRockAddCut) and closer
    than r_c = 2 R (R the contact radius, default dp/2).
 
-   The tangential spring is history on the pair.  Each particle keeps it in "contact" slots of its
-   state, [partner global id, F_s (dim)], so it migrates, reorders and restarts with the particle;
-   the rates integrate it with the TS.  Pairs are gathers from both sides: partner b's slot holds
-   exactly -F_s (negation is exact), so the forces stay equal and opposite without communication.
-   After each step the slots of pairs that separated are freed, new contacts take a free slot, and
-   every spring is turned into the current tangent plane (its magnitude kept) and capped (sliding). */
+   The tangential spring is history on the pair.  It lives in the sparse pair store "contact" (RiftPairStore),
+   one entry [F_s (dim), r (dim)] per owned particle and partner global id, so it migrates, reorders and
+   restarts with the particle and costs nothing where nothing touches.  Pairs are gathers from both sides:
+   partner b's entry holds exactly -F_s (negation is exact), so the forces stay equal and opposite without
+   communication.  The module integrates the springs itself, as the kick-drift-kick integrator would if they
+   were in the state: r is the rate of the last right-hand side of the previous step, a right-hand side at the
+   end of the step sees F_s + dt r (two half kicks), and after the step F_s += dt/2 (r + r_new).  Then the
+   entries of pairs that separated are dropped, every spring is turned into the current tangent plane (its
+   magnitude kept) and capped (sliding), and new contacts get an entry. */
 #include "../rock/rockimpl.h"
+#include <petsc/private/tsimpl.h>
 #include <cmath>
 
 typedef struct {
   PetscReal kn, ks, friction, mu, zeta, rfac, cdt;
-  PetscInt  nslot, off; /* slots per particle; state offset */
+  PetscInt  nslot, ps;  /* most contacts a particle may have (a bound); the pair store */
   Rock     *rock;
   PetscReal A, rcon;    /* contact length (area in 3D) and distance */
-  /* scratch of the last rhs, by local index: slot active, its cap mu |F_n| and normal */
+  /* scratch of the last rhs, by pair entry: active, rate r_new, cap mu |F_n| and normal */
   std::vector<char>      act;
-  std::vector<PetscReal> cap, nrm;
-  std::vector<std::pair<PetscInt, PetscInt64>> fresh; /* (local index, partner gid) without a slot */
+  std::vector<PetscReal> rnew, cap, nrm;
+  std::vector<std::pair<PetscInt, PetscInt64>> fresh; /* (local index, partner gid) without an entry */
   PetscReal energy;                                   /* local, last rhs */
   PetscReal mmin;
+  PetscReal hdt;       /* half the step of the last end-of-step rhs (-1: none since the last step) */
+  PetscBool startrhs;  /* the last rhs was at the start of a step (the integrator's first rates) */
 } Contact;
 
 PetscErrorCode RiftContactSetParameters(Rift rift, PetscReal kn, PetscReal fric)
@@ -61,7 +67,7 @@ static PetscErrorCode SetFromOptions_Contact(RiftPhysics p, PetscOptionItems *Pe
   PetscCall(PetscOptionsReal("-rift_contact_friction", "Contact friction angle (degrees): mu = tan", "RiftContactSetParameters", c->friction, &c->friction, NULL));
   PetscCall(PetscOptionsReal("-rift_contact_damping", "Normal damping ratio zeta", "", c->zeta, &c->zeta, NULL));
   PetscCall(PetscOptionsReal("-rift_contact_distance", "Contact distance 2R in units of dp", "", c->rfac, &c->rfac, NULL));
-  PetscCall(PetscOptionsInt("-rift_contact_slots", "Tangential-history slots per particle (most contacts one particle can have)", "", c->nslot, &c->nslot, NULL));
+  PetscCall(PetscOptionsInt("-rift_contact_slots", "Most contacts one particle may have (a bound: more means particles overlap badly; the springs are stored sparsely)", "RiftContactSetSlots", c->nslot, &c->nslot, NULL));
   PetscCall(PetscOptionsReal("-rift_contact_cdt", "Contact time-step number: dt <= cdt sqrt(m/(k_n A))", "", c->cdt, &c->cdt, NULL));
   PetscOptionsHeadEnd();
   PetscCheck(c->kn > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_contact_kn %g must be positive (Pa/m)", (double)c->kn);
@@ -83,29 +89,10 @@ static PetscErrorCode SetUp_Contact(RiftPhysics p)
 
   PetscFunctionBegin;
   PetscCall(RiftRockGetData_Private(rift, &c->rock)); /* contact acts between rock particles */
-  PetscCall(RiftStateAddComponent(rift, "contact", c->nslot * (1 + rift->dim), &c->off));
+  PetscCall(RiftPairStoreRegister(rift, "contact", 2 * rift->dim, &c->ps)); /* F_s, r */
   c->A    = rift->dim == 2 ? rift->dp : rift->dp * rift->dp;
   c->rcon = c->rfac * rift->dp;
   PetscCheck(c->rcon <= rift->kernel.f.support * rift->hph[RIFT_PHASE_ROCK], PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Contact distance %g exceeds the rock's kernel support %g: the neighbour lists would miss contacts; lower -rift_contact_distance or raise -rift_h_over_dp (-rift_h_over_dp_rock)", (double)c->rcon, (double)(rift->kernel.f.support * rift->hph[RIFT_PHASE_ROCK]));
-  PetscFunctionReturn(0);
-}
-
-static PetscErrorCode Initialize_Contact(RiftPhysics p)
-{
-  Contact   *c    = (Contact *)p->data;
-  Rift       rift = p->rift;
-  PetscReal *x;
-  const PetscInt W = 1 + rift->dim;
-
-  PetscFunctionBegin;
-  PetscCall(VecGetArray(rift->X, &x));
-  for (PetscInt i = 0; i < rift->nlocal; i++)
-    for (PetscInt s = 0; s < c->nslot; s++) {
-      PetscReal *sl = x + (size_t)i * rift->bs + c->off + s * W;
-      sl[0]         = -1;
-      for (PetscInt d = 0; d < rift->dim; d++) sl[1 + d] = 0;
-    }
-  PetscCall(VecRestoreArray(rift->X, &x));
   PetscFunctionReturn(0);
 }
 
@@ -130,29 +117,49 @@ static inline PetscReal TurnAndCap(const PetscReal *fs, const PetscReal *n, Pets
   return f2;
 }
 
+/* Where this right-hand side sits in the step: the spring at time t is F_s + (t - t0) r, and exactly the
+   kick-drift-kick's (F_s + dt/2 r) + dt/2 r at the end of a step (t = t0 + dt) */
+static void SpringTime(Rift rift, Contact *c, PetscReal *hdt, PetscReal *s)
+{
+  TS ts = rift->ts;
+  *hdt  = -1;
+  *s    = 0;
+  c->startrhs = PETSC_FALSE;
+  if (!ts || !rift->stepping) return;
+  const PetscReal t = rift->tnow, t0 = ts->ptime, dt = ts->time_step;
+  if (t == t0 + dt) *hdt = 0.5 * dt;
+  else if (t == t0) c->startrhs = PETSC_TRUE;
+  else *s = t - t0;
+}
+
 template <int D, class K>
 static PetscErrorCode RHS_Contact_Loop(Rift rift, Contact *c)
 {
-  const PetscInt    bs = rift->bs, vo = rift->voff, nl = rift->nlocal, nall = nl + rift->nghost, NP = RIFT_NUM_PHASES, S = c->nslot, W = 1 + D;
+  const PetscInt    vo = rift->voff, bs = rift->bs, nl = rift->nlocal, nall = nl + rift->nghost, NP = RIFT_NUM_PHASES;
   const PetscInt    HS = RIFT_HOT(D), HV = RIFT_HOT_V(D), HM = RIFT_HOT_M(D);
-  const PetscReal  *hot = rift->st->hot.data(), *Y = rift->Y;
+  const PetscReal  *hot = rift->st->hot.data();
   const PetscInt   *perm = rift->st->perm.data(), *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data(), *hph = rift->st->hph.data();
   const PetscInt   *bkey = c->rock->bkey.data(), *grp = c->rock->grp.data(), ncut = c->rock->ncut;
   const PetscReal  *cuts = rift->st->cuts.data();
   const PetscInt64 *gid  = rift->st->gid.data();
   PetscReal        *F    = rift->F;
   const PetscReal   rc2 = c->rcon * c->rcon, knA = c->kn * c->A, ksA = c->ks * c->A, mu = c->mu;
-  PetscReal         energy = 0;
+  RiftPairStore    &ps = rift->st->pairs[c->ps];
+  const PetscInt    ne = ps.Size(), W = 2 * D;
+  PetscReal         energy = 0, hdt, ts;
 
   PetscFunctionBegin;
-  c->act.assign((size_t)nl * S, 0);
-  c->cap.resize((size_t)nl * S);
-  c->nrm.resize((size_t)nl * S * D);
+  SpringTime(rift, c, &hdt, &ts);
+  c->hdt = hdt;
+  c->act.assign(ne, 0);
+  c->rnew.assign((size_t)ne * D, 0.0);
+  c->cap.resize(ne);
+  c->nrm.resize((size_t)ne * D);
   c->fresh.clear();
   for (PetscInt a = 0; a < nall; a++) {
     const PetscInt i = perm[a];
     if (hph[a] != RIFT_PHASE_ROCK || i >= nl) continue;
-    const PetscReal *ya = hot + a * HS, ma = ya[HM], *slots = Y + (size_t)i * bs + c->off;
+    const PetscReal *ya = hot + a * HS, ma = ya[HM];
     PetscReal        force[D];
     for (PetscInt d = 0; d < D; d++) force[d] = 0;
     for (PetscInt k = off[a * NP + RIFT_PHASE_ROCK]; k < off[a * NP + RIFT_PHASE_ROCK + 1]; k++) {
@@ -171,23 +178,18 @@ static PetscErrorCode RHS_Contact_Loop(Rift rift, Contact *c)
       const PetscReal mb = yb[HM], meff = ma * mb / (ma + mb);
       const PetscReal fn = PetscMax(knA * Un - 2.0 * c->zeta * std::sqrt(meff * knA) * vn, 0.0);
       /* tangential spring of this pair */
-      const PetscReal g  = (PetscReal)gid[perm[b]];
-      PetscInt        s  = -1;
-      for (PetscInt q = 0; q < S; q++)
-        if (slots[q * W] == g) {
-          s = q;
-          break;
-        }
-      PetscReal ft[D], ft2 = 0;
+      const PetscInt e = ps.Find(i, gid[perm[b]]);
+      PetscReal      ft[D], ft2 = 0;
       for (PetscInt d = 0; d < D; d++) ft[d] = 0;
-      if (s >= 0) {
-        const PetscReal fmax = mu * fn;
-        ft2                  = TurnAndCap<D>(slots + s * W + 1, n, fmax, ft);
-        PetscReal *rate = F + (size_t)i * bs + c->off + s * W + 1;
-        for (PetscInt d = 0; d < D; d++) rate[d] = -ksA * (dv[d] - vn * n[d]);
-        c->act[(size_t)i * S + s] = 1;
-        c->cap[(size_t)i * S + s] = fmax;
-        for (PetscInt d = 0; d < D; d++) c->nrm[((size_t)i * S + s) * D + d] = n[d];
+      if (e >= 0) {
+        const PetscReal *v = ps.val.data() + (size_t)e * W, fmax = mu * fn;
+        PetscReal        fs[D];
+        for (PetscInt d = 0; d < D; d++) fs[d] = hdt >= 0 ? (v[d] + hdt * v[D + d]) + hdt * v[D + d] : v[d] + ts * v[D + d];
+        ft2 = TurnAndCap<D>(fs, n, fmax, ft);
+        for (PetscInt d = 0; d < D; d++) c->rnew[(size_t)e * D + d] = -ksA * (dv[d] - vn * n[d]);
+        c->act[e] = 1;
+        c->cap[e] = fmax;
+        for (PetscInt d = 0; d < D; d++) c->nrm[(size_t)e * D + d] = n[d];
       } else c->fresh.push_back({i, gid[perm[b]]});
       for (PetscInt d = 0; d < D; d++) force[d] += fn * n[d] + ft[d];
       energy += 0.25 * knA * Un * Un + 0.25 * ft2 / ksA; /* each pair is visited from both sides */
@@ -195,6 +197,9 @@ static PetscErrorCode RHS_Contact_Loop(Rift rift, Contact *c)
     PetscReal *fa = F + (size_t)i * bs + vo;
     for (PetscInt d = 0; d < D; d++) fa[d] += force[d] / ma;
   }
+  if (c->startrhs) /* the integrator's rates at the start of the step are these (first same as last) */
+    for (PetscInt e = 0; e < ne; e++)
+      for (PetscInt d = 0; d < D; d++) ps.val[(size_t)e * W + D + d] = c->rnew[(size_t)e * D + d];
   c->energy = energy;
   PetscFunctionReturn(0);
 }
@@ -206,52 +211,46 @@ static PetscErrorCode RHS_Contact(RiftPhysics p)
   PetscFunctionReturn(0);
 }
 
-/* after the step: free the slots of separated pairs, turn the springs into the current tangent
-   plane and cap them (Coulomb sliding), give new contacts a slot */
+/* after the step: integrate the springs of the pairs still in contact (trapezoid, as the kick-drift-kick does),
+   turn them into the current tangent plane and cap them (Coulomb sliding), drop the entries of separated pairs,
+   give new contacts an entry */
 static PetscErrorCode PostStep_Contact(RiftPhysics p)
 {
   Contact       *c    = (Contact *)p->data;
   Rift           rift = p->rift;
-  const PetscInt D = rift->dim, S = c->nslot, W = 1 + D, nl = rift->nlocal;
-  PetscReal     *x;
+  const PetscInt D = rift->dim, nl = rift->nlocal, W = 2 * D;
+  RiftPairStore &ps = rift->st->pairs[c->ps];
+  const PetscInt ne = ps.Size();
   PetscInt       bad = -1, step;
 
   PetscFunctionBegin;
-  const PetscBool fresh = (PetscBool)((PetscInt)c->act.size() == nl * S); /* a rhs since the last migration */
-  PetscCall(VecGetArray(rift->X, &x));
-  for (PetscInt i = 0; i < nl && fresh; i++) {
-    if (rift->st->phase[i] != RIFT_PHASE_ROCK) continue;
-    PetscReal *slots = x + (size_t)i * rift->bs + c->off;
-    for (PetscInt s = 0; s < S; s++) {
-      PetscReal *sl = slots + s * W;
-      if (sl[0] < 0) continue;
-      if (!c->act[(size_t)i * S + s]) {
-        sl[0] = -1;
-        for (PetscInt d = 0; d < D; d++) sl[1 + d] = 0;
-        continue;
-      }
-      if (D == 2) (void)TurnAndCap<2>(sl + 1, &c->nrm[((size_t)i * S + s) * D], c->cap[(size_t)i * S + s], sl + 1);
-      else (void)TurnAndCap<3>(sl + 1, &c->nrm[((size_t)i * S + s) * D], c->cap[(size_t)i * S + s], sl + 1);
+  const PetscBool fresh = (PetscBool)((PetscInt)c->act.size() == ne); /* a rhs since the last migration */
+  if (!fresh) c->act.assign(ne, 1), c->fresh.clear(); /* nothing to judge by: keep everything as it is */
+  else {
+    TS        ts  = rift->ts;
+    PetscReal hdt = c->hdt >= 0 ? c->hdt : (ts ? 0.5 * (ts->ptime - ts->ptime_prev) : 0);
+    for (PetscInt e = 0; e < ne; e++) {
+      if (!c->act[e]) continue;
+      PetscReal *v = ps.val.data() + (size_t)e * W, fs[3];
+      for (PetscInt d = 0; d < D; d++) fs[d] = (v[d] + hdt * v[D + d]) + hdt * c->rnew[(size_t)e * D + d];
+      if (D == 2) (void)TurnAndCap<2>(fs, &c->nrm[(size_t)e * D], c->cap[e], v);
+      else (void)TurnAndCap<3>(fs, &c->nrm[(size_t)e * D], c->cap[e], v);
+      for (PetscInt d = 0; d < D; d++) v[D + d] = c->rnew[(size_t)e * D + d];
     }
   }
-  if (!fresh) c->fresh.clear();
-  for (const auto &fr : c->fresh) {
-    PetscReal *slots = x + (size_t)fr.first * rift->bs + c->off;
-    PetscInt   s     = 0;
-    while (s < S && slots[s * W] >= 0) s++;
-    if (s == S) {
-      if (bad < 0) bad = fr.first;
-      continue;
-    }
-    slots[s * W] = (PetscReal)fr.second;
-    for (PetscInt d = 0; d < D; d++) slots[s * W + 1 + d] = 0;
-  }
+  PetscCall(RiftPairStoreUpdate(rift, c->ps, c->act.data(), c->fresh));
+  for (PetscInt i = 0; i < nl && bad < 0; i++)
+    if (ps.start[i + 1] - ps.start[i] > c->nslot) bad = i;
   c->act.clear(); /* used once */
+  c->fresh.clear();
+  c->hdt = -1;
   PetscCall(RiftGetStepNumber(rift, &step));
   char msg[256];
-  PetscCall(PetscSNPrintf(msg, sizeof(msg), "has more than %" PetscInt_FMT " contacts (raise -rift_contact_slots)", S));
+  PetscCall(PetscSNPrintf(msg, sizeof(msg), "has more than %" PetscInt_FMT " contacts (particles overlap badly: lower -rift_cfl or -rift_contact_cdt, or raise -rift_contact_slots)", c->nslot));
+  const PetscReal *x;
+  PetscCall(VecGetArrayRead(rift->X, &x));
   PetscCall(RiftParticleError(rift, bad, bad >= 0 ? x + (size_t)bad * rift->bs + rift->xoff : NULL, PETSC_ERR_ARG_OUTOFRANGE, msg, step));
-  PetscCall(VecRestoreArray(rift->X, &x));
+  PetscCall(VecRestoreArrayRead(rift->X, &x));
   PetscFunctionReturn(0);
 }
 
@@ -287,7 +286,7 @@ static PetscErrorCode View_Contact(RiftPhysics p, PetscViewer viewer)
   Contact *c = (Contact *)p->data;
 
   PetscFunctionBegin;
-  PetscCall(PetscViewerASCIIPrintf(viewer, "contact: k_n %g Pa/m, k_s %g Pa/m, friction %g deg (mu %g), damping ratio %g, distance %g, %" PetscInt_FMT " history slots per particle, dt <= %g sqrt(m/(k_n A))\n", (double)c->kn, (double)c->ks, (double)c->friction, (double)c->mu, (double)c->zeta, (double)c->rcon, c->nslot, (double)c->cdt));
+  PetscCall(PetscViewerASCIIPrintf(viewer, "contact: k_n %g Pa/m, k_s %g Pa/m, friction %g deg (mu %g), damping ratio %g, distance %g, at most %" PetscInt_FMT " contacts per particle, springs in a sparse pair store (%" PetscInt_FMT " entries on rank 0), dt <= %g sqrt(m/(k_n A))\n", (double)c->kn, (double)c->ks, (double)c->friction, (double)c->mu, (double)c->zeta, (double)c->rcon, c->nslot, p->rift->st->pairs[c->ps].Size(), (double)c->cdt));
   PetscFunctionReturn(0);
 }
 
@@ -310,11 +309,11 @@ PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Contact(RiftPhysics p)
   c->rfac                = 1.0;
   c->nslot               = 12;
   c->cdt                 = 0.2;
+  c->hdt                 = -1;
   p->data                = c;
   p->priority            = 40;
   p->ops->setfromoptions = SetFromOptions_Contact;
   p->ops->setup          = SetUp_Contact;
-  p->ops->initialize     = Initialize_Contact;
   p->ops->rhs            = RHS_Contact;
   p->ops->poststep       = PostStep_Contact;
   p->ops->stabledt       = StableDt_Contact;

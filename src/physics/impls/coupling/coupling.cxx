@@ -90,7 +90,7 @@ static PetscErrorCode SetUp_Coupling(RiftPhysics p)
   PetscCall(RiftRockGetData_Private(rift, &c->rock));
   PetscCall(RiftWaterGetParameters_Private(c->water, &c->rho0, &c->c0, &c->alpha, &c->beta));
   if (c->chi == 0) c->chi = c->c0 * c->c0;
-  PetscCall(RiftAuxAdd(rift, "fluidpressure", 1, PETSC_TRUE, &c->aux_pf));
+  PetscCall(RiftFieldRegister(rift, "fluidpressure", 1, RIFT_FIELD_WRITTEN, &c->aux_pf));
   rift->pairs[RIFT_PHASE_WATER][RIFT_PHASE_ROCK] = PETSC_TRUE;
   rift->pairs[RIFT_PHASE_ROCK][RIFT_PHASE_WATER] = PETSC_TRUE;
   PetscFunctionReturn(0);
@@ -100,10 +100,10 @@ static PetscErrorCode SetUp_Coupling(RiftPhysics p)
 template <int D, class K>
 static PetscErrorCode Prepare2_Coupling_Loop(Rift rift, Coupling *c)
 {
-  const PetscInt   nl = rift->nlocal, nall = nl + rift->nghost, HS = RIFT_HOT(D), HVL = RIFT_HOT_VOL(D), bs = rift->bs;
-  const PetscReal *hot  = rift->st->hot.data(), *Y = rift->Y;
+  const PetscInt   nl = rift->nlocal, nall = nl + rift->nghost, HS = RIFT_HOT(D), HVL = RIFT_HOT_VOL(D);
+  const PetscReal *hot  = rift->st->hot.data();
   const PetscInt  *perm = rift->st->perm.data(), *bkey = c->rock->bkey.data();
-  PetscReal       *Pf = RiftAuxData(rift, c->aux_pf);
+  PetscReal       *Pf = RiftFieldArray(rift, c->aux_pf);
 
   PetscFunctionBegin;
   c->wall.assign((size_t)nall * 2, 0.0);
@@ -111,7 +111,7 @@ static PetscErrorCode Prepare2_Coupling_Loop(Rift rift, Coupling *c)
     if (bkey[i] < (c->dpwall ? -1 : 0) || perm[i] >= nl) continue; /* intact rock (and broken with dpwall), owned */
     const PetscReal *yi = hot + i * HS;
     PetscReal        sw, sp;
-    RiftAdamiSums<D, K>(rift, RiftPairH(rift, RIFT_PHASE_WATER, RIFT_PHASE_ROCK), hot, i, c->wallacc ? Y + (size_t)perm[i] * bs + c->rock->off_acc : NULL, &sw, &sp, NULL);
+    RiftAdamiSums<D, K>(rift, RiftPairH(rift, RIFT_PHASE_WATER, RIFT_PHASE_ROCK), hot, i, c->wallacc ? RiftFieldArray(rift, c->rock->fid_acc) + (size_t)perm[i] * D : NULL, &sw, &sp, NULL);
     PetscReal P = sw > 0 ? sp / sw : 0.0, rf;
     if (c->clamp) P = PetscMax(P, 0.0);
     PetscCall(RiftWaterDensityFromPressure(c->water, P, &rf));

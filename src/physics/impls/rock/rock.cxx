@@ -187,19 +187,20 @@ static PetscErrorCode SetUp_Rock(RiftPhysics p)
   PetscCheck(rift->kernel.f.support * rift->hph[RIFT_PHASE_ROCK] > rift->dp, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "The rock's kernel support %g does not reach the nearest neighbour at dp = %g: raise -rift_h_over_dp (or -rift_h_over_dp_rock)", (double)(rift->kernel.f.support * rift->hph[RIFT_PHASE_ROCK]), (double)rift->dp);
   PetscCall(RiftStateAddComponent(rift, "density", 1, &rift->rhooff));
   PetscCall(RiftStateAddComponent(rift, "stress", r->ntau, &r->off_tau)); /* deviatoric */
-  PetscCall(RiftStateAddComponent(rift, "damage", 2, &r->off_dmg));       /* mode, failure time */
-  PetscCall(RiftStateAddComponent(rift, "body", 2, &r->off_body));        /* body, motion group */
+  /* history that travels and restarts with the particle; neighbours read the bond key from damage and body */
+  PetscCall(RiftFieldRegister(rift, "damage", 2, RIFT_FIELD_KEPT | RIFT_FIELD_GHOSTED | RIFT_FIELD_WRITTEN, &r->fid_dmg)); /* mode, failure time */
+  PetscCall(RiftFieldRegister(rift, "body", 2, RIFT_FIELD_KEPT | RIFT_FIELD_GHOSTED | RIFT_FIELD_WRITTEN, &r->fid_body));  /* body, motion group */
   PetscCall(RiftHasPhysics(rift, RIFTPHYSICSGRAVITY, &r->gravity)); /* the reaction is m (a - g) only with gravity */
-  r->off_B = -1;
+  r->fid_B = -1;
   {
     PetscBool water;
     PetscCall(RiftHasPhysics(rift, RIFTPHYSICSWATER, &water));
-    r->off_acc = -1;
+    r->fid_acc = -1;
     if (water) /* the coupling's moving wall feels the rock's acceleration (PHYSICS.md §5): kept from the last step */
-      PetscCall(RiftStateAddComponent(rift, "acceleration", rift->dim, &r->off_acc));
+      PetscCall(RiftFieldRegister(rift, "acceleration", rift->dim, RIFT_FIELD_KEPT, &r->fid_acc));
   }
   if (r->corr == RIFT_ROCK_CORRECTION_FULL) /* correction matrix of the stress divergence, from the last step */
-    PetscCall(RiftStateAddComponent(rift, "kernelcorrection", rift->dim * rift->dim, &r->off_B));
+    PetscCall(RiftFieldRegister(rift, "kernelcorrection", rift->dim * rift->dim, RIFT_FIELD_KEPT | RIFT_FIELD_GHOSTED, &r->fid_B));
   rift->mobile[RIFT_PHASE_ROCK]                 = PETSC_TRUE;
   rift->phase_rho0[RIFT_PHASE_ROCK]             = r->mat.rho0;
   rift->pairs[RIFT_PHASE_ROCK][RIFT_PHASE_ROCK] = PETSC_TRUE;
@@ -214,13 +215,16 @@ static PetscErrorCode Initialize_Rock(RiftPhysics p)
   PetscReal *x;
 
   PetscFunctionBegin;
+  PetscReal *dmg = RiftFieldArray(rift, r->fid_dmg), *body = RiftFieldArray(rift, r->fid_body);
+  PetscReal *B = r->fid_B >= 0 ? RiftFieldArray(rift, r->fid_B) : NULL, *acc = r->fid_acc >= 0 ? RiftFieldArray(rift, r->fid_acc) : NULL;
+  const PetscInt D = rift->dim;
   PetscCall(VecGetArray(rift->X, &x));
   for (PetscInt i = 0; i < rift->nlocal; i++) {
     if (rift->st->phase[i] != RIFT_PHASE_ROCK) continue;
     const RiftStagedParticle *s  = &rift->st->staged[i];
     PetscReal                *xi = x + i * rift->bs;
-    xi[r->off_body]      = (PetscReal)s->body;
-    xi[r->off_body + 1]  = (PetscReal)s->group;
+    body[2 * i]     = (PetscReal)s->body;
+    body[2 * i + 1] = (PetscReal)s->group;
     for (PetscInt c = 0; c < r->ntau; c++) xi[r->off_tau + c] = 0;
     PetscReal P = s->p0;
     if (rift->sigma0) { /* sigma = -P I + tau, P = -tr(sigma)/3 (with sigma_zz in 2D) */
@@ -233,13 +237,13 @@ static PetscErrorCode Initialize_Rock(RiftPhysics p)
       }
     }
     xi[rift->rhooff] = r->mat.rho0 * (1.0 + P / r->K);
-    xi[r->off_dmg] = s->body == RIFT_BODY_DEBRIS ? RIFT_ROCK_DEBRIS : RIFT_ROCK_INTACT;
-    xi[r->off_dmg + 1] = -1;
-    if (r->off_B >= 0)
-      for (PetscInt d = 0; d < rift->dim; d++)
-        for (PetscInt e = 0; e < rift->dim; e++) xi[r->off_B + d * rift->dim + e] = d == e;
-    if (r->off_acc >= 0)
-      for (PetscInt d = 0; d < rift->dim; d++) xi[r->off_acc + d] = 0;
+    dmg[2 * i]     = s->body == RIFT_BODY_DEBRIS ? RIFT_ROCK_DEBRIS : RIFT_ROCK_INTACT;
+    dmg[2 * i + 1] = -1;
+    if (B)
+      for (PetscInt d = 0; d < D; d++)
+        for (PetscInt e = 0; e < D; e++) B[(size_t)i * D * D + d * D + e] = d == e;
+    if (acc)
+      for (PetscInt d = 0; d < D; d++) acc[(size_t)i * D + d] = 0;
   }
   PetscCall(VecRestoreArray(rift->X, &x));
   PetscFunctionReturn(0);
@@ -320,7 +324,8 @@ static PetscErrorCode Prepare_Rock_D(Rift rift, Rock *r)
   const PetscInt   nl = rift->nlocal, nall = nl + rift->nghost, HS = RIFT_HOT(D), NS = D * (D + 1) / 2, bs = rift->bs, W = RIFT_ROCK_SR(D);
   PetscReal       *hot  = rift->st->hot.data();
   const PetscInt  *perm = rift->st->perm.data(), *hph = rift->st->hph.data();
-  const PetscReal *Y    = rift->Y;
+  const PetscReal *Y    = rift->Y, *dmg = RiftFieldArray(rift, r->fid_dmg), *body = RiftFieldArray(rift, r->fid_body);
+  const PetscReal *Bf   = r->fid_B >= 0 ? RiftFieldArray(rift, r->fid_B) : NULL;
 
   PetscFunctionBegin;
   r->SR.resize((size_t)nall * W);
@@ -333,14 +338,15 @@ static PetscErrorCode Prepare_Rock_D(Rift rift, Rock *r)
       r->grp[k]  = 0;
       continue;
     }
-    const PetscReal *y = Y + (size_t)perm[k] * bs;
-    r->grp[k]          = (PetscInt)y[r->off_body + 1];
-    if (y[r->off_dmg] != RIFT_ROCK_INTACT) {
+    const PetscInt   i = perm[k];
+    const PetscReal *y = Y + (size_t)i * bs;
+    r->grp[k]          = (PetscInt)body[2 * i + 1];
+    if (dmg[2 * i] != RIFT_ROCK_INTACT) {
       r->bkey[k] = -1;
       for (PetscInt c = 0; c < W; c++) sr[c] = 0;
       continue;
     }
-    r->bkey[k]          = (PetscInt)y[r->off_body];
+    r->bkey[k]          = (PetscInt)body[2 * i];
     const PetscReal rho = hot[k * HS + RIFT_HOT_RHO(D)], ir2 = 1.0 / (rho * rho);
     const PetscReal P   = RockPressure(r, rho);
     PetscReal       sig[6], S[D][D];
@@ -348,7 +354,7 @@ static PetscErrorCode Prepare_Rock_D(Rift rift, Rock *r)
     SymToMat<D>(sig, S);
     PetscReal B[D][D];
     for (PetscInt d = 0; d < D; d++)
-      for (PetscInt e = 0; e < D; e++) B[d][e] = r->off_B >= 0 ? y[r->off_B + d * D + e] : (PetscReal)(d == e);
+      for (PetscInt e = 0; e < D; e++) B[d][e] = Bf ? Bf[(size_t)i * D * D + d * D + e] : (PetscReal)(d == e);
     for (PetscInt d = 0; d < D; d++)
       for (PetscInt e = 0; e < D; e++) {
         PetscReal sb = 0;
@@ -395,7 +401,7 @@ static PetscErrorCode RHS_Rock_Impl(Rift rift, Rock *r)
   PetscLogDouble   npair = 0;
 
   PetscFunctionBegin;
-  if (r->off_B >= 0) {
+  if (r->fid_B >= 0) {
     r->Bnew.resize((size_t)nl * D * D);
     Bnew = r->Bnew.data();
     for (PetscInt i = 0; i < nl; i++)
@@ -523,13 +529,13 @@ static PetscErrorCode RHS_Rock_Impl(Rift rift, Rock *r)
 static PetscErrorCode RockLoads(Rift rift, Rock *r)
 {
   const PetscInt   bs = rift->bs, vo = rift->voff, xo = rift->xoff, D = rift->dim;
-  const PetscReal *Y = rift->Y, *m = rift->st->mass.data(), *cuts = rift->st->cuts.data(), dp = rift->dp;
+  const PetscReal *Y = rift->Y, *m = rift->st->mass.data(), *cuts = rift->st->cuts.data(), dp = rift->dp, *body = RiftFieldArray(rift, r->fid_body);
   PetscReal       *F = rift->F;
 
   PetscFunctionBegin;
   if (r->damping <= 0 && !r->cutload) PetscFunctionReturn(0);
   for (PetscInt i = 0; i < rift->nlocal; i++) {
-    if (rift->st->phase[i] != RIFT_PHASE_ROCK || Y[(size_t)i * bs + r->off_body + 1] != 0) continue;
+    if (rift->st->phase[i] != RIFT_PHASE_ROCK || body[2 * i + 1] != 0) continue;
     const PetscReal *y = Y + (size_t)i * bs;
     PetscReal       *f = F + (size_t)i * bs + vo;
     for (PetscInt d = 0; d < D; d++) f[d] -= r->damping * y[vo + d];
@@ -550,7 +556,7 @@ static PetscErrorCode RockLoads(Rift rift, Rock *r)
 static PetscErrorCode RockPrescribed(Rift rift, Rock *r)
 {
   const PetscInt   bs = rift->bs, vo = rift->voff, D = rift->dim;
-  const PetscReal *m  = rift->st->mass.data();
+  const PetscReal *m  = rift->st->mass.data(), *body = RiftFieldArray(rift, r->fid_body);
   PetscReal        g[RIFT_MAX_DIM] = {0, 0, 0};
 
   PetscFunctionBegin;
@@ -560,7 +566,7 @@ static PetscErrorCode RockPrescribed(Rift rift, Rock *r)
     for (PetscInt d = 0; d < RIFT_MAX_DIM; d++) r->react[g][d] = 0;
   for (PetscInt i = 0; i < rift->nlocal; i++) {
     if (rift->st->phase[i] != RIFT_PHASE_ROCK) continue;
-    const PetscInt gr = (PetscInt)rift->Y[(size_t)i * bs + r->off_body + 1];
+    const PetscInt gr = (PetscInt)body[2 * i + 1];
     if (!gr) continue;
     PetscReal *fi = rift->F + (size_t)i * bs + vo;
     for (PetscInt d = 0; d < D; d++) {
@@ -593,7 +599,7 @@ static PetscErrorCode RHS_Rock(RiftPhysics p)
   RIFT_DISPATCH(p->rift, RHS_Rock_Loop, p->rift, r);
   PetscCall(RockLoads(p->rift, r));
   PetscCall(RockPrescribed(p->rift, r));
-  if (r->off_acc >= 0) { /* every module has added its force: the acceleration of this rhs, for PostStep */
+  if (r->fid_acc >= 0) { /* every module has added its force: the acceleration of this rhs, for PostStep */
     Rift           rift = p->rift;
     const PetscInt D = rift->dim;
     r->Anew.resize((size_t)rift->nlocal * D);
@@ -631,19 +637,16 @@ static inline void FailureState(const Rock *r, PetscInt D, const PetscReal *xi, 
   *strength = r->c * r->cosphi - 0.5 * (s[0] + s[2]) * r->sinphi;
 }
 
-/* Per-particle values of the last right-hand side (w per local particle) into the state component at
-   off, for the rock particles; used once */
-static PetscErrorCode KeepInState(Rift rift, std::vector<PetscReal> &v, PetscInt off, PetscInt w)
+/* Per-particle values of the last right-hand side (w per local particle) into the field fid, for the rock
+   particles; used once */
+static PetscErrorCode KeepInField(Rift rift, std::vector<PetscReal> &v, PetscInt fid, PetscInt w)
 {
-  PetscReal *x;
-
   PetscFunctionBegin;
   if ((PetscInt)v.size() == rift->nlocal * w) {
-    PetscCall(VecGetArray(rift->X, &x));
+    PetscReal *f = RiftFieldArray(rift, fid);
     for (PetscInt i = 0; i < rift->nlocal; i++)
       if (rift->st->phase[i] == RIFT_PHASE_ROCK)
-        for (PetscInt c = 0; c < w; c++) x[(size_t)i * rift->bs + off + c] = v[(size_t)i * w + c];
-    PetscCall(VecRestoreArray(rift->X, &x));
+        for (PetscInt c = 0; c < w; c++) f[(size_t)i * w + c] = v[(size_t)i * w + c];
   }
   v.clear();
   PetscFunctionReturn(0);
@@ -662,32 +665,34 @@ static PetscErrorCode PostStep_Rock(RiftPhysics p)
   /* B = M^-1 of the last right-hand side: the stress divergence of the next step uses it.  Kept in
      the state (zero rate), so it migrates and restarts with the particle, and the pair loop of the
      step needs no separate pass to compute it for every neighbour first */
-  if (r->off_B >= 0) PetscCall(KeepInState(rift, r->Bnew, r->off_B, rift->dim * rift->dim));
+  if (r->fid_B >= 0) PetscCall(KeepInField(rift, r->Bnew, r->fid_B, rift->dim * rift->dim));
   /* the acceleration at the new state (FSAL: the last rhs), for the next step's wall pressure; not
      on the initial state: the first step has no previous step, and the rock starts at rest */
   PetscInt step;
   PetscCall(RiftGetStepNumber(rift, &step));
-  if (r->off_acc >= 0 && step > 0) PetscCall(KeepInState(rift, r->Anew, r->off_acc, rift->dim));
+  if (r->fid_acc >= 0 && step > 0) PetscCall(KeepInField(rift, r->Anew, r->fid_acc, rift->dim));
   r->Anew.clear();
   if (!r->failure) PetscFunctionReturn(0);
   PetscCall(RiftGetTime(rift, &t));
+  PetscReal *dmg = RiftFieldArray(rift, r->fid_dmg);
+  const PetscReal *body = RiftFieldArray(rift, r->fid_body);
   PetscCall(VecGetArray(rift->X, &x));
   for (PetscInt i = 0; i < rift->nlocal; i++) {
     if (rift->st->phase[i] != RIFT_PHASE_ROCK) continue;
     PetscReal *xi = x + (size_t)i * rift->bs;
-    if (xi[r->off_dmg] != RIFT_ROCK_INTACT) { /* the first kick after failure applied the old stress rate (FSAL): a broken particle keeps none */
+    if (dmg[2 * i] != RIFT_ROCK_INTACT) { /* the first kick after failure applied the old stress rate (FSAL): a broken particle keeps none */
       for (PetscInt c = 0; c < r->ntau; c++) xi[r->off_tau + c] = 0;
       continue;
     }
-    if (xi[r->off_body + 1] != 0) continue;
+    if (body[2 * i + 1] != 0) continue;
     PetscReal s[3], tau, strength;
     FailureState(r, rift->dim, xi, xi[rift->rhooff], s, &tau, &strength);
     PetscInt mode = RIFT_ROCK_INTACT;
     if (s[0] >= r->Rt) mode = RIFT_ROCK_TENSILE;
     else if (tau >= strength) mode = RIFT_ROCK_SHEAR;
     if (mode == RIFT_ROCK_INTACT) continue;
-    xi[r->off_dmg]     = mode;
-    xi[r->off_dmg + 1] = t;
+    dmg[2 * i]     = mode;
+    dmg[2 * i + 1] = t;
     for (PetscInt c = 0; c < r->ntau; c++) xi[r->off_tau + c] = 0;
     if (xi[rift->rhooff] < r->mat.rho0) xi[rift->rhooff] = r->mat.rho0;
   }
@@ -756,20 +761,17 @@ PetscErrorCode RiftRockGetReaction(Rift rift, PetscInt g, PetscReal f[])
 
 PetscErrorCode RiftRockGetCrackCounts(Rift rift, PetscInt64 *nt, PetscInt64 *ns)
 {
-  Rock            *r;
-  const PetscReal *x;
-  PetscInt64       l[2] = {0, 0}, g[2];
+  Rock      *r;
+  PetscInt64 l[2] = {0, 0}, g[2];
 
   PetscFunctionBegin;
   PetscCall(RiftRockGetData_Private(rift, &r));
-  PetscCall(VecGetArrayRead(rift->X, &x));
+  const PetscReal *dmg = RiftFieldArray(rift, r->fid_dmg);
   for (PetscInt i = 0; i < rift->nlocal; i++) {
     if (rift->st->phase[i] != RIFT_PHASE_ROCK) continue;
-    const PetscReal m = x[(size_t)i * rift->bs + r->off_dmg];
-    if (m == RIFT_ROCK_TENSILE) l[0]++;
-    if (m == RIFT_ROCK_SHEAR) l[1]++;
+    if (dmg[2 * i] == RIFT_ROCK_TENSILE) l[0]++;
+    if (dmg[2 * i] == RIFT_ROCK_SHEAR) l[1]++;
   }
-  PetscCall(VecRestoreArrayRead(rift->X, &x));
   PetscCallMPI(MPI_Allreduce(l, g, 2, MPIU_INT64, MPI_SUM, PetscObjectComm((PetscObject)rift)));
   if (nt) *nt = g[0];
   if (ns) *ns = g[1];
@@ -791,7 +793,7 @@ PetscErrorCode RiftRockComputeEnergy(Rift rift, PetscReal *eel, PetscReal *ec)
   for (PetscInt i = 0; i < rift->nlocal; i++) {
     if (rift->st->phase[i] != RIFT_PHASE_ROCK) continue;
     const PetscReal *xi = x + (size_t)i * rift->bs, *tau = xi + r->off_tau;
-    if (xi[r->off_dmg] != RIFT_ROCK_INTACT) continue;
+    if (RiftFieldArray(rift, r->fid_dmg)[2 * i] != RIFT_ROCK_INTACT) continue;
     const PetscReal rho = xi[rift->rhooff], P = RockPressure(r, rho);
     PetscReal       tt  = 0;
     if (rift->dim == 2) tt = tau[0] * tau[0] + tau[1] * tau[1] + 2 * tau[2] * tau[2] + tau[3] * tau[3];
@@ -820,7 +822,7 @@ PetscErrorCode RiftRockGetStress(Rift rift, PetscReal sig[])
     const PetscReal *xi = x + (size_t)i * rift->bs;
     PetscReal       *s  = sig + (size_t)i * nt;
     for (PetscInt c = 0; c < nt; c++) s[c] = 0;
-    if (rift->st->phase[i] != RIFT_PHASE_ROCK || xi[r->off_dmg] != RIFT_ROCK_INTACT) continue;
+    if (rift->st->phase[i] != RIFT_PHASE_ROCK || RiftFieldArray(rift, r->fid_dmg)[2 * i] != RIFT_ROCK_INTACT) continue;
     const PetscReal P = RockPressure(r, xi[rift->rhooff]);
     for (PetscInt c = 0; c < nt; c++) s[c] = xi[r->off_tau + c];
     if (rift->dim == 2) s[0] -= P, s[1] -= P, s[3] -= P;
@@ -847,7 +849,7 @@ PetscErrorCode RiftRockGetFailureIndex(Rift rift, PetscReal fi[])
   for (PetscInt i = 0; i < rift->nlocal; i++) {
     const PetscReal *xi = x + (size_t)i * rift->bs;
     fi[i]               = 0;
-    if (rift->st->phase[i] != RIFT_PHASE_ROCK || xi[r->off_dmg] != RIFT_ROCK_INTACT) continue;
+    if (rift->st->phase[i] != RIFT_PHASE_ROCK || RiftFieldArray(rift, r->fid_dmg)[2 * i] != RIFT_ROCK_INTACT) continue;
     PetscReal s[3], tau, strength;
     FailureState(r, rift->dim, xi, xi[rift->rhooff], s, &tau, &strength);
     const PetscReal ft = r->Rt > 0 ? s[0] / r->Rt : (s[0] > 0 ? PETSC_MAX_REAL : 0);
@@ -860,31 +862,27 @@ PetscErrorCode RiftRockGetFailureIndex(Rift rift, PetscReal fi[])
 
 PetscErrorCode RiftRockGetBodies(Rift rift, PetscInt body[], PetscInt group[])
 {
-  Rock            *r;
-  const PetscReal *x;
+  Rock *r;
 
   PetscFunctionBegin;
   PetscCall(RiftRockGetData_Private(rift, &r));
-  PetscCall(VecGetArrayRead(rift->X, &x));
+  const PetscReal *bf = RiftFieldArray(rift, r->fid_body);
   for (PetscInt i = 0; i < rift->nlocal; i++) {
     const PetscBool rock = (PetscBool)(rift->st->phase[i] == RIFT_PHASE_ROCK);
-    if (body) body[i] = rock ? (PetscInt)x[(size_t)i * rift->bs + r->off_body] : -1;
-    if (group) group[i] = rock ? (PetscInt)x[(size_t)i * rift->bs + r->off_body + 1] : -1;
+    if (body) body[i] = rock ? (PetscInt)bf[2 * i] : -1;
+    if (group) group[i] = rock ? (PetscInt)bf[2 * i + 1] : -1;
   }
-  PetscCall(VecRestoreArrayRead(rift->X, &x));
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode RiftRockGetDamage(Rift rift, PetscInt dmg[])
 {
-  Rock            *r;
-  const PetscReal *x;
+  Rock *r;
 
   PetscFunctionBegin;
   PetscCall(RiftRockGetData_Private(rift, &r));
-  PetscCall(VecGetArrayRead(rift->X, &x));
-  for (PetscInt i = 0; i < rift->nlocal; i++) dmg[i] = rift->st->phase[i] == RIFT_PHASE_ROCK ? 1 + (PetscInt)x[(size_t)i * rift->bs + r->off_dmg] : 0;
-  PetscCall(VecRestoreArrayRead(rift->X, &x));
+  const PetscReal *d = RiftFieldArray(rift, r->fid_dmg);
+  for (PetscInt i = 0; i < rift->nlocal; i++) dmg[i] = rift->st->phase[i] == RIFT_PHASE_ROCK ? 1 + (PetscInt)d[2 * i] : 0;
   PetscFunctionReturn(0);
 }
 

@@ -28,11 +28,12 @@ typedef struct {
   PetscInt         ncut;                        /* pre-cuts (RiftRockAddCut), in rift->st->cuts */
   PetscBool        cutload;                     /* some cut carries a pressure */
   RiftRockCorrection corr;                      /* kernel gradient correction */
-  PetscInt         off_tau, off_dmg, off_body;  /* state offsets: deviatoric stress, [mode, t_fail], [body, group] */
+  PetscInt         off_tau;                     /* state offset of the deviatoric stress (integrated) */
+  PetscInt         fid_dmg, fid_body;           /* fields [mode, t_fail], [body, motion group] (migrated, ghosted, checkpointed, written) */
   PetscInt         ntau;                        /* 4 in 2D (xx, yy, xy, zz), 6 in 3D */
-  PetscInt         off_B;                       /* state offset of the correction matrix B (full correction) or -1 */
+  PetscInt         fid_B;                       /* field of the correction matrix B of the last step (full correction) or -1 */
   std::vector<PetscReal> Bnew;                  /* B of the last rhs, by local index, for PostStep */
-  PetscInt         off_acc;                     /* with water: state offset of the acceleration of the last step (Adami wall), or -1 */
+  PetscInt         fid_acc;                     /* with water: field of the acceleration of the last step (Adami wall), or -1 */
   std::vector<PetscReal> Anew;                  /* acceleration of the last rhs, by local index, for PostStep */
   /* packed (cell-ordered) per-particle data from prepare, owned + ghosts */
   std::vector<PetscReal> SR;   /* sigma/rho^2 and artificial stress R, NS each (NS = D(D+1)/2) */

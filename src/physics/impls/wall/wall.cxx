@@ -37,8 +37,8 @@ static PetscErrorCode SetUp_Wall(RiftPhysics p)
   PetscFunctionBegin;
   PetscCall(RiftGetPhysics(rift, RIFTPHYSICSWATER, &w->water));
   PetscCheck(w->water, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_WRONGSTATE, "The wall module serves water: the scene must also add the water module");
-  PetscCall(RiftAuxAdd(rift, "wallstate", rift->dim + 1, PETSC_FALSE, &w->aux_state));
-  PetscCall(RiftAuxAdd(rift, "pressure", 1, PETSC_TRUE, &w->aux_p));
+  PetscCall(RiftFieldRegister(rift, "wallstate", rift->dim + 1, 0, &w->aux_state)); /* per-step, packed order */
+  PetscCall(RiftFieldRegister(rift, "pressure", 1, RIFT_FIELD_WRITTEN, &w->aux_p));
   rift->mobile[RIFT_PHASE_WALL]                   = PETSC_FALSE;
   rift->phase_rho0[RIFT_PHASE_WALL]               = rift->water_rho0 > 0 ? rift->water_rho0 : 1000.0;
   rift->pairs[RIFT_PHASE_WATER][RIFT_PHASE_WALL]  = PETSC_TRUE;
@@ -52,12 +52,12 @@ static PetscErrorCode Prepare2_Wall_Loop(Rift rift, Wall *w)
   const PetscInt   nl = rift->nlocal, nall = nl + rift->nghost;
   const PetscInt   HS = RIFT_HOT(D), HV = RIFT_HOT_V(D), HR = RIFT_HOT_RHO(D), HP = RIFT_HOT_P(D), HVL = RIFT_HOT_VOL(D), HM = RIFT_HOT_M(D);
   PetscReal       *hot = rift->st->hot.data();
-  PetscReal       *P = RiftAuxData(rift, w->aux_p), *S;
+  PetscReal       *P = RiftFieldArray(rift, w->aux_p), *S;
   const PetscInt  *perm = rift->st->perm.data(), *hph = rift->st->hph.data();
 
   PetscFunctionBegin;
-  rift->st->aux[w->aux_state].resize((size_t)nall * (D + 1)); /* packed order: [v_w(D), noslip] */
-  S = RiftAuxData(rift, w->aux_state);
+  rift->st->field[w->aux_state].resize((size_t)nall * (D + 1)); /* packed order: [v_w(D), noslip] */
+  S = RiftFieldArray(rift, w->aux_state);
   for (PetscInt i = 0; i < nall; i++) {
     PetscReal *yi = hot + i * HS;
     if (hph[i] != RIFT_PHASE_WALL || perm[i] >= nl) continue;

@@ -90,7 +90,7 @@ static PetscErrorCode SetUp_Water(RiftPhysics p)
 
   PetscFunctionBegin;
   PetscCall(RiftStateAddComponent(rift, "density", 1, &rift->rhooff));
-  PetscCall(RiftAuxAdd(rift, "pressure", 1, PETSC_TRUE, &w->aux_p));
+  PetscCall(RiftFieldRegister(rift, "pressure", 1, RIFT_FIELD_WRITTEN, &w->aux_p));
   rift->aux_pressure                              = w->aux_p;
   rift->mobile[RIFT_PHASE_WATER]                  = PETSC_TRUE;
   rift->phase_rho0[RIFT_PHASE_WATER]              = w->rho0;
@@ -110,11 +110,7 @@ static PetscErrorCode Initialize_Water(RiftPhysics p)
   PetscCall(VecGetArray(rift->X, &x));
   for (PetscInt i = 0; i < rift->nlocal; i++) x[i * rift->bs + rift->rhooff] = rift->st->phase[i] == RIFT_PHASE_WATER ? TaitRho(w, rift->st->staged[i].p0) : w->rho0;
   PetscCall(VecRestoreArray(rift->X, &x));
-  for (PetscInt a = 0; a < rift->nAux; a++) {
-    PetscBool same;
-    PetscCall(PetscStrcmp(rift->aux[a].name, "wallstate", &same));
-    if (same) w->aux_wall = a;
-  }
+  PetscCall(RiftFieldFind(rift, "wallstate", &w->aux_wall));
   PetscFunctionReturn(0);
 }
 
@@ -123,7 +119,7 @@ static PetscErrorCode Prepare_Water(RiftPhysics p)
 {
   Water          *w    = (Water *)p->data;
   Rift            rift = p->rift;
-  PetscReal      *P    = RiftAuxData(rift, w->aux_p);
+  PetscReal      *P    = RiftFieldArray(rift, w->aux_p);
   const PetscInt  n = rift->nlocal + rift->nghost, D = rift->dim, HS = RIFT_HOT(D);
   PetscReal      *hot  = rift->st->hot.data();
   const PetscInt *perm = rift->st->perm.data(), *hph = rift->st->hph.data();
@@ -149,7 +145,7 @@ static PetscErrorCode RHS_Water_Loop(Rift rift, const Water *w)
   const PetscInt   bs = rift->bs, xo = rift->xoff, vo = rift->voff, ro = rift->rhooff, nl = rift->nlocal, nall = nl + rift->nghost;
   const PetscInt   HS = RIFT_HOT(D), HV = RIFT_HOT_V(D), HR = RIFT_HOT_RHO(D), HP = RIFT_HOT_P(D), HM = RIFT_HOT_M(D), HVL = RIFT_HOT_VOL(D);
   const PetscReal *hot = rift->st->hot.data();
-  const PetscReal *WS  = w->aux_wall >= 0 ? RiftAuxData(rift, w->aux_wall) : NULL; /* packed: [v_w(D), noslip] */
+  const PetscReal *WS  = w->aux_wall >= 0 ? RiftFieldArray(rift, w->aux_wall) : NULL; /* packed: [v_w(D), noslip] */
   PetscReal       *F   = rift->F;
   const PetscInt  *perm = rift->st->perm.data(), *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data(), *hph = rift->st->hph.data();
   const PetscReal  h = rift->hph[RIFT_PHASE_WATER], ih = 1.0 / h, rcw = rift->kernel.f.support * h, rc2 = rcw * rcw, eta2 = 0.01 * h * h; /* walls share the water's h */
