@@ -115,6 +115,9 @@ typedef struct {
   PetscReal             skin;
   PetscInt              nbuilds;
   PetscInt64            npairs_water; /* listed pairs of owned water particles (all phases) */
+  /* packed indices of the owned particles of each phase, in packed order, and of the owned rock particles with
+     water in their lists ("wet" rock, the only rock the coupling visits) */
+  std::vector<PetscInt> owned[RIFT_NUM_PHASES], wet;
   /* cell list scratch; cells are stored along a Morton (Z-order) curve: cellrank[c] is the place of
      linear cell c on it, so that neighbouring cells in every direction lie close in memory */
   std::vector<PetscInt> cellstart, cellof, cellrank;
@@ -257,6 +260,14 @@ struct _p_Rift {
   PetscReal       *F; /* during rhs: rates of owned particles */
   PetscReal        tnow;
   PetscBool        stepping; /* between the pre-step and the post-step of a TS step */
+  /* what the fused end-of-step pass of the kick-drift-kick found in the new state (RiftKDKFinalKick_Private):
+     the first particle with a non-finite value and outside the domain (-1: none), and for the Verlet test
+     max |x - x_build|, max |v| and max (|x - x_build| + 2 dt |v|) with dt the step just taken */
+  struct {
+    PetscBool valid;
+    PetscInt  badfinite, baddomain;
+    PetscReal dmax, vmax, dvmax, dt;
+  } chk;
 
   PetscInt aux_pressure; /* field id of the water pressure, or -1 */
 
@@ -350,6 +361,7 @@ PETSC_INTERN PetscErrorCode RiftCheckpointRestoreTS(Rift);
 PETSC_INTERN PetscErrorCode TSRiftKDKGetRates_Private(TS, Vec *F0, Vec *Y, PetscBool *fsal);
 PETSC_INTERN PetscErrorCode TSRiftKDKSetRates_Private(TS, const PetscReal *F0, const PetscReal *Y);
 PETSC_INTERN PetscErrorCode RiftNeighborsCheck(Rift, const PetscReal *X, PetscReal dt, PetscBool *rebuild);
+PETSC_INTERN PetscErrorCode RiftKDKFinalKick_Private(Rift, PetscReal *x, const PetscReal *f, PetscReal hdt, PetscReal dt, PetscInt np);
 PETSC_INTERN PetscErrorCode RiftRHSFunction(TS, PetscReal, Vec, Vec, void *);
 PETSC_INTERN PetscErrorCode RiftTSRegisterAll(void);
 PETSC_INTERN PetscErrorCode RiftSceneRegisterAll(void);

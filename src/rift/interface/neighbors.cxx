@@ -132,8 +132,14 @@ PetscErrorCode RiftNeighborsBuild(Rift rift)
   }
   nb.off[(size_t)nall * RIFT_NUM_PHASES] = (PetscInt)nb.nbr.size();
   nb.npairs_water = 0; /* listed pairs of owned water particles, for the flop count of the water module */
-  for (PetscInt k = 0; k < nall; k++)
-    if (pph[k] == RIFT_PHASE_WATER && perm[k] < nl) nb.npairs_water += nb.off[(k + 1) * RIFT_NUM_PHASES] - nb.off[k * RIFT_NUM_PHASES];
+  for (PetscInt p = 0; p < RIFT_NUM_PHASES; p++) nb.owned[p].clear();
+  nb.wet.clear();
+  for (PetscInt k = 0; k < nall; k++) {
+    if (perm[k] >= nl) continue;
+    nb.owned[pph[k]].push_back(k);
+    if (pph[k] == RIFT_PHASE_WATER) nb.npairs_water += nb.off[(k + 1) * RIFT_NUM_PHASES] - nb.off[k * RIFT_NUM_PHASES];
+    if (pph[k] == RIFT_PHASE_ROCK && nb.off[k * RIFT_NUM_PHASES + RIFT_PHASE_WATER + 1] > nb.off[k * RIFT_NUM_PHASES + RIFT_PHASE_WATER]) nb.wet.push_back(k);
+  }
   nb.nbuilds++;
   PetscCall(PetscLogEventEnd(RIFT_Neighbors, rift, 0, 0, 0));
   PetscFunctionReturn(0);
@@ -149,8 +155,11 @@ PetscErrorCode RiftNeighborsCheck(Rift rift, const PetscReal *x, PetscReal dt, P
   PetscReal            m = 0, g;
 
   PetscFunctionBegin;
-  for (PetscInt i = 0; i < rift->nlocal; i++) {
-    PetscReal r2 = 0, v2 = 0;
+  if (rift->chk.valid) /* the end-of-step pass measured the state: two upper bounds for the coming step dt */
+    m = PetscMin(rift->chk.dmax + 2.0 * dt * rift->chk.vmax, rift->chk.dvmax * PetscMax(1.0, dt / rift->chk.dt));
+  else
+    for (PetscInt i = 0; i < rift->nlocal; i++) {
+      PetscReal r2 = 0, v2 = 0;
     for (PetscInt d = 0; d < dim; d++) {
       const PetscReal dd = x[i * bs + rift->xoff + d] - nb.xref[i * dim + d], v = x[i * bs + rift->voff + d];
       r2 += dd * dd;
@@ -158,6 +167,7 @@ PetscErrorCode RiftNeighborsCheck(Rift rift, const PetscReal *x, PetscReal dt, P
     }
     m = PetscMax(m, std::sqrt(r2) + 2.0 * dt * std::sqrt(v2));
   }
+  rift->chk.valid = PETSC_FALSE; /* used once: the next step measures again */
   PetscCallMPI(MPI_Allreduce(&m, &g, 1, MPIU_REAL, MPI_MAX, PetscObjectComm((PetscObject)rift)));
   *rebuild = (PetscBool)(2.0 * g >= nb.skin * rift->dp);
   PetscFunctionReturn(0);

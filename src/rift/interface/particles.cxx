@@ -612,6 +612,56 @@ PetscErrorCode RiftProbePressure(Rift rift, const PetscReal xp[], PetscReal *p)
   PetscFunctionReturn(0);
 }
 
+/*
+  RiftKDKFinalKick_Private - the kick that ends a kick-drift-kick step (every integrated entry but the positions:
+  x += dt/2 f), fused with the checks of the new state that RiftCheckState() reports and with the measure of the
+  Verlet test (RiftNeighborsCheck), so the step streams the state once instead of three times.
+*/
+PetscErrorCode RiftKDKFinalKick_Private(Rift rift, PetscReal *x, const PetscReal *f, PetscReal hdt, PetscReal dt, PetscInt np)
+{
+  const PetscInt   bs = rift->bs, D = rift->dim, xo = rift->xoff, vo = rift->voff;
+  const PetscReal *xref = rift->st->nb.xref.data();
+  PetscInt         badf = -1, badd = -1;
+  PetscReal        dmax = 0, vmax = 0, dvmax = 0, lo[3], hi[3];
+
+  PetscFunctionBegin;
+  PetscCheck(np == rift->nlocal, PETSC_COMM_SELF, PETSC_ERR_PLIB, "KDK step over %" PetscInt_FMT " particles, Rift has %" PetscInt_FMT, np, rift->nlocal);
+  for (PetscInt d = 0; d < D; d++) { /* periodic positions are wrapped at the next list rebuild */
+    lo[d] = rift->periodic[d] ? -PETSC_MAX_REAL : rift->lo[d];
+    hi[d] = rift->periodic[d] ? PETSC_MAX_REAL : rift->hi[d];
+  }
+  for (PetscInt i = 0; i < np; i++) {
+    PetscReal       *xi = x + (size_t)i * bs;
+    const PetscReal *fi = f + (size_t)i * bs;
+    bool             fin = true, in = true;
+    for (PetscInt c = 0; c < bs; c++) {
+      if (c < xo || c >= xo + D) xi[c] += hdt * fi[c];
+      fin = fin && std::isfinite(xi[c]);
+    }
+    PetscReal r2 = 0, v2 = 0;
+    for (PetscInt d = 0; d < D; d++) {
+      const PetscReal dd = xi[xo + d] - xref[(size_t)i * D + d], v = xi[vo + d];
+      r2 += dd * dd;
+      v2 += v * v;
+      in = in && xi[xo + d] >= lo[d] && xi[xo + d] <= hi[d];
+    }
+    if (!fin && badf < 0) badf = i;
+    if (!in && badd < 0) badd = i;
+    const PetscReal r = std::sqrt(r2), v = std::sqrt(v2);
+    dmax  = PetscMax(dmax, r);
+    vmax  = PetscMax(vmax, v);
+    dvmax = PetscMax(dvmax, r + 2.0 * dt * v);
+  }
+  rift->chk.valid     = PETSC_TRUE;
+  rift->chk.badfinite = badf;
+  rift->chk.baddomain = badd;
+  rift->chk.dmax      = dmax;
+  rift->chk.vmax      = vmax;
+  rift->chk.dvmax     = dvmax;
+  rift->chk.dt        = dt;
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode RiftCheckState(Rift rift, PetscInt step)
 {
   const PetscReal *x;
@@ -620,13 +670,16 @@ PetscErrorCode RiftCheckState(Rift rift, PetscInt step)
   PetscFunctionBegin;
   PetscCall(PetscLogEventBegin(RIFT_Checks, rift, 0, 0, 0));
   PetscCall(VecGetArrayRead(rift->X, &x));
-  for (PetscInt i = 0; i < rift->nlocal && bad < 0 && badfinite < 0; i++) {
-    const PetscReal *xi = x + i * rift->bs;
-    for (PetscInt c = 0; c < rift->bs; c++)
-      if (!std::isfinite(xi[c])) badfinite = i;
-    for (PetscInt d = 0; d < rift->dim; d++) /* periodic positions are wrapped at the next list rebuild */
-      if (!rift->periodic[d] && !(xi[rift->xoff + d] >= rift->lo[d] && xi[rift->xoff + d] <= rift->hi[d])) bad = i;
-  }
+  if (rift->chk.valid) badfinite = rift->chk.badfinite, bad = rift->chk.baddomain; /* found by the end-of-step pass */
+  else
+    for (PetscInt i = 0; i < rift->nlocal && bad < 0 && badfinite < 0; i++) {
+      const PetscReal *xi = x + i * rift->bs;
+      for (PetscInt c = 0; c < rift->bs; c++)
+        if (!std::isfinite(xi[c])) badfinite = i;
+      for (PetscInt d = 0; d < rift->dim; d++) /* periodic positions are wrapped at the next list rebuild */
+        if (!rift->periodic[d] && !(xi[rift->xoff + d] >= rift->lo[d] && xi[rift->xoff + d] <= rift->hi[d])) bad = i;
+    }
+  if (badfinite >= 0) bad = -1; /* one message: the non-finite value first */
   PetscCall(RiftParticleError(rift, badfinite, badfinite >= 0 ? x + badfinite * rift->bs + rift->xoff : NULL, PETSC_ERR_FP, "has a non-finite state value (the run became unstable: lower -rift_cfl or check the material parameters)", step));
   {
     char msg[512];

@@ -32,6 +32,10 @@ typedef struct {
   PetscReal mmin;
   PetscReal hdt;       /* half the step of the last end-of-step rhs (-1: none since the last step) */
   PetscBool startrhs;  /* the last rhs was at the start of a step (the integrator's first rates) */
+  /* candidates (packed indices): the owned rock particles that may touch something, broken or with an unbonded
+     rock neighbour in their list; made again at a list build and when a particle broke */
+  std::vector<PetscInt> cand;
+  PetscInt              cand_builds, cand_broken;
 } Contact;
 
 PetscErrorCode RiftContactSetParameters(Rift rift, PetscReal kn, PetscReal fric)
@@ -135,10 +139,10 @@ static void SpringTime(Rift rift, Contact *c, PetscReal *hdt, PetscReal *s)
 template <int D, class K>
 static PetscErrorCode RHS_Contact_Loop(Rift rift, Contact *c)
 {
-  const PetscInt    vo = rift->voff, bs = rift->bs, nl = rift->nlocal, nall = nl + rift->nghost, NP = RIFT_NUM_PHASES;
+  const PetscInt    vo = rift->voff, bs = rift->bs, NP = RIFT_NUM_PHASES;
   const PetscInt    HS = RIFT_HOT(D), HV = RIFT_HOT_V(D), HM = RIFT_HOT_M(D);
   const PetscReal  *hot = rift->st->hot.data();
-  const PetscInt   *perm = rift->st->perm.data(), *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data(), *hph = rift->st->hph.data();
+  const PetscInt   *perm = rift->st->perm.data(), *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data();
   const PetscInt   *bkey = c->rock->bkey.data(), *grp = c->rock->grp.data(), ncut = c->rock->ncut;
   const PetscReal  *cuts = rift->st->cuts.data();
   const PetscInt64 *gid  = rift->st->gid.data();
@@ -149,6 +153,16 @@ static PetscErrorCode RHS_Contact_Loop(Rift rift, Contact *c)
   PetscReal         energy = 0, hdt, ts;
 
   PetscFunctionBegin;
+  if (rift->st->nb.nbuilds != c->cand_builds || c->rock->nbroken != c->cand_broken) {
+    c->cand.clear();
+    for (const PetscInt a : rift->st->nb.owned[RIFT_PHASE_ROCK]) {
+      bool may = ncut > 0 || bkey[a] < 0; /* a pre-cut's faces: every particle, its lists decide */
+      for (PetscInt k = off[a * NP + RIFT_PHASE_ROCK]; k < off[a * NP + RIFT_PHASE_ROCK + 1] && !may; k++) may = bkey[nbr[k]] != bkey[a];
+      if (may) c->cand.push_back(a);
+    }
+    c->cand_builds = rift->st->nb.nbuilds;
+    c->cand_broken = c->rock->nbroken;
+  }
   SpringTime(rift, c, &hdt, &ts);
   c->hdt = hdt;
   c->act.assign(ne, 0);
@@ -156,9 +170,8 @@ static PetscErrorCode RHS_Contact_Loop(Rift rift, Contact *c)
   c->cap.resize(ne);
   c->nrm.resize((size_t)ne * D);
   c->fresh.clear();
-  for (PetscInt a = 0; a < nall; a++) {
-    const PetscInt i = perm[a];
-    if (hph[a] != RIFT_PHASE_ROCK || i >= nl) continue;
+  for (const PetscInt a : c->cand) {
+    const PetscInt   i  = perm[a];
     const PetscReal *ya = hot + a * HS, ma = ya[HM];
     PetscReal        force[D];
     for (PetscInt d = 0; d < D; d++) force[d] = 0;
@@ -310,6 +323,8 @@ PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Contact(RiftPhysics p)
   c->nslot               = 12;
   c->cdt                 = 0.2;
   c->hdt                 = -1;
+  c->cand_builds         = -1;
+  c->cand_broken         = -1;
   p->data                = c;
   p->priority            = 40;
   p->ops->setfromoptions = SetFromOptions_Contact;

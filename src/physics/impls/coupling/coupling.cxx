@@ -106,9 +106,10 @@ static PetscErrorCode Prepare2_Coupling_Loop(Rift rift, Coupling *c)
   PetscReal       *Pf = RiftFieldArray(rift, c->aux_pf);
 
   PetscFunctionBegin;
-  c->wall.assign((size_t)nall * 2, 0.0);
-  for (PetscInt i = 0; i < nall; i++) {
-    if (bkey[i] < (c->dpwall ? -1 : 0) || perm[i] >= nl) continue; /* intact rock (and broken with dpwall), owned */
+  c->wall.resize((size_t)nall * 2); /* read only for rock next to water (the lists are symmetric) */
+  std::fill(Pf, Pf + nl, 0.0);
+  for (const PetscInt i : rift->st->nb.wet) { /* owned rock with water in its list */
+    if (bkey[i] < (c->dpwall ? -1 : 0)) continue; /* intact rock (and broken with dpwall) */
     const PetscReal *yi = hot + i * HS;
     PetscReal        sw, sp;
     RiftAdamiSums<D, K>(rift, RiftPairH(rift, RIFT_PHASE_WATER, RIFT_PHASE_ROCK), hot, i, c->wallacc ? RiftFieldArray(rift, c->rock->fid_acc) + (size_t)perm[i] * D : NULL, &sw, &sp, NULL);
@@ -164,16 +165,16 @@ static inline void PairForce(const Coupling *c, const PetscReal *ya, const Petsc
 template <int D, class K>
 static PetscErrorCode RHS_Coupling_Loop(Rift rift, Coupling *c)
 {
-  const PetscInt   bs = rift->bs, vo = rift->voff, ro = rift->rhooff, nl = rift->nlocal, nall = nl + rift->nghost, NP = RIFT_NUM_PHASES, HS = RIFT_HOT(D), HM = RIFT_HOT_M(D);
+  const PetscInt   bs = rift->bs, vo = rift->voff, ro = rift->rhooff, NP = RIFT_NUM_PHASES, HS = RIFT_HOT(D), HM = RIFT_HOT_M(D);
   const PetscReal *hot = rift->st->hot.data(), *WL = c->wall.data();
   const PetscInt  *perm = rift->st->perm.data(), *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data(), *hph = rift->st->hph.data(), *bkey = c->rock->bkey.data();
   PetscReal       *F = rift->F;
   const PetscReal  h = RiftPairH(rift, RIFT_PHASE_WATER, RIFT_PHASE_ROCK), ih = 1.0 / h, f1 = 1.0 / std::pow(h, (PetscReal)D + 1), r0 = c->r0fac * rift->dp, rcp = rift->kernel.f.support * h, rc2 = rcp * rcp;
 
   PetscFunctionBegin;
-  for (PetscInt a = 0; a < nall; a++) {
+  for (PetscInt pass = 0; pass < 2; pass++)
+  for (const PetscInt a : pass ? rift->st->nb.wet : rift->st->nb.owned[RIFT_PHASE_WATER]) { /* the water, then the rock next to it */
     const PetscInt i = perm[a];
-    if (i >= nl) continue;
     if (hph[a] == RIFT_PHASE_WATER) { /* water a over its rock neighbours b */
       PetscReal acc[D], drho = 0;
       for (PetscInt d = 0; d < D; d++) acc[d] = 0;

@@ -331,6 +331,7 @@ static PetscErrorCode Prepare_Rock_D(Rift rift, Rock *r)
   r->SR.resize((size_t)nall * W);
   r->bkey.resize(nall);
   r->grp.resize(nall);
+  r->nbroken = 0;
   for (PetscInt k = 0; k < nall; k++) {
     PetscReal *sr = r->SR.data() + (size_t)k * W;
     if (hph[k] != RIFT_PHASE_ROCK) {
@@ -343,6 +344,7 @@ static PetscErrorCode Prepare_Rock_D(Rift rift, Rock *r)
     r->grp[k]          = (PetscInt)body[2 * i + 1];
     if (dmg[2 * i] != RIFT_ROCK_INTACT) {
       r->bkey[k] = -1;
+      r->nbroken++;
       for (PetscInt c = 0; c < W; c++) sr[c] = 0;
       continue;
     }
@@ -385,10 +387,10 @@ static PetscErrorCode Prepare_Rock(RiftPhysics p)
 template <int D, class K, bool VCORR, bool AS>
 static PetscErrorCode RHS_Rock_Impl(Rift rift, Rock *r)
 {
-  const PetscInt   bs = rift->bs, vo = rift->voff, ro = rift->rhooff, nl = rift->nlocal, nall = nl + rift->nghost, NP = RIFT_NUM_PHASES;
+  const PetscInt   bs = rift->bs, vo = rift->voff, ro = rift->rhooff, nl = rift->nlocal, NP = RIFT_NUM_PHASES;
   const PetscInt   HS = RIFT_HOT(D), HV = RIFT_HOT_V(D), HR = RIFT_HOT_RHO(D), HM = RIFT_HOT_M(D), HVL = RIFT_HOT_VOL(D), WS = RIFT_ROCK_SR(D);
   const PetscReal *hot = rift->st->hot.data(), *SR = r->SR.data(), *Y = rift->Y;
-  const PetscInt  *perm = rift->st->perm.data(), *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data(), *hph = rift->st->hph.data(), *bkey = r->bkey.data();
+  const PetscInt  *perm = rift->st->perm.data(), *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data(), *bkey = r->bkey.data();
   const PetscReal *cuts = rift->st->cuts.data();
   const PetscInt   ncut = r->ncut;
   PetscReal       *F = rift->F;
@@ -401,20 +403,20 @@ static PetscErrorCode RHS_Rock_Impl(Rift rift, Rock *r)
   PetscLogDouble   npair = 0;
 
   PetscFunctionBegin;
-  if (r->fid_B >= 0) {
+  if (r->fid_B >= 0) { /* every owned rock particle's row is set below (identity where uncorrected) */
     r->Bnew.resize((size_t)nl * D * D);
-    Bnew = r->Bnew.data();
-    for (PetscInt i = 0; i < nl; i++)
-      for (PetscInt d = 0; d < D; d++)
-        for (PetscInt e = 0; e < D; e++) Bnew[(size_t)i * D * D + d * D + e] = d == e;
+    Bnew      = r->Bnew.data();
+    r->Bfresh = PETSC_TRUE;
   }
-  for (PetscInt a = 0; a < nall; a++) {
-    if (hph[a] != RIFT_PHASE_ROCK || perm[a] >= nl) continue;
+  for (const PetscInt a : rift->st->nb.owned[RIFT_PHASE_ROCK]) {
     const PetscReal *ya = hot + a * HS;
     PetscReal        v2 = 0;
     for (PetscInt d = 0; d < D; d++) v2 += ya[HV + d] * ya[HV + d];
     if (bkey[a] < 0) { /* broken: a rigid disc moved by contact and gravity only */
       sigmax = PetscMax(sigmax, std::sqrt(v2));
+      if (Bnew)
+        for (PetscInt d = 0; d < D; d++)
+          for (PetscInt e = 0; e < D; e++) Bnew[(size_t)perm[a] * D * D + d * D + e] = d == e;
       continue;
     }
     const PetscInt   kb = bkey[a];
@@ -603,6 +605,7 @@ static PetscErrorCode RHS_Rock(RiftPhysics p)
     Rift           rift = p->rift;
     const PetscInt D = rift->dim;
     r->Anew.resize((size_t)rift->nlocal * D);
+    r->Afresh = PETSC_TRUE;
     for (PetscInt i = 0; i < rift->nlocal; i++)
       for (PetscInt d = 0; d < D; d++) r->Anew[(size_t)i * D + d] = rift->st->phase[i] == RIFT_PHASE_ROCK ? rift->F[(size_t)i * rift->bs + rift->voff + d] : 0.0;
   }
@@ -639,16 +642,16 @@ static inline void FailureState(const Rock *r, PetscInt D, const PetscReal *xi, 
 
 /* Per-particle values of the last right-hand side (w per local particle) into the field fid, for the rock
    particles; used once */
-static PetscErrorCode KeepInField(Rift rift, std::vector<PetscReal> &v, PetscInt fid, PetscInt w)
+static PetscErrorCode KeepInField(Rift rift, const std::vector<PetscReal> &v, PetscBool *fresh, PetscInt fid, PetscInt w)
 {
   PetscFunctionBegin;
-  if ((PetscInt)v.size() == rift->nlocal * w) {
+  if (*fresh && (PetscInt)v.size() == rift->nlocal * w) {
     PetscReal *f = RiftFieldArray(rift, fid);
     for (PetscInt i = 0; i < rift->nlocal; i++)
       if (rift->st->phase[i] == RIFT_PHASE_ROCK)
         for (PetscInt c = 0; c < w; c++) f[(size_t)i * w + c] = v[(size_t)i * w + c];
   }
-  v.clear();
+  *fresh = PETSC_FALSE; /* the storage is kept: no allocation and zeroing per step */
   PetscFunctionReturn(0);
 }
 
@@ -665,13 +668,13 @@ static PetscErrorCode PostStep_Rock(RiftPhysics p)
   /* B = M^-1 of the last right-hand side: the stress divergence of the next step uses it.  Kept in
      the state (zero rate), so it migrates and restarts with the particle, and the pair loop of the
      step needs no separate pass to compute it for every neighbour first */
-  if (r->fid_B >= 0) PetscCall(KeepInField(rift, r->Bnew, r->fid_B, rift->dim * rift->dim));
+  if (r->fid_B >= 0) PetscCall(KeepInField(rift, r->Bnew, &r->Bfresh, r->fid_B, rift->dim * rift->dim));
   /* the acceleration at the new state (FSAL: the last rhs), for the next step's wall pressure; not
      on the initial state: the first step has no previous step, and the rock starts at rest */
   PetscInt step;
   PetscCall(RiftGetStepNumber(rift, &step));
-  if (r->fid_acc >= 0 && step > 0) PetscCall(KeepInField(rift, r->Anew, r->fid_acc, rift->dim));
-  r->Anew.clear();
+  if (r->fid_acc >= 0 && step > 0) PetscCall(KeepInField(rift, r->Anew, &r->Afresh, r->fid_acc, rift->dim));
+  r->Afresh = PETSC_FALSE;
   if (!r->failure) PetscFunctionReturn(0);
   PetscCall(RiftGetTime(rift, &t));
   PetscReal *dmg = RiftFieldArray(rift, r->fid_dmg);

@@ -39,6 +39,8 @@ typedef struct {
   std::vector<PetscReal> SR;   /* sigma/rho^2 and artificial stress R, NS each (NS = D(D+1)/2) */
   std::vector<PetscInt>  bkey; /* body if intact rock, -1 if broken, -2 if not rock: bonded iff equal and >= 0 */
   std::vector<PetscInt>  grp;  /* motion group (0 free) */
+  PetscInt               nbroken; /* broken particles among owned + ghosts at the last prepare (failure never heals) */
+  PetscBool              Bfresh, Afresh; /* Bnew, Anew hold the last rhs's values */
   PetscReal              react[RIFT_MAX_GROUPS][RIFT_MAX_DIM]; /* local reaction of the last rhs */
 } Rock;
 

@@ -127,11 +127,17 @@ static PetscErrorCode TSStep_RiftKDK(TS ts)
   k->nrhs++;
   PetscCall(VecGetArray(ts->vec_sol, &x));
   PetscCall(VecGetArrayRead(k->F1, &f1));
-  for (PetscInt i = 0; i < np; i++) {
-    PetscReal       *xi = x + i * bs;
-    const PetscReal *fi = f1 + i * bs;
-    for (PetscInt c = 0; c < bs; c++)
-      if (c < xo || c >= xo + dim) xi[c] += hdt * fi[c];
+  {
+    Rift rift = NULL;
+    PetscCall(TSGetApplicationContext(ts, &rift));
+    if (rift && ((PetscObject)rift)->classid == RIFT_CLASSID) PetscCall(RiftKDKFinalKick_Private(rift, x, f1, hdt, dt, np)); /* with the checks of the new state, one pass */
+    else
+      for (PetscInt i = 0; i < np; i++) {
+        PetscReal       *xi = x + i * bs;
+        const PetscReal *fi = f1 + i * bs;
+        for (PetscInt c = 0; c < bs; c++)
+          if (c < xo || c >= xo + dim) xi[c] += hdt * fi[c];
+      }
   }
   PetscCall(VecRestoreArrayRead(k->F1, &f1));
   PetscCall(VecRestoreArray(ts->vec_sol, &x));
