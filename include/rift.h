@@ -140,6 +140,8 @@ PETSC_EXTERN PetscErrorCode RiftSetSpacing(Rift, PetscReal dp, PetscReal h_over_
 /* The scene's h/dp of the water or the rock phase (pairs use the mean h); -rift_h_over_dp_water|rock override. */
 PETSC_EXTERN PetscErrorCode RiftSetPhaseSmoothing(Rift, RiftPhase, PetscReal h_over_dp);
 PETSC_EXTERN PetscErrorCode RiftGetSpacing(Rift, PetscReal *dp, PetscReal *h);
+/* h/dp of a phase (water or rock; walls take the water's) */
+PETSC_EXTERN PetscErrorCode RiftGetPhaseSmoothing(Rift, RiftPhase, PetscReal *h_over_dp);
 PETSC_EXTERN PetscErrorCode RiftSetGravity(Rift, const PetscReal g[]);
 PETSC_EXTERN PetscErrorCode RiftGetGravity(Rift, PetscReal g[]);
 /* Time-dependent gravity: g = fn(t) at every right-hand side (loading ramps, tilting); NULL: constant. */

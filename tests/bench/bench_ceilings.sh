@@ -1,14 +1,8 @@
-# Sourced by run_bench_rock.sh and run_bench_tunnel.sh: the bare-loop ceilings and the figure helpers.
-# compile_ceilings DIR TOOLS CXX: (re)compile TOOLS/sphlimit.cpp and sphlimit_rock.cpp into DIR (-O3 -march=native)
-compile_ceilings() {
-  local t
-  for t in sphlimit sphlimit_rock; do
-    [ -f "$2/$t.cpp" ] || die "$2/$t.cpp not found: set RIFT_SHARED_DIR"
-    if [ ! -x "$1/$t" ] || [ "$2/$t.cpp" -nt "$1/$t" ]; then
-      "$3" -O3 -march=native -o "$1/$t" "$2/$t.cpp" || die "compiling $t.cpp failed"
-    fi
-  done
-}
-# rate: the particle-steps/s a sphlimit run prints; max A B: the larger number
-rate() { sed -n 's/.*particle-steps\/s \([0-9.eE+-]*\).*/\1/p' | tail -1; }
+# Sourced by the benchmark drivers: the in-repository ceiling (tests/bench/ceiling.cxx, target bench_ceiling)
+# and the figure helpers.
+# ceiling_rate: the particle-steps/s a CEILING line gives; max A B, min A B (0 = unset for min)
+ceiling_rate() { sed -n 's/^CEILING .* psps=\([0-9.eE+-]*\).*/\1/p' | tail -1; }
 max() { awk -v a="$1" -v b="$2" 'BEGIN { print (b > a) ? b : a }'; }
+min() { awk -v a="$1" -v b="$2" 'BEGIN { print (a == 0 || b < a) ? b : a }'; }
+# machine: one line on the CPU and the date, for every figure a benchmark writes
+machine() { echo "$(sed -n 's/^model name[^:]*: //p' /proc/cpuinfo | head -1), $(nproc) cores, $(date -u +%Y-%m-%d)"; }

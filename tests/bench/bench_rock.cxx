@@ -2,7 +2,7 @@ static const char help[] = "Rock throughput benchmark: an intact elastic rock bl
                            "E 3 GPa, nu 0.3, rho 2500, dp 0.2 m) of NX x NY particles under gravity on three layers of\n"
                            "fixed rock, failure checks on.  Times -bench_steps steps after -bench_warmup and prints\n"
                            "particle-steps per second per core.  -bench_contact adds the contact module (and its state).\n"
-                           "Options: -bench_nx, -bench_ny (265 x 265 = 70,225), -rift_h_over_dp (1.0, as sphlimit_rock).\n";
+                           "Options: -bench_nx, -bench_ny (265 x 265 = 70,225), -rift_h_over_dp (1.0, the paper's for rock).\n";
 #include <rift.h>
 
 static PetscInt  bnx = 265, bny = 265;

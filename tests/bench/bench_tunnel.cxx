@@ -13,6 +13,7 @@ int main(int argc, char **argv)
   PetscReal      tmax = 2.0, t0, t1, dt;
   PetscLogDouble w0, w1;
   PetscMPIInt    size;
+  PetscBool      info = PETSC_FALSE;
 
   PetscCall(PetscInitialize(&argc, &argv, NULL, help));
   PetscCallMPI(MPI_Comm_size(PETSC_COMM_WORLD, &size));
@@ -20,6 +21,7 @@ int main(int argc, char **argv)
   PetscCall(PetscOptionsInt("-bench_warmup", "Untimed steps first", "", warmup, &warmup, NULL));
   PetscCall(PetscOptionsInt("-bench_steps", "Timed steps", "", nsteps, &nsteps, NULL));
   PetscCall(PetscOptionsReal("-bench_tmax", "Simulated time the extrapolated wall time is for (s)", "", tmax, &tmax, NULL));
+  PetscCall(PetscOptionsBool("-bench_info", "Print the set-up (particles, the rock's h/dp) and stop", "", info, &info, NULL));
   PetscOptionsEnd();
   PetscCheck(nsteps > 0 && warmup >= 0 && tmax > 0, PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "-bench_steps and -bench_tmax must be positive, -bench_warmup non-negative");
   PetscCall(RiftCreate(PETSC_COMM_WORLD, &rift));
@@ -28,6 +30,14 @@ int main(int argc, char **argv)
   PetscCall(RiftSetUp(rift));
   PetscCall(RiftGetTS(rift, &ts));
   PetscCall(RiftGetGlobalSize(rift, &N));
+  if (info) {
+    PetscReal hr;
+    PetscCall(RiftGetPhaseSmoothing(rift, RIFT_PHASE_ROCK, &hr));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "BENCHINFO particles=%" PetscInt_FMT " hdp_rock=%g\n", N, (double)hr));
+    PetscCall(RiftDestroy(&rift));
+    PetscCall(PetscFinalize());
+    return 0;
+  }
   PetscCall(TSSetMaxTime(ts, 1e30));
   if (warmup) {
     PetscCall(TSSetMaxSteps(ts, warmup));

@@ -92,6 +92,30 @@ PetscErrorCode RiftGetSpacing(Rift rift, PetscReal *dp, PetscReal *h)
   PetscFunctionReturn(0);
 }
 
+/*@
+  RiftGetPhaseSmoothing - the smoothing length over the spacing, h/dp, of one phase (after RiftSetSpacing).  Not
+  collective.
+
+  Input Parameters:
++ rift  - the Rift
+- phase - RIFT_PHASE_WATER, RIFT_PHASE_WALL (the water's) or RIFT_PHASE_ROCK
+
+  Output Parameter:
+. h_over_dp - its h/dp
+
+  Level: intermediate
+
+.seealso: RiftSetPhaseSmoothing(), RiftGetSpacing()
+@*/
+PetscErrorCode RiftGetPhaseSmoothing(Rift rift, RiftPhase phase, PetscReal *h_over_dp)
+{
+  PetscFunctionBegin;
+  PetscCheck(phase >= 0 && phase < RIFT_NUM_PHASES, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Unknown phase %d", (int)phase);
+  PetscCheck(rift->dp > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ORDER, "The spacing is set by the scene: call RiftGetPhaseSmoothing after RiftSetUp");
+  *h_over_dp = rift->hph[phase] / rift->dp;
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode RiftGetNumLayers(Rift rift, PetscInt *n)
 {
   PetscFunctionBegin;
