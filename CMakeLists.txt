@@ -48,7 +48,7 @@ target_include_directories(rift PUBLIC
 target_include_directories(rift PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(rift PUBLIC PkgConfig::PETSC $<BUILD_INTERFACE:MPI::MPI_C> MPI::MPI_CXX PRIVATE ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES} Eigen3::Eigen)
 target_compile_options(rift PRIVATE -Wall -Wextra -Wno-unused-parameter)
-target_compile_options(rift PRIVATE ${RIFT_ISA_FLAGS})
+target_compile_options(rift PRIVATE ${RIFT_ISA_FLAGS} -fopenmp-simd -fno-math-errno) # omp simd pragmas only (no OpenMP runtime); sqrt without errno vectorises
 if(RIFT_SANITIZE)
   target_compile_options(rift PUBLIC -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(rift PUBLIC -fsanitize=address,undefined)

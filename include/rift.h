@@ -97,6 +97,7 @@ PETSC_EXTERN PetscErrorCode RiftCreate(MPI_Comm, Rift *);
 PETSC_EXTERN PetscErrorCode RiftSetSceneType(Rift, RiftSceneType);
 PETSC_EXTERN PetscErrorCode RiftGetSceneType(Rift, RiftSceneType *);
 PETSC_EXTERN PetscErrorCode RiftSetKernelType(Rift, RiftKernelType);
+PETSC_EXTERN PetscErrorCode RiftSetRockCFL(Rift, PetscReal);
 PETSC_EXTERN PetscErrorCode RiftSetFromOptions(Rift);
 PETSC_EXTERN PetscErrorCode RiftSetUp(Rift);
 PETSC_EXTERN PetscErrorCode RiftSolve(Rift);

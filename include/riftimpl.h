@@ -13,6 +13,16 @@
 #include <cmath>
 #include <new>
 #include <utility>
+#include <algorithm>
+
+/* lanes of the vectorised pair loops (docs/performance.md): four doubles, one 256-bit register of AVX2 (GCC
+   keeps 256-bit vectors on AVX-512 machines too, and four lanes waste the least on padding); two on the
+   x86-64 baseline (SSE2).  The lanes keep partial sums that are added in a fixed order. */
+#if defined(__AVX__)
+  #define RIFT_SIMD_W 4
+#else
+  #define RIFT_SIMD_W 2
+#endif
 
 #define RIFT_MAX_DIM     3
 #define RIFT_MAX_PHYSICS 16
@@ -272,10 +282,11 @@ struct _p_Rift {
   PetscInt aux_pressure; /* field id of the water pressure, or -1 */
 
   /* statistics of the last rhs, for the time step limits */
-  PetscReal maxsignal; /* max_i (c_i + |v_i|) */
-  PetscReal maxacc;    /* max_i |a_i| */
-  PetscReal maxvisc;   /* max kinematic viscosity equivalent (m^2/s) */
-  PetscReal cfl, cforce, cvisc;
+  PetscReal maxsignal[RIFT_NUM_PHASES]; /* per phase: max_i (c_i + |v_i|) */
+  PetscReal maxacc;                     /* max_i |a_i| */
+  PetscReal maxvisc[RIFT_NUM_PHASES];   /* per phase: max kinematic viscosity equivalent (m^2/s) */
+  PetscReal cfl, cfl_rock, cforce, cvisc; /* CFL numbers of the water (and walls) and of the rock (PHYSICS.md §6; rock <= 0: the water's) */
+  PetscReal user_cfl_rock;                /* -rift_cfl_rock (<= 0: none; it beats RiftSetRockCFL of a scene) */
   PetscReal dtstable;
   PetscBool warned_clip;
 
@@ -413,9 +424,18 @@ static inline PetscInt RiftCellIndex(const RiftCellGrid *g, const PetscReal *x)
 }
 
 /* ---- kernels for the hot loops (PHYSICS.md §1).  q = r/h; W, dW/dq normalised for h = 1. */
+/* Each kernel also gives W and dW/dq together without branches (WdW, written with max() so that a loop over
+   pairs vectorises: docs/performance.md); simd says whether it does. */
 template <int D>
 struct RiftCubic {
   static constexpr PetscReal support = 2.0;
+  static constexpr bool      simd    = true;
+  static inline void         WdW(PetscReal q, PetscReal &w, PetscReal &dw)
+  { /* 0.25 (2 - q)+^3 - (1 - q)+^3 is the spline on both pieces */
+    const PetscReal t = std::max(2.0 - q, 0.0), u = std::max(1.0 - q, 0.0);
+    w  = sigma() * (0.25 * t * t * t - u * u * u);
+    dw = sigma() * (3.0 * u * u - 0.75 * t * t);
+  }
   static constexpr PetscReal sigma() { return D == 2 ? 10.0 / (7.0 * M_PI) : 1.0 / M_PI; }
   static inline PetscReal W(PetscReal q)
   {
@@ -434,6 +454,13 @@ struct RiftCubic {
 template <int D>
 struct RiftWendland {
   static constexpr PetscReal support = 2.0;
+  static constexpr bool      simd    = true;
+  static inline void         WdW(PetscReal q, PetscReal &w, PetscReal &dw)
+  {
+    const PetscReal t = std::max(1.0 - 0.5 * q, 0.0), t3 = t * t * t;
+    w  = sigma() * t3 * t * (2.0 * q + 1.0);
+    dw = -5.0 * sigma() * q * t3;
+  }
   static constexpr PetscReal sigma() { return D == 2 ? 7.0 / (4.0 * M_PI) : 21.0 / (16.0 * M_PI); }
   static inline PetscReal W(PetscReal q)
   {
@@ -452,6 +479,14 @@ struct RiftWendland {
 template <int D>
 struct RiftQuintic {
   static constexpr PetscReal support = 3.0;
+  static constexpr bool      simd    = true;
+  static inline void         WdW(PetscReal q, PetscReal &w, PetscReal &dw)
+  {
+    const PetscReal a = std::max(3.0 - q, 0.0), b = std::max(2.0 - q, 0.0), c = std::max(1.0 - q, 0.0);
+    const PetscReal a4 = a * a * a * a, b4 = b * b * b * b, c4 = c * c * c * c;
+    w  = sigma() * (a4 * a - 6.0 * b4 * b + 15.0 * c4 * c);
+    dw = sigma() * (-5.0 * a4 + 30.0 * b4 - 75.0 * c4);
+  }
   static constexpr PetscReal sigma() { return D == 2 ? 7.0 / (478.0 * M_PI) : 3.0 / (359.0 * M_PI); }
   static inline PetscReal W(PetscReal q)
   {
@@ -478,6 +513,8 @@ struct RiftUserKernelRef {
 };
 template <int D>
 struct RiftUserKernel {
+  static constexpr bool simd = false;
+  static inline void    WdW(PetscReal q, PetscReal &w, PetscReal &dw) { w = W(q), dw = dW(q); }
   static inline PetscReal W(PetscReal q) { return RiftUserKernelRef::f->W(q, D); }
   static inline PetscReal dW(PetscReal q) { return RiftUserKernelRef::f->dW(q, D); }
 };

@@ -7,3 +7,5 @@ rift_ranks_test(restart_blocks_1_to_3_ranks 3 -test restart -rift_scene blocks -
 # cracking (kernel-broken bonds, damage) and broken particles in contact, through the peak load
 rift_ranks_test(ranks_disc_cracking_1to3 3 -rift_scene disc -rift_disc_n 30 -ts_max_time 0.003)
 rift_ranks_test(restart_disc_cracking_2_to_3_ranks 3 -test restart -rift_scene disc -rift_disc_n 30 -steps 5500 -restart_sizes 2,3 -checkpoint restart_disc.h5)
+# the karst tunnel (water, rock, coupling, contact) with its contact store still empty at the checkpoint
+rift_ranks_test(restart_tunnel_empty_contacts_1_to_2_ranks 2 -test restart -rift_scene tunnel -rift_dp 1.0 -rift_tunnel_thickness 5 -rift_tunnel_strength_reduction 0.6 -steps 200 -restart_sizes 1,2 -checkpoint restart_tunnel.h5)

@@ -164,8 +164,8 @@ PetscErrorCode RiftCheckpointWrite(Rift rift, const char file[])
     RiftH5Call(comm, H5Pset_dxpl_mpio(dxpl.id, H5FD_MPIO_COLLECTIVE));
     int        ver = RIFT_CKPT_VERSION, idim = (int)dim, ibs = (int)bs, ifs = fsal ? 1 : 0, oidx = 0;
     int64_t    st64 = step, N64 = N;
-    double     dv[8] = {(double)t, (double)dt, (double)rift->maxsignal, (double)rift->maxacc, (double)rift->maxvisc, (double)rift->nextout, (double)rift->dp, (double)rift->h};
-    const char *dn[8] = {"time", "dt", "maxsignal", "maxacc", "maxvisc", "nextout", "dp", "h"};
+    double     dv[12] = {(double)t, (double)dt, (double)rift->maxacc, (double)rift->nextout, (double)rift->dp, (double)rift->h, (double)rift->maxsignal[0], (double)rift->maxsignal[1], (double)rift->maxsignal[2], (double)rift->maxvisc[0], (double)rift->maxvisc[1], (double)rift->maxvisc[2]};
+    const char *dn[12] = {"time", "dt", "maxacc", "nextout", "dp", "h", "maxsignal_water", "maxsignal_wall", "maxsignal_rock", "maxvisc_water", "maxvisc_wall", "maxvisc_rock"};
     PetscCall(RiftIOWriteAttribute(comm, fh.id, "rift_checkpoint", H5T_NATIVE_INT, H5T_STD_I32LE, &ver));
     PetscCall(WriteString(comm, fh.id, "scene", rift->scenetype));
     PetscCall(WriteString(comm, fh.id, "layout", Layout(rift)));
@@ -176,7 +176,7 @@ PetscErrorCode RiftCheckpointWrite(Rift rift, const char file[])
     PetscCall(RiftIOWriteAttribute(comm, fh.id, "nglobal", H5T_NATIVE_INT64, H5T_STD_I64LE, &N64));
     if (rift->series) PetscCall(RiftIOSeriesGetIndex(rift->series, &oidx));
     PetscCall(RiftIOWriteAttribute(comm, fh.id, "output_index", H5T_NATIVE_INT, H5T_STD_I32LE, &oidx));
-    for (int k = 0; k < 8; k++) PetscCall(RiftIOWriteAttribute(comm, fh.id, dn[k], H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, &dv[k]));
+    for (int k = 0; k < 12; k++) PetscCall(RiftIOWriteAttribute(comm, fh.id, dn[k], H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, &dv[k]));
     const hid_t itype = sizeof(PetscInt) == 8 ? H5T_NATIVE_INT64 : H5T_NATIVE_INT, iftype = sizeof(PetscInt) == 8 ? H5T_STD_I64LE : H5T_STD_I32LE;
     PetscCall(RiftIOWriteDataset(comm, fh.id, dxpl.id, "gid", H5T_NATIVE_INT64, H5T_STD_I64LE, N, 1, true, off, nl, rift->st->gid.data()));
     PetscCall(RiftIOWriteDataset(comm, fh.id, dxpl.id, "phase", itype, iftype, N, 1, true, off, nl, rift->st->phase.data()));
@@ -300,8 +300,8 @@ PetscErrorCode RiftCheckpointLoad(Rift rift)
   RiftStore       *st = rift->st;
   int              ifs = 0, oidx = 0;
   int64_t          step = 0;
-  double           dv[6];
-  const char      *dn[6] = {"time", "dt", "maxsignal", "maxacc", "maxvisc", "nextout"};
+  double           dv[10];
+  const char      *dn[10] = {"time", "dt", "maxacc", "nextout", "maxsignal_water", "maxsignal_wall", "maxsignal_rock", "maxvisc_water", "maxvisc_wall", "maxvisc_rock"};
   Vec              Xn;
   PetscCall(RiftStateCreate(rift, n, &Xn));
   st->gid.resize(n);
@@ -319,7 +319,7 @@ PetscErrorCode RiftCheckpointLoad(Rift rift)
     RiftH5Call(comm, dxpl.id = H5Pcreate(H5P_DATASET_XFER));
     RiftH5Call(comm, H5Pset_dxpl_mpio(dxpl.id, H5FD_MPIO_COLLECTIVE));
     bool ok = ReadScalar(fh.id, "fsal", H5T_NATIVE_INT, &ifs) && ReadScalar(fh.id, "step", H5T_NATIVE_INT64, &step) && ReadScalar(fh.id, "output_index", H5T_NATIVE_INT, &oidx);
-    for (int k = 0; k < 6; k++) ok = ok && ReadScalar(fh.id, dn[k], H5T_NATIVE_DOUBLE, &dv[k]);
+    for (int k = 0; k < 10; k++) ok = ok && ReadScalar(fh.id, dn[k], H5T_NATIVE_DOUBLE, &dv[k]);
     const hid_t itype = sizeof(PetscInt) == 8 ? H5T_NATIVE_INT64 : H5T_NATIVE_INT;
     PetscReal  *x;
     PetscCall(VecGetArray(Xn, &x));
@@ -363,7 +363,7 @@ PetscErrorCode RiftCheckpointLoad(Rift rift)
         NE = 0;
       }
       std::vector<PetscReal> rows((size_t)NE * W);
-      if (!e3[0]) PetscCall(ReadRows(comm, fh.id, dxpl.id, dn.c_str(), H5T_NATIVE_DOUBLE, (hsize_t)NE, W, 0, (hsize_t)NE, rows.data(), e3, sizeof(e3)));
+      if (!e3[0] && NE > 0) PetscCall(ReadRows(comm, fh.id, dxpl.id, dn.c_str(), H5T_NATIVE_DOUBLE, (hsize_t)NE, W, 0, (hsize_t)NE, rows.data(), e3, sizeof(e3))); /* an empty store has nothing to read */
       if (!m2[0] && e3[0]) PetscCall(PetscStrncpy(m2, e3, sizeof(m2)));
       std::vector<std::pair<PetscInt64, PetscInt>> mine(n); /* (gid, local index), sorted */
       for (PetscInt i = 0; i < n; i++) mine[i] = {st->gid[i], i};
@@ -414,10 +414,9 @@ PetscErrorCode RiftCheckpointLoad(Rift rift)
   rift->restart_t     = dv[0];
   rift->restart_dt    = dv[1];
   rift->restart_step  = (PetscInt)step;
-  rift->maxsignal     = dv[2];
-  rift->maxacc        = dv[3];
-  rift->maxvisc       = dv[4];
-  rift->nextout       = dv[5];
+  rift->maxacc        = dv[2];
+  rift->nextout       = dv[3];
+  for (PetscInt p = 0; p < RIFT_NUM_PHASES; p++) rift->maxsignal[p] = dv[4 + p], rift->maxvisc[p] = dv[7 + p];
   rift->restart_oidx  = oidx;
   PetscCall(PetscLogEventEnd(RIFT_Checkpoint, rift, 0, 0, 0));
   PetscFunctionReturn(0);
@@ -441,7 +440,8 @@ PetscErrorCode RiftCheckpointRestoreTS(Rift rift)
      them: from the rates' evaluation point (the KDK's predicted state), else from the state */
   {
     Vec       Y, F;
-    PetscReal sig = rift->maxsignal, acc = rift->maxacc, vis = rift->maxvisc;
+    PetscReal sig[RIFT_NUM_PHASES], acc = rift->maxacc, vis[RIFT_NUM_PHASES];
+    for (PetscInt p = 0; p < RIFT_NUM_PHASES; p++) sig[p] = rift->maxsignal[p], vis[p] = rift->maxvisc[p];
     PetscCall(VecDuplicate(rift->X, &Y));
     PetscCall(VecDuplicate(rift->X, &F));
     if (rift->restart_fsal) {
@@ -453,7 +453,8 @@ PetscErrorCode RiftCheckpointRestoreTS(Rift rift)
     PetscCall(RiftRHSFunction(ts, rift->restart_t, Y, F, rift));
     PetscCall(VecDestroy(&F));
     PetscCall(VecDestroy(&Y));
-    rift->maxsignal = sig, rift->maxacc = acc, rift->maxvisc = vis; /* as saved: bit for bit */
+    rift->maxacc = acc; /* as saved: bit for bit */
+    for (PetscInt p = 0; p < RIFT_NUM_PHASES; p++) rift->maxsignal[p] = sig[p], rift->maxvisc[p] = vis[p];
   }
   std::vector<PetscReal>().swap(rift->st->rates);
   std::vector<PetscReal>().swap(rift->st->ratept);

@@ -81,7 +81,13 @@ PetscErrorCode RiftNeighborsBuild(Rift rift)
   RiftSortByCell(&grid, crank, xb, st->gid.data(), nall, nb.cellof, nb.cellstart, perm);
   /* packed positions and phases for the scan (the rhs refreshes the rest of the hot array) */
   const PetscInt HS = RIFT_HOT(dim);
-  st->hot.resize((size_t)nall * HS);
+  st->hot.resize((size_t)(nall + 1) * HS);
+  { /* the phantom particle nall pads the vectorised loops' neighbour lists: far away, no mass, no volume */
+    PetscReal *ph = st->hot.data() + (size_t)nall * HS;
+    for (PetscInt c = 0; c < HS; c++) ph[c] = 0;
+    for (PetscInt d = 0; d < dim; d++) ph[d] = 1e30;
+    ph[RIFT_HOT_RHO(dim)] = 1;
+  }
   st->iperm.resize(nall);
   std::vector<PetscInt> &pph = st->hph;
   pph.resize(nall);

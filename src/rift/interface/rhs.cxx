@@ -34,8 +34,7 @@ PetscErrorCode RiftRHSFunction(TS ts, PetscReal t, Vec X, Vec F, void *ctx)
   } else rift->Y = x;
   rift->F         = f;
   rift->tnow      = t;
-  rift->maxsignal = 0;
-  rift->maxvisc   = 0;
+  for (PetscInt p = 0; p < RIFT_NUM_PHASES; p++) rift->maxsignal[p] = rift->maxvisc[p] = 0;
   for (PetscInt i = 0; i < nl; i++) {
     PetscReal *fi = f + i * bs;
     for (PetscInt c = 0; c < bs; c++) fi[c] = 0;
@@ -106,9 +105,12 @@ PetscErrorCode RiftComputeStableTimeStep(Rift rift, PetscReal *dt)
 
   PetscFunctionBegin;
   const PetscReal h = PetscMin(rift->hph[RIFT_PHASE_WATER], rift->hph[RIFT_PHASE_ROCK]); /* the smaller h of the phases binds */
-  if (rift->maxsignal > 0) l = PetscMin(l, rift->cfl * h / rift->maxsignal);
+  for (PetscInt p = 0; p < RIFT_NUM_PHASES; p++) { /* each phase at its own h, signal speed and CFL number */
+    const PetscReal cfl = p == RIFT_PHASE_ROCK && rift->cfl_rock > 0 ? rift->cfl_rock : rift->cfl, hp = rift->hph[p];
+    if (rift->maxsignal[p] > 0) l = PetscMin(l, cfl * hp / rift->maxsignal[p]);
+    if (rift->maxvisc[p] > 0) l = PetscMin(l, rift->cvisc * hp * hp / rift->maxvisc[p]);
+  }
   if (rift->maxacc > 0) l = PetscMin(l, rift->cforce * std::sqrt(h / rift->maxacc));
-  if (rift->maxvisc > 0) l = PetscMin(l, rift->cvisc * h * h / rift->maxvisc);
   for (PetscInt k = 0; k < rift->nphys; k++)
     if (rift->phys[k]->ops->stabledt) {
       PetscReal m = PETSC_MAX_REAL;

@@ -80,6 +80,9 @@ PetscErrorCode RiftCreate(MPI_Comm comm, Rift *out)
   rift->dp             = 0;
   rift->hfac           = 1.5;
   rift->cfl            = 0.25;
+  rift->cfl_rock       = 0.35; /* measured (docs/performance.md): every rock check holds to 0.5 but the slit, with the
+                                  viscosity alpha = beta = 0.1, scrambles at 0.45; a scene may set more (RiftSetRockCFL) */
+  rift->user_cfl_rock  = -1;
   rift->cforce         = 0.25;
   rift->cvisc          = 0.125;
   rift->outinterval    = 0;
@@ -134,6 +137,31 @@ PetscErrorCode RiftGetSceneType(Rift rift, RiftSceneType *type)
   PetscFunctionReturn(0);
 }
 
+/*@
+  RiftSetRockCFL - the CFL number of the rock, dt <= cfl h_rock / (c_rock + |v|) (PHYSICS.md §6), apart from the
+  water's (-rift_cfl): the elastic rock and the weakly compressible water are different systems with different
+  stable steps.  A scene sets it for its material; -rift_cfl_rock overrides.  Logically collective.
+
+  Input Parameters:
++ rift - the Rift
+- cfl  - the CFL number, in (0, 1]; non-positive: the water's
+
+  Options Database Key:
+. -rift_cfl_rock <cfl> - overrides the scene's value
+
+  Level: intermediate
+
+.seealso: RiftComputeStableTimeStep()
+@*/
+PetscErrorCode RiftSetRockCFL(Rift rift, PetscReal cfl)
+{
+  PetscFunctionBegin;
+  PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
+  PetscCheck(cfl <= 1, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "RiftSetRockCFL: %g must lie in (0, 1] (or be non-positive: the water's)", (double)cfl);
+  if (rift->user_cfl_rock <= 0) rift->cfl_rock = cfl;
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode RiftSetKernelType(Rift rift, RiftKernelType type)
 {
   PetscFunctionBegin;
@@ -161,10 +189,19 @@ PetscErrorCode RiftSetFromOptions(Rift rift)
   if (flg) PetscCheck(rift->user_hphfac[RIFT_PHASE_WATER] > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_h_over_dp_water %g must be positive", (double)rift->user_hphfac[RIFT_PHASE_WATER]);
   PetscCall(PetscOptionsReal("-rift_h_over_dp_rock", "Smoothing length over spacing of the rock; pairs use the mean h", "RiftSetPhaseSmoothing", rift->user_hphfac[RIFT_PHASE_ROCK], &rift->user_hphfac[RIFT_PHASE_ROCK], &flg));
   if (flg) PetscCheck(rift->user_hphfac[RIFT_PHASE_ROCK] > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_h_over_dp_rock %g must be positive", (double)rift->user_hphfac[RIFT_PHASE_ROCK]);
-  PetscCall(PetscOptionsReal("-rift_cfl", "CFL number: dt <= cfl h/(c + |v|)", "RiftComputeStableTimeStep", rift->cfl, &rift->cfl, NULL));
+  PetscCall(PetscOptionsReal("-rift_cfl", "CFL number of the water and walls: dt <= cfl h/(c + |v|)", "RiftComputeStableTimeStep", rift->cfl, &rift->cfl, NULL));
   PetscCheck(rift->cfl > 0 && rift->cfl <= 1, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_cfl %g must lie in (0, 1]", (double)rift->cfl);
+  rift->user_cfl_rock = rift->cfl_rock;
+  PetscCall(PetscOptionsReal("-rift_cfl_rock", "CFL number of the rock, dt <= cfl h_rock/(c_rock + |v|) (a scene may set its own: the karst tunnel 0.45)", "RiftSetRockCFL", rift->user_cfl_rock, &rift->user_cfl_rock, &flg));
+  if (!flg) rift->user_cfl_rock = -1;
+  else {
+    PetscCheck(rift->user_cfl_rock > 0 && rift->user_cfl_rock <= 1, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_cfl_rock %g must lie in (0, 1]: it is c_rock dt / h_rock (docs/performance.md has the measured stability)", (double)rift->user_cfl_rock);
+    rift->cfl_rock = rift->user_cfl_rock;
+  }
   PetscCall(PetscOptionsReal("-rift_cforce", "Force number: dt <= cforce sqrt(h/|a|)", "RiftComputeStableTimeStep", rift->cforce, &rift->cforce, NULL));
   PetscCheck(rift->cforce > 0 && rift->cforce <= 1, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_cforce %g must lie in (0, 1]", (double)rift->cforce);
+  PetscCall(PetscOptionsReal("-rift_cvisc", "Viscous number: dt <= cvisc h^2/nu, nu the artificial viscosity's equivalent kinematic viscosity", "RiftComputeStableTimeStep", rift->cvisc, &rift->cvisc, NULL));
+  PetscCheck(rift->cvisc > 0 && rift->cvisc <= 1, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_cvisc %g must lie in (0, 1]", (double)rift->cvisc);
   PetscCall(PetscOptionsReal("-rift_skin", "Verlet skin of the neighbour lists, in units of dp (default 0.3)", "RiftNeighborsBuild", rift->st->nb.skin, &rift->st->nb.skin, &flg));
   if (flg) PetscCheck(rift->st->nb.skin >= 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_skin %g must be non-negative", (double)rift->st->nb.skin);
   PetscCall(PetscOptionsString("-rift_output_dir", "Folder for HDF5 output and the XDMF index (empty: no output)", "RiftWriteOutput", rift->outdir, rift->outdir, sizeof(rift->outdir), NULL));
@@ -486,7 +523,8 @@ PetscErrorCode RiftView(Rift rift, PetscViewer viewer)
       PetscReal nbr        = rift->nlocal ? (PetscReal)rift->st->nb.nbr.size() / rift->nlocal : 0;
       PetscCall(PetscViewerASCIIPrintf(viewer, "memory: %zu bytes per particle on rank 0 (%zu B of integrated state; %.1f neighbour entries each)\n", per, integ, (double)nbr));
     }
-    PetscCall(PetscViewerASCIIPrintf(viewer, "gravity: (%g, %g%s); stable dt %g (CFL %g, force %g)\n", (double)rift->g[0], (double)rift->g[1], rift->dim == 3 ? ", ..." : "", (double)rift->dtstable, (double)rift->cfl, (double)rift->cforce));
+    if (rift->cfl_rock > 0 && rift->hasphase[RIFT_PHASE_ROCK]) PetscCall(PetscViewerASCIIPrintf(viewer, "gravity: (%g, %g%s); stable dt %g (CFL %g, of the rock %g; force %g)\n", (double)rift->g[0], (double)rift->g[1], rift->dim == 3 ? ", ..." : "", (double)rift->dtstable, (double)rift->cfl, (double)rift->cfl_rock, (double)rift->cforce));
+    else PetscCall(PetscViewerASCIIPrintf(viewer, "gravity: (%g, %g%s); stable dt %g (CFL %g, force %g)\n", (double)rift->g[0], (double)rift->g[1], rift->dim == 3 ? ", ..." : "", (double)rift->dtstable, (double)rift->cfl, (double)rift->cforce));
     if (rift->output) PetscCall(PetscViewerASCIIPrintf(viewer, "output: HDF5 + XDMF in %s every %g\n", rift->outdir, (double)rift->outinterval));
     PetscCall(TSView(rift->ts, viewer));
   }

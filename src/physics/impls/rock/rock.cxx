@@ -153,6 +153,7 @@ static PetscErrorCode SetFromOptions_Rock(RiftPhysics p, PetscOptionItems *Petsc
   PetscCall(PetscOptionsEnum("-rift_rock_correction", "Kernel gradient correction: none, of the velocity gradient, or also of the stress divergence (full)", "", RiftRockCorrections, (PetscEnum)r->corr, (PetscEnum *)&r->corr, NULL));
   PetscCall(PetscOptionsReal("-rift_rock_damping", "Mass-proportional damping c of free rock, a -= c v (1/s; dynamic relaxation)", "RiftRockSetDamping", r->damping, &r->damping, NULL));
   PetscCall(PetscOptionsBool("-rift_rock_failure", "Mohr-Coulomb failure with tension cut-off (kernel-broken cracking)", "", r->failure, &r->failure, NULL));
+  PetscCall(PetscOptionsBool("-rift_rock_scalar_loop", "The scalar pair loop instead of the vectorised one (the same sums in another order; for comparison)", "", r->scalar, &r->scalar, NULL));
   PetscOptionsHeadEnd();
   PetscCall(RockMaterialCheck(PetscObjectComm((PetscObject)rift), m));
   PetscCheck(r->alpha >= 0 && r->beta >= 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_rock_alpha %g and -rift_rock_beta %g must be non-negative", (double)r->alpha, (double)r->beta);
@@ -321,16 +322,18 @@ static inline bool InvertSmall(const PetscReal M[D][D], PetscReal Mi[D][D])
 template <int D>
 static PetscErrorCode Prepare_Rock_D(Rift rift, Rock *r)
 {
-  const PetscInt   nl = rift->nlocal, nall = nl + rift->nghost, HS = RIFT_HOT(D), NS = D * (D + 1) / 2, bs = rift->bs, W = RIFT_ROCK_SR(D);
+  const PetscInt   nl = rift->nlocal, nall = nl + rift->nghost, HS = RIFT_HOT(D), NS = D * (D + 1) / 2, bs = rift->bs, W = RIFT_ROCK_SRW(D);
   PetscReal       *hot  = rift->st->hot.data();
   const PetscInt  *perm = rift->st->perm.data(), *hph = rift->st->hph.data();
   const PetscReal *Y    = rift->Y, *dmg = RiftFieldArray(rift, r->fid_dmg), *body = RiftFieldArray(rift, r->fid_body);
   const PetscReal *Bf   = r->fid_B >= 0 ? RiftFieldArray(rift, r->fid_B) : NULL;
 
   PetscFunctionBegin;
-  r->SR.resize((size_t)nall * W);
-  r->bkey.resize(nall);
-  r->grp.resize(nall);
+  r->SR.resize((size_t)(nall + 1) * W);
+  for (PetscInt c = 0; c < W; c++) r->SR[(size_t)nall * W + c] = 0; /* the phantom particle (see RiftNeighborsBuild) */
+  r->bkey.resize(nall + 1);
+  r->grp.resize(nall + 1);
+  r->bkey[nall] = -3, r->grp[nall] = 0; /* the phantom particle: bonded to nothing */
   r->nbroken = 0;
   for (PetscInt k = 0; k < nall; k++) {
     PetscReal *sr = r->SR.data() + (size_t)k * W;
@@ -378,6 +381,36 @@ static PetscErrorCode Prepare_Rock(RiftPhysics p)
   PetscFunctionReturn(0);
 }
 
+/* Jaumann rate of the deviatoric stress tau from the velocity gradient L, added to ft (PHYSICS.md §2; plane
+   strain keeps tau_zz, with eps_dot_zz = 0) */
+template <int D>
+static inline PetscErrorCode JaumannRate(const PetscReal *tau, const PetscReal L[D][D], PetscReal G2, PetscReal *ft)
+{
+  PetscReal T[D][D], Ed[D][D], Om[D][D], tr = 0;
+
+  PetscFunctionBegin;
+  SymToMat<D>(tau, T);
+  for (PetscInt d = 0; d < D; d++) {
+    tr += L[d][d];
+    for (PetscInt e = 0; e < D; e++) Ed[d][e] = 0.5 * (L[d][e] + L[e][d]), Om[d][e] = 0.5 * (L[d][e] - L[e][d]);
+  }
+  PetscReal dT[D][D];
+  for (PetscInt d = 0; d < D; d++)
+    for (PetscInt e = 0; e < D; e++) {
+      PetscReal s = G2 * (Ed[d][e] - (d == e ? tr / 3.0 : 0.0));
+      for (PetscInt f = 0; f < D; f++) s += T[d][f] * Om[e][f] + Om[d][f] * T[f][e];
+      dT[d][e] = s;
+    }
+  if (D == 2) {
+    ft[0] += dT[0][0], ft[1] += dT[1][1], ft[2] += dT[0][1];
+    ft[3] += -G2 * tr / 3.0;
+  } else {
+    ft[0] += dT[0][0], ft[1] += dT[1][1], ft[2] += dT[D - 1][D - 1];
+    ft[3] += dT[0][1], ft[4] += dT[0][D - 1], ft[5] += dT[1][D - 1];
+  }
+  PetscFunctionReturn(0);
+}
+
 /* One gather loop per owned intact rock particle a over its bonded neighbours b (PHYSICS.md §2):
      drho_a/dt = sum_b m_b v_ab . grad W_ab
      dv_a/dt  += sum_b m_b (S_a + S_b - Pi_ab I + (R_a + R_b) f_ab^n) . grad W_ab,   S = sigma/rho^2
@@ -388,7 +421,7 @@ template <int D, class K, bool VCORR, bool AS>
 static PetscErrorCode RHS_Rock_Impl(Rift rift, Rock *r)
 {
   const PetscInt   bs = rift->bs, vo = rift->voff, ro = rift->rhooff, nl = rift->nlocal, NP = RIFT_NUM_PHASES;
-  const PetscInt   HS = RIFT_HOT(D), HV = RIFT_HOT_V(D), HR = RIFT_HOT_RHO(D), HM = RIFT_HOT_M(D), HVL = RIFT_HOT_VOL(D), WS = RIFT_ROCK_SR(D);
+  const PetscInt   HS = RIFT_HOT(D), HV = RIFT_HOT_V(D), HR = RIFT_HOT_RHO(D), HM = RIFT_HOT_M(D), HVL = RIFT_HOT_VOL(D), WS = RIFT_ROCK_SRW(D);
   const PetscReal *hot = rift->st->hot.data(), *SR = r->SR.data(), *Y = rift->Y;
   const PetscInt  *perm = rift->st->perm.data(), *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data(), *bkey = r->bkey.data();
   const PetscReal *cuts = rift->st->cuts.data();
@@ -494,34 +527,197 @@ static PetscErrorCode RHS_Rock_Impl(Rift rift, Rock *r)
           for (PetscInt e = 0; e < D; e++) L[d][e] = Lc[d][e];
       }
     }
-    /* Jaumann rate of the deviatoric stress (plane strain keeps tau_zz) */
-    const PetscReal *tau = Y + (size_t)perm[a] * bs + r->off_tau;
-    PetscReal        T[D][D], Ed[D][D], Om[D][D], tr = 0;
-    SymToMat<D>(tau, T);
-    for (PetscInt d = 0; d < D; d++) {
-      tr += L[d][d];
-      for (PetscInt e = 0; e < D; e++) Ed[d][e] = 0.5 * (L[d][e] + L[e][d]), Om[d][e] = 0.5 * (L[d][e] - L[e][d]);
-    }
-    PetscReal dT[D][D];
-    for (PetscInt d = 0; d < D; d++)
-      for (PetscInt e = 0; e < D; e++) {
-        PetscReal s = G2 * (Ed[d][e] - (d == e ? tr / 3.0 : 0.0));
-        for (PetscInt f = 0; f < D; f++) s += T[d][f] * Om[e][f] + Om[d][f] * T[f][e];
-        dT[d][e] = s;
-      }
-    PetscReal *ft = fa + r->off_tau;
-    if (D == 2) {
-      ft[0] += dT[0][0], ft[1] += dT[1][1], ft[2] += dT[0][1];
-      ft[3] += -G2 * tr / 3.0; /* eps_dot_zz = 0 */
-    } else {
-      ft[0] += dT[0][0], ft[1] += dT[1][1], ft[2] += dT[D - 1][D - 1];
-      ft[3] += dT[0][1], ft[4] += dT[0][D - 1], ft[5] += dT[1][D - 1];
-    }
+    PetscCall(JaumannRate<D>(Y + (size_t)perm[a] * bs + r->off_tau, L, G2, fa + r->off_tau));
     sigmax = PetscMax(sigmax, c + std::sqrt(v2));
   }
-  rift->maxsignal = PetscMax(rift->maxsignal, sigmax);
-  rift->maxvisc   = PetscMax(rift->maxvisc, alpha * h * c / (2.0 * (D + 2)));
+  rift->maxsignal[RIFT_PHASE_ROCK] = PetscMax(rift->maxsignal[RIFT_PHASE_ROCK], sigmax);
+  rift->maxvisc[RIFT_PHASE_ROCK]   = PetscMax(rift->maxvisc[RIFT_PHASE_ROCK], alpha * h * c / (2.0 * (D + 2)));
   PetscCall(PetscLogFlops(90.0 * npair));
+  PetscFunctionReturn(0);
+}
+
+/* The bond lists of the vectorised loop (see Rock::bonds), from the rock groups of the neighbour lists, each
+   ordered by the distance at the list build (then global id: positions and ids only, so the same on every rank
+   layout), so that the bonds beyond the support come last and whole chunks of them can be skipped */
+template <int D>
+static void BuildBonds(Rift rift, Rock *r)
+{
+  const PetscInt    NP = RIFT_NUM_PHASES, Wl = RIFT_SIMD_W, phantom = rift->nlocal + rift->nghost;
+  const PetscInt   *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data(), *bkey = r->bkey.data(), *perm = rift->st->perm.data();
+  const PetscReal  *xb  = rift->st->nb.xref.data();
+  const PetscInt64 *gid = rift->st->gid.data();
+  const std::vector<PetscInt> &own = rift->st->nb.owned[RIFT_PHASE_ROCK];
+  std::vector<std::pair<PetscReal, PetscInt64>> key;
+  std::vector<PetscInt>                         tmp;
+
+  r->bstart.assign(own.size() + 1, 0);
+  r->bonds.clear();
+  for (size_t j = 0; j < own.size(); j++) {
+    const PetscInt a = own[j];
+    if (bkey[a] >= 0) {
+      const PetscReal *xa = xb + (size_t)perm[a] * D;
+      key.clear(), tmp.clear();
+      for (PetscInt k = off[a * NP + RIFT_PHASE_ROCK]; k < off[a * NP + RIFT_PHASE_ROCK + 1]; k++) {
+        const PetscInt b = nbr[k];
+        if (bkey[b] != bkey[a]) continue;
+        PetscReal r2 = 0;
+        for (PetscInt d = 0; d < D; d++) r2 += (xa[d] - xb[(size_t)perm[b] * D + d]) * (xa[d] - xb[(size_t)perm[b] * D + d]);
+        key.push_back({r2, gid[perm[b]]}), tmp.push_back(b);
+      }
+      std::vector<PetscInt> o(tmp.size());
+      for (size_t q = 0; q < o.size(); q++) o[q] = (PetscInt)q;
+      std::sort(o.begin(), o.end(), [&](PetscInt x, PetscInt y) { return key[x] < key[y]; });
+      for (const PetscInt q : o) r->bonds.push_back(tmp[q]);
+    }
+    while ((r->bonds.size() - r->bstart[j]) % Wl) r->bonds.push_back(phantom);
+    r->bstart[j + 1] = (PetscInt)r->bonds.size();
+  }
+  r->bond_builds = rift->st->nb.nbuilds;
+}
+
+/* The same sums as RHS_Rock_Impl, vectorised over the bonds of one particle: RIFT_SIMD_W lanes, each summing
+   every W-th bond, the lanes added in order at the end (a fixed order: the result does not depend on the rank
+   layout).  Bonds beyond the support add exact zeros (the kernels vanish there), so no test is needed; one
+   square root and one division per pair.  For kernels with WdW, n = 4 and no pre-cuts. */
+template <int D, class K, bool VCORR, bool AS>
+static PetscErrorCode RHS_Rock_SIMD(Rift rift, Rock *r)
+{
+  constexpr PetscInt W = RIFT_SIMD_W, DD = D * D;
+  const PetscInt     bs = rift->bs, vo = rift->voff, ro = rift->rhooff, nl = rift->nlocal;
+  const PetscInt     HS = RIFT_HOT(D), HV = RIFT_HOT_V(D), HR = RIFT_HOT_RHO(D), HM = RIFT_HOT_M(D), HVL = RIFT_HOT_VOL(D), WS = RIFT_ROCK_SRW(D);
+  const PetscReal   *hot = rift->st->hot.data(), *SR = r->SR.data(), *Y = rift->Y;
+  const PetscInt    *perm = rift->st->perm.data(), *bkey = r->bkey.data();
+  PetscReal         *F = rift->F;
+  const PetscReal    h = rift->hph[RIFT_PHASE_ROCK], ih = 1.0 / h, eta2 = 0.01 * h * h, rcr = rift->kernel.f.support * h, rc2 = rcr * rcr;
+  const PetscReal    f0 = 1.0 / std::pow(h, (PetscReal)D), f1 = f0 / h, G2 = 2.0 * r->G;
+  const PetscReal    c = std::sqrt((r->K + 4.0 * r->G / 3.0) / r->mat.rho0), alpha = r->alpha, beta = r->beta, ac = alpha * c;
+  const PetscReal    fs = AS ? f0 / (K::W(rift->dp * ih) * f0) : 0.0; /* f = W(q) f0 / W(dp) */
+  PetscReal          sigmax = 0, *Bnew = NULL;
+  const std::vector<PetscInt> &own = rift->st->nb.owned[RIFT_PHASE_ROCK];
+
+  PetscFunctionBegin;
+  if (r->bond_builds != rift->st->nb.nbuilds) BuildBonds<D>(rift, r); /* a bond that broke since is masked below */
+  if (r->fid_B >= 0) {
+    r->Bnew.resize((size_t)nl * DD);
+    Bnew      = r->Bnew.data();
+    r->Bfresh = PETSC_TRUE;
+  }
+  const PetscInt *bond = r->bonds.data(), *bstart = r->bstart.data();
+  for (size_t j = 0; j < own.size(); j++) {
+    const PetscInt   a = own[j], i = perm[a];
+    const PetscReal *ya = hot + a * HS;
+    PetscReal        v2 = 0;
+    for (PetscInt d = 0; d < D; d++) v2 += ya[HV + d] * ya[HV + d];
+    if (bkey[a] < 0) { /* broken: a rigid disc moved by contact and gravity only */
+      sigmax = PetscMax(sigmax, std::sqrt(v2));
+      if (Bnew)
+        for (PetscInt d = 0; d < DD; d++) Bnew[(size_t)i * DD + d] = d % (D + 1) == 0;
+      continue;
+    }
+    const PetscReal *sa = SR + (size_t)a * WS, ra = ya[HR];
+    const PetscInt   kb = bkey[a];
+    PetscReal        xa[D], va[D], Sa[DD], Ra[D * (D + 1) / 2];
+    for (PetscInt d = 0; d < D; d++) xa[d] = ya[d], va[d] = ya[HV + d];
+    for (PetscInt e = 0; e < DD; e++) Sa[e] = sa[e];
+    for (PetscInt e = 0; e < D * (D + 1) / 2; e++) Ra[e] = AS ? sa[DD + e] : 0.0;
+    /* lane partial sums */
+    alignas(64) PetscReal pacc[D][W], pdr[W], pL[DD][W], pM[DD][W];
+    for (PetscInt l = 0; l < W; l++) {
+      pdr[l] = 0;
+      for (PetscInt d = 0; d < D; d++) pacc[d][l] = 0;
+      for (PetscInt e = 0; e < DD; e++) pL[e][l] = pM[e][l] = 0;
+    }
+    /* the chunks that reach into the support: a chunk wholly beyond it adds exact zeros, so the skip is exact
+       (and, being a pass of its own, keeps the loop below free of branches, which the vectoriser needs) */
+    PetscInt ck[64], nck = 0;
+    for (PetscInt k = bstart[j]; k < bstart[j + 1] && nck < 64; k += W) {
+      PetscReal mr = PETSC_MAX_REAL;
+      for (PetscInt l = 0; l < W; l++) {
+        const PetscInt ib = bond[k + l] * HS;
+        PetscReal      r2 = 0;
+        for (PetscInt d = 0; d < D; d++) r2 += (xa[d] - hot[ib + d]) * (xa[d] - hot[ib + d]);
+        mr = std::min(mr, r2);
+      }
+      if (mr < rc2) ck[nck++] = k;
+    }
+    PetscCheck(bstart[j + 1] - bstart[j] <= 64 * W, PETSC_COMM_SELF, PETSC_ERR_PLIB, "More than %d bonds for one particle", 64 * W);
+    for (PetscInt q = 0; q < nck; q++) {
+      const PetscInt k = ck[q];
+#pragma omp simd simdlen(W)
+      for (PetscInt l = 0; l < W; l++) {
+        const PetscInt  ib = bond[k + l] * HS, is = bond[k + l] * WS; /* indices, not pointers: the compiler gathers */
+        const PetscReal bf = (PetscReal)(bkey[bond[k + l]] == kb);          /* psi_ab: 0 once either particle broke */
+        PetscReal      dx[D], dv[D], r2 = 0, vdx = 0;
+        for (PetscInt d = 0; d < D; d++) {
+          dx[d] = xa[d] - hot[ib + d];
+          dv[d] = va[d] - hot[ib + HV + d];
+          r2 += dx[d] * dx[d];
+          vdx += dv[d] * dx[d];
+        }
+        const PetscReal rb = hot[ib + HR], mb = hot[ib + HM], Vb = hot[ib + HVL], rr = std::sqrt(r2), rs = ra + rb, re = r2 + eta2;
+        const PetscReal inv = 1.0 / (rr * re * rs); /* the one division: 1/rr, 1/(r^2 + eta^2) and 1/(rho_a + rho_b) follow */
+        PetscReal       w, dw;
+        K::WdW(rr * ih, w, dw);
+        const PetscReal mu = h * std::min(vdx, 0.0) * rs * rr * inv, pi = 2.0 * mu * (beta * mu - ac) * re * rr * inv;
+        const PetscReal dWr = dw * f1 * re * rs * inv, fm = bf * mb * dWr, gv = bf * Vb * dWr;
+        PetscReal       fn = 0;
+        if (AS) fn = w * fs, fn *= fn, fn *= fn;
+        for (PetscInt d = 0; d < D; d++) {
+          PetscReal s = -pi * dx[d];
+          for (PetscInt e = 0; e < D; e++) s += (Sa[d * D + e] + SR[is + d * D + e]) * dx[e];
+          if (AS) { /* symmetric R packed 2D: xx, yy, xy; 3D: xx, yy, zz, xy, xz, yz */
+            for (PetscInt e = 0; e < D; e++) {
+              const PetscInt p = d == e ? d : (D == 2 ? 2 : (d + e == 1 ? 3 : (d + e == 2 ? 4 : 5)));
+              s += (Ra[p] + SR[is + DD + p]) * fn * dx[e];
+            }
+          }
+          pacc[d][l] += fm * s;
+          for (PetscInt e = 0; e < D; e++) {
+            pL[d * D + e][l] -= gv * dv[d] * dx[e];
+            if (VCORR) pM[d * D + e][l] -= gv * dx[d] * dx[e];
+          }
+        }
+        pdr[l] += fm * vdx;
+      }
+    }
+    PetscReal acc[D], L[D][D], M[D][D], drho = 0;
+    for (PetscInt d = 0; d < D; d++) {
+      acc[d] = 0;
+      for (PetscInt e = 0; e < D; e++) L[d][e] = M[d][e] = 0;
+    }
+    for (PetscInt l = 0; l < W; l++) { /* the lanes in order */
+      drho += pdr[l];
+      for (PetscInt d = 0; d < D; d++) {
+        acc[d] += pacc[d][l];
+        for (PetscInt e = 0; e < D; e++) L[d][e] += pL[d * D + e][l], M[d][e] += pM[d * D + e][l];
+      }
+    }
+    PetscReal *fa = F + (size_t)i * bs;
+    for (PetscInt d = 0; d < D; d++) fa[vo + d] += acc[d];
+    fa[ro] += drho;
+    if (VCORR) { /* kernel gradient correction of the velocity gradient, as in RHS_Rock_Impl */
+      PetscReal  Mi[D][D];
+      const bool ok = InvertSmall<D>(M, Mi);
+      if (Bnew)
+        for (PetscInt d = 0; d < D; d++)
+          for (PetscInt e = 0; e < D; e++) Bnew[(size_t)i * DD + d * D + e] = ok ? Mi[d][e] : (PetscReal)(d == e);
+      if (ok) {
+        PetscReal Lc[D][D];
+        for (PetscInt d = 0; d < D; d++)
+          for (PetscInt e = 0; e < D; e++) {
+            Lc[d][e] = 0;
+            for (PetscInt f = 0; f < D; f++) Lc[d][e] += L[d][f] * Mi[f][e];
+          }
+        for (PetscInt d = 0; d < D; d++)
+          for (PetscInt e = 0; e < D; e++) L[d][e] = Lc[d][e];
+      }
+    }
+    PetscCall(JaumannRate<D>(Y + (size_t)i * bs + r->off_tau, L, G2, fa + r->off_tau));
+    sigmax = PetscMax(sigmax, c + std::sqrt(v2));
+  }
+  rift->maxsignal[RIFT_PHASE_ROCK] = PetscMax(rift->maxsignal[RIFT_PHASE_ROCK], sigmax);
+  rift->maxvisc[RIFT_PHASE_ROCK]   = PetscMax(rift->maxvisc[RIFT_PHASE_ROCK], alpha * h * c / (2.0 * (D + 2)));
+  PetscCall(PetscLogFlops(100.0 * (PetscLogDouble)r->bonds.size()));
   PetscFunctionReturn(0);
 }
 
@@ -586,6 +782,13 @@ static PetscErrorCode RHS_Rock_Loop(Rift rift, Rock *r)
   const bool vc = r->corr != RIFT_ROCK_CORRECTION_NONE, as = r->as_eps > 0;
 
   PetscFunctionBegin;
+  if (K::simd && !r->ncut && r->as_n == 4.0 && !r->scalar) { /* the vectorised loop (docs/performance.md) */
+    if (vc && as) PetscCall(RHS_Rock_SIMD<D, K, true, true>(rift, r));
+    else if (vc) PetscCall(RHS_Rock_SIMD<D, K, true, false>(rift, r));
+    else if (as) PetscCall(RHS_Rock_SIMD<D, K, false, true>(rift, r));
+    else PetscCall(RHS_Rock_SIMD<D, K, false, false>(rift, r));
+    PetscFunctionReturn(0);
+  }
   if (vc && as) PetscCall(RHS_Rock_Impl<D, K, true, true>(rift, r));
   else if (vc) PetscCall(RHS_Rock_Impl<D, K, true, false>(rift, r));
   else if (as) PetscCall(RHS_Rock_Impl<D, K, false, true>(rift, r));

@@ -16,6 +16,7 @@
 typedef enum { RIFT_ROCK_CORRECTION_NONE, RIFT_ROCK_CORRECTION_VELOCITY, RIFT_ROCK_CORRECTION_FULL } RiftRockCorrection;
 /* per-particle row of the packed prepare array: S B (D x D), R (NS) */
 #define RIFT_ROCK_SR(D) ((D) * (D) + (D) * ((D) + 1) / 2)
+#define RIFT_ROCK_SRW(D) ((D) == 2 ? 8 : 16) /* the row's stride: one or two cache lines */
 
 typedef struct {
   RiftRockMaterial mat;
@@ -23,6 +24,7 @@ typedef struct {
   PetscReal        alpha, beta;                 /* artificial viscosity (PHYSICS.md §2) */
   PetscReal        as_eps, as_n;                /* artificial stress epsilon and exponent */
   PetscBool        failure;                     /* Mohr-Coulomb / tension cut-off on */
+  PetscBool        scalar;                      /* the scalar pair loop instead of the vectorised one (-rift_rock_scalar_loop) */
   PetscBool        gravity;                     /* the gravity module runs (reactions subtract m g) */
   PetscReal        damping;                     /* mass-proportional damping c (1/s) of free rock */
   PetscInt         ncut;                        /* pre-cuts (RiftRockAddCut), in rift->st->cuts */
@@ -40,6 +42,12 @@ typedef struct {
   std::vector<PetscInt>  bkey; /* body if intact rock, -1 if broken, -2 if not rock: bonded iff equal and >= 0 */
   std::vector<PetscInt>  grp;  /* motion group (0 free) */
   PetscInt               nbroken; /* broken particles among owned + ghosts at the last prepare (failure never heals) */
+  /* bond lists of the vectorised pair loop: for the j-th owned rock particle (nb.owned[ROCK]) its bonded
+     neighbours (same body, both intact), padded to a multiple of RIFT_SIMD_W with the phantom particle nall
+     (at infinity, no mass: its terms are exactly zero); made again at a list build (a bond that broke since is
+     masked in the loop) */
+  std::vector<PetscInt>  bstart, bonds;
+  PetscInt               bond_builds;
   PetscBool              Bfresh, Afresh; /* Bnew, Anew hold the last rhs's values */
   PetscReal              react[RIFT_MAX_GROUPS][RIFT_MAX_DIM]; /* local reaction of the last rhs */
 } Rock;

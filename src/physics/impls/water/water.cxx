@@ -232,12 +232,12 @@ static PetscErrorCode RHS_Water_Loop(Rift rift, const Water *w)
     const PetscReal ca = c0 * std::pow(ra / rho0, 0.5 * (w->gamma - 1.0)); /* Tait sound speed */
     sigmax             = PetscMax(sigmax, ca + std::sqrt(v2));
   }
-  rift->maxsignal = PetscMax(rift->maxsignal, sigmax);
+  rift->maxsignal[RIFT_PHASE_WATER] = PetscMax(rift->maxsignal[RIFT_PHASE_WATER], sigmax);
   /* pair work for -log_view (about 40 flops per listed pair, counted at the list build): its
      max/min ratio over ranks is the load imbalance */
   PetscCall(PetscLogFlops(40.0 * (PetscLogDouble)rift->st->nb.npairs_water));
   /* Monaghan's equivalent kinematic viscosity nu = alpha h c / (2 (D + 2)) */
-  rift->maxvisc = PetscMax(rift->maxvisc, alpha * h * c0 / (2.0 * (D + 2)));
+  rift->maxvisc[RIFT_PHASE_WATER] = PetscMax(rift->maxvisc[RIFT_PHASE_WATER], alpha * h * c0 / (2.0 * (D + 2)));
   PetscFunctionReturn(0);
 }
 

@@ -31,7 +31,7 @@ static PetscErrorCode Geostatic(const PetscReal x[], PetscReal sigma[], void *ct
 
 PETSC_INTERN PetscErrorCode RiftSceneCreate_Tunnel(Rift rift)
 {
-  PetscReal        W = 70, H = 70, yf = 20, rc = 5, hw = 4, R = 6, D = 1, fill = 1, pcave = 0, ptop = 0, K = 1, S = 1.0 / 15, K0 = -1, dp0 = 0.2, hfac = 1.3, c0 = 0, tmax = 2, gmag = 9.8;
+  PetscReal        W = 70, H = 70, yf = 20, rc = 5, hw = 4, R = 6, D = 1, fill = 1, pcave = 0, ptop = 0, K = 1, S = 1.0 / 15, K0 = -1, dp0 = 0.2, hfac = 1.3, hrock = 1.0, c0 = 0, tmax = 2, gmag = 9.8;
   PetscInt         nl = -1;
   PetscBool        geostatic = PETSC_TRUE;
   RiftRockMaterial m    = {2500.0, 3e9, 0.3, 25e6, 12.5e6, 35.0, 1.0};
@@ -72,6 +72,7 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Tunnel(Rift rift)
 
   PetscCall(RiftSetDimension(rift, 2));
   PetscCall(RiftSetSpacing(rift, dp0, hfac));
+  PetscCall(RiftSetPhaseSmoothing(rift, RIFT_PHASE_ROCK, hrock)); /* the paper's h = dp for rock (docs/performance.md: the accuracy tables at 1.0 and 1.3) */
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSROCK));
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSCONTACT));
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSGRAVITY));
@@ -79,6 +80,9 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Tunnel(Rift rift)
   PetscCall(RiftRockSetMaterial(rift, &m));
   PetscCall(RiftRockSetViscosity(rift, 2.0, 4.0));   /* Table 2 */
   PetscCall(RiftRockSetArtificialStress(rift, 0.3)); /* Table 2 */
+  /* with Table 2's viscosity the relaxed section stays quiet to c dt/h = 0.55 at dp 0.2 and 0.5 m and blows up at 0.6
+     (docs/performance.md, the time-step table): 0.45 keeps a fifth of margin */
+  PetscCall(RiftSetRockCFL(rift, 0.45));
   PetscCall(RiftContactSetParameters(rift, 9.6e6, 30.0));
   if (c0 == 0) c0 = 10 * std::sqrt(2 * gmag * (ycv + R - yf));
   /* Broken rock meets the water as a moving wall, like intact rock (RiftCouplingSetBrokenAsWall): with
