@@ -12,6 +12,10 @@
 #include "rockimpl.h"
 #include <Eigen/Dense>
 #include <cmath>
+#if defined(__AVX2__) && defined(__FMA__)
+  #include <immintrin.h>
+  #define RIFT_ROCK_AVX2 1
+#endif
 
 const char *const RiftRockCorrections[] = {"none", "velocity", "full", "RiftRockCorrection", "RIFT_ROCK_CORRECTION_", NULL};
 
@@ -154,6 +158,7 @@ static PetscErrorCode SetFromOptions_Rock(RiftPhysics p, PetscOptionItems *Petsc
   PetscCall(PetscOptionsReal("-rift_rock_damping", "Mass-proportional damping c of free rock, a -= c v (1/s; dynamic relaxation)", "RiftRockSetDamping", r->damping, &r->damping, NULL));
   PetscCall(PetscOptionsBool("-rift_rock_failure", "Mohr-Coulomb failure with tension cut-off (kernel-broken cracking)", "", r->failure, &r->failure, NULL));
   PetscCall(PetscOptionsBool("-rift_rock_scalar_loop", "The scalar pair loop instead of the vectorised one (the same sums in another order; for comparison)", "", r->scalar, &r->scalar, NULL));
+  PetscCall(PetscOptionsBool("-rift_rock_generic_simd", "The compiler-vectorised pair loop instead of the hand-written AVX2 one (for comparison)", "", r->generic, &r->generic, NULL));
   PetscOptionsHeadEnd();
   PetscCall(RockMaterialCheck(PetscObjectComm((PetscObject)rift), m));
   PetscCheck(r->alpha >= 0 && r->beta >= 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_rock_alpha %g and -rift_rock_beta %g must be non-negative", (double)r->alpha, (double)r->beta);
@@ -721,6 +726,150 @@ static PetscErrorCode RHS_Rock_SIMD(Rift rift, Rock *r)
   PetscFunctionReturn(0);
 }
 
+#if defined(RIFT_ROCK_AVX2)
+/* Kernel value and slope for four q at once: the branch-free forms of K::WdW (cubic, Wendland C2, quintic) */
+template <class K>
+static inline void WdW4(__m256d q, __m256d &w, __m256d &dw);
+template <>
+inline void WdW4<RiftCubic<2>>(__m256d q, __m256d &w, __m256d &dw)
+{
+  const __m256d z = _mm256_setzero_pd(), s = _mm256_set1_pd(RiftCubic<2>::sigma());
+  const __m256d t = _mm256_max_pd(_mm256_sub_pd(_mm256_set1_pd(2.0), q), z), u = _mm256_max_pd(_mm256_sub_pd(_mm256_set1_pd(1.0), q), z);
+  const __m256d t2 = t * t, u2 = u * u;
+  w  = s * (_mm256_set1_pd(0.25) * t2 * t - u2 * u);
+  dw = s * (_mm256_set1_pd(3.0) * u2 - _mm256_set1_pd(0.75) * t2);
+}
+template <>
+inline void WdW4<RiftWendland<2>>(__m256d q, __m256d &w, __m256d &dw)
+{
+  const __m256d s = _mm256_set1_pd(RiftWendland<2>::sigma());
+  const __m256d t = _mm256_max_pd(_mm256_sub_pd(_mm256_set1_pd(1.0), _mm256_set1_pd(0.5) * q), _mm256_setzero_pd()), t3 = t * t * t;
+  w  = s * t3 * t * (_mm256_set1_pd(2.0) * q + _mm256_set1_pd(1.0));
+  dw = _mm256_set1_pd(-5.0) * s * q * t3;
+}
+template <>
+inline void WdW4<RiftQuintic<2>>(__m256d q, __m256d &w, __m256d &dw)
+{
+  const __m256d z = _mm256_setzero_pd(), s = _mm256_set1_pd(RiftQuintic<2>::sigma());
+  const __m256d a = _mm256_max_pd(_mm256_set1_pd(3.0) - q, z), b = _mm256_max_pd(_mm256_set1_pd(2.0) - q, z), c = _mm256_max_pd(_mm256_set1_pd(1.0) - q, z);
+  const __m256d a4 = a * a * a * a, b4 = b * b * b * b, c4 = c * c * c * c;
+  w  = s * (a4 * a - _mm256_set1_pd(6.0) * b4 * b + _mm256_set1_pd(15.0) * c4 * c);
+  dw = s * (_mm256_set1_pd(-5.0) * a4 + _mm256_set1_pd(30.0) * b4 - _mm256_set1_pd(75.0) * c4);
+}
+
+/* rows r0..r3 (one per bond) into columns: c[k] holds element k of the four rows */
+static inline void Transpose4(__m256d r0, __m256d r1, __m256d r2, __m256d r3, __m256d c[4])
+{
+  const __m256d t0 = _mm256_unpacklo_pd(r0, r1), t1 = _mm256_unpackhi_pd(r0, r1), t2 = _mm256_unpacklo_pd(r2, r3), t3 = _mm256_unpackhi_pd(r2, r3);
+  c[0] = _mm256_permute2f128_pd(t0, t2, 0x20), c[1] = _mm256_permute2f128_pd(t1, t3, 0x20);
+  c[2] = _mm256_permute2f128_pd(t0, t2, 0x31), c[3] = _mm256_permute2f128_pd(t1, t3, 0x31);
+}
+
+/* RHS_Rock_SIMD in two dimensions written with AVX2 intrinsics: four bonds per step, each neighbour's pair-loop row
+   (x, y, vx, vy | rho, P, V, m) and stress row (SB | R) loaded as two 256-bit halves and turned into columns in
+   registers; the same per-lane sums, lane order and chunk skip as RHS_Rock_SIMD with four lanes. */
+template <class K, bool VCORR, bool AS>
+static PetscErrorCode RHS_Rock_AVX2(Rift rift, Rock *r)
+{
+  constexpr PetscInt D = 2, W = 4, DD = 4;
+  static_assert(RIFT_HOT(2) == 8 && RIFT_ROCK_SRW(2) == 8 && RIFT_SIMD_W == 4, "the AVX2 rock loop reads rows of eight doubles in chunks of four bonds");
+  const PetscInt   bs = rift->bs, vo = rift->voff, ro = rift->rhooff, nl = rift->nlocal, HS = 8, WS = 8;
+  const PetscReal *hot = rift->st->hot.data(), *SR = r->SR.data(), *Y = rift->Y;
+  const PetscInt  *perm = rift->st->perm.data(), *bkey = r->bkey.data();
+  PetscReal       *F = rift->F;
+  const PetscReal  h = rift->hph[RIFT_PHASE_ROCK], ih = 1.0 / h, eta2 = 0.01 * h * h, rcr = rift->kernel.f.support * h, rc2 = rcr * rcr;
+  const PetscReal  f0 = 1.0 / (h * h), f1 = f0 / h, G2 = 2.0 * r->G;
+  const PetscReal  c = std::sqrt((r->K + 4.0 * r->G / 3.0) / r->mat.rho0), alpha = r->alpha, beta = r->beta;
+  const PetscReal  fs = AS ? f0 / (K::W(rift->dp * ih) * f0) : 0.0;
+  PetscReal        sigmax = 0, *Bnew = NULL;
+  const std::vector<PetscInt> &own = rift->st->nb.owned[RIFT_PHASE_ROCK];
+  const __m256d    vh = _mm256_set1_pd(h), vih = _mm256_set1_pd(ih), veta2 = _mm256_set1_pd(eta2), vf1 = _mm256_set1_pd(f1), vbeta = _mm256_set1_pd(beta), vac = _mm256_set1_pd(alpha * c), vfs = _mm256_set1_pd(fs), two = _mm256_set1_pd(2.0), one = _mm256_set1_pd(1.0), zero = _mm256_setzero_pd();
+
+  PetscFunctionBegin;
+  if (r->bond_builds != rift->st->nb.nbuilds) BuildBonds<D>(rift, r);
+  if (r->fid_B >= 0) {
+    r->Bnew.resize((size_t)nl * DD);
+    Bnew      = r->Bnew.data();
+    r->Bfresh = PETSC_TRUE;
+  }
+  const PetscInt *bond = r->bonds.data(), *bstart = r->bstart.data();
+  for (size_t j = 0; j < own.size(); j++) {
+    const PetscInt   a = own[j], i = perm[a];
+    const PetscReal *ya = hot + a * HS;
+    const PetscReal  v2 = ya[2] * ya[2] + ya[3] * ya[3];
+    if (bkey[a] < 0) {
+      sigmax = PetscMax(sigmax, std::sqrt(v2));
+      if (Bnew) Bnew[(size_t)i * 4] = Bnew[(size_t)i * 4 + 3] = 1, Bnew[(size_t)i * 4 + 1] = Bnew[(size_t)i * 4 + 2] = 0;
+      continue;
+    }
+    const PetscReal *sa = SR + (size_t)a * WS;
+    const PetscInt   kb = bkey[a];
+    const __m256d    xa = _mm256_set1_pd(ya[0]), yA = _mm256_set1_pd(ya[1]), vxa = _mm256_set1_pd(ya[2]), vya = _mm256_set1_pd(ya[3]), ra = _mm256_set1_pd(ya[4]);
+    const __m256d    sa0 = _mm256_set1_pd(sa[0]), sa1 = _mm256_set1_pd(sa[1]), sa2 = _mm256_set1_pd(sa[2]), sa3 = _mm256_set1_pd(sa[3]);
+    const __m256d    rxa = _mm256_set1_pd(AS ? sa[4] : 0.0), rya = _mm256_set1_pd(AS ? sa[5] : 0.0), rxya = _mm256_set1_pd(AS ? sa[6] : 0.0);
+    __m256d          ax = zero, ay = zero, dr = zero, l00 = zero, l01 = zero, l10 = zero, l11 = zero, m00 = zero, m01 = zero, m11 = zero;
+    for (PetscInt k = bstart[j]; k < bstart[j + 1]; k += W) {
+      const PetscInt b0 = bond[k], b1 = bond[k + 1], b2 = bond[k + 2], b3 = bond[k + 3];
+      __m256d        P[4], Q[4];
+      Transpose4(_mm256_loadu_pd(hot + (size_t)b0 * HS), _mm256_loadu_pd(hot + (size_t)b1 * HS), _mm256_loadu_pd(hot + (size_t)b2 * HS), _mm256_loadu_pd(hot + (size_t)b3 * HS), P);
+      const __m256d dx = xa - P[0], dy = yA - P[1], r2 = dx * dx + dy * dy;
+      if (_mm256_movemask_pd(_mm256_cmp_pd(r2, _mm256_set1_pd(rc2), _CMP_LT_OQ)) == 0) continue; /* wholly beyond the support: exact zeros */
+      const __m256d dvx = vxa - P[2], dvy = vya - P[3], vdx = dvx * dx + dvy * dy;
+      Transpose4(_mm256_loadu_pd(hot + (size_t)b0 * HS + 4), _mm256_loadu_pd(hot + (size_t)b1 * HS + 4), _mm256_loadu_pd(hot + (size_t)b2 * HS + 4), _mm256_loadu_pd(hot + (size_t)b3 * HS + 4), Q);
+      const __m256d rb = Q[0], Vb = Q[2], mb = Q[3];
+      const __m256d bf = _mm256_set_pd(bkey[b3] == kb, bkey[b2] == kb, bkey[b1] == kb, bkey[b0] == kb);
+      const __m256d rr = _mm256_sqrt_pd(r2), rs = ra + rb, re = r2 + veta2, inv = one / (rr * re * rs);
+      __m256d       w, dw;
+      WdW4<K>(rr * vih, w, dw);
+      const __m256d mu = vh * _mm256_min_pd(vdx, zero) * rs * rr * inv, pi = two * mu * (vbeta * mu - vac) * re * rr * inv;
+      const __m256d dWr = dw * vf1 * re * rs * inv, fm = bf * mb * dWr, gv = bf * Vb * dWr;
+      __m256d       S[4];
+      Transpose4(_mm256_loadu_pd(SR + (size_t)b0 * WS), _mm256_loadu_pd(SR + (size_t)b1 * WS), _mm256_loadu_pd(SR + (size_t)b2 * WS), _mm256_loadu_pd(SR + (size_t)b3 * WS), S);
+      __m256d sx = (sa0 + S[0]) * dx + (sa1 + S[1]) * dy - pi * dx, sy = (sa2 + S[2]) * dx + (sa3 + S[3]) * dy - pi * dy;
+      if (AS) {
+        __m256d R[4];
+        Transpose4(_mm256_loadu_pd(SR + (size_t)b0 * WS + 4), _mm256_loadu_pd(SR + (size_t)b1 * WS + 4), _mm256_loadu_pd(SR + (size_t)b2 * WS + 4), _mm256_loadu_pd(SR + (size_t)b3 * WS + 4), R);
+        __m256d fn = w * vfs;
+        fn = fn * fn, fn = fn * fn;
+        const __m256d rxx = (rxa + R[0]) * fn, ryy = (rya + R[1]) * fn, rxy = (rxya + R[2]) * fn;
+        sx = sx + rxx * dx + rxy * dy, sy = sy + rxy * dx + ryy * dy;
+      }
+      ax = ax + fm * sx, ay = ay + fm * sy, dr = dr + fm * vdx;
+      l00 = l00 - gv * dvx * dx, l01 = l01 - gv * dvx * dy, l10 = l10 - gv * dvy * dx, l11 = l11 - gv * dvy * dy;
+      if (VCORR) m00 = m00 - gv * dx * dx, m01 = m01 - gv * dx * dy, m11 = m11 - gv * dy * dy;
+    }
+    alignas(32) PetscReal t[10][4];
+    const __m256d all[10] = {ax, ay, dr, l00, l01, l10, l11, m00, m01, m11};
+    PetscReal     sum[10];
+    for (PetscInt q = 0; q < 10; q++) { /* the lanes in order */
+      _mm256_store_pd(t[q], all[q]);
+      sum[q] = ((t[q][0] + t[q][1]) + t[q][2]) + t[q][3];
+    }
+    PetscReal *fa = F + (size_t)i * bs;
+    fa[vo] += sum[0], fa[vo + 1] += sum[1], fa[ro] += sum[2];
+    PetscReal L[2][2] = {{sum[3], sum[4]}, {sum[5], sum[6]}}, M[2][2] = {{sum[7], sum[8]}, {sum[8], sum[9]}};
+    if (VCORR) {
+      PetscReal  Mi[2][2];
+      const bool ok = InvertSmall<2>(M, Mi);
+      if (Bnew)
+        for (PetscInt d = 0; d < 2; d++)
+          for (PetscInt e = 0; e < 2; e++) Bnew[(size_t)i * 4 + d * 2 + e] = ok ? Mi[d][e] : (PetscReal)(d == e);
+      if (ok) {
+        const PetscReal L00 = L[0][0] * Mi[0][0] + L[0][1] * Mi[1][0], L01 = L[0][0] * Mi[0][1] + L[0][1] * Mi[1][1];
+        const PetscReal L10 = L[1][0] * Mi[0][0] + L[1][1] * Mi[1][0], L11 = L[1][0] * Mi[0][1] + L[1][1] * Mi[1][1];
+        L[0][0] = L00, L[0][1] = L01, L[1][0] = L10, L[1][1] = L11;
+      }
+    }
+    PetscCall(JaumannRate<2>(Y + (size_t)i * bs + r->off_tau, L, G2, fa + r->off_tau));
+    sigmax = PetscMax(sigmax, c + std::sqrt(v2));
+  }
+  rift->maxsignal[RIFT_PHASE_ROCK] = PetscMax(rift->maxsignal[RIFT_PHASE_ROCK], sigmax);
+  rift->maxvisc[RIFT_PHASE_ROCK]   = PetscMax(rift->maxvisc[RIFT_PHASE_ROCK], alpha * h * c / (2.0 * (D + 2)));
+  PetscCall(PetscLogFlops(100.0 * (PetscLogDouble)r->bonds.size()));
+  PetscFunctionReturn(0);
+}
+#endif
+
 /* Loads of free rock outside the pair loop: mass-proportional damping a -= c v, and the pressure p of
    a loaded pre-cut on its faces: a particle within dp of the cut line, beside the cut, is pushed
    away from the line by p dp^(D-1) (the traction p on its share dp of the face). */
@@ -782,6 +931,17 @@ static PetscErrorCode RHS_Rock_Loop(Rift rift, Rock *r)
   const bool vc = r->corr != RIFT_ROCK_CORRECTION_NONE, as = r->as_eps > 0;
 
   PetscFunctionBegin;
+#if defined(RIFT_ROCK_AVX2)
+  if constexpr (D == 2 && K::simd) {
+    if (!r->ncut && r->as_n == 4.0 && !r->scalar && !r->generic) { /* the AVX2 loop (docs/performance.md) */
+      if (vc && as) PetscCall(RHS_Rock_AVX2<K, true, true>(rift, r));
+      else if (vc) PetscCall(RHS_Rock_AVX2<K, true, false>(rift, r));
+      else if (as) PetscCall(RHS_Rock_AVX2<K, false, true>(rift, r));
+      else PetscCall(RHS_Rock_AVX2<K, false, false>(rift, r));
+      PetscFunctionReturn(0);
+    }
+  }
+#endif
   if (K::simd && !r->ncut && r->as_n == 4.0 && !r->scalar) { /* the vectorised loop (docs/performance.md) */
     if (vc && as) PetscCall(RHS_Rock_SIMD<D, K, true, true>(rift, r));
     else if (vc) PetscCall(RHS_Rock_SIMD<D, K, true, false>(rift, r));

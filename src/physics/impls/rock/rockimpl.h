@@ -25,6 +25,7 @@ typedef struct {
   PetscReal        as_eps, as_n;                /* artificial stress epsilon and exponent */
   PetscBool        failure;                     /* Mohr-Coulomb / tension cut-off on */
   PetscBool        scalar;                      /* the scalar pair loop instead of the vectorised one (-rift_rock_scalar_loop) */
+  PetscBool        generic;                     /* the compiler-vectorised loop instead of the AVX2 one (-rift_rock_generic_simd) */
   PetscBool        gravity;                     /* the gravity module runs (reactions subtract m g) */
   PetscReal        damping;                     /* mass-proportional damping c (1/s) of free rock */
   PetscInt         ncut;                        /* pre-cuts (RiftRockAddCut), in rift->st->cuts */
