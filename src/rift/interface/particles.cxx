@@ -658,10 +658,12 @@ PetscErrorCode RiftKDKFinalKick_Private(Rift rift, PetscReal *x, const PetscReal
     PetscReal       *xi = x + (size_t)i * bs;
     const PetscReal *fi = f + (size_t)i * bs;
     bool             fin = true, in = true;
-    for (PetscInt c = 0; c < bs; c++) {
-      if (c < xo || c >= xo + D) xi[c] += hdt * fi[c];
-      fin = fin && std::isfinite(xi[c]);
-    }
+    if (xo == 0) /* positions first (Rift's layout) */
+      for (PetscInt c = D; c < bs; c++) xi[c] += hdt * fi[c];
+    else
+      for (PetscInt c = 0; c < bs; c++)
+        if (c < xo || c >= xo + D) xi[c] += hdt * fi[c];
+    for (PetscInt c = 0; c < bs; c++) fin = fin && std::isfinite(xi[c]);
     PetscReal r2 = 0, v2 = 0;
     for (PetscInt d = 0; d < D; d++) {
       const PetscReal dd = xi[xo + d] - xref[(size_t)i * D + d], v = xi[vo + d];

@@ -288,7 +288,11 @@ static PetscErrorCode RiftTSPostStep(TS ts)
     if (any) PetscCall(TSSetConvergedReason(ts, TS_CONVERGED_USER));
   }
   for (PetscInt k = 0; k < rift->nphys; k++)
-    if (rift->phys[k]->ops->poststep) PetscCall((*rift->phys[k]->ops->poststep)(rift->phys[k]));
+    if (rift->phys[k]->ops->poststep) { /* logged with the module's event: failure checks, contact bookkeeping */
+      PetscCall(PetscLogEventBegin(rift->phys[k]->event, rift, 0, 0, 0));
+      PetscCall((*rift->phys[k]->ops->poststep)(rift->phys[k]));
+      PetscCall(PetscLogEventEnd(rift->phys[k]->event, rift, 0, 0, 0));
+    }
   rift->stepping = PETSC_FALSE;
   if (rift->ckpt_interval > 0 && ts->steps % rift->ckpt_interval == 0) {
     PetscCall(RiftCheckpointWrite(rift, NULL));

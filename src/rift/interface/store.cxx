@@ -104,6 +104,7 @@ PetscErrorCode RiftPairStoreUpdate(Rift rift, PetscInt id, const char keep[], co
   const PetscInt nl = rift->nlocal, nv = ps.nv;
 
   PetscFunctionBegin;
+  if (fresh.empty() && std::all_of(keep, keep + ps.Size(), [](char k) { return k != 0; })) PetscFunctionReturn(0); /* nothing changes */
   std::vector<PetscInt> nnew((size_t)nl, 0);
   for (const auto &f : fresh) nnew[f.first]++;
   std::vector<PetscInt>   start((size_t)nl + 1, 0);

@@ -990,7 +990,11 @@ static void Principal(PetscInt D, const PetscReal *tau, PetscReal P, PetscReal s
     es.computeDirect(A, Eigen::EigenvaluesOnly);
     for (int k = 0; k < 3; k++) s[k] = es.eigenvalues()(k);
   }
-  std::sort(s, s + 3, [](PetscReal x, PetscReal y) { return x > y; });
+  auto order = [](PetscReal &x, PetscReal &y) { /* a sorting network of three: the same values as a sort, no calls, no branches */
+    const PetscReal hi = std::max(x, y), lo = std::min(x, y);
+    x = hi, y = lo;
+  };
+  order(s[0], s[1]), order(s[1], s[2]), order(s[0], s[1]);
 }
 
 /* PHYSICS.md §2, the failure criteria of an intact particle: its principal stresses s, and the two sides of

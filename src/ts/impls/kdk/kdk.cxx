@@ -110,16 +110,26 @@ static PetscErrorCode TSStep_RiftKDK(TS ts)
   PetscCall(VecGetArray(k->Y, &y));
   PetscCall(VecGetArrayRead(k->F0, &f0));
   const PetscInt np = n / k->bs, bs = k->bs, dim = k->dim, xo = k->xoff, vo = k->voff;
-  for (PetscInt i = 0; i < np; i++) {
-    PetscReal       *xi = x + i * bs, *yi = y + i * bs;
-    const PetscReal *fi = f0 + i * bs;
-    for (PetscInt c = 0; c < bs; c++)
-      if (c < xo || c >= xo + dim) xi[c] += hdt * fi[c];
-    /* F0 was evaluated at velocity y_v: its position rate minus y_v is the non-inertial part
-       (XSPH; zero for walls); the inertial part is the half-step velocity */
-    for (PetscInt d = 0; d < dim; d++) xi[xo + d] += dt * (fi[xo + d] - yi[vo + d] + xi[vo + d]);
-    for (PetscInt c = 0; c < bs; c++) yi[c] = (c >= xo && c < xo + dim) ? xi[c] : xi[c] + hdt * fi[c];
-  }
+  if (xo == 0) /* positions first (Rift's layout): the same operations without a test per component */
+    for (PetscInt i = 0; i < np; i++) {
+      PetscReal       *xi = x + i * bs, *yi = y + i * bs;
+      const PetscReal *fi = f0 + i * bs;
+      for (PetscInt c = dim; c < bs; c++) xi[c] += hdt * fi[c];
+      for (PetscInt d = 0; d < dim; d++) xi[d] += dt * (fi[d] - yi[vo + d] + xi[vo + d]);
+      for (PetscInt d = 0; d < dim; d++) yi[d] = xi[d];
+      for (PetscInt c = dim; c < bs; c++) yi[c] = xi[c] + hdt * fi[c];
+    }
+  else
+    for (PetscInt i = 0; i < np; i++) {
+      PetscReal       *xi = x + i * bs, *yi = y + i * bs;
+      const PetscReal *fi = f0 + i * bs;
+      for (PetscInt c = 0; c < bs; c++)
+        if (c < xo || c >= xo + dim) xi[c] += hdt * fi[c];
+      /* F0 was evaluated at velocity y_v: its position rate minus y_v is the non-inertial part
+         (XSPH; zero for walls); the inertial part is the half-step velocity */
+      for (PetscInt d = 0; d < dim; d++) xi[xo + d] += dt * (fi[xo + d] - yi[vo + d] + xi[vo + d]);
+      for (PetscInt c = 0; c < bs; c++) yi[c] = (c >= xo && c < xo + dim) ? xi[c] : xi[c] + hdt * fi[c];
+    }
   PetscCall(VecRestoreArrayRead(k->F0, &f0));
   PetscCall(VecRestoreArray(k->Y, &y));
   PetscCall(VecRestoreArray(ts->vec_sol, &x));
