@@ -203,6 +203,9 @@ PETSC_EXTERN PetscErrorCode RiftRockGetCuts(Rift, PetscInt *n, const PetscReal *
 /* The scene's mass-proportional damping of free rock, a -= c v (1/s; default 0): dynamic relaxation
    to a static state.  -rift_rock_damping overrides. */
 PETSC_EXTERN PetscErrorCode RiftRockSetDamping(Rift, PetscReal c);
+/* Sleeping far-field rock (docs/performance.md; -rift_rock_sleep). */
+PETSC_EXTERN PetscErrorCode RiftRockSetSleep(Rift, PetscBool);
+PETSC_EXTERN PetscErrorCode RiftRockGetSleepCount(Rift, PetscInt64 *);
 /* Body and motion group (RiftSetBody) of each owned particle; -1 for particles that are not rock. */
 PETSC_EXTERN PetscErrorCode RiftRockGetBodies(Rift, PetscInt body[], PetscInt group[]);
 /* Contact between broken particles and between bodies (PHYSICS.md §3): normal stiffness k_n (Pa/m),

@@ -231,6 +231,7 @@ struct _p_Rift {
   PetscBool        rock_failure; /* RiftRockSetFailure() */
   PetscReal        rock_aseps;   /* RiftRockSetArtificialStress() (< 0: module default) */
   PetscReal        rock_damping; /* RiftRockSetDamping() (< 0: module default) */
+  PetscInt         rock_sleep;   /* RiftRockSetSleep() (< 0: module default) */
   PetscReal        rock_visc[2], water_visc[2], coupling_chi;
   PetscInt         coupling_dpwall; /* < 0: the module's default */ /* scene defaults (< 0: the module's) */
   PetscBool        stop;         /* RiftStop() */
@@ -280,6 +281,7 @@ struct _p_Rift {
   } chk;
 
   PetscInt aux_pressure; /* field id of the water pressure, or -1 */
+  PetscInt fid_asleep;   /* field "asleep" (1: not integrated, its rates are zero; docs/performance.md), or -1 */
 
   /* statistics of the last rhs, for the time step limits */
   PetscReal maxsignal[RIFT_NUM_PHASES]; /* per phase: max_i (c_i + |v_i|) */
@@ -336,10 +338,13 @@ struct _p_Rift {
   PetscInt  last_monitor_step;
 };
 
-/* Smoothing length of a pair of phases (PHYSICS.md §1: the mean of the two): exactly h when the phases share it */
+/* Smoothing length of a pair of phases: the larger of the two (exactly h when the phases share it).  Not the
+   mean: the water's wall condition (Adami et al.) needs the rock that bounds it to fill the water's whole
+   support; with the mean (1.15 dp for water 1.3 and rock 1.0) the cave water was squeezed into its walls
+   (pressure six times the hydrostatic within 0.2 s, docs/performance.md) */
 static inline PetscReal RiftPairH(const struct _p_Rift *rift, PetscInt a, PetscInt b)
 {
-  return 0.5 * (rift->hph[a] + rift->hph[b]);
+  return PetscMax(rift->hph[a], rift->hph[b]);
 }
 
 /* log events */
@@ -359,6 +364,14 @@ PETSC_INTERN PetscErrorCode RiftStorePermute(Rift, const PetscInt order[]);
 PETSC_INTERN PetscErrorCode RiftStoreMigratePairs(Rift, const std::vector<PetscMPIInt> &owner, const std::vector<PetscInt64> &oldgid);
 PETSC_INTERN PetscErrorCode RiftGhostsUpdateFields(Rift);
 PETSC_INTERN size_t         RiftStoreBytes(Rift, size_t *integrated);
+PETSC_INTERN PetscErrorCode RiftSleepEnable_Private(Rift, PetscInt *fid);
+/* a particle's share of the work, for the load balance: by phase, and a sleeping particle next to nothing */
+static inline PetscInt64 RiftParticleWeight(const struct _p_Rift *rift, PetscInt i)
+{
+  static const PetscInt64 w[RIFT_NUM_PHASES] = {4, 1, 8}; /* water, wall (only its pressure), rock: measured */
+  if (rift->fid_asleep >= 0 && rift->st->field[rift->fid_asleep][i] != 0) return 1;
+  return w[rift->st->phase[i]];
+}
 PETSC_INTERN PetscErrorCode RiftParticlesSetUp(Rift);
 PETSC_INTERN PetscErrorCode RiftNeighborsBuild(Rift);
 PETSC_INTERN PetscErrorCode RiftRedistribute(Rift, PetscBool fromxref);

@@ -5,6 +5,8 @@ static const char help[] = "Same answer on any number of ranks, and restarts tha
                            "                 ranks for N more; compare (-steps N, -restart_sizes a,b)\n"
                            "  -max_imbalance m  also require max/mean particles per rank <= m at the end\n"
                            "  -tol t         largest allowed |difference| / (|value| + 1) (0: bitwise)\n"
+                           "  -expect_nonzero f  also require particles with a non-zero field f at the end (e.g. asleep:\n"
+                           "                 the comparison then covers what the field switches)\n"
                            "All other options go to Rift (-rift_scene, ...).\n";
 #include <rift.h>
 #include <algorithm>
@@ -25,6 +27,7 @@ struct State {
   PetscInt64              moved = 0;
   PetscReal               imbalance = 1;
   PetscInt                nrebalance = 0;
+  PetscInt64              nnonzero = -1; /* particles with a non-zero -expect_nonzero field */
 };
 
 static PetscErrorCode Gather(Rift rift, MPI_Comm comm, State *s)
@@ -166,6 +169,20 @@ static PetscErrorCode Run(PetscInt k, const std::vector<std::string> &opts, Stat
     PetscCall(RiftGetStepNumber(rift, &s->start)); /* a restart starts at the checkpoint's step */
     PetscCall(RiftSolve(rift));
     PetscCall(Gather(rift, comm, s));
+    {
+      char      fname[64];
+      PetscBool has;
+      PetscCall(PetscOptionsGetString(NULL, NULL, "-expect_nonzero", fname, sizeof(fname), &has));
+      if (has) {
+        const PetscReal *v;
+        PetscInt         n, fbs;
+        PetscInt64       c = 0;
+        PetscCall(RiftGetLocalSize(rift, &n));
+        PetscCall(RiftGetField(rift, fname, &fbs, &v));
+        for (PetscInt i = 0; i < n * fbs; i++) c += v[i] != 0;
+        PetscCallMPI(MPI_Allreduce(&c, &s->nnonzero, 1, MPIU_INT64, MPI_SUM, comm));
+      }
+    }
     PetscCall(RiftDestroy(&rift));
     PetscCallMPI(MPI_Comm_free(&comm));
   }
@@ -229,6 +246,10 @@ int main(int argc, char **argv)
   if (!std::string(test).compare("ranks")) {
     State ref;
     PetscCall(Run(sizes[0], {}, &ref));
+    if (!wrank && ref.nnonzero >= 0) {
+      PetscCall(PetscPrintf(PETSC_COMM_SELF, "field values switched on (-expect_nonzero) at the end on %d ranks: %lld: %s\n", (int)sizes[0], (long long)ref.nnonzero, ref.nnonzero > 0 ? "PASS" : "FAIL"));
+      ok = (PetscBool)(ok && ref.nnonzero > 0);
+    }
     for (PetscInt i = 1; i < ns; i++) {
       State s;
       char  what[128];
@@ -252,6 +273,10 @@ int main(int argc, char **argv)
     PetscCall(PetscSNPrintf(what, sizeof(what), "%d steps on %d ranks vs %d + checkpoint + restart on %d ranks + %d", (int)(2 * steps), (int)rs[0], (int)steps, (int)rs[1], (int)steps));
     if (!wrank) {
       ok = Compare(ref, s, tol, what);
+      if (part.nnonzero >= 0) {
+        PetscCall(PetscPrintf(PETSC_COMM_SELF, "field values switched on (-expect_nonzero) at the checkpoint: %lld: %s\n", (long long)part.nnonzero, part.nnonzero > 0 ? "PASS" : "FAIL"));
+        ok = (PetscBool)(ok && part.nnonzero > 0);
+      }
       if (s.start != steps) ok = PETSC_FALSE;
       PetscCall(PetscPrintf(PETSC_COMM_SELF, "restarted run began at step %d (checkpoint step %d): %s\n", (int)s.start, (int)steps, s.start == steps ? "PASS" : "FAIL"));
     }

@@ -6,7 +6,8 @@ static const char help[] = "Water inrush into the Jigongling karst tunnel (scene
                            "  inside the tunnel opening), tensile, shear (cumulative crack counts), Pt_kPa = (rho_w g H_c + rho_w vbar^2)/1000\n"
                            "  (Eq. 18, vbar the mean speed of the water in the tunnel, H_c the channel width; 0 while no water is in the\n"
                            "  tunnel), max_speed_rock (free rock), failure_index and failure_index_wall (largest RiftRockGetFailureIndex,\n"
-                           "  1 = failure, of the intact free rock and of the water-resistant wall above the crown).\n"
+                           "  1 = failure, of the intact free rock and of the water-resistant wall above the crown), rock_asleep (sleeping\n"
+                           "  rock particles, -rift_rock_sleep).\n"
                            "At the end a hazard summary (also P_summary.md): inrush, first crack, tunnel face filled, peak velocity, level\n"
                            "drop, crack counts, peak P_t and the time above the limit, and the inrush stages I-V.  Checks (PASS/FAIL):\n"
                            "finite state, water count and mass conserved, speeds below -tunnel_speed_bound 5 v_ff (a blow-up check: the blow-ups\n"
@@ -28,7 +29,7 @@ static const char help[] = "Water inrush into the Jigongling karst tunnel (scene
 #include <string>
 #include <vector>
 
-#define NCOL 13
+#define NCOL 14
 typedef struct {
   RiftTunnelGeometry     geo;
   PetscReal              dp, rhow, g, Hc, vff, drop;
@@ -41,7 +42,7 @@ typedef struct {
   FILE                  *csv;
 } Ctx;
 
-enum { LEVEL, FRAC, VMAX, VTMAX, VTMEAN, NTUN, TENS, SHEAR, PT, VROCK, FIMAX, FIWALL, YTUN };
+enum { LEVEL, FRAC, VMAX, VTMAX, VTMEAN, NTUN, TENS, SHEAR, PT, VROCK, FIMAX, FIWALL, YTUN, ASLEEP };
 
 
 /* The water-resistant rock: above the centre of the crown, below the centre of the cave, within the tunnel's width */
@@ -102,6 +103,8 @@ static PetscErrorCode Measure(Rift rift, Ctx *c, PetscInt step, PetscReal t)
   PetscCallMPI(MPI_Allreduce(l2, g2, 2, MPIU_REAL, MPI_SUM, PETSC_COMM_WORLD));
   PetscInt64 nt, ns;
   PetscCall(RiftRockGetCrackCounts(rift, &nt, &ns));
+  PetscInt64 nsleep;
+  PetscCall(RiftRockGetSleepCount(rift, &nsleep));
 
   const PetscInt  nw = (PetscInt)gsum[0], ntun = (PetscInt)gsum[3];
   const PetscReal mw = gsum[1];
@@ -112,11 +115,11 @@ static PetscErrorCode Measure(Rift rift, Ctx *c, PetscInt step, PetscReal t)
   const PetscReal level = g2[1] > 0 ? g2[0] / g2[1] : c->geo.ycave - c->geo.R; /* empty cave: its bottom */
   const PetscReal vbar  = ntun > 0 ? gsum[4] / ntun : 0;
   const PetscReal Pt    = ntun > 0 ? (c->rhow * c->g * c->Hc + c->rhow * vbar * vbar) / 1000 : 0;
-  const PetscReal row[NCOL] = {level, c->nwater0 > 0 ? gsum[2] / c->nwater0 : 0, gmax[0], gmax[1], vbar, (PetscReal)ntun, (PetscReal)nt, (PetscReal)ns, Pt, gmax[2], gmax[5], gmax[6], ntun > 0 ? -gmax[4] : PETSC_MAX_REAL};
+  const PetscReal row[NCOL] = {level, c->nwater0 > 0 ? gsum[2] / c->nwater0 : 0, gmax[0], gmax[1], vbar, (PetscReal)ntun, (PetscReal)nt, (PetscReal)ns, Pt, gmax[2], gmax[5], gmax[6], ntun > 0 ? -gmax[4] : PETSC_MAX_REAL, (PetscReal)nsleep};
   c->t.push_back(t);
   for (int k = 0; k < NCOL; k++) c->col[k].push_back(row[k]);
   if (c->csv)
-    PetscCall(PetscFPrintf(PETSC_COMM_WORLD, c->csv, "%.6e,%.6e,%.6e,%.6e,%.6e,%.6e,%" PetscInt_FMT ",%lld,%lld,%.6e,%.6e,%.6e,%.6e\n", (double)t, (double)level, (double)row[FRAC], (double)gmax[0], (double)gmax[1], (double)vbar, ntun, (long long)nt, (long long)ns, (double)Pt, (double)gmax[2], (double)gmax[5], (double)gmax[6]));
+    PetscCall(PetscFPrintf(PETSC_COMM_WORLD, c->csv, "%.6e,%.6e,%.6e,%.6e,%.6e,%.6e,%" PetscInt_FMT ",%lld,%lld,%.6e,%.6e,%.6e,%.6e,%lld\n", (double)t, (double)level, (double)row[FRAC], (double)gmax[0], (double)gmax[1], (double)vbar, ntun, (long long)nt, (long long)ns, (double)Pt, (double)gmax[2], (double)gmax[5], (double)gmax[6], (long long)nsleep));
   if (c->csv) fflush(c->csv);
   PetscFunctionReturn(0);
 }
@@ -252,7 +255,7 @@ int main(int argc, char **argv)
   c.g   = std::sqrt(gv[0] * gv[0] + gv[1] * gv[1]);
   c.vff = std::sqrt(2 * c.g * (c.geo.ycave - c.geo.R - c.geo.yf));
   PetscCall(PetscSNPrintf(file, sizeof(file), "%s_monitor.csv", prefix));
-  PetscCall(RiftCSVOpen(PETSC_COMM_WORLD, file, "t,water_level_m,cave_water_fraction,max_speed_water,max_speed_tunnel,mean_speed_tunnel,n_water_tunnel,tensile,shear,Pt_kPa,max_speed_rock,failure_index,failure_index_wall", &c.csv));
+  PetscCall(RiftCSVOpen(PETSC_COMM_WORLD, file, "t,water_level_m,cave_water_fraction,max_speed_water,max_speed_tunnel,mean_speed_tunnel,n_water_tunnel,tensile,shear,Pt_kPa,max_speed_rock,failure_index,failure_index_wall,rock_asleep", &c.csv));
   PetscCall(RiftMonitorSet(rift, TunnelMonitor, &c, NULL));
   PetscCall(PetscTime(&w0));
   PetscCall(RiftSolve(rift));
@@ -306,6 +309,12 @@ int main(int argc, char **argv)
   }
   ADD("water level: %.3f m at the start, %.3f m at the end, lowest %.3f m: drop %.3f m; water left in the cave %.1f %%\n", (double)lv0, (double)lvend, (double)lvmin, (double)(lv0 - lvmin), (double)(100 * c.col[FRAC][K - 1]));
   ADD("cracks: %lld tensile, %lld shear\n", nt, ns);
+  {
+    PetscReal smax = 0, tsmax = 0;
+    for (size_t k = 0; k < K; k++)
+      if (c.col[ASLEEP][k] > smax) smax = c.col[ASLEEP][k], tsmax = c.t[k];
+    if (smax > 0) ADD("sleeping rock (-rift_rock_sleep): at most %.0f particles (%.1f %% of all) at %.3f s, %.0f at the end\n", (double)smax, (double)(100 * smax / N), (double)tsmax, (double)c.col[ASLEEP][K - 1]);
+  }
   ADD("closest to failure (failure index, 1 = failure): %.2g at %.3f s in all free rock, %.2g at %.3f s in the wall above the crown\n", (double)fimax, (double)tfimax, (double)fiwall, (double)tfiwall);
   ADD("impact pressure P_t (Eq. 18): peak %.4g kPa at %.3f s; time above %g kPa: %.3f s\n", (double)ptpk, (double)tptpk, (double)plimit, (double)tabove);
   ADD("stages:\n");

@@ -190,7 +190,7 @@ PetscErrorCode RiftCheckpointWrite(Rift rift, const char file[])
       const RiftField &f = rift->field[c];
       if ((f.flags & RIFT_FIELD_INTEGRATED) || !(f.flags & RIFT_FIELD_CHECKPOINTED)) continue;
       const std::string dn = std::string("field_") + f.name;
-      PetscCall(RiftIOWriteDataset(comm, fh.id, dxpl.id, dn.c_str(), H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, N, f.bs, false, off, nl, rift->st->field[c].data()));
+      PetscCall(RiftIOWriteDataset(comm, fh.id, dxpl.id, dn.c_str(), H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, N, f.bs, f.bs == 1, off, nl, rift->st->field[c].data())); /* one value: a 1-D dataset, as ReadRows expects */
     }
     for (PetscInt p = 0; p < rift->npairstore; p++) { /* pair entries: owner gid, partner gid, values */
       const RiftPairStore   &ps = rift->st->pairs[p];

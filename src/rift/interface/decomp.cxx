@@ -71,9 +71,6 @@ static PetscErrorCode RiftOwners(Rift rift, const PetscReal *xr, PetscInt n, std
 }
 
 /* ---- partitions */
-/* relative cost of a particle by phase, for the balance: a water particle runs the momentum and
-   continuity gathers, a wall particle only the pressure extrapolation (measured: about 1/4) */
-static const PetscInt64 RiftPhaseWeight[RIFT_NUM_PHASES] = {4, 1, 8};
 
 static PetscErrorCode RiftLoad(Rift rift, PetscReal *imbalance)
 {
@@ -83,7 +80,7 @@ static PetscErrorCode RiftLoad(Rift rift, PetscReal *imbalance)
 
   PetscFunctionBegin;
   PetscCallMPI(MPI_Comm_size(comm, &size));
-  for (PetscInt i = 0; i < rift->nlocal; i++) w += RiftPhaseWeight[rift->st->phase[i]];
+  for (PetscInt i = 0; i < rift->nlocal; i++) w += RiftParticleWeight(rift, i);
   PetscCallMPI(MPI_Allreduce(&w, &wmax, 1, MPIU_INT64, MPI_MAX, comm));
   PetscCallMPI(MPI_Allreduce(&w, &wsum, 1, MPIU_INT64, MPI_SUM, comm));
   *imbalance = wsum > 0 ? (PetscReal)wmax * size / (PetscReal)wsum : 1.0;
@@ -97,7 +94,6 @@ static PetscErrorCode RiftLoad(Rift rift, PetscReal *imbalance)
    ranks that hold them. */
 static PetscErrorCode RiftRCBCompute(Rift rift, const PetscReal *xr, PetscInt nl)
 {
-  const PetscInt          *ph = rift->st->phase.data();
   MPI_Comm                 comm = PetscObjectComm((PetscObject)rift);
   const PetscInt           dim  = rift->dim;
   PetscMPIInt              size;
@@ -133,7 +129,7 @@ static PetscErrorCode RiftRCBCompute(Rift rift, const PetscReal *xr, PetscInt nl
       const PetscInt k = slot[nodeof[i]];
       if (k < 0) continue;
       const PetscReal x = xr[i * dim + t[active[k]].axis];
-      tot[k] += RiftPhaseWeight[ph[i]];
+      tot[k] += RiftParticleWeight(rift, i);
       mm[2 * k]     = PetscMin(mm[2 * k], x);
       mm[2 * k + 1] = PetscMin(mm[2 * k + 1], -x);
     }
@@ -152,7 +148,7 @@ static PetscErrorCode RiftRCBCompute(Rift rift, const PetscReal *xr, PetscInt nl
       for (PetscInt i = 0; i < nl; i++) {
         const PetscInt k = slot[nodeof[i]];
         if (k < 0) continue;
-        if (xr[i * dim + t[active[k]].axis] < 0.5 * (a[k] + b[k])) cnt[k] += RiftPhaseWeight[ph[i]];
+        if (xr[i * dim + t[active[k]].axis] < 0.5 * (a[k] + b[k])) cnt[k] += RiftParticleWeight(rift, i);
       }
       PetscCallMPI(MPI_Allreduce(cnt.data(), gcnt.data(), (PetscMPIInt)na, MPIU_INT64, MPI_SUM, comm));
       for (size_t k = 0; k < na; k++) {

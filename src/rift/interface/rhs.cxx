@@ -76,6 +76,12 @@ PetscErrorCode RiftRHSFunction(TS ts, PetscReal t, Vec X, Vec F, void *ctx)
       PetscCall((*rift->phys[k]->ops->rhs)(rift->phys[k]));
       PetscCall(PetscLogEventEnd(rift->phys[k]->event, rift, 0, 0, 0));
     }
+  if (rift->fid_asleep >= 0) { /* sleeping particles are not integrated: whatever a module added, no rate */
+    const PetscReal *sl = RiftFieldArray(rift, rift->fid_asleep);
+    for (PetscInt i = 0; i < nl; i++)
+      if (sl[i] != 0)
+        for (PetscInt c = 0; c < bs; c++) f[(size_t)i * bs + c] = 0;
+  }
   {
     PetscReal amax = 0;
     for (PetscInt i = 0; i < nl; i++) {

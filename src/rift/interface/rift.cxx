@@ -87,6 +87,7 @@ PetscErrorCode RiftCreate(MPI_Comm comm, Rift *out)
   rift->cvisc          = 0.125;
   rift->outinterval    = 0;
   rift->aux_pressure   = -1;
+  rift->fid_asleep     = -1;
   rift->rhooff         = -1;
   rift->last_monitor_step = -1;
   rift->default_tmax   = 1.0;
@@ -98,6 +99,7 @@ PetscErrorCode RiftCreate(MPI_Comm comm, Rift *out)
   rift->rock_failure   = PETSC_TRUE;
   rift->rock_aseps     = -1;
   rift->rock_damping   = -1;
+  rift->rock_sleep     = -1;
   rift->rock_visc[0] = rift->rock_visc[1] = rift->water_visc[0] = rift->water_visc[1] = rift->coupling_chi = -1;
   rift->coupling_dpwall = -1;
   rift->rowtype        = MPI_DATATYPE_NULL;

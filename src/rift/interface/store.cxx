@@ -64,6 +64,17 @@ PetscErrorCode RiftStateAddComponent(Rift rift, const char name[], PetscInt bs, 
   PetscFunctionReturn(0);
 }
 
+/* A module that lets particles sleep asks for the field "asleep" (kept and written; 1: the particle is not
+   integrated), which the core honours: rates zeroed after every right-hand side, the load balance weighted
+   (RiftParticleWeight).  docs/performance.md, "Sleeping far-field rock". */
+PetscErrorCode RiftSleepEnable_Private(Rift rift, PetscInt *fid)
+{
+  PetscFunctionBegin;
+  PetscCall(RiftFieldRegister(rift, "asleep", 1, RIFT_FIELD_KEPT | RIFT_FIELD_WRITTEN, &rift->fid_asleep));
+  if (fid) *fid = rift->fid_asleep;
+  PetscFunctionReturn(0);
+}
+
 /* the id of a registered field, -1 if there is none of that name */
 PetscErrorCode RiftFieldFind(Rift rift, const char name[], PetscInt *id)
 {

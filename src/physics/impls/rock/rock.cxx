@@ -50,6 +50,33 @@ PetscErrorCode RiftRockSetFailure(Rift rift, PetscBool on)
   PetscFunctionReturn(0);
 }
 
+/*@
+  RiftRockSetSleep - whether far-field rock may sleep (docs/performance.md): intact rock far from water, cracks,
+  free surfaces and moving rock, and quiet for a while, is not integrated (it keeps its stress and is a fixed
+  neighbour) and wakes as soon as activity comes near.  Logically collective.
+
+  Input Parameters:
++ rift - the Rift
+- on   - PETSC_TRUE to let rock sleep
+
+  Options Database Keys:
++ -rift_rock_sleep <bool>           - overrides on
+. -rift_rock_sleep_stress <0.01>    - quiet below v = f R_t/(rho0 c)
+. -rift_rock_sleep_distance <12>    - distance to activity, in dp
+. -rift_rock_sleep_interval <5>     - steps between decisions
+- -rift_rock_sleep_quiet <4>        - quiet decisions before sleeping
+
+  Level: intermediate
+
+.seealso: RiftRockSetMaterial()
+@*/
+PetscErrorCode RiftRockSetSleep(Rift rift, PetscBool on)
+{
+  PetscFunctionBegin;
+  rift->rock_sleep = on ? 1 : 0;
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode RiftRockSetViscosity(Rift rift, PetscReal alpha, PetscReal beta)
 {
   PetscFunctionBegin;
@@ -159,12 +186,21 @@ static PetscErrorCode SetFromOptions_Rock(RiftPhysics p, PetscOptionItems *Petsc
   PetscCall(PetscOptionsBool("-rift_rock_failure", "Mohr-Coulomb failure with tension cut-off (kernel-broken cracking)", "", r->failure, &r->failure, NULL));
   PetscCall(PetscOptionsBool("-rift_rock_scalar_loop", "The scalar pair loop instead of the vectorised one (the same sums in another order; for comparison)", "", r->scalar, &r->scalar, NULL));
   PetscCall(PetscOptionsBool("-rift_rock_generic_simd", "The compiler-vectorised pair loop instead of the hand-written AVX2 one (for comparison)", "", r->generic, &r->generic, NULL));
+  if (rift->rock_sleep >= 0) r->sleep = (PetscBool)rift->rock_sleep;
+  PetscCall(PetscOptionsBool("-rift_rock_sleep", "Sleeping far-field rock: intact rock far from water, cracks, free surfaces and moving rock, quiet for a while, is not integrated", "RiftRockSetSleep", r->sleep, &r->sleep, NULL));
+  PetscCall(PetscOptionsReal("-rift_rock_sleep_stress", "Quiet below the speed of an elastic wave carrying this fraction of the tensile strength, v < f R_t/(rho0 c)", "RiftRockSetSleep", r->sleep_eps, &r->sleep_eps, NULL));
+  PetscCall(PetscOptionsReal("-rift_rock_sleep_distance", "Asleep only beyond this distance from activity (in dp)", "RiftRockSetSleep", r->sleep_dist, &r->sleep_dist, NULL));
+  PetscCall(PetscOptionsInt("-rift_rock_sleep_interval", "Steps between sleep decisions", "RiftRockSetSleep", r->sleep_every, &r->sleep_every, NULL));
+  PetscCall(PetscOptionsInt("-rift_rock_sleep_quiet", "Decisions in a row without activity near before a particle sleeps", "RiftRockSetSleep", r->sleep_nquiet, &r->sleep_nquiet, NULL));
   PetscOptionsHeadEnd();
   PetscCall(RockMaterialCheck(PetscObjectComm((PetscObject)rift), m));
   PetscCheck(r->alpha >= 0 && r->beta >= 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_rock_alpha %g and -rift_rock_beta %g must be non-negative", (double)r->alpha, (double)r->beta);
   PetscCheck(r->as_eps >= 0 && r->as_eps < 1, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_rock_artificial_stress %g must lie in [0, 1) (0.3 is usual)", (double)r->as_eps);
   PetscCheck(r->damping >= 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_rock_damping %g must be non-negative (1/s)", (double)r->damping);
   PetscCheck(r->as_n > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_rock_artificial_stress_exponent %g must be positive (4 is usual)", (double)r->as_n);
+  PetscCheck(r->sleep_eps > 0 && r->sleep_eps < 1, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_rock_sleep_stress %g must lie in (0, 1): a fraction of the tensile strength", (double)r->sleep_eps);
+  PetscCheck(r->sleep_dist >= 4, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_rock_sleep_distance %g must be at least 4 (dp): activity must not reach a sleeping particle between two decisions", (double)r->sleep_dist);
+  PetscCheck(r->sleep_every >= 1 && r->sleep_nquiet >= 1, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_rock_sleep_interval %" PetscInt_FMT " and -rift_rock_sleep_quiet %" PetscInt_FMT " must be at least 1", r->sleep_every, r->sleep_nquiet);
   rift->rockmat     = *m;
   rift->rockmat_set = PETSC_TRUE;
   r->K      = m->E / (3.0 * (1.0 - 2.0 * m->nu));
@@ -175,6 +211,9 @@ static PetscErrorCode SetFromOptions_Rock(RiftPhysics p, PetscOptionItems *Petsc
   r->Rt     = m->tensile / m->strength_reduction;
   r->sinphi = std::sin(m->friction * M_PI / 180.0);
   r->cosphi = std::cos(m->friction * M_PI / 180.0);
+  /* quiet below the particle speed of an elastic wave carrying the fraction eps of the tensile strength (of a
+     strain of 1e-3 for rock without strength) */
+  r->sleep_vtol = r->sleep_eps * (r->Rt > 0 ? r->Rt : 1e-3 * m->E) / (m->rho0 * std::sqrt((r->K + 4.0 * r->G / 3.0) / m->rho0));
   PetscFunctionReturn(0);
 }
 
@@ -204,6 +243,11 @@ static PetscErrorCode SetUp_Rock(RiftPhysics p)
     r->fid_acc = -1;
     if (water) /* the coupling's moving wall feels the rock's acceleration (PHYSICS.md §5): kept from the last step */
       PetscCall(RiftFieldRegister(rift, "acceleration", rift->dim, RIFT_FIELD_KEPT, &r->fid_acc));
+  }
+  r->fid_quiet = r->fid_asleep = -1;
+  if (r->sleep) { /* decisions in a row without activity near (kept), and the core's "asleep" field */
+    PetscCall(RiftFieldRegister(rift, "quiet", 1, RIFT_FIELD_KEPT, &r->fid_quiet));
+    PetscCall(RiftSleepEnable_Private(rift, &r->fid_asleep));
   }
   if (r->corr == RIFT_ROCK_CORRECTION_FULL) /* correction matrix of the stress divergence, from the last step */
     PetscCall(RiftFieldRegister(rift, "kernelcorrection", rift->dim * rift->dim, RIFT_FIELD_KEPT | RIFT_FIELD_GHOSTED, &r->fid_B));
@@ -386,6 +430,21 @@ static PetscErrorCode Prepare_Rock(RiftPhysics p)
   PetscFunctionReturn(0);
 }
 
+/* A sleeping particle in the pair loop: no sums; its correction matrix is kept as it is, and it still counts
+   its sound speed in the step limit (it may wake at the next decision) */
+static inline PetscErrorCode RockSleeper(Rift rift, Rock *r, PetscInt i, PetscReal *Bnew, PetscReal *sigmax)
+{
+  const PetscInt DD = rift->dim * rift->dim;
+
+  PetscFunctionBegin;
+  if (Bnew) {
+    const PetscReal *B = RiftFieldArray(rift, r->fid_B) + (size_t)i * DD;
+    for (PetscInt e = 0; e < DD; e++) Bnew[(size_t)i * DD + e] = B[e];
+  }
+  *sigmax = PetscMax(*sigmax, std::sqrt((r->K + 4.0 * r->G / 3.0) / r->mat.rho0));
+  PetscFunctionReturn(0);
+}
+
 /* Jaumann rate of the deviatoric stress tau from the velocity gradient L, added to ft (PHYSICS.md §2; plane
    strain keeps tau_zz, with eps_dot_zz = 0) */
 template <int D>
@@ -446,10 +505,15 @@ static PetscErrorCode RHS_Rock_Impl(Rift rift, Rock *r)
     Bnew      = r->Bnew.data();
     r->Bfresh = PETSC_TRUE;
   }
+  const PetscReal *asleep = r->fid_asleep >= 0 ? RiftFieldArray(rift, r->fid_asleep) : NULL;
   for (const PetscInt a : rift->st->nb.owned[RIFT_PHASE_ROCK]) {
     const PetscReal *ya = hot + a * HS;
     PetscReal        v2 = 0;
     for (PetscInt d = 0; d < D; d++) v2 += ya[HV + d] * ya[HV + d];
+    if (asleep && asleep[perm[a]] != 0) {
+      PetscCall(RockSleeper(rift, r, perm[a], Bnew, &sigmax));
+      continue;
+    }
     if (bkey[a] < 0) { /* broken: a rigid disc moved by contact and gravity only */
       sigmax = PetscMax(sigmax, std::sqrt(v2));
       if (Bnew)
@@ -541,16 +605,18 @@ static PetscErrorCode RHS_Rock_Impl(Rift rift, Rock *r)
   PetscFunctionReturn(0);
 }
 
-/* The bond lists of the vectorised loop (see Rock::bonds), from the rock groups of the neighbour lists, each
-   ordered by the distance at the list build (then global id: positions and ids only, so the same on every rank
-   layout), so that the bonds beyond the support come last and whole chunks of them can be skipped */
+/* The bond lists of the vectorised loop (see Rock::bonds), from the rock groups of the neighbour lists (same
+   body), each ordered by the distance at the list build (then global id: positions and ids only, so the same on
+   every rank layout and after a restart), so that the bonds beyond the support come last and whole chunks of them
+   can be skipped */
 template <int D>
 static void BuildBonds(Rift rift, Rock *r)
 {
   const PetscInt    NP = RIFT_NUM_PHASES, Wl = RIFT_SIMD_W, phantom = rift->nlocal + rift->nghost;
   const PetscInt   *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data(), *bkey = r->bkey.data(), *perm = rift->st->perm.data();
-  const PetscReal  *xb  = rift->st->nb.xref.data();
+  const PetscReal  *xb  = rift->st->nb.xref.data(), *body = RiftFieldArray(rift, r->fid_body);
   const PetscInt64 *gid = rift->st->gid.data();
+  const PetscInt   *hph = rift->st->hph.data();
   const std::vector<PetscInt> &own = rift->st->nb.owned[RIFT_PHASE_ROCK];
   std::vector<std::pair<PetscReal, PetscInt64>> key;
   std::vector<PetscInt>                         tmp;
@@ -564,7 +630,9 @@ static void BuildBonds(Rift rift, Rock *r)
       key.clear(), tmp.clear();
       for (PetscInt k = off[a * NP + RIFT_PHASE_ROCK]; k < off[a * NP + RIFT_PHASE_ROCK + 1]; k++) {
         const PetscInt b = nbr[k];
-        if (bkey[b] != bkey[a]) continue;
+        /* same body, broken or not: the list must not depend on what broke before the build (a restart rebuilds it
+           from the build's positions, after more broke); the loop masks broken bonds */
+        if (hph[b] != RIFT_PHASE_ROCK || body[2 * (size_t)perm[b]] != body[2 * (size_t)perm[a]]) continue;
         PetscReal r2 = 0;
         for (PetscInt d = 0; d < D; d++) r2 += (xa[d] - xb[(size_t)perm[b] * D + d]) * (xa[d] - xb[(size_t)perm[b] * D + d]);
         key.push_back({r2, gid[perm[b]]}), tmp.push_back(b);
@@ -607,12 +675,17 @@ static PetscErrorCode RHS_Rock_SIMD(Rift rift, Rock *r)
     Bnew      = r->Bnew.data();
     r->Bfresh = PETSC_TRUE;
   }
-  const PetscInt *bond = r->bonds.data(), *bstart = r->bstart.data();
+  const PetscInt  *bond = r->bonds.data(), *bstart = r->bstart.data();
+  const PetscReal *asleep = r->fid_asleep >= 0 ? RiftFieldArray(rift, r->fid_asleep) : NULL;
   for (size_t j = 0; j < own.size(); j++) {
     const PetscInt   a = own[j], i = perm[a];
     const PetscReal *ya = hot + a * HS;
     PetscReal        v2 = 0;
     for (PetscInt d = 0; d < D; d++) v2 += ya[HV + d] * ya[HV + d];
+    if (asleep && asleep[i] != 0) {
+      PetscCall(RockSleeper(rift, r, i, Bnew, &sigmax));
+      continue;
+    }
     if (bkey[a] < 0) { /* broken: a rigid disc moved by contact and gravity only */
       sigmax = PetscMax(sigmax, std::sqrt(v2));
       if (Bnew)
@@ -792,11 +865,16 @@ static PetscErrorCode RHS_Rock_AVX2(Rift rift, Rock *r)
     Bnew      = r->Bnew.data();
     r->Bfresh = PETSC_TRUE;
   }
-  const PetscInt *bond = r->bonds.data(), *bstart = r->bstart.data();
+  const PetscInt  *bond = r->bonds.data(), *bstart = r->bstart.data();
+  const PetscReal *asleep = r->fid_asleep >= 0 ? RiftFieldArray(rift, r->fid_asleep) : NULL;
   for (size_t j = 0; j < own.size(); j++) {
     const PetscInt   a = own[j], i = perm[a];
     const PetscReal *ya = hot + a * HS;
     const PetscReal  v2 = ya[2] * ya[2] + ya[3] * ya[3];
+    if (asleep && asleep[i] != 0) { /* not integrated: no rates (the core zeroes the rest), B kept */
+      PetscCall(RockSleeper(rift, r, i, Bnew, &sigmax));
+      continue;
+    }
     if (bkey[a] < 0) {
       sigmax = PetscMax(sigmax, std::sqrt(v2));
       if (Bnew) Bnew[(size_t)i * 4] = Bnew[(size_t)i * 4 + 3] = 1, Bnew[(size_t)i * 4 + 1] = Bnew[(size_t)i * 4 + 2] = 0;
@@ -970,7 +1048,7 @@ static PetscErrorCode RHS_Rock(RiftPhysics p)
     r->Anew.resize((size_t)rift->nlocal * D);
     r->Afresh = PETSC_TRUE;
     for (PetscInt i = 0; i < rift->nlocal; i++)
-      for (PetscInt d = 0; d < D; d++) r->Anew[(size_t)i * D + d] = rift->st->phase[i] == RIFT_PHASE_ROCK ? rift->F[(size_t)i * rift->bs + rift->voff + d] : 0.0;
+      for (PetscInt d = 0; d < D; d++) r->Anew[(size_t)i * D + d] = rift->st->phase[i] == RIFT_PHASE_ROCK && !(r->fid_asleep >= 0 && RiftFieldArray(rift, r->fid_asleep)[i] != 0) ? rift->F[(size_t)i * rift->bs + rift->voff + d] : 0.0;
   }
   PetscFunctionReturn(0);
 }
@@ -1022,14 +1100,133 @@ static PetscErrorCode KeepInField(Rift rift, const std::vector<PetscReal> &v, Pe
   PetscFunctionReturn(0);
 }
 
+/* The free-surface flags (Rock::surface): an intact particle whose Shepard sum over its bonded neighbours is
+   below 0.9, its kernel support cut by an opening, a crack or the end of its body.  Made at every sleep decision. */
+template <int D, class K>
+static PetscErrorCode RockSurface(Rift rift, Rock *r)
+{
+  const PetscInt   NP = RIFT_NUM_PHASES, HS = RIFT_HOT(D), HVL = RIFT_HOT_VOL(D), nall = rift->nlocal + rift->nghost;
+  const PetscInt  *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data(), *bkey = r->bkey.data();
+  const PetscReal *hot = rift->st->hot.data(), h = rift->hph[RIFT_PHASE_ROCK], ih = 1.0 / h, f0 = 1.0 / std::pow(h, (PetscReal)D);
+
+  PetscFunctionBegin;
+  r->surface.assign(nall, 0);
+  for (const PetscInt a : rift->st->nb.owned[RIFT_PHASE_ROCK]) {
+    if (bkey[a] < 0) continue;
+    PetscReal s = hot[a * HS + HVL] * K::W(0.0) * f0;
+    for (PetscInt k = off[a * NP + RIFT_PHASE_ROCK]; k < off[a * NP + RIFT_PHASE_ROCK + 1]; k++) {
+      const PetscInt b = nbr[k];
+      if (bkey[b] != bkey[a]) continue;
+      PetscReal r2 = 0;
+      for (PetscInt d = 0; d < D; d++) r2 += (hot[a * HS + d] - hot[b * HS + d]) * (hot[a * HS + d] - hot[b * HS + d]);
+      s += hot[b * HS + HVL] * K::W(std::sqrt(r2) * ih) * f0;
+    }
+    r->surface[a] = s < 0.9;
+  }
+  PetscFunctionReturn(0);
+}
+
+/*
+  RockSleepDecide - sleeping far-field rock (docs/performance.md).  Every -rift_rock_sleep_interval steps: a grid
+  of blocks of 4 dp marks where something happens (water, broken rock, rock on a free surface, rock moving faster
+  than v_q = f R_t/(rho0 c), the speed of an elastic wave carrying the fraction f of the tensile strength); one
+  reduction (a bitwise or) makes the map the same on every rank; it is grown by the distance L.  A rock particle
+  outside the grown map counts a quiet decision, inside it starts again from zero; after -rift_rock_sleep_quiet
+  quiet decisions in a row it sleeps (its velocity set to zero: a fixed neighbour with its stress), and it
+  wakes at the first decision that finds activity within L.  Everything follows from positions, velocities
+  and damage, in the same order on every rank: the answer does not depend on the rank layout.  Collective.
+*/
+template <int D, class K>
+static PetscErrorCode RockSleepDecide_D(Rift rift, Rock *r)
+{
+  MPI_Comm        comm = PetscObjectComm((PetscObject)rift);
+  const PetscInt  nl = rift->nlocal, bs = rift->bs, xo = rift->xoff, vo = rift->voff;
+  const PetscInt *iperm = rift->st->iperm.data(), *ph = rift->st->phase.data();
+  PetscReal      *x, *quiet = RiftFieldArray(rift, r->fid_quiet), *asleep = RiftFieldArray(rift, r->fid_asleep);
+  const PetscReal *dmg = RiftFieldArray(rift, r->fid_dmg);
+
+  PetscFunctionBegin;
+  PetscCall(RockSurface<D, K>(rift, r)); /* from the positions of now, not of the last list build: a restart (which builds the lists anew) decides the same */
+  if (r->sleep_nx[0] == 0) { /* the block grid over the domain: blocks of 4 dp */
+    r->sleep_bsz = 4 * rift->dp;
+    for (PetscInt d = 0; d < 2; d++) {
+      r->sleep_lo[d] = rift->lo[d];
+      r->sleep_nx[d] = d < D ? (PetscInt)std::ceil((rift->hi[d] - rift->lo[d]) / r->sleep_bsz) + 1 : 1;
+    }
+    PetscCheck(D == 2, comm, PETSC_ERR_SUP, "Sleeping rock is built for 2D scenes");
+  }
+  const PetscInt nx = r->sleep_nx[0], ny = r->sleep_nx[1], nb = nx * ny, R = (PetscInt)std::ceil(r->sleep_dist * rift->dp / r->sleep_bsz);
+  auto           block = [&](const PetscReal *p) {
+    PetscInt bx = (PetscInt)std::floor((p[0] - r->sleep_lo[0]) / r->sleep_bsz), by = (PetscInt)std::floor((p[1] - r->sleep_lo[1]) / r->sleep_bsz);
+    bx = PetscMin(PetscMax(bx, 0), nx - 1), by = PetscMin(PetscMax(by, 0), ny - 1);
+    return bx + nx * by;
+  };
+  std::vector<unsigned char> act(nb, 0);
+  PetscCall(VecGetArray(rift->X, &x));
+  const PetscReal vq2 = r->sleep_vtol * r->sleep_vtol;
+  for (PetscInt i = 0; i < nl; i++) {
+    const PetscReal *xi = x + (size_t)i * bs;
+    bool             hot = ph[i] == RIFT_PHASE_WATER;
+    if (ph[i] == RIFT_PHASE_ROCK) {
+      PetscReal v2 = 0;
+      for (PetscInt d = 0; d < D; d++) v2 += xi[vo + d] * xi[vo + d];
+      hot = dmg[2 * i] != RIFT_ROCK_INTACT || r->surface[iperm[i]] || v2 > vq2;
+    }
+    if (hot) act[block(xi + xo)] = 1;
+  }
+  r->sleep_blk.resize(nb);
+  PetscCallMPI(MPI_Allreduce(act.data(), r->sleep_blk.data(), (PetscMPIInt)nb, MPI_UNSIGNED_CHAR, MPI_BOR, comm));
+  /* grown by R blocks in each direction (a square: separable) */
+  std::vector<unsigned char> tmp(nb, 0);
+  r->sleep_dil.assign(nb, 0);
+  for (PetscInt by = 0; by < ny; by++)
+    for (PetscInt bx = 0; bx < nx; bx++) {
+      unsigned char m = 0;
+      for (PetscInt q = PetscMax(bx - R, 0); q <= PetscMin(bx + R, nx - 1) && !m; q++) m = r->sleep_blk[q + nx * by];
+      tmp[bx + nx * by] = m;
+    }
+  for (PetscInt by = 0; by < ny; by++)
+    for (PetscInt bx = 0; bx < nx; bx++) {
+      unsigned char m = 0;
+      for (PetscInt q = PetscMax(by - R, 0); q <= PetscMin(by + R, ny - 1) && !m; q++) m = tmp[bx + nx * q];
+      r->sleep_dil[bx + nx * by] = m;
+    }
+  PetscInt64 n = 0;
+  for (PetscInt i = 0; i < nl; i++) {
+    if (ph[i] != RIFT_PHASE_ROCK) continue;
+    PetscReal *xi = x + (size_t)i * bs;
+    if (dmg[2 * i] != RIFT_ROCK_INTACT || r->sleep_dil[block(xi + xo)]) { /* activity near: awake */
+      quiet[i] = 0, asleep[i] = 0;
+      continue;
+    }
+    quiet[i] += 1;
+    if (quiet[i] >= r->sleep_nquiet && asleep[i] == 0) { /* falls asleep: a fixed neighbour with its stress */
+      asleep[i] = 1;
+      for (PetscInt d = 0; d < D; d++) xi[vo + d] = 0;
+    }
+    n += asleep[i] != 0;
+  }
+  PetscCall(VecRestoreArray(rift->X, &x));
+  PetscCallMPI(MPI_Allreduce(&n, &r->nasleep, 1, MPIU_INT64, MPI_SUM, comm));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode RockSleepDecide(Rift rift, Rock *r)
+{
+  PetscFunctionBegin;
+  RIFT_DISPATCH(rift, RockSleepDecide_D, rift, r);
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode RockFailure(Rift, Rock *);
+
 /* PHYSICS.md §2, failure: tension cut-off sigma1 >= R_t, else Mohr-Coulomb
    (sigma1 - sigma3)/2 >= c cos phi - (sigma1 + sigma3)/2 sin phi.  A failed particle drops its
    deviatoric stress and any tension (brittle) and loses every bond. */
 static PetscErrorCode PostStep_Rock(RiftPhysics p)
 {
-  Rock      *r    = (Rock *)p->data;
-  Rift       rift = p->rift;
-  PetscReal *x, t;
+  Rock *r    = (Rock *)p->data;
+  Rift  rift = p->rift;
 
   PetscFunctionBegin;
   /* B = M^-1 of the last right-hand side: the stress divergence of the next step uses it.  Kept in
@@ -1042,13 +1239,23 @@ static PetscErrorCode PostStep_Rock(RiftPhysics p)
   PetscCall(RiftGetStepNumber(rift, &step));
   if (r->fid_acc >= 0 && step > 0) PetscCall(KeepInField(rift, r->Anew, &r->Afresh, r->fid_acc, rift->dim));
   r->Afresh = PETSC_FALSE;
-  if (!r->failure) PetscFunctionReturn(0);
+  if (r->failure) PetscCall(RockFailure(rift, r)); /* before a particle falls asleep: its last rates may have broken it */
+  if (r->sleep && step % r->sleep_every == 0) PetscCall(RockSleepDecide(rift, r));
+  PetscFunctionReturn(0);
+}
+
+/* the failure check of every intact free rock particle after a step */
+static PetscErrorCode RockFailure(Rift rift, Rock *r)
+{
+  PetscReal *x, t;
+
+  PetscFunctionBegin;
   PetscCall(RiftGetTime(rift, &t));
   PetscReal *dmg = RiftFieldArray(rift, r->fid_dmg);
-  const PetscReal *body = RiftFieldArray(rift, r->fid_body);
+  const PetscReal *body = RiftFieldArray(rift, r->fid_body), *asleep = r->fid_asleep >= 0 ? RiftFieldArray(rift, r->fid_asleep) : NULL;
   PetscCall(VecGetArray(rift->X, &x));
   for (PetscInt i = 0; i < rift->nlocal; i++) {
-    if (rift->st->phase[i] != RIFT_PHASE_ROCK) continue;
+    if (rift->st->phase[i] != RIFT_PHASE_ROCK || (asleep && asleep[i] != 0)) continue; /* a sleeping particle's stress is as it was: below failure */
     PetscReal *xi = x + (size_t)i * rift->bs;
     if (dmg[2 * i] != RIFT_ROCK_INTACT) { /* the first kick after failure applied the old stress rate (FSAL): a broken particle keeps none */
       for (PetscInt c = 0; c < r->ntau; c++) xi[r->off_tau + c] = 0;
@@ -1079,6 +1286,7 @@ static PetscErrorCode View_Rock(RiftPhysics p, PetscViewer viewer)
   if (r->failure) PetscCall(PetscViewerASCIIPrintf(viewer, "rock failure: tension cut-off R_t %g, Mohr-Coulomb c %g, phi %g deg (strength reduction K %g), kernel-broken bonds\n", (double)r->Rt, (double)r->c, (double)r->mat.friction, (double)r->mat.strength_reduction));
   else PetscCall(PetscViewerASCIIPrintf(viewer, "rock failure: off (elastic)\n"));
   if (r->damping > 0) PetscCall(PetscViewerASCIIPrintf(viewer, "rock damping: a -= %g v (free rock)\n", (double)r->damping));
+  if (r->sleep) PetscCall(PetscViewerASCIIPrintf(viewer, "sleeping rock: beyond %g dp of activity (water, cracks, free surfaces, rock faster than %g m/s), after %" PetscInt_FMT " quiet decisions every %" PetscInt_FMT " steps; %" PetscInt64_FMT " asleep\n", (double)r->sleep_dist, (double)r->sleep_vtol, r->sleep_nquiet, r->sleep_every, r->nasleep));
   for (PetscInt k = 0; k < r->ncut; k++) {
     const PetscReal *c = p->rift->st->cuts.data() + 5 * k;
     PetscCall(PetscViewerASCIIPrintf(viewer, "rock pre-cut %" PetscInt_FMT ": (%g, %g) to (%g, %g), face pressure %g Pa\n", k, (double)c[0], (double)c[1], (double)c[2], (double)c[3], (double)c[4]));
@@ -1126,6 +1334,30 @@ PetscErrorCode RiftRockGetReaction(Rift rift, PetscInt g, PetscReal f[])
   PetscCheck(g > 0 && g < RIFT_MAX_GROUPS, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Motion group %" PetscInt_FMT " must lie in [1, %d)", g, RIFT_MAX_GROUPS);
   PetscCall(RiftRockGetReactions_Private(rift, all));
   for (PetscInt d = 0; d < rift->dim; d++) f[d] = all[g * rift->dim + d];
+  PetscFunctionReturn(0);
+}
+
+/*@
+  RiftRockGetSleepCount - the number of sleeping rock particles (all ranks) after the last sleep decision
+  (RiftRockSetSleep()); 0 when rock does not sleep.  Not collective.
+
+  Input Parameter:
+. rift - the Rift
+
+  Output Parameter:
+. n - sleeping particles
+
+  Level: intermediate
+
+.seealso: RiftRockSetSleep()
+@*/
+PetscErrorCode RiftRockGetSleepCount(Rift rift, PetscInt64 *n)
+{
+  Rock *r = NULL;
+
+  PetscFunctionBegin;
+  PetscCall(RiftRockGetData_Private(rift, &r));
+  *n = r->sleep ? r->nasleep : 0;
   PetscFunctionReturn(0);
 }
 
@@ -1269,6 +1501,12 @@ PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Rock(RiftPhysics p)
   r->failure             = PETSC_TRUE;
   r->damping             = 0;
   r->corr                = RIFT_ROCK_CORRECTION_FULL;
+  r->sleep               = PETSC_FALSE;
+  r->sleep_eps           = 0.01;
+  r->sleep_dist          = 12;
+  r->sleep_every         = 5;
+  r->sleep_nquiet        = 4;
+  r->nasleep             = 0;
   p->data                = r;
   p->priority            = 50; /* after contact and coupling: the prescribed-motion pass is last */
   p->ops->setfromoptions = SetFromOptions_Rock;

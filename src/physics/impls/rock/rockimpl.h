@@ -26,6 +26,15 @@ typedef struct {
   PetscBool        failure;                     /* Mohr-Coulomb / tension cut-off on */
   PetscBool        scalar;                      /* the scalar pair loop instead of the vectorised one (-rift_rock_scalar_loop) */
   PetscBool        generic;                     /* the compiler-vectorised loop instead of the AVX2 one (-rift_rock_generic_simd) */
+  /* sleeping far-field rock (docs/performance.md): intact rock far from activity and quiet for a while is not integrated */
+  PetscBool        sleep;
+  PetscReal        sleep_eps, sleep_dist, sleep_vtol; /* speed threshold as a fraction of R_t/(rho0 c); distance to activity (dp) */
+  PetscInt         sleep_every, sleep_nquiet, fid_quiet, fid_asleep;
+  PetscInt         sleep_nx[2];                  /* the block grid */
+  PetscReal        sleep_lo[2], sleep_bsz;
+  std::vector<unsigned char> sleep_blk, sleep_dil;
+  std::vector<char>          surface;            /* by packed index: an intact particle whose kernel support is cut */
+  PetscInt64       nasleep;                      /* sleeping particles after the last decision (all ranks) */
   PetscBool        gravity;                     /* the gravity module runs (reactions subtract m g) */
   PetscReal        damping;                     /* mass-proportional damping c (1/s) of free rock */
   PetscInt         ncut;                        /* pre-cuts (RiftRockAddCut), in rift->st->cuts */

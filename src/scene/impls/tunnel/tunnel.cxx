@@ -56,6 +56,7 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Tunnel(Rift rift)
   PetscCall(PetscOptionsReal("-rift_tunnel_K0", "Horizontal-to-vertical ratio of the geostatic stress (negative: nu/(1 - nu))", "", K0, &K0, NULL));
   PetscCall(PetscOptionsReal("-rift_tunnel_c0", "Sound speed of the water (m/s; 0: 10 times the free-fall speed from the cave top to the tunnel floor)", "", c0, &c0, NULL));
   PetscCall(PetscOptionsInt("-rift_tunnel_boundary_layers", "Layers of fixed rock around the section (negative: the kernel support)", "", nl, &nl, NULL));
+  PetscCall(PetscOptionsReal("-rift_tunnel_rock_h_over_dp", "Smoothing length of the rock over dp (the paper's 1.0; the water keeps -rift_h_over_dp)", "RiftSetPhaseSmoothing", hrock, &hrock, NULL));
   PetscCall(PetscOptionsReal("-rift_tunnel_tmax", "Default final time (s)", "", tmax, &tmax, NULL));
   PetscOptionsEnd();
   PetscCheck(W > 0 && H > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_tunnel_width %g and -rift_tunnel_height %g must be positive (m)", (double)W, (double)H);
@@ -63,6 +64,7 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Tunnel(Rift rift)
   PetscCheck(fill > 0 && fill <= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_tunnel_fill %g must lie in (0, 1]", (double)fill);
   PetscCheck(pcave >= 0 && ptop >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_tunnel_cave_pressure %g and -rift_tunnel_overburden %g must be non-negative (Pa)", (double)pcave, (double)ptop);
   PetscCheck(K > 0 && S > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_tunnel_strength_reduction %g and -rift_tunnel_strength_scale %g must be positive", (double)K, (double)S);
+  PetscCheck(hrock > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_tunnel_rock_h_over_dp %g must be positive (1.0 is the paper's)", (double)hrock);
   PetscCheck(c0 >= 0 && tmax > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_tunnel_c0 %g must be non-negative and -rift_tunnel_tmax %g positive", (double)c0, (double)tmax);
   const PetscReal xc = 0.5 * W, ycr = yf + hw + rc, ycv = ycr + D + R; /* crown top, cave centre */
   PetscCheck(yf > 0 && 2 * rc < W, comm, PETSC_ERR_ARG_OUTOFRANGE, "The tunnel (floor at %g m, %g m wide) must lie inside the section (%g x %g m): rock below its floor and beside it", (double)yf, (double)(2 * rc), (double)W, (double)H);
