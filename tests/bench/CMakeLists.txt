@@ -60,3 +60,12 @@ add_custom_target(bench_tunnel_run
   USES_TERMINAL
   VERBATIM
   COMMENT "Rift karst tunnel (paper resolution) on 1 and 2 ranks vs the ceilings")
+# what sleeping far-field rock costs in accuracy against the time it saves, at dp 0.5 and 0.2 m (docs/performance.md)
+add_custom_target(tunnel_sleep_study
+  COMMAND ${CMAKE_COMMAND} -E env MPIEXEC=${MPIEXEC_EXECUTABLE}
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/run_sleep_study.sh --tutorial $<TARGET_FILE:ex13_tunnel> --workdir ${CMAKE_CURRENT_BINARY_DIR}/sleep_study
+  DEPENDS ex13_tunnel
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  USES_TERMINAL
+  VERBATIM
+  COMMENT "Sleeping far-field rock: accuracy against wall time, on and off, dp 0.5 and 0.2 m")

@@ -54,7 +54,7 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Tunnel(Rift rift)
   PetscCall(PetscOptionsBool("-rift_tunnel_geostatic", "Start from the geostatic stress (false: stress-free rock loaded by gravity at t = 0)", "", geostatic, &geostatic, NULL));
   PetscCall(PetscOptionsReal("-rift_tunnel_strength_scale", "Factor S on Table 2's particle strengths c and R_t (calibration of the particle strengths; with K: c S/K, R_t S/K)", "", S, &S, NULL));
   PetscCall(PetscOptionsReal("-rift_tunnel_K0", "Horizontal-to-vertical ratio of the geostatic stress (negative: nu/(1 - nu))", "", K0, &K0, NULL));
-  PetscCall(PetscOptionsReal("-rift_tunnel_c0", "Sound speed of the water (m/s; 0: 10 times the free-fall speed from the cave top to the tunnel floor)", "", c0, &c0, NULL));
+  PetscCall(PetscOptionsReal("-rift_tunnel_c0", "Sound speed of the water (m/s; 0: 25 times the free-fall speed from the cave top to the tunnel floor)", "", c0, &c0, NULL));
   PetscCall(PetscOptionsInt("-rift_tunnel_boundary_layers", "Layers of fixed rock around the section (negative: the kernel support)", "", nl, &nl, NULL));
   PetscCall(PetscOptionsReal("-rift_tunnel_rock_h_over_dp", "Smoothing length of the rock over dp (the paper's 1.0; the water keeps -rift_h_over_dp)", "RiftSetPhaseSmoothing", hrock, &hrock, NULL));
   PetscCall(PetscOptionsReal("-rift_tunnel_tmax", "Default final time (s)", "", tmax, &tmax, NULL));
@@ -86,7 +86,11 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Tunnel(Rift rift)
      (docs/performance.md, the time-step table): 0.45 keeps a fifth of margin */
   PetscCall(RiftSetRockCFL(rift, 0.45));
   PetscCall(RiftContactSetParameters(rift, 9.6e6, 30.0));
-  if (c0 == 0) c0 = 10 * std::sqrt(2 * gmag * (ycv + R - yf));
+  /* c0 >= 10 max|v| (PHYSICS.md §4): the jets through the cracks reach 2.5-3.2 times the free fall from the cave top
+     to the tunnel floor (53-66 m/s at dp 0.2 m), and with c0 = 10 v_top a dp 0.2 m run stopped at 1.48 s on a water
+     density outside [0.5, 2] rho0; 25 v_top ran through (docs/performance.md).  The rock's step binds up to
+     c0 + |v| ~ 900 m/s, so the water's larger c0 costs no step */
+  if (c0 == 0) c0 = 25 * std::sqrt(2 * gmag * (ycv + R - yf));
   /* Broken rock meets the water as a moving wall, like intact rock (RiftCouplingSetBrokenAsWall): with
      Monaghan's repulsion switching on as a wall particle breaks, water the wall law had let within 0.3-0.75 dp
      of it was thrown at 10^2-10^4 m/s and runs blew up (R 6, D 1, K 1.4 at 1.45 s; R 8 at 0.19 s) */
