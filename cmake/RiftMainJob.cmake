@@ -1,11 +1,11 @@
 # The main job (README's first command): water inrush into the Jigongling karst tunnel (tutorial ex13_tunnel,
 # PHYSICS.md §8.2) with the paper's reference case R = 6 m, D = 1 m, K = 1 (the scene defaults, strength scale S = 1/15) to t = 2 s at
-# dp = 0.5 m (21,000 particles, about 15,600 steps) on 2 ranks; its monitors (CSV), hazard summary, plots and
+# the paper's dp = 0.2 m (124,748 particles, about 28,400 steps) on 2 ranks (docs/performance.md: about 10 minutes here); its monitors (CSV), hazard summary, plots and
 # HDF5/XDMF snapshots go to ${CMAKE_BINARY_DIR}/mainjob.  RIFT_PYTHON comes from RiftStudies.cmake (included first).
 set(RIFT_MAINJOB_DIR ${CMAKE_BINARY_DIR}/mainjob)
 set(RIFT_MAINJOB_NP 2 CACHE STRING "MPI ranks of the main job")
-set(RIFT_MAINJOB_TUNNEL_ARGS "-rift_dp 0.5 -ts_max_time 2 -tunnel_monitor_interval 20 -tunnel_snapshot_times 0.25,0.5,0.75,1,1.25,1.5,1.75 -rift_view" CACHE STRING "Options of the main job (ex13_tunnel; a new name, so that a build configured for the old dam-break main job does not keep its options)")
-separate_arguments(_mj_args UNIX_COMMAND "${RIFT_MAINJOB_TUNNEL_ARGS}")
+set(RIFT_MAINJOB_ARGS "-rift_dp 0.2 -ts_max_time 2 -tunnel_monitor_interval 20 -tunnel_snapshot_times 0.25,0.5,0.75,1,1.25,1.5,1.75 -rift_view" CACHE STRING "Options of the main job (ex13_tunnel; renamed when the main job moved to dp 0.2 m, so that an old build directory does not keep dp 0.5 m)")
+separate_arguments(_mj_args UNIX_COMMAND "${RIFT_MAINJOB_ARGS}")
 if(RIFT_MAINJOB_NP GREATER 1 AND MPIEXEC_EXECUTABLE)
   set(_mj_run ${MPIEXEC_EXECUTABLE} --oversubscribe -n ${RIFT_MAINJOB_NP} $<TARGET_FILE:ex13_tunnel>)
 else()

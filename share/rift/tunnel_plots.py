@@ -146,7 +146,8 @@ def snapshot(path, out):
     rock = ~water
     x, y = X[:, 0], X[:, 1]
     span = max(x.max() - x.min(), y.max() - y.min())
-    s = max(0.3, (6.0 * 72 / span) ** 2 * 0.25 * (span / np.sqrt(len(x))) ** 2 / 1.0)
+    # marker area (points^2) of one particle spacing, but at least 1: below a pixel the light grey rock vanishes (dp 0.2 m)
+    s = max(1.0, (6.0 * 72 / span) ** 2 * 0.25 * (span / np.sqrt(len(x))) ** 2 / 1.0)
     fig, axs = plt.subplots(1, 2, figsize=(13, 6.2))
     ax = axs[0]
     d = np.rint(dm).astype(int)
