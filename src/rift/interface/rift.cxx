@@ -481,7 +481,7 @@ PetscErrorCode RiftView(Rift rift, PetscViewer viewer)
   PetscCall(PetscViewerASCIIPrintf(viewer, "scene: %s, dimension %" PetscInt_FMT ", kernel %s (support %g h)\n", rift->scenetype, rift->dim, rift->kernel.name, (double)rift->kernel.f.support));
   PetscCall(PetscViewerASCIIPrintf(viewer, "domain: [%g, %g] x [%g, %g]%s\n", (double)rift->lo[0], (double)rift->hi[0], (double)rift->lo[1], (double)rift->hi[1], rift->dim == 3 ? " x [..]" : ""));
   PetscCall(PetscViewerASCIIPrintf(viewer, "dp = %g, h = %g (h/dp = %g), support radius %g, wall layers %" PetscInt_FMT "\n", (double)rift->dp, (double)rift->h, (double)(rift->h / rift->dp), (double)rift->rc, rift->nlayers));
-  if (rift->hph[RIFT_PHASE_WATER] != rift->hph[RIFT_PHASE_ROCK]) PetscCall(PetscViewerASCIIPrintf(viewer, "h per phase: water %g (h/dp %g), rock %g (h/dp %g); a water-rock pair uses the mean\n", (double)rift->hph[RIFT_PHASE_WATER], (double)(rift->hph[RIFT_PHASE_WATER] / rift->dp), (double)rift->hph[RIFT_PHASE_ROCK], (double)(rift->hph[RIFT_PHASE_ROCK] / rift->dp)));
+  if (rift->hph[RIFT_PHASE_WATER] != rift->hph[RIFT_PHASE_ROCK]) PetscCall(PetscViewerASCIIPrintf(viewer, "h per phase: water %g (h/dp %g), rock %g (h/dp %g); a water-rock pair uses the larger\n", (double)rift->hph[RIFT_PHASE_WATER], (double)(rift->hph[RIFT_PHASE_WATER] / rift->dp), (double)rift->hph[RIFT_PHASE_ROCK], (double)(rift->hph[RIFT_PHASE_ROCK] / rift->dp)));
   if (rift->setupcalled) {
     size_t      bytes = 0;
     char line[1024], piece[256];
