@@ -16,3 +16,6 @@ rift_error_test(bad_tunnel_cave_outside "must lie inside the section" ex13_tunne
 rift_error_test(bad_tunnel_strength_scale "-rift_tunnel_strength_scale -1. +must be positive" ex13_tunnel -rift_dp 1.0 -rift_tunnel_thickness 2 -rift_tunnel_strength_scale -1)
 rift_error_test(bad_phase_h "h/dp = 0.3 of the rock phase is outside" ex13_tunnel -rift_dp 1.0 -rift_tunnel_thickness 2 -rift_h_over_dp_rock 0.3)
 rift_error_test(bad_tunnel_speed_bound "-tunnel_speed_bound -2. must be positive" ex13_tunnel -tunnel_speed_bound -2)
+rift_error_test(bad_tunnel_rock_h "-rift_tunnel_rock_h_over_dp 0. must be positive" ex13_tunnel -rift_dp 1.0 -rift_tunnel_thickness 2 -rift_tunnel_rock_h_over_dp 0)
+rift_error_test(bad_rock_sleep_stress "-rift_rock_sleep_stress 2. must lie in" ex13_tunnel -rift_dp 1.0 -rift_tunnel_thickness 2 -rift_rock_sleep -rift_rock_sleep_stress 2)
+rift_error_test(bad_rock_sleep_distance "-rift_rock_sleep_distance 2. must be at least 4" ex13_tunnel -rift_dp 1.0 -rift_tunnel_thickness 2 -rift_rock_sleep -rift_rock_sleep_distance 2)

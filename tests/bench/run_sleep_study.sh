@@ -13,6 +13,9 @@
 set -euo pipefail
 tutorial="" workdir=$PWD dps="0.5 0.2" settings="off 0.01 0.1" np=2 tmax=2 args=""
 mpiexec=${MPIEXEC:-mpiexec}
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+# shellcheck source=bench_ceilings.sh
+source "$here/bench_ceilings.sh" # machine()
 die() { echo "run_sleep_study.sh: error: $*" >&2; exit 1; }
 while [ $# -gt 0 ]; do
   case $1 in
@@ -72,4 +75,4 @@ awk -F, 'NR == 1 { next }
     }
   }' "$csv" >"$workdir/sleep_study.md"
 cat "$workdir/sleep_study.md"
-echo "machine: $(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //'), $(nproc) cores; $(date -u +%Y-%m-%d)"
+echo "machine: $(machine)"

@@ -246,6 +246,7 @@ static PetscErrorCode SetUp_Rock(RiftPhysics p)
   }
   r->fid_quiet = r->fid_asleep = -1;
   if (r->sleep) { /* decisions in a row without activity near (kept), and the core's "asleep" field */
+    PetscCheck(rift->dim == 2, PetscObjectComm((PetscObject)rift), PETSC_ERR_SUP, "-rift_rock_sleep is built for 2D scenes; this one is %" PetscInt_FMT "D", rift->dim);
     PetscCall(RiftFieldRegister(rift, "quiet", 1, RIFT_FIELD_KEPT, &r->fid_quiet));
     PetscCall(RiftSleepEnable_Private(rift, &r->fid_asleep));
   }
@@ -432,17 +433,15 @@ static PetscErrorCode Prepare_Rock(RiftPhysics p)
 
 /* A sleeping particle in the pair loop: no sums; its correction matrix is kept as it is, and it still counts
    its sound speed in the step limit (it may wake at the next decision) */
-static inline PetscErrorCode RockSleeper(Rift rift, Rock *r, PetscInt i, PetscReal *Bnew, PetscReal *sigmax)
+static inline void RockSleeper(Rift rift, const Rock *r, PetscInt i, PetscReal c, PetscReal *Bnew, PetscReal *sigmax)
 {
   const PetscInt DD = rift->dim * rift->dim;
 
-  PetscFunctionBegin;
   if (Bnew) {
     const PetscReal *B = RiftFieldArray(rift, r->fid_B) + (size_t)i * DD;
     for (PetscInt e = 0; e < DD; e++) Bnew[(size_t)i * DD + e] = B[e];
   }
-  *sigmax = PetscMax(*sigmax, std::sqrt((r->K + 4.0 * r->G / 3.0) / r->mat.rho0));
-  PetscFunctionReturn(0);
+  *sigmax = PetscMax(*sigmax, c);
 }
 
 /* Jaumann rate of the deviatoric stress tau from the velocity gradient L, added to ft (PHYSICS.md §2; plane
@@ -511,7 +510,7 @@ static PetscErrorCode RHS_Rock_Impl(Rift rift, Rock *r)
     PetscReal        v2 = 0;
     for (PetscInt d = 0; d < D; d++) v2 += ya[HV + d] * ya[HV + d];
     if (asleep && asleep[perm[a]] != 0) {
-      PetscCall(RockSleeper(rift, r, perm[a], Bnew, &sigmax));
+      RockSleeper(rift, r, perm[a], c, Bnew, &sigmax);
       continue;
     }
     if (bkey[a] < 0) { /* broken: a rigid disc moved by contact and gravity only */
@@ -683,7 +682,7 @@ static PetscErrorCode RHS_Rock_SIMD(Rift rift, Rock *r)
     PetscReal        v2 = 0;
     for (PetscInt d = 0; d < D; d++) v2 += ya[HV + d] * ya[HV + d];
     if (asleep && asleep[i] != 0) {
-      PetscCall(RockSleeper(rift, r, i, Bnew, &sigmax));
+      RockSleeper(rift, r, i, c, Bnew, &sigmax);
       continue;
     }
     if (bkey[a] < 0) { /* broken: a rigid disc moved by contact and gravity only */
@@ -872,7 +871,7 @@ static PetscErrorCode RHS_Rock_AVX2(Rift rift, Rock *r)
     const PetscReal *ya = hot + a * HS;
     const PetscReal  v2 = ya[2] * ya[2] + ya[3] * ya[3];
     if (asleep && asleep[i] != 0) { /* not integrated: no rates (the core zeroes the rest), B kept */
-      PetscCall(RockSleeper(rift, r, i, Bnew, &sigmax));
+      RockSleeper(rift, r, i, c, Bnew, &sigmax);
       continue;
     }
     if (bkey[a] < 0) {
@@ -1047,8 +1046,9 @@ static PetscErrorCode RHS_Rock(RiftPhysics p)
     const PetscInt D = rift->dim;
     r->Anew.resize((size_t)rift->nlocal * D);
     r->Afresh = PETSC_TRUE;
+    const PetscReal *asleep = r->fid_asleep >= 0 ? RiftFieldArray(rift, r->fid_asleep) : NULL; /* the core zeroes their rates later */
     for (PetscInt i = 0; i < rift->nlocal; i++)
-      for (PetscInt d = 0; d < D; d++) r->Anew[(size_t)i * D + d] = rift->st->phase[i] == RIFT_PHASE_ROCK && !(r->fid_asleep >= 0 && RiftFieldArray(rift, r->fid_asleep)[i] != 0) ? rift->F[(size_t)i * rift->bs + rift->voff + d] : 0.0;
+      for (PetscInt d = 0; d < D; d++) r->Anew[(size_t)i * D + d] = rift->st->phase[i] == RIFT_PHASE_ROCK && !(asleep && asleep[i] != 0) ? rift->F[(size_t)i * rift->bs + rift->voff + d] : 0.0;
   }
   PetscFunctionReturn(0);
 }
@@ -1100,30 +1100,24 @@ static PetscErrorCode KeepInField(Rift rift, const std::vector<PetscReal> &v, Pe
   PetscFunctionReturn(0);
 }
 
-/* The free-surface flags (Rock::surface): an intact particle whose Shepard sum over its bonded neighbours is
-   below 0.9, its kernel support cut by an opening, a crack or the end of its body.  Made at every sleep decision. */
+/* Whether the intact rock particle a (packed index) is on a free surface: its Shepard sum over its bonded
+   neighbours is below 0.9, its kernel support cut by an opening, a crack or the end of its body.  From the
+   positions of now, not of the last list build, so that a restart (which builds the lists anew) decides the same. */
 template <int D, class K>
-static PetscErrorCode RockSurface(Rift rift, Rock *r)
+static inline bool RockOnSurface(Rift rift, const Rock *r, PetscInt a)
 {
-  const PetscInt   NP = RIFT_NUM_PHASES, HS = RIFT_HOT(D), HVL = RIFT_HOT_VOL(D), nall = rift->nlocal + rift->nghost;
+  const PetscInt   NP = RIFT_NUM_PHASES, HS = RIFT_HOT(D), HVL = RIFT_HOT_VOL(D);
   const PetscInt  *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data(), *bkey = r->bkey.data();
-  const PetscReal *hot = rift->st->hot.data(), h = rift->hph[RIFT_PHASE_ROCK], ih = 1.0 / h, f0 = 1.0 / std::pow(h, (PetscReal)D);
-
-  PetscFunctionBegin;
-  r->surface.assign(nall, 0);
-  for (const PetscInt a : rift->st->nb.owned[RIFT_PHASE_ROCK]) {
-    if (bkey[a] < 0) continue;
-    PetscReal s = hot[a * HS + HVL] * K::W(0.0) * f0;
-    for (PetscInt k = off[a * NP + RIFT_PHASE_ROCK]; k < off[a * NP + RIFT_PHASE_ROCK + 1]; k++) {
-      const PetscInt b = nbr[k];
-      if (bkey[b] != bkey[a]) continue;
-      PetscReal r2 = 0;
-      for (PetscInt d = 0; d < D; d++) r2 += (hot[a * HS + d] - hot[b * HS + d]) * (hot[a * HS + d] - hot[b * HS + d]);
-      s += hot[b * HS + HVL] * K::W(std::sqrt(r2) * ih) * f0;
-    }
-    r->surface[a] = s < 0.9;
+  const PetscReal *hot = rift->st->hot.data(), ih = 1.0 / rift->hph[RIFT_PHASE_ROCK];
+  PetscReal        s = hot[a * HS + HVL] * K::W(0.0);
+  for (PetscInt k = off[a * NP + RIFT_PHASE_ROCK]; k < off[a * NP + RIFT_PHASE_ROCK + 1]; k++) {
+    const PetscInt b = nbr[k];
+    if (bkey[b] != bkey[a]) continue;
+    PetscReal r2 = 0;
+    for (PetscInt d = 0; d < D; d++) r2 += (hot[a * HS + d] - hot[b * HS + d]) * (hot[a * HS + d] - hot[b * HS + d]);
+    s += hot[b * HS + HVL] * K::W(std::sqrt(r2) * ih);
   }
-  PetscFunctionReturn(0);
+  return s * std::pow(ih, (PetscReal)D) < 0.9;
 }
 
 /*
@@ -1139,29 +1133,21 @@ static PetscErrorCode RockSurface(Rift rift, Rock *r)
 template <int D, class K>
 static PetscErrorCode RockSleepDecide_D(Rift rift, Rock *r)
 {
-  MPI_Comm        comm = PetscObjectComm((PetscObject)rift);
-  const PetscInt  nl = rift->nlocal, bs = rift->bs, xo = rift->xoff, vo = rift->voff;
-  const PetscInt *iperm = rift->st->iperm.data(), *ph = rift->st->phase.data();
-  PetscReal      *x, *quiet = RiftFieldArray(rift, r->fid_quiet), *asleep = RiftFieldArray(rift, r->fid_asleep);
-  const PetscReal *dmg = RiftFieldArray(rift, r->fid_dmg);
-
-  PetscFunctionBegin;
-  PetscCall(RockSurface<D, K>(rift, r)); /* from the positions of now, not of the last list build: a restart (which builds the lists anew) decides the same */
-  if (r->sleep_nx[0] == 0) { /* the block grid over the domain: blocks of 4 dp */
-    r->sleep_bsz = 4 * rift->dp;
-    for (PetscInt d = 0; d < 2; d++) {
-      r->sleep_lo[d] = rift->lo[d];
-      r->sleep_nx[d] = d < D ? (PetscInt)std::ceil((rift->hi[d] - rift->lo[d]) / r->sleep_bsz) + 1 : 1;
-    }
-    PetscCheck(D == 2, comm, PETSC_ERR_SUP, "Sleeping rock is built for 2D scenes");
-  }
-  const PetscInt nx = r->sleep_nx[0], ny = r->sleep_nx[1], nb = nx * ny, R = (PetscInt)std::ceil(r->sleep_dist * rift->dp / r->sleep_bsz);
-  auto           block = [&](const PetscReal *p) {
-    PetscInt bx = (PetscInt)std::floor((p[0] - r->sleep_lo[0]) / r->sleep_bsz), by = (PetscInt)std::floor((p[1] - r->sleep_lo[1]) / r->sleep_bsz);
+  MPI_Comm         comm = PetscObjectComm((PetscObject)rift);
+  const PetscInt   nl = rift->nlocal, bs = rift->bs, xo = rift->xoff, vo = rift->voff;
+  const PetscInt  *iperm = rift->st->iperm.data(), *ph = rift->st->phase.data();
+  PetscReal       *x, *quiet = RiftFieldArray(rift, r->fid_quiet), *asleep = RiftFieldArray(rift, r->fid_asleep);
+  const PetscReal *dmg = RiftFieldArray(rift, r->fid_dmg), bsz = 4 * rift->dp; /* blocks of 4 dp over the domain */
+  const PetscInt   nx = (PetscInt)std::ceil((rift->hi[0] - rift->lo[0]) / bsz) + 1, ny = (PetscInt)std::ceil((rift->hi[1] - rift->lo[1]) / bsz) + 1, nb = nx * ny;
+  const PetscInt   R = (PetscInt)std::ceil(r->sleep_dist * rift->dp / bsz);
+  auto             block = [&](const PetscReal *p) {
+    PetscInt bx = (PetscInt)std::floor((p[0] - rift->lo[0]) / bsz), by = (PetscInt)std::floor((p[1] - rift->lo[1]) / bsz);
     bx = PetscMin(PetscMax(bx, 0), nx - 1), by = PetscMin(PetscMax(by, 0), ny - 1);
     return bx + nx * by;
   };
-  std::vector<unsigned char> act(nb, 0);
+  std::vector<unsigned char> act(nb, 0), map(nb), grown(nb);
+
+  PetscFunctionBegin;
   PetscCall(VecGetArray(rift->X, &x));
   const PetscReal vq2 = r->sleep_vtol * r->sleep_vtol;
   for (PetscInt i = 0; i < nl; i++) {
@@ -1170,32 +1156,29 @@ static PetscErrorCode RockSleepDecide_D(Rift rift, Rock *r)
     if (ph[i] == RIFT_PHASE_ROCK) {
       PetscReal v2 = 0;
       for (PetscInt d = 0; d < D; d++) v2 += xi[vo + d] * xi[vo + d];
-      hot = dmg[2 * i] != RIFT_ROCK_INTACT || r->surface[iperm[i]] || v2 > vq2;
+      hot = dmg[2 * i] != RIFT_ROCK_INTACT || v2 > vq2 || RockOnSurface<D, K>(rift, r, iperm[i]);
     }
     if (hot) act[block(xi + xo)] = 1;
   }
-  r->sleep_blk.resize(nb);
-  PetscCallMPI(MPI_Allreduce(act.data(), r->sleep_blk.data(), (PetscMPIInt)nb, MPI_UNSIGNED_CHAR, MPI_BOR, comm));
-  /* grown by R blocks in each direction (a square: separable) */
-  std::vector<unsigned char> tmp(nb, 0);
-  r->sleep_dil.assign(nb, 0);
+  PetscCallMPI(MPI_Allreduce(act.data(), map.data(), (PetscMPIInt)nb, MPI_UNSIGNED_CHAR, MPI_BOR, comm));
+  /* grown by R blocks in each direction (a square: separable; act is reused for the first pass) */
   for (PetscInt by = 0; by < ny; by++)
     for (PetscInt bx = 0; bx < nx; bx++) {
       unsigned char m = 0;
-      for (PetscInt q = PetscMax(bx - R, 0); q <= PetscMin(bx + R, nx - 1) && !m; q++) m = r->sleep_blk[q + nx * by];
-      tmp[bx + nx * by] = m;
+      for (PetscInt q = PetscMax(bx - R, 0); q <= PetscMin(bx + R, nx - 1) && !m; q++) m = map[q + nx * by];
+      act[bx + nx * by] = m;
     }
   for (PetscInt by = 0; by < ny; by++)
     for (PetscInt bx = 0; bx < nx; bx++) {
       unsigned char m = 0;
-      for (PetscInt q = PetscMax(by - R, 0); q <= PetscMin(by + R, ny - 1) && !m; q++) m = tmp[bx + nx * q];
-      r->sleep_dil[bx + nx * by] = m;
+      for (PetscInt q = PetscMax(by - R, 0); q <= PetscMin(by + R, ny - 1) && !m; q++) m = act[bx + nx * q];
+      grown[bx + nx * by] = m;
     }
   PetscInt64 n = 0;
   for (PetscInt i = 0; i < nl; i++) {
     if (ph[i] != RIFT_PHASE_ROCK) continue;
     PetscReal *xi = x + (size_t)i * bs;
-    if (dmg[2 * i] != RIFT_ROCK_INTACT || r->sleep_dil[block(xi + xo)]) { /* activity near: awake */
+    if (dmg[2 * i] != RIFT_ROCK_INTACT || grown[block(xi + xo)]) { /* activity near: awake */
       quiet[i] = 0, asleep[i] = 0;
       continue;
     }

@@ -30,10 +30,6 @@ typedef struct {
   PetscBool        sleep;
   PetscReal        sleep_eps, sleep_dist, sleep_vtol; /* speed threshold as a fraction of R_t/(rho0 c); distance to activity (dp) */
   PetscInt         sleep_every, sleep_nquiet, fid_quiet, fid_asleep;
-  PetscInt         sleep_nx[2];                  /* the block grid */
-  PetscReal        sleep_lo[2], sleep_bsz;
-  std::vector<unsigned char> sleep_blk, sleep_dil;
-  std::vector<char>          surface;            /* by packed index: an intact particle whose kernel support is cut */
   PetscInt64       nasleep;                      /* sleeping particles after the last decision (all ranks) */
   PetscBool        gravity;                     /* the gravity module runs (reactions subtract m g) */
   PetscReal        damping;                     /* mass-proportional damping c (1/s) of free rock */
