@@ -24,6 +24,12 @@ elseif(RIFT_ISA STREQUAL "baseline")
 else()
   message(FATAL_ERROR "RIFT_ISA='${RIFT_ISA}' is none of native, avx512, avx2, baseline")
 endif()
+# whether the hand-written AVX2/FMA pair loops are compiled in (riftsimd.h): the tests that compare them with the
+# portable loops need them
+include(CheckCXXSourceCompiles)
+set(CMAKE_REQUIRED_FLAGS "${RIFT_ISA_FLAGS}")
+check_cxx_source_compiles("#if !defined(__AVX2__) || !defined(__FMA__)\n#error no AVX2\n#endif\nint main() { return 0; }" RIFT_HAVE_AVX2_LOOPS)
+unset(CMAKE_REQUIRED_FLAGS)
 option(RIFT_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 
 include(GNUInstallDirs)

@@ -34,6 +34,13 @@ rift_ranks_test(ranks_dambreak_8 8 -rift_scene dambreak -rift_dambreak_nx 10 -ts
 rift_ranks_test(restart_same_ranks_2 2 -test restart -rift_scene dambreak -rift_dambreak_nx 20 -steps 300 -restart_sizes 2,2 -checkpoint restart_same.h5)
 rift_ranks_test(restart_1_to_3_ranks 3 -test restart -rift_scene dambreak -rift_dambreak_nx 20 -steps 300 -restart_sizes 1,3 -checkpoint restart_1to3.h5)
 rift_ranks_test(restart_3_to_2_ranks_periodic 3 -test restart -rift_scene channel -rift_channel_nh 10 -steps 200 -restart_sizes 3,2 -checkpoint restart_3to2.h5)
+# the hand-written AVX2 pair loops against the portable ones: the same sums in another order, so equal to
+# round-off over a short run (chaotic flows and cracks amplify round-off later); the runs must differ somewhere
+if(RIFT_HAVE_AVX2_LOOPS)
+  rift_ranks_test(loops_water_avx2_vs_scalar 1 -test variant -variant rift_water_scalar_loop -sizes 1 -rift_scene dambreak -rift_dambreak_nx 20 -ts_max_time 0.3 -tol 1e-9)
+  rift_ranks_test(loops_rock_avx2_vs_scalar 1 -test variant -variant rift_rock_scalar_loop -sizes 1 -rift_scene compression -ts_max_steps 50 -tol 1e-9)
+  rift_ranks_test(loops_rock_avx2_vs_generic 1 -test variant -variant rift_rock_generic_simd -sizes 1 -rift_scene compression -ts_max_steps 50 -tol 1e-9)
+endif()
 add_test(NAME restart_bad_files COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.sh $<TARGET_FILE:ex1_tank> ${CMAKE_CURRENT_BINARY_DIR}/restart_bad_files)
 set_tests_properties(restart_bad_files PROPERTIES ENVIRONMENT "${RIFT_TEST_ENV}" PASS_REGULAR_EXPRESSION "restart checks: PASS" FAIL_REGULAR_EXPRESSION "FAIL")
 # a particle lost in a migration stops the run with its id

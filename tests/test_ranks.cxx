@@ -3,6 +3,10 @@ static const char help[] = "Same answer on any number of ranks, and restarts tha
                            "                 every particle's end state (by global id) with the run on -sizes[0] ranks\n"
                            "  -test restart  run 2N steps on a ranks; N steps + checkpoint on a ranks, restart on b\n"
                            "                 ranks for N more; compare (-steps N, -restart_sizes a,b)\n"
+                           "  -test variant  run the scene on -sizes[0] ranks with and without the option -variant NAME\n"
+                           "                 (no leading dash; e.g. rift_water_scalar_loop, the same sums in another\n"
+                           "                 order) and compare within -tol; the two must differ somewhere (else the\n"
+                           "                 option changed nothing and the comparison proves nothing)\n"
                            "  -max_imbalance m  also require max/mean particles per rank <= m at the end\n"
                            "  -tol t         largest allowed |difference| / (|value| + 1) (0: bitwise)\n"
                            "  -expect_nonzero f  also require particles with a non-zero field f at the end (e.g. asleep:\n"
@@ -280,7 +284,21 @@ int main(int argc, char **argv)
       if (s.start != steps) ok = PETSC_FALSE;
       PetscCall(PetscPrintf(PETSC_COMM_SELF, "restarted run began at step %d (checkpoint step %d): %s\n", (int)s.start, (int)steps, s.start == steps ? "PASS" : "FAIL"));
     }
-  } else SETERRQ(PETSC_COMM_WORLD, PETSC_ERR_ARG_UNKNOWN_TYPE, "Unknown -test %s: use ranks or restart", test);
+  } else if (!std::string(test).compare("variant")) {
+    State ref, s;
+    char  var[128] = "", what[192];
+    PetscCall(PetscOptionsGetString(NULL, NULL, "-variant", var, sizeof(var), NULL));
+    PetscCheck(var[0] && var[0] != '-', PETSC_COMM_WORLD, PETSC_ERR_ARG_WRONG, "-test variant needs -variant NAME, the option name without its leading dash (e.g. rift_water_scalar_loop)");
+    PetscCall(Run(sizes[0], {}, &ref));
+    PetscCall(Run(sizes[0], {std::string("-") + var, ""}, &s));
+    PetscCall(PetscSNPrintf(what, sizeof(what), "-%s vs without, on %d ranks", var, (int)sizes[0]));
+    if (!wrank) {
+      const PetscBool differ = (PetscBool)(ref.x != s.x);
+      ok = Compare(ref, s, tol, what);
+      PetscCall(PetscPrintf(PETSC_COMM_SELF, "the variant changes the arithmetic (some value differs): %s\n", differ ? "PASS" : "FAIL"));
+      ok = (PetscBool)(ok && differ);
+    }
+  } else SETERRQ(PETSC_COMM_WORLD, PETSC_ERR_ARG_UNKNOWN_TYPE, "Unknown -test %s: use ranks, restart or variant", test);
   PetscCallMPI(MPI_Bcast(&ok, 1, MPIU_BOOL, 0, PETSC_COMM_WORLD));
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s\n", ok ? "PASS" : "FAIL"));
   PetscCall(PetscFinalize());

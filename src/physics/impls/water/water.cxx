@@ -1,7 +1,7 @@
 /* delta-WCSPH water (PHYSICS.md §4): Tait EOS, continuity with density diffusion
    (Molteni & Colagrossi 2009, or Fourtakas et al. 2019), momentum with Monaghan artificial
    viscosity, optional XSPH; the water-wall pairs use the wall pressure of the wall module. */
-#include <riftimpl.h>
+#include <riftsimd.h>
 #include <cmath>
 
 typedef enum { WATER_DIFF_NONE, WATER_DIFF_MOLTENI, WATER_DIFF_FOURTAKAS } WaterDiffusion;
@@ -12,6 +12,7 @@ typedef struct {
   WaterDiffusion diffusion;
   PetscReal      rhomin, rhomax; /* admissible density range, in units of rho0 */
   PetscInt       aux_p, aux_wall; /* pressure; wall state [rho_w, v_w] (or -1) */
+  PetscBool      scalar;          /* the scalar pair loop instead of the vectorised one (-rift_water_scalar_loop) */
 } Water;
 
 /* Tait EOS and its inverse (PHYSICS.md §4 and §5) */
@@ -77,6 +78,7 @@ static PetscErrorCode SetFromOptions_Water(RiftPhysics p, PetscOptionItems *Pets
   PetscCheck(w->delta >= 0 && w->delta <= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_water_delta %g must lie in [0, 1] (0.1 is usual)", (double)w->delta);
   PetscCall(PetscOptionsReal("-rift_water_xsph", "XSPH coefficient epsilon (0: off)", "", w->xsph, &w->xsph, NULL));
   PetscCheck(w->xsph >= 0 && w->xsph <= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_water_xsph %g must lie in [0, 1]", (double)w->xsph);
+  PetscCall(PetscOptionsBool("-rift_water_scalar_loop", "The scalar water pair loop instead of the vectorised one (the same sums in another order; for comparison)", "", w->scalar, &w->scalar, NULL));
   PetscOptionsHeadEnd();
   rift->water_rho0 = w->rho0;
   rift->water_c0   = w->c0;
@@ -135,19 +137,74 @@ static PetscErrorCode Prepare_Water(RiftPhysics p)
   PetscFunctionReturn(0);
 }
 
+#if defined(RIFT_AVX2)
+/* The water-water sums of one particle in two dimensions with AVX2: four neighbours per step, each neighbour's
+   pair-loop row (x, y, vx, vy | rho, P/rho^2, V, m) loaded as two 256-bit halves and turned into columns in
+   registers, the tail padded with the phantom particle (no mass, far away).  The branch-free kernels give exact
+   zeros beyond the support, so only coincident particles need a mask; one square root and one division per pair
+   (1/r, 1/(r^2 + eta^2) and 1/(rho_a + rho_b) from 1/(r (r^2 + eta^2)(rho_a + rho_b))).  The four lanes are added
+   in order at the end: a fixed order, so the answer does not depend on the rank layout. */
+template <class K, bool DIFF, bool FOUR, bool XS>
+static inline void WaterPairsAVX2(const PetscReal *hot, const PetscInt *nbr, PetscInt k0, PetscInt k1, PetscInt phantom, const PetscReal *ya, const PetscReal *c, PetscReal acc[2], PetscReal xs[2], PetscReal *drho)
+{
+  /* c: h, 1/h, eta^2, f0, f1, rc^2, alpha c0, beta, dcoef, hfac g_x, hfac g_y, eps */
+  const __m256d vh = _mm256_set1_pd(c[0]), vih = _mm256_set1_pd(c[1]), veta2 = _mm256_set1_pd(c[2]), vf0 = _mm256_set1_pd(c[3]), vf1 = _mm256_set1_pd(c[4]), vrc2 = _mm256_set1_pd(c[5]);
+  const __m256d vac = _mm256_set1_pd(c[6]), vbeta = _mm256_set1_pd(c[7]), vdc = _mm256_set1_pd(c[8]), hgx = _mm256_set1_pd(c[9]), hgy = _mm256_set1_pd(c[10]), veps2 = _mm256_set1_pd(2.0 * c[11]);
+  const __m256d zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0), two = _mm256_set1_pd(2.0), far = _mm256_set1_pd(4.0 * c[5]);
+  const __m256d xa = _mm256_set1_pd(ya[0]), yA = _mm256_set1_pd(ya[1]), vxa = _mm256_set1_pd(ya[2]), vya = _mm256_set1_pd(ya[3]), ra = _mm256_set1_pd(ya[4]), pa = _mm256_set1_pd(ya[5]);
+  __m256d ax = zero, ay = zero, dr = zero, sx = zero, sy = zero;
+  for (PetscInt k = k0; k < k1; k += 4) {
+    const PetscInt b0 = nbr[k], b1 = k + 1 < k1 ? nbr[k + 1] : phantom, b2 = k + 2 < k1 ? nbr[k + 2] : phantom, b3 = k + 3 < k1 ? nbr[k + 3] : phantom;
+    __m256d        P[4], Q[4];
+    Transpose4(_mm256_loadu_pd(hot + (size_t)b0 * 8), _mm256_loadu_pd(hot + (size_t)b1 * 8), _mm256_loadu_pd(hot + (size_t)b2 * 8), _mm256_loadu_pd(hot + (size_t)b3 * 8), P);
+    const __m256d dx = xa - P[0], dy = yA - P[1], r2 = dx * dx + dy * dy;
+    if (_mm256_movemask_pd(_mm256_cmp_pd(r2, vrc2, _CMP_LT_OQ)) == 0) continue; /* wholly beyond the support: exact zeros */
+    Transpose4(_mm256_loadu_pd(hot + (size_t)b0 * 8 + 4), _mm256_loadu_pd(hot + (size_t)b1 * 8 + 4), _mm256_loadu_pd(hot + (size_t)b2 * 8 + 4), _mm256_loadu_pd(hot + (size_t)b3 * 8 + 4), Q);
+    const __m256d rs2 = _mm256_blendv_pd(r2, far, _mm256_cmp_pd(r2, zero, _CMP_LE_OQ)); /* a coincident pair adds nothing */
+    const __m256d dvx = vxa - P[2], dvy = vya - P[3], vdx = dvx * dx + dvy * dy;
+    const __m256d rb = Q[0], pb = Q[1], Vb = Q[2], mb = Q[3];
+    const __m256d rr = _mm256_sqrt_pd(rs2), rs = ra + rb, re = rs2 + veta2, inv = one / (rr * re * rs);
+    __m256d       w, dw;
+    WdW4<K>(rr * vih, w, dw);
+    const __m256d dWr = dw * vf1 * re * rs * inv;
+    const __m256d mu = vh * _mm256_min_pd(vdx, zero) * rr * rs * inv, pi = two * mu * (vbeta * mu - vac) * rr * re * inv;
+    const __m256d coef = mb * (pa + pb + pi) * dWr;
+    ax = ax - coef * dx, ay = ay - coef * dy, dr = dr + mb * vdx * dWr;
+    if (DIFF) {
+      __m256d d = ra - rb;
+      if (FOUR) d = d - (hgx * dx + hgy * dy);
+      dr = dr + vdc * Vb * d * rs2 * dWr * rr * rs * inv;
+    }
+    if (XS) {
+      const __m256d Wab = w * vf0 * veps2 * mb * rr * re * inv; /* eps W m_b / (0.5 (rho_a + rho_b)) */
+      sx = sx - Wab * dvx, sy = sy - Wab * dvy;
+    }
+  }
+  alignas(32) PetscReal t[5][4];
+  const __m256d all[5] = {ax, ay, dr, sx, sy};
+  PetscReal     sum[5];
+  for (PetscInt q = 0; q < 5; q++) { /* the lanes in order */
+    _mm256_store_pd(t[q], all[q]);
+    sum[q] = ((t[q][0] + t[q][1]) + t[q][2]) + t[q][3];
+  }
+  acc[0] += sum[0], acc[1] += sum[1], *drho += sum[2], xs[0] += sum[3], xs[1] += sum[4];
+}
+#endif
+
 /* One gather loop per owned water particle a over its water and wall neighbours b (PHYSICS.md §4):
      drho_a/dt = sum_b m_b v_ab.grad W_ab + 2 delta h c0 sum_b (m_b/rho_b) psi_ab (x_ab.grad W_ab)/(r^2 + 0.01 h^2)
      dv_a/dt   = -sum_b m_b (P_a/rho_a^2 + P_b/rho_b^2 + Pi_ab) grad W_ab
-   psi_ab = rho_a - rho_b (Molteni-Colagrossi) minus its hydrostatic part (Fourtakas). */
-template <int D, class K>
+   psi_ab = rho_a - rho_b (Molteni-Colagrossi) minus its hydrostatic part (Fourtakas).  AVX: the water-water
+   sums by WaterPairsAVX2 (2D, kernels with WdW; DIFF, FOUR, XS its switches), else the scalar loop below. */
+template <int D, class K, bool AVX, bool DIFF, bool FOUR, bool XS>
 static PetscErrorCode RHS_Water_Loop(Rift rift, const Water *w)
 {
-  const PetscInt   bs = rift->bs, xo = rift->xoff, vo = rift->voff, ro = rift->rhooff, nl = rift->nlocal, nall = nl + rift->nghost;
+  const PetscInt   bs = rift->bs, xo = rift->xoff, vo = rift->voff, ro = rift->rhooff, nall = rift->nlocal + rift->nghost;
   const PetscInt   HS = RIFT_HOT(D), HV = RIFT_HOT_V(D), HR = RIFT_HOT_RHO(D), HP = RIFT_HOT_P(D), HM = RIFT_HOT_M(D), HVL = RIFT_HOT_VOL(D);
   const PetscReal *hot = rift->st->hot.data();
   const PetscReal *WS  = w->aux_wall >= 0 ? RiftFieldArray(rift, w->aux_wall) : NULL; /* packed: [v_w(D), noslip] */
   PetscReal       *F   = rift->F;
-  const PetscInt  *perm = rift->st->perm.data(), *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data(), *hph = rift->st->hph.data();
+  const PetscInt  *perm = rift->st->perm.data(), *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data();
   const PetscReal  h = rift->hph[RIFT_PHASE_WATER], ih = 1.0 / h, rcw = rift->kernel.f.support * h, rc2 = rcw * rcw, eta2 = 0.01 * h * h; /* walls share the water's h */
   const PetscReal  f0 = 1.0 / std::pow(h, (PetscReal)D), f1 = f0 / h;
   const PetscReal  alpha = w->alpha, beta = w->beta, c0 = w->c0, rho0 = w->rho0;
@@ -156,16 +213,22 @@ static PetscErrorCode RHS_Water_Loop(Rift rift, const Water *w)
   const PetscReal  hfac = rho0 / (c0 * c0);
   PetscReal        g[3] = {0, 0, 0}, sigmax = 0;
   const PetscInt   NP = RIFT_NUM_PHASES;
+  const std::vector<PetscInt> &own = rift->st->nb.owned[RIFT_PHASE_WATER];
 
   PetscFunctionBegin;
   for (PetscInt d = 0; d < D; d++) g[d] = rift->g[d];
-  for (PetscInt a = 0; a < nall; a++) {
+  const PetscReal cv[12] = {h, ih, eta2, f0, f1, rc2, alpha * c0, beta, dcoef, hfac * g[0], hfac * g[1], eps};
+  (void)cv;
+  for (const PetscInt a : own) {
     const PetscReal *ya = hot + a * HS;
-    if (hph[a] != RIFT_PHASE_WATER || perm[a] >= nl) continue;
     const PetscReal ra = ya[HR], pa = ya[HP]; /* P_a / rho_a^2 */
     PetscReal       acc[D], xs[D], drho = 0, v2 = 0;
     for (PetscInt d = 0; d < D; d++) acc[d] = xs[d] = 0, v2 += ya[HV + d] * ya[HV + d];
     /* water - water */
+#if defined(RIFT_AVX2)
+    if constexpr (AVX && D == 2) WaterPairsAVX2<K, DIFF, FOUR, XS>(hot, nbr, off[a * NP + RIFT_PHASE_WATER], off[a * NP + RIFT_PHASE_WATER + 1], nall, ya, cv, acc, xs, &drho);
+    else
+#endif
     for (PetscInt k = off[a * NP + RIFT_PHASE_WATER]; k < off[a * NP + RIFT_PHASE_WATER + 1]; k++) {
       const PetscReal *yb = hot + nbr[k] * HS;
       PetscReal        dx[D], dv[D], r2 = 0, vdx = 0;
@@ -241,12 +304,35 @@ static PetscErrorCode RHS_Water_Loop(Rift rift, const Water *w)
   PetscFunctionReturn(0);
 }
 
+/* the loop compiled for each combination of the per-pair switches (no test inside the vectorised loop) */
+template <int D, class K>
+static PetscErrorCode RHS_Water_Select(Rift rift, const Water *w)
+{
+  PetscFunctionBegin;
+#if defined(RIFT_AVX2)
+  if constexpr (D == 2 && K::simd) {
+    if (!w->scalar) { /* the AVX2 loop (docs/performance.md) */
+      const bool diff = w->diffusion != WATER_DIFF_NONE, four = w->diffusion == WATER_DIFF_FOURTAKAS, xs = w->xsph > 0;
+      if (four && xs) PetscCall(RHS_Water_Loop<D, K, true, true, true, true>(rift, w));
+      else if (four) PetscCall(RHS_Water_Loop<D, K, true, true, true, false>(rift, w));
+      else if (diff && xs) PetscCall(RHS_Water_Loop<D, K, true, true, false, true>(rift, w));
+      else if (diff) PetscCall(RHS_Water_Loop<D, K, true, true, false, false>(rift, w));
+      else if (xs) PetscCall(RHS_Water_Loop<D, K, true, false, false, true>(rift, w));
+      else PetscCall(RHS_Water_Loop<D, K, true, false, false, false>(rift, w));
+      PetscFunctionReturn(0);
+    }
+  }
+#endif
+  PetscCall(RHS_Water_Loop<D, K, false, false, false, false>(rift, w));
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode RHS_Water(RiftPhysics p)
 {
   Water *w = (Water *)p->data;
 
   PetscFunctionBegin;
-  RIFT_DISPATCH(p->rift, RHS_Water_Loop, p->rift, w);
+  RIFT_DISPATCH(p->rift, RHS_Water_Select, p->rift, w);
   PetscFunctionReturn(0);
 }
 
