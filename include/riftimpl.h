@@ -122,7 +122,8 @@ typedef struct {
   std::vector<PetscReal> xref; /* positions at the last build, owned then ghosts (dim each): lists,
                                   owners and ghosts all follow from these, so a restart that
                                   restores them rebuilds the very same lists */
-  PetscReal             skin;
+  PetscReal             skin;                    /* the default skin, in units of dp (-rift_skin) */
+  PetscReal             skinph[RIFT_NUM_PHASES]; /* each phase's skin (docs/performance.md): a pair uses the mean */
   PetscInt              nbuilds;
   PetscInt64            npairs_water; /* listed pairs of owned water particles (all phases) */
   /* packed indices of the owned particles of each phase, in packed order, and of the owned rock particles with
@@ -277,7 +278,7 @@ struct _p_Rift {
   struct {
     PetscBool valid;
     PetscInt  badfinite, baddomain;
-    PetscReal dmax, vmax, dvmax, dt;
+    PetscReal dmax[RIFT_NUM_PHASES], vmax[RIFT_NUM_PHASES], dvmax[RIFT_NUM_PHASES], dt; /* per phase: each has its skin */
   } chk;
 
   PetscInt aux_pressure; /* field id of the water pressure, or -1 */
@@ -347,6 +348,16 @@ static inline PetscReal RiftPairH(const struct _p_Rift *rift, PetscInt a, PetscI
   return PetscMax(rift->hph[a], rift->hph[b]);
 }
 
+/* default Verlet skins in units of dp: the water's wider, measured on the whole dam break (docs/performance.md) */
+#define RIFT_SKIN_DEFAULT       0.3
+#define RIFT_SKIN_WATER_DEFAULT 0.8
+
+/* Verlet skin of a pair of phases, in units of dp: the mean of the two, so that the list of a pair stays valid
+   while each side keeps within half its own skin (RiftNeighborsCheck tests each phase against its skin), and
+   the largest, which sizes the cells, the ghost layer and the stickiness of ownership */
+static inline PetscReal RiftPairSkin(const struct _p_Rift *rift, PetscInt a, PetscInt b);
+static inline PetscReal RiftMaxSkin(const struct _p_Rift *rift);
+
 /* log events */
 PETSC_EXTERN PetscLogEvent RIFT_SetUp, RIFT_Solve, RIFT_RHS, RIFT_Neighbors, RIFT_Ghosts, RIFT_GhostUpdate, RIFT_Migrate, RIFT_Balance, RIFT_Output, RIFT_Monitor, RIFT_Checks, RIFT_Checkpoint;
 
@@ -410,7 +421,7 @@ typedef struct {
 static inline void RiftCellGridSetUp(Rift rift, RiftCellGrid *g)
 {
   g->dim  = rift->dim;
-  g->cs   = rift->rc + rift->st->nb.skin * rift->dp;
+  g->cs   = rift->rc + RiftMaxSkin(rift) * rift->dp;
   g->ntot = 1;
   for (PetscInt d = 0; d < 3; d++) {
     g->lo[d] = 0;
@@ -586,5 +597,16 @@ static inline void RiftAdamiSums(Rift rift, PetscReal h, const PetscReal *hot, P
       } \
     } else SETERRQ(PetscObjectComm((PetscObject)(rift)), PETSC_ERR_SUP, "Rift supports dimension 2 or 3, not %" PetscInt_FMT, (rift)->dim); \
   } while (0)
+
+static inline PetscReal RiftPairSkin(const struct _p_Rift *rift, PetscInt a, PetscInt b)
+{
+  return 0.5 * (rift->st->nb.skinph[a] + rift->st->nb.skinph[b]);
+}
+static inline PetscReal RiftMaxSkin(const struct _p_Rift *rift)
+{
+  PetscReal s = 0;
+  for (PetscInt p = 0; p < RIFT_NUM_PHASES; p++) s = PetscMax(s, rift->st->nb.skinph[p]);
+  return s;
+}
 
 #endif

@@ -69,3 +69,9 @@ add_custom_target(tunnel_sleep_study
   USES_TERMINAL
   VERBATIM
   COMMENT "Sleeping far-field rock: accuracy against wall time, on and off, dp 0.5 and 0.2 m")
+
+# Mixed-precision trial (not a test): `cmake --build <build> --target bench_precision` times the rock pair sums
+# with double and with float pair arithmetic on the same state and prints their difference (docs/performance.md).
+add_executable(bench_precision precision.cxx)
+target_compile_options(bench_precision PRIVATE ${RIFT_ISA_FLAGS} -fopenmp-simd -fno-math-errno)
+add_custom_target(bench_precision_run COMMAND bench_precision -n 270 -hdp 1.0 -reps 5 DEPENDS bench_precision)

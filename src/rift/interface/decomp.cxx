@@ -32,7 +32,7 @@ static inline PetscReal BoxDist2(const PetscReal *b, const PetscReal *x, PetscIn
    rebuild.  The ghost exchange uses each rank's box grown to cover what it owns. */
 static inline PetscReal RiftStickiness(Rift rift)
 {
-  return rift->rc + rift->st->nb.skin * rift->dp;
+  return rift->rc + RiftMaxSkin(rift) * rift->dp;
 }
 static inline PetscInt RCBOwner(const std::vector<RiftRCBNode> &t, const PetscReal *x)
 {
@@ -541,7 +541,7 @@ static PetscErrorCode RiftGhostsBuild(Rift rift)
   MPI_Comm       comm = PetscObjectComm((PetscObject)rift);
   RiftStore     *st   = rift->st;
   const PetscInt dim = rift->dim, nl = rift->nlocal;
-  const PetscReal cs = rift->rc + st->nb.skin * rift->dp, cs2 = cs * cs;
+  const PetscReal cs = rift->rc + RiftMaxSkin(rift) * rift->dp, cs2 = cs * cs;
   PetscMPIInt    rank, size;
   PetscInt       nshift = 1;
   PetscReal      shifts[27][3];

@@ -61,10 +61,10 @@ PetscErrorCode RiftNeighborsBuild(Rift rift)
   RiftStore      *st = rift->st;
   RiftNeighbors  &nb = st->nb;
   const PetscInt  dim = rift->dim, nl = rift->nlocal, nall = rift->nlocal + rift->nghost;
-  PetscReal       cs2[RIFT_NUM_PHASES][RIFT_NUM_PHASES]; /* per pair of phases: its support (mean h) + skin */
+  PetscReal       cs2[RIFT_NUM_PHASES][RIFT_NUM_PHASES]; /* per pair of phases: its support (larger h) + its skin */
   for (PetscInt a = 0; a < RIFT_NUM_PHASES; a++)
     for (PetscInt b = 0; b < RIFT_NUM_PHASES; b++) {
-      const PetscReal cs = rift->kernel.f.support * RiftPairH(rift, a, b) + nb.skin * rift->dp;
+      const PetscReal cs = rift->kernel.f.support * RiftPairH(rift, a, b) + RiftPairSkin(rift, a, b) * rift->dp;
       cs2[a][b]          = cs * cs;
     }
 
@@ -151,30 +151,36 @@ PetscErrorCode RiftNeighborsBuild(Rift rift)
   PetscFunctionReturn(0);
 }
 
-/* A rebuild is due once two particles may close the skin before the coming step ends:
-   2 max_i (|x_i - x_i^build| + 2 dt |v_i|) >= skin.  The decision is global (MPI_MAX), so every
-   rank layout rebuilds at the same steps. */
+/* A rebuild is due once two particles may close the skin of their pair before the coming step ends.  Each
+   phase p is tested against its own skin s_p: 2 max_{i in p} (|x_i - x_i^build| + 2 dt |v_i|) >= s_p.  While
+   no phase fails, a pair (a, b) of phases (p, q) outside its list (support + (s_p + s_q)/2 at the build) has
+   come closer by less than s_p/2 + s_q/2 and stays outside the support; so fast water with a wide skin no
+   longer rebuilds at the pace the still rock's narrow skin would set.  The decision is global (MPI_MAX), so
+   every rank layout rebuilds at the same steps. */
 PetscErrorCode RiftNeighborsCheck(Rift rift, const PetscReal *x, PetscReal dt, PetscBool *rebuild)
 {
   const RiftNeighbors &nb = rift->st->nb;
-  const PetscInt       dim = rift->dim, bs = rift->bs;
-  PetscReal            m = 0, g;
+  const PetscInt       dim = rift->dim, bs = rift->bs, NP = RIFT_NUM_PHASES;
+  PetscReal            m[RIFT_NUM_PHASES] = {0}, g[RIFT_NUM_PHASES];
 
   PetscFunctionBegin;
   if (rift->chk.valid) /* the end-of-step pass measured the state: two upper bounds for the coming step dt */
-    m = PetscMin(rift->chk.dmax + 2.0 * dt * rift->chk.vmax, rift->chk.dvmax * PetscMax(1.0, dt / rift->chk.dt));
+    for (PetscInt p = 0; p < NP; p++) m[p] = PetscMin(rift->chk.dmax[p] + 2.0 * dt * rift->chk.vmax[p], rift->chk.dvmax[p] * PetscMax(1.0, dt / rift->chk.dt));
   else
     for (PetscInt i = 0; i < rift->nlocal; i++) {
       PetscReal r2 = 0, v2 = 0;
-    for (PetscInt d = 0; d < dim; d++) {
-      const PetscReal dd = x[i * bs + rift->xoff + d] - nb.xref[i * dim + d], v = x[i * bs + rift->voff + d];
-      r2 += dd * dd;
-      v2 += v * v;
+      for (PetscInt d = 0; d < dim; d++) {
+        const PetscReal dd = x[i * bs + rift->xoff + d] - nb.xref[i * dim + d], v = x[i * bs + rift->voff + d];
+        r2 += dd * dd;
+        v2 += v * v;
+      }
+      const PetscInt p = rift->st->phase[i];
+      m[p]             = PetscMax(m[p], std::sqrt(r2) + 2.0 * dt * std::sqrt(v2));
     }
-    m = PetscMax(m, std::sqrt(r2) + 2.0 * dt * std::sqrt(v2));
-  }
   rift->chk.valid = PETSC_FALSE; /* used once: the next step measures again */
-  PetscCallMPI(MPI_Allreduce(&m, &g, 1, MPIU_REAL, MPI_MAX, PetscObjectComm((PetscObject)rift)));
-  *rebuild = (PetscBool)(2.0 * g >= nb.skin * rift->dp);
+  PetscCallMPI(MPI_Allreduce(m, g, NP, MPIU_REAL, MPI_MAX, PetscObjectComm((PetscObject)rift)));
+  *rebuild = PETSC_FALSE;
+  for (PetscInt p = 0; p < NP; p++)
+    if (2.0 * g[p] >= nb.skinph[p] * rift->dp && g[p] > 0) *rebuild = PETSC_TRUE;
   PetscFunctionReturn(0);
 }

@@ -61,7 +61,6 @@ PetscErrorCode RiftSetSpacing(Rift rift, PetscReal dp, PetscReal hfac)
   }
   rift->rc      = rift->kernel.f.support * rift->h;
   rift->nlayers = (PetscInt)std::ceil(rift->rc / dp - 1e-9);
-  if (rift->st->nb.skin < 0) rift->st->nb.skin = 0.3;
   PetscFunctionReturn(0);
 }
 
@@ -646,7 +645,8 @@ PetscErrorCode RiftKDKFinalKick_Private(Rift rift, PetscReal *x, const PetscReal
   const PetscInt   bs = rift->bs, D = rift->dim, xo = rift->xoff, vo = rift->voff;
   const PetscReal *xref = rift->st->nb.xref.data();
   PetscInt         badf = -1, badd = -1;
-  PetscReal        dmax = 0, vmax = 0, dvmax = 0, lo[3], hi[3];
+  const PetscInt  *phase = rift->st->phase.data();
+  PetscReal        dmax[RIFT_NUM_PHASES] = {0}, vmax[RIFT_NUM_PHASES] = {0}, dvmax[RIFT_NUM_PHASES] = {0}, lo[3], hi[3];
 
   PetscFunctionBegin;
   PetscCheck(np == rift->nlocal, PETSC_COMM_SELF, PETSC_ERR_PLIB, "KDK step over %" PetscInt_FMT " particles, Rift has %" PetscInt_FMT, np, rift->nlocal);
@@ -674,16 +674,15 @@ PetscErrorCode RiftKDKFinalKick_Private(Rift rift, PetscReal *x, const PetscReal
     if (!fin && badf < 0) badf = i;
     if (!in && badd < 0) badd = i;
     const PetscReal r = std::sqrt(r2), v = std::sqrt(v2);
-    dmax  = PetscMax(dmax, r);
-    vmax  = PetscMax(vmax, v);
-    dvmax = PetscMax(dvmax, r + 2.0 * dt * v);
+    const PetscInt  p = phase[i]; /* each phase has its skin (RiftNeighborsCheck) */
+    dmax[p]  = PetscMax(dmax[p], r);
+    vmax[p]  = PetscMax(vmax[p], v);
+    dvmax[p] = PetscMax(dvmax[p], r + 2.0 * dt * v);
   }
   rift->chk.valid     = PETSC_TRUE;
   rift->chk.badfinite = badf;
   rift->chk.baddomain = badd;
-  rift->chk.dmax      = dmax;
-  rift->chk.vmax      = vmax;
-  rift->chk.dvmax     = dvmax;
+  for (PetscInt p = 0; p < RIFT_NUM_PHASES; p++) rift->chk.dmax[p] = dmax[p], rift->chk.vmax[p] = vmax[p], rift->chk.dvmax[p] = dvmax[p];
   rift->chk.dt        = dt;
   PetscFunctionReturn(0);
 }

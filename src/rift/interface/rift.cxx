@@ -91,7 +91,8 @@ PetscErrorCode RiftCreate(MPI_Comm comm, Rift *out)
   rift->rhooff         = -1;
   rift->last_monitor_step = -1;
   rift->default_tmax   = 1.0;
-  rift->st->nb.skin    = -1;
+  rift->st->nb.skin    = RIFT_SKIN_DEFAULT;
+  for (PetscInt ph = 0; ph < RIFT_NUM_PHASES; ph++) rift->st->nb.skinph[ph] = ph == RIFT_PHASE_WATER ? RIFT_SKIN_WATER_DEFAULT : RIFT_SKIN_DEFAULT;
   rift->parttype       = RIFT_PARTITION_RCB;
   rift->droptest       = -1;
   rift->ckpt_last      = -1;
@@ -187,9 +188,9 @@ PetscErrorCode RiftSetFromOptions(Rift rift)
   if (flg) PetscCheck(rift->user_dp > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_dp %g must be positive: it is the particle spacing", (double)rift->user_dp);
   PetscCall(PetscOptionsReal("-rift_h_over_dp", "Smoothing length over spacing (overrides the scene's default)", "RiftSetSpacing", rift->user_hfac, &rift->user_hfac, &flg));
   if (flg) PetscCheck(rift->user_hfac > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_h_over_dp %g must be positive: h = h_over_dp * dp", (double)rift->user_hfac);
-  PetscCall(PetscOptionsReal("-rift_h_over_dp_water", "Smoothing length over spacing of the water (and walls); pairs use the mean h", "RiftSetPhaseSmoothing", rift->user_hphfac[RIFT_PHASE_WATER], &rift->user_hphfac[RIFT_PHASE_WATER], &flg));
+  PetscCall(PetscOptionsReal("-rift_h_over_dp_water", "Smoothing length over spacing of the water (and walls); a pair uses the larger h", "RiftSetPhaseSmoothing", rift->user_hphfac[RIFT_PHASE_WATER], &rift->user_hphfac[RIFT_PHASE_WATER], &flg));
   if (flg) PetscCheck(rift->user_hphfac[RIFT_PHASE_WATER] > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_h_over_dp_water %g must be positive", (double)rift->user_hphfac[RIFT_PHASE_WATER]);
-  PetscCall(PetscOptionsReal("-rift_h_over_dp_rock", "Smoothing length over spacing of the rock; pairs use the mean h", "RiftSetPhaseSmoothing", rift->user_hphfac[RIFT_PHASE_ROCK], &rift->user_hphfac[RIFT_PHASE_ROCK], &flg));
+  PetscCall(PetscOptionsReal("-rift_h_over_dp_rock", "Smoothing length over spacing of the rock; a pair uses the larger h", "RiftSetPhaseSmoothing", rift->user_hphfac[RIFT_PHASE_ROCK], &rift->user_hphfac[RIFT_PHASE_ROCK], &flg));
   if (flg) PetscCheck(rift->user_hphfac[RIFT_PHASE_ROCK] > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_h_over_dp_rock %g must be positive", (double)rift->user_hphfac[RIFT_PHASE_ROCK]);
   PetscCall(PetscOptionsReal("-rift_cfl", "CFL number of the water and walls: dt <= cfl h/(c + |v|)", "RiftComputeStableTimeStep", rift->cfl, &rift->cfl, NULL));
   PetscCheck(rift->cfl > 0 && rift->cfl <= 1, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_cfl %g must lie in (0, 1]", (double)rift->cfl);
@@ -204,8 +205,20 @@ PetscErrorCode RiftSetFromOptions(Rift rift)
   PetscCheck(rift->cforce > 0 && rift->cforce <= 1, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_cforce %g must lie in (0, 1]", (double)rift->cforce);
   PetscCall(PetscOptionsReal("-rift_cvisc", "Viscous number: dt <= cvisc h^2/nu, nu the artificial viscosity's equivalent kinematic viscosity", "RiftComputeStableTimeStep", rift->cvisc, &rift->cvisc, NULL));
   PetscCheck(rift->cvisc > 0 && rift->cvisc <= 1, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_cvisc %g must lie in (0, 1]", (double)rift->cvisc);
-  PetscCall(PetscOptionsReal("-rift_skin", "Verlet skin of the neighbour lists, in units of dp (default 0.3)", "RiftNeighborsBuild", rift->st->nb.skin, &rift->st->nb.skin, &flg));
-  if (flg) PetscCheck(rift->st->nb.skin >= 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_skin %g must be non-negative", (double)rift->st->nb.skin);
+  { /* Verlet skins per phase (docs/performance.md, "Work only where the physics acts") */
+    RiftNeighbors &nb = rift->st->nb;
+    PetscBool      fall;
+    PetscCall(PetscOptionsReal("-rift_skin", "Verlet skin of the neighbour lists, in units of dp: of every phase without its own -rift_skin_<phase>", "RiftNeighborsBuild", nb.skin, &nb.skin, &fall));
+    PetscCheck(nb.skin >= 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_skin %g must be non-negative", (double)nb.skin);
+    if (fall)
+      for (PetscInt ph = 0; ph < RIFT_NUM_PHASES; ph++) nb.skinph[ph] = nb.skin;
+    const char *const names[RIFT_NUM_PHASES] = {"-rift_skin_water", "-rift_skin_wall", "-rift_skin_rock"};
+    const char *const helps[RIFT_NUM_PHASES] = {"Verlet skin of the water, in units of dp (fast water: a wider skin rebuilds the lists less often)", "Verlet skin of the walls, in units of dp", "Verlet skin of the rock, in units of dp"};
+    for (PetscInt ph = 0; ph < RIFT_NUM_PHASES; ph++) {
+      PetscCall(PetscOptionsReal(names[ph], helps[ph], "RiftNeighborsBuild", nb.skinph[ph], &nb.skinph[ph], NULL));
+      PetscCheck(nb.skinph[ph] >= 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "%s %g must be non-negative", names[ph], (double)nb.skinph[ph]);
+    }
+  }
   PetscCall(PetscOptionsString("-rift_output_dir", "Folder for HDF5 output and the XDMF index (empty: no output)", "RiftWriteOutput", rift->outdir, rift->outdir, sizeof(rift->outdir), NULL));
   PetscCall(PetscOptionsReal("-rift_output_interval", "Physical time between outputs (0: initial and final only)", "RiftWriteOutput", rift->outinterval, &rift->outinterval, NULL));
   PetscCheck(rift->outinterval >= 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_output_interval %g must be non-negative", (double)rift->outinterval);
@@ -370,7 +383,7 @@ PetscErrorCode RiftSetUp(Rift rift)
   PetscCallMPI(MPI_Type_commit(&rift->ptype));
   for (PetscInt d = 0; d < rift->dim; d++)
     if (rift->periodic[d]) {
-      const PetscReal L = rift->hi[d] - rift->lo[d], cs = rift->rc + rift->st->nb.skin * rift->dp;
+      const PetscReal L = rift->hi[d] - rift->lo[d], cs = rift->rc + RiftMaxSkin(rift) * rift->dp;
       PetscCheck(L >= 2 * cs, comm, PETSC_ERR_ARG_OUTOFRANGE, "Periodic length %g in direction %" PetscInt_FMT " is below twice the support + skin (%g): a particle would meet its own image; enlarge the domain or lower -rift_skin", (double)L, d, (double)(2 * cs));
     }
   if (rift->restart_file[0]) PetscCall(RiftCheckpointLoad(rift)); /* particles, positions at build, rates */
@@ -482,6 +495,15 @@ PetscErrorCode RiftView(Rift rift, PetscViewer viewer)
   PetscCall(PetscViewerASCIIPrintf(viewer, "domain: [%g, %g] x [%g, %g]%s\n", (double)rift->lo[0], (double)rift->hi[0], (double)rift->lo[1], (double)rift->hi[1], rift->dim == 3 ? " x [..]" : ""));
   PetscCall(PetscViewerASCIIPrintf(viewer, "dp = %g, h = %g (h/dp = %g), support radius %g, wall layers %" PetscInt_FMT "\n", (double)rift->dp, (double)rift->h, (double)(rift->h / rift->dp), (double)rift->rc, rift->nlayers));
   if (rift->hph[RIFT_PHASE_WATER] != rift->hph[RIFT_PHASE_ROCK]) PetscCall(PetscViewerASCIIPrintf(viewer, "h per phase: water %g (h/dp %g), rock %g (h/dp %g); a water-rock pair uses the larger\n", (double)rift->hph[RIFT_PHASE_WATER], (double)(rift->hph[RIFT_PHASE_WATER] / rift->dp), (double)rift->hph[RIFT_PHASE_ROCK], (double)(rift->hph[RIFT_PHASE_ROCK] / rift->dp)));
+  if (rift->setupcalled) {
+    char sk[256] = "Verlet skins (in dp; a pair uses the mean):", piece0[64];
+    for (PetscInt p = 0; p < RIFT_NUM_PHASES; p++)
+      if (rift->nphase[p]) {
+        PetscCall(PetscSNPrintf(piece0, sizeof(piece0), " %s %g", RiftPhases[p], (double)rift->st->nb.skinph[p]));
+        PetscCall(PetscStrlcat(sk, piece0, sizeof(sk)));
+      }
+    PetscCall(PetscViewerASCIIPrintf(viewer, "%s\n", sk));
+  }
   if (rift->setupcalled) {
     size_t      bytes = 0;
     char line[1024], piece[256];
