@@ -137,8 +137,9 @@ int main(int argc, char **argv)
     PetscReal pmax = 0, tpk = 0;
     for (size_t i = 0; i < d.t.size(); i++)
       if (d.probe[i] > pmax) pmax = d.probe[i], tpk = d.t[i];
-    const PetscBool hit = (PetscBool)(pmax > 0.1 * 1000 * g * H);
-    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "far-wall probe at 0.2 H: peak %.3g rho g H at t sqrt(g/H) = %.3g: %s\n", (double)(pmax / (1000 * g * H)), (double)(tpk * std::sqrt(g / H)), hit ? "impact recorded" : "no impact (FAIL)"));
+    const PetscBool hit = (PetscBool)(pmax > 0.1 * 1000 * g * H), reached = (PetscBool)(!d.front.empty() && d.front.back() >= 0.99 * d.xprobe[0]);
+    if (hit || reached) PetscCall(PetscPrintf(PETSC_COMM_WORLD, "far-wall probe at 0.2 H: peak %.3g rho g H at t sqrt(g/H) = %.3g: %s\n", (double)(pmax / (1000 * g * H)), (double)(tpk * std::sqrt(g / H)), hit ? "impact recorded" : "no impact (FAIL)"));
+    else PetscCall(PetscPrintf(PETSC_COMM_WORLD, "far-wall probe at 0.2 H: the front (x = %.3g) has not reached the far wall (x = %.3g) by the end: not checked (raise -ts_max_time)\n", (double)(d.front.empty() ? 0 : d.front.back()), (double)d.xprobe[0]));
   }
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "RESULT error=%.6e particles=%" PetscInt_FMT " steps=%" PetscInt_FMT " wall=%.3f\n", (double)PetscAbsReal(lead), N, steps, (double)(t1 - t0)));
   PetscCall(RiftDestroy(&rift));

@@ -98,7 +98,9 @@ full_rate=0 full_n=0 full_steps=0 full_wall=0
 if [ "$full" = 1 ]; then
   [ -n "$tutorial" ] || tutorial=$(dirname "$workdir")/tutorials/ex2_dambreak
   [ -x "$tutorial" ] || die "ex2_dambreak '$tutorial' not found: build it or give --tutorial (or --no-full)"
-  cmd=("${launch[@]}" "$tutorial" -rift_dambreak_nx "$nx" -dambreak_prefix "$workdir/bench_full")
+  # to t = 1 s, not the tutorial's 1.5 s: later, splash over the far wall leaves the fixed domain at this
+  # resolution (nx 94 at 1.40 s), which stops the run until open boundaries exist
+  cmd=("${launch[@]}" "$tutorial" -rift_dambreak_nx "$nx" -ts_max_time 1 -dambreak_prefix "$workdir/bench_full")
   echo "== the whole 1 s run: ${cmd[*]}" | tee -a "$log"
   out=$("${cmd[@]}" 2>&1) || { echo "$out" >&2; die "the whole run failed: ${cmd[*]}"; }
   echo "$out" >>"$log"
