@@ -454,11 +454,12 @@ template <int D>
 struct RiftCubic {
   static constexpr PetscReal support = 2.0;
   static constexpr bool      simd    = true;
-  static inline void         WdW(PetscReal q, PetscReal &w, PetscReal &dw)
+  template <typename T> /* double, or float for the mixed-precision trial (-rift_rock_mixed_precision) */
+  static inline void WdW(T q, T &w, T &dw)
   { /* 0.25 (2 - q)+^3 - (1 - q)+^3 is the spline on both pieces */
-    const PetscReal t = std::max(2.0 - q, 0.0), u = std::max(1.0 - q, 0.0);
-    w  = sigma() * (0.25 * t * t * t - u * u * u);
-    dw = sigma() * (3.0 * u * u - 0.75 * t * t);
+    const T t = std::max((T)2 - q, (T)0), u = std::max((T)1 - q, (T)0), s = (T)sigma();
+    w  = s * ((T)0.25 * t * t * t - u * u * u);
+    dw = s * ((T)3 * u * u - (T)0.75 * t * t);
   }
   static constexpr PetscReal sigma() { return D == 2 ? 10.0 / (7.0 * M_PI) : 1.0 / M_PI; }
   static inline PetscReal W(PetscReal q)
@@ -479,11 +480,12 @@ template <int D>
 struct RiftWendland {
   static constexpr PetscReal support = 2.0;
   static constexpr bool      simd    = true;
-  static inline void         WdW(PetscReal q, PetscReal &w, PetscReal &dw)
+  template <typename T>
+  static inline void WdW(T q, T &w, T &dw)
   {
-    const PetscReal t = std::max(1.0 - 0.5 * q, 0.0), t3 = t * t * t;
-    w  = sigma() * t3 * t * (2.0 * q + 1.0);
-    dw = -5.0 * sigma() * q * t3;
+    const T t = std::max((T)1 - (T)0.5 * q, (T)0), t3 = t * t * t, s = (T)sigma();
+    w  = s * t3 * t * ((T)2 * q + (T)1);
+    dw = (T)-5 * s * q * t3;
   }
   static constexpr PetscReal sigma() { return D == 2 ? 7.0 / (4.0 * M_PI) : 21.0 / (16.0 * M_PI); }
   static inline PetscReal W(PetscReal q)
@@ -504,12 +506,13 @@ template <int D>
 struct RiftQuintic {
   static constexpr PetscReal support = 3.0;
   static constexpr bool      simd    = true;
-  static inline void         WdW(PetscReal q, PetscReal &w, PetscReal &dw)
+  template <typename T>
+  static inline void WdW(T q, T &w, T &dw)
   {
-    const PetscReal a = std::max(3.0 - q, 0.0), b = std::max(2.0 - q, 0.0), c = std::max(1.0 - q, 0.0);
-    const PetscReal a4 = a * a * a * a, b4 = b * b * b * b, c4 = c * c * c * c;
-    w  = sigma() * (a4 * a - 6.0 * b4 * b + 15.0 * c4 * c);
-    dw = sigma() * (-5.0 * a4 + 30.0 * b4 - 75.0 * c4);
+    const T a = std::max((T)3 - q, (T)0), b = std::max((T)2 - q, (T)0), c = std::max((T)1 - q, (T)0), s = (T)sigma();
+    const T a4 = a * a * a * a, b4 = b * b * b * b, c4 = c * c * c * c;
+    w  = s * (a4 * a - (T)6 * b4 * b + (T)15 * c4 * c);
+    dw = s * ((T)-5 * a4 + (T)30 * b4 - (T)75 * c4);
   }
   static constexpr PetscReal sigma() { return D == 2 ? 7.0 / (478.0 * M_PI) : 3.0 / (359.0 * M_PI); }
   static inline PetscReal W(PetscReal q)

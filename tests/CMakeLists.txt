@@ -41,6 +41,8 @@ if(RIFT_HAVE_AVX2_LOOPS)
   rift_ranks_test(loops_rock_avx2_vs_scalar 1 -test variant -variant rift_rock_scalar_loop -sizes 1 -rift_scene compression -ts_max_steps 50 -tol 1e-9)
   rift_ranks_test(loops_rock_avx2_vs_generic 1 -test variant -variant rift_rock_generic_simd -sizes 1 -rift_scene compression -ts_max_steps 50 -tol 1e-9)
 endif()
+# the mixed-precision trial (float pair arithmetic, any instruction set): float round-off, 3e-7 of the stress
+rift_ranks_test(loops_rock_mixed_vs_double 1 -test variant -variant rift_rock_mixed_precision -sizes 1 -rift_scene compression -ts_max_steps 50 -tol 1e-2)
 add_test(NAME restart_bad_files COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.sh $<TARGET_FILE:ex1_tank> ${CMAKE_CURRENT_BINARY_DIR}/restart_bad_files)
 set_tests_properties(restart_bad_files PROPERTIES ENVIRONMENT "${RIFT_TEST_ENV}" PASS_REGULAR_EXPRESSION "restart checks: PASS" FAIL_REGULAR_EXPRESSION "FAIL")
 # a particle lost in a migration stops the run with its id

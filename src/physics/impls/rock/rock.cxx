@@ -12,6 +12,7 @@
 #include "rockimpl.h"
 #include <Eigen/Dense>
 #include <cmath>
+#include <type_traits>
 #include <riftsimd.h>
 
 const char *const RiftRockCorrections[] = {"none", "velocity", "full", "RiftRockCorrection", "RIFT_ROCK_CORRECTION_", NULL};
@@ -182,6 +183,7 @@ static PetscErrorCode SetFromOptions_Rock(RiftPhysics p, PetscOptionItems *Petsc
   PetscCall(PetscOptionsReal("-rift_rock_damping", "Mass-proportional damping c of free rock, a -= c v (1/s; dynamic relaxation)", "RiftRockSetDamping", r->damping, &r->damping, NULL));
   PetscCall(PetscOptionsBool("-rift_rock_failure", "Mohr-Coulomb failure with tension cut-off (kernel-broken cracking)", "", r->failure, &r->failure, NULL));
   PetscCall(PetscOptionsBool("-rift_rock_scalar_loop", "The scalar pair loop instead of the vectorised one (the same sums in another order; for comparison)", "", r->scalar, &r->scalar, NULL));
+  PetscCall(PetscOptionsBool("-rift_rock_mixed_precision", "Trial: float pair arithmetic on relative positions in the vectorised loop, double state (docs/performance.md: not adopted)", "", r->mixed, &r->mixed, NULL));
   PetscCall(PetscOptionsBool("-rift_rock_generic_simd", "The compiler-vectorised pair loop instead of the hand-written AVX2 one (for comparison)", "", r->generic, &r->generic, NULL));
   if (rift->rock_sleep >= 0) r->sleep = (PetscBool)rift->rock_sleep;
   PetscCall(PetscOptionsBool("-rift_rock_sleep", "Sleeping far-field rock: intact rock far from water, cracks, free surfaces and moving rock, quiet for a while, is not integrated", "RiftRockSetSleep", r->sleep, &r->sleep, NULL));
@@ -608,7 +610,7 @@ static PetscErrorCode RHS_Rock_Impl(Rift rift, Rock *r)
 template <int D>
 static void BuildBonds(Rift rift, Rock *r)
 {
-  const PetscInt    NP = RIFT_NUM_PHASES, Wl = RIFT_SIMD_W, phantom = rift->nlocal + rift->nghost;
+  const PetscInt    NP = RIFT_NUM_PHASES, Wl = r->mixed ? 2 * RIFT_SIMD_W : RIFT_SIMD_W, phantom = rift->nlocal + rift->nghost; /* float: twice the lanes */
   const PetscInt   *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data(), *bkey = r->bkey.data(), *perm = rift->st->perm.data();
   const PetscReal  *xb  = rift->st->nb.xref.data(), *body = RiftFieldArray(rift, r->fid_body);
   const PetscInt64 *gid = rift->st->gid.data();
@@ -648,10 +650,10 @@ static void BuildBonds(Rift rift, Rock *r)
    every W-th bond, the lanes added in order at the end (a fixed order: the result does not depend on the rank
    layout).  Bonds beyond the support add exact zeros (the kernels vanish there), so no test is needed; one
    square root and one division per pair.  For kernels with WdW, n = 4 and no pre-cuts. */
-template <int D, class K, bool VCORR, bool AS>
+template <int D, class K, bool VCORR, bool AS, typename T = PetscReal, int W = RIFT_SIMD_W>
 static PetscErrorCode RHS_Rock_SIMD(Rift rift, Rock *r)
 {
-  constexpr PetscInt W = RIFT_SIMD_W, DD = D * D;
+  constexpr PetscInt DD = D * D;
   const PetscInt     bs = rift->bs, vo = rift->voff, ro = rift->rhooff, nl = rift->nlocal;
   const PetscInt     HS = RIFT_HOT(D), HV = RIFT_HOT_V(D), HR = RIFT_HOT_RHO(D), HM = RIFT_HOT_M(D), HVL = RIFT_HOT_VOL(D), WS = RIFT_ROCK_SRW(D);
   const PetscReal   *hot = rift->st->hot.data(), *SR = r->SR.data(), *Y = rift->Y;
@@ -694,8 +696,8 @@ static PetscErrorCode RHS_Rock_SIMD(Rift rift, Rock *r)
     for (PetscInt d = 0; d < D; d++) xa[d] = ya[d], va[d] = ya[HV + d];
     for (PetscInt e = 0; e < DD; e++) Sa[e] = sa[e];
     for (PetscInt e = 0; e < D * (D + 1) / 2; e++) Ra[e] = AS ? sa[DD + e] : 0.0;
-    /* lane partial sums */
-    alignas(64) PetscReal pacc[D][W], pdr[W], pL[DD][W], pM[DD][W];
+    /* lane partial sums (in T: float in the mixed-precision trial, docs/performance.md) */
+    alignas(64) T pacc[D][W], pdr[W], pL[DD][W], pM[DD][W];
     for (PetscInt l = 0; l < W; l++) {
       pdr[l] = 0;
       for (PetscInt d = 0; d < D; d++) pacc[d][l] = 0;
@@ -720,29 +722,31 @@ static PetscErrorCode RHS_Rock_SIMD(Rift rift, Rock *r)
 #pragma omp simd simdlen(W)
       for (PetscInt l = 0; l < W; l++) {
         const PetscInt  ib = bond[k + l] * HS, is = bond[k + l] * WS; /* indices, not pointers: the compiler gathers */
-        const PetscReal bf = (PetscReal)(bkey[bond[k + l]] == kb);          /* psi_ab: 0 once either particle broke */
-        PetscReal      dx[D], dv[D], r2 = 0, vdx = 0;
+        const T         bf = (T)(bkey[bond[k + l]] == kb);                 /* psi_ab: 0 once either particle broke */
+        T               dx[D], dv[D], r2 = 0, vdx = 0;
         for (PetscInt d = 0; d < D; d++) {
-          dx[d] = xa[d] - hot[ib + d];
-          dv[d] = va[d] - hot[ib + HV + d];
+          /* the difference in double, then rounded: float sees relative positions only; clamped so that the
+             phantom particle (at 1e30) gives finite float arithmetic (real bonds lie well inside the clamp) */
+          dx[d] = std::is_same<T, PetscReal>::value ? (T)(xa[d] - hot[ib + d]) : (T)std::min(std::max(xa[d] - hot[ib + d], -4.0 * rcr), 4.0 * rcr);
+          dv[d] = (T)(va[d] - hot[ib + HV + d]);
           r2 += dx[d] * dx[d];
           vdx += dv[d] * dx[d];
         }
-        const PetscReal rb = hot[ib + HR], mb = hot[ib + HM], Vb = hot[ib + HVL], rr = std::sqrt(r2), rs = ra + rb, re = r2 + eta2;
-        const PetscReal inv = 1.0 / (rr * re * rs); /* the one division: 1/rr, 1/(r^2 + eta^2) and 1/(rho_a + rho_b) follow */
-        PetscReal       w, dw;
-        K::WdW(rr * ih, w, dw);
-        const PetscReal mu = h * std::min(vdx, 0.0) * rs * rr * inv, pi = 2.0 * mu * (beta * mu - ac) * re * rr * inv;
-        const PetscReal dWr = dw * f1 * re * rs * inv, fm = bf * mb * dWr, gv = bf * Vb * dWr;
-        PetscReal       fn = 0;
-        if (AS) fn = w * fs, fn *= fn, fn *= fn;
+        const T rb = (T)hot[ib + HR], mb = (T)hot[ib + HM], Vb = (T)hot[ib + HVL], rr = std::sqrt(r2), rs = (T)ra + rb, re = r2 + (T)eta2;
+        const T inv = (T)1 / (rr * re * rs); /* the one division: 1/rr, 1/(r^2 + eta^2) and 1/(rho_a + rho_b) follow */
+        T       w, dw;
+        K::WdW(rr * (T)ih, w, dw);
+        const T mu = (T)h * std::min(vdx, (T)0) * rs * rr * inv, pi = (T)2 * mu * ((T)beta * mu - (T)ac) * re * rr * inv;
+        const T dWr = dw * (T)f1 * re * rs * inv, fm = bf * mb * dWr, gv = bf * Vb * dWr;
+        T       fn = 0;
+        if (AS) fn = w * (T)fs, fn *= fn, fn *= fn;
         for (PetscInt d = 0; d < D; d++) {
-          PetscReal s = -pi * dx[d];
-          for (PetscInt e = 0; e < D; e++) s += (Sa[d * D + e] + SR[is + d * D + e]) * dx[e];
+          T s = -pi * dx[d];
+          for (PetscInt e = 0; e < D; e++) s += (T)(Sa[d * D + e] + SR[is + d * D + e]) * dx[e];
           if (AS) { /* symmetric R packed 2D: xx, yy, xy; 3D: xx, yy, zz, xy, xz, yz */
             for (PetscInt e = 0; e < D; e++) {
               const PetscInt p = d == e ? d : (D == 2 ? 2 : (d + e == 1 ? 3 : (d + e == 2 ? 4 : 5)));
-              s += (Ra[p] + SR[is + DD + p]) * fn * dx[e];
+              s += (T)(Ra[p] + SR[is + DD + p]) * fn * dx[e];
             }
           }
           pacc[d][l] += fm * s;
@@ -969,7 +973,7 @@ static PetscErrorCode RHS_Rock_Loop(Rift rift, Rock *r)
   PetscFunctionBegin;
 #if defined(RIFT_AVX2)
   if constexpr (D == 2 && K::simd) {
-    if (!r->ncut && r->as_n == 4.0 && !r->scalar && !r->generic) { /* the AVX2 loop (docs/performance.md) */
+    if (!r->ncut && r->as_n == 4.0 && !r->scalar && !r->generic && !r->mixed) { /* the AVX2 loop (docs/performance.md) */
       if (vc && as) PetscCall(RHS_Rock_AVX2<K, true, true>(rift, r));
       else if (vc) PetscCall(RHS_Rock_AVX2<K, true, false>(rift, r));
       else if (as) PetscCall(RHS_Rock_AVX2<K, false, true>(rift, r));
@@ -978,6 +982,16 @@ static PetscErrorCode RHS_Rock_Loop(Rift rift, Rock *r)
     }
   }
 #endif
+  if constexpr (K::simd) {
+    if (r->mixed && !r->ncut && r->as_n == 4.0 && !r->scalar) { /* the mixed-precision trial: float pair arithmetic */
+      constexpr int WF = 2 * RIFT_SIMD_W;
+      if (vc && as) PetscCall(RHS_Rock_SIMD<D, K, true, true, float, WF>(rift, r));
+      else if (vc) PetscCall(RHS_Rock_SIMD<D, K, true, false, float, WF>(rift, r));
+      else if (as) PetscCall(RHS_Rock_SIMD<D, K, false, true, float, WF>(rift, r));
+      else PetscCall(RHS_Rock_SIMD<D, K, false, false, float, WF>(rift, r));
+      PetscFunctionReturn(0);
+    }
+  }
   if (K::simd && !r->ncut && r->as_n == 4.0 && !r->scalar) { /* the vectorised loop (docs/performance.md) */
     if (vc && as) PetscCall(RHS_Rock_SIMD<D, K, true, true>(rift, r));
     else if (vc) PetscCall(RHS_Rock_SIMD<D, K, true, false>(rift, r));

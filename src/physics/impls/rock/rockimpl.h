@@ -26,6 +26,7 @@ typedef struct {
   PetscBool        failure;                     /* Mohr-Coulomb / tension cut-off on */
   PetscBool        scalar;                      /* the scalar pair loop instead of the vectorised one (-rift_rock_scalar_loop) */
   PetscBool        generic;                     /* the compiler-vectorised loop instead of the AVX2 one (-rift_rock_generic_simd) */
+  PetscBool        mixed;                       /* trial: float pair arithmetic in the vectorised loop (-rift_rock_mixed_precision) */
   /* sleeping far-field rock (docs/performance.md): intact rock far from activity and quiet for a while is not integrated */
   PetscBool        sleep;
   PetscReal        sleep_eps, sleep_dist, sleep_vtol; /* speed threshold as a fraction of R_t/(rho0 c); distance to activity (dp) */
