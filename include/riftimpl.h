@@ -52,6 +52,7 @@ struct _RiftPhysicsOps {
   PetscErrorCode (*rhs)(RiftPhysics);        /* accumulate rates into the work arrays */
   PetscErrorCode (*poststep)(RiftPhysics);   /* after an accepted step (checks, failure, ...) */
   PetscErrorCode (*stabledt)(RiftPhysics, PetscReal *); /* local limit from the last rhs */
+  PetscErrorCode (*prestage)(RiftPhysics, PetscBool on, PetscReal c); /* the relaxation pre-stage (docs/starts.md): on, with damping c (1/s); off */
   PetscErrorCode (*view)(RiftPhysics, PetscViewer);
   PetscErrorCode (*destroy)(RiftPhysics);
 };
@@ -320,6 +321,15 @@ struct _p_Rift {
   PetscBool         migrate_fields;
   PetscInt64        droptest;           /* testing: a global id the first migration loses */     /* swarm carries xref and KDK rates (more than one rank) */
 
+  /* the relaxation pre-stage (RiftSetRelaxation, docs/starts.md) */
+  struct {
+    PetscReal time, damping, speed;   /* longest pre-stage (s; 0: none), damping c (1/s), speed below which it ends (m/s) */
+    char      file[PETSC_MAX_PATH_LEN]; /* the relaxed state: read if it exists, else written */
+    PetscBool on, loaded, done;       /* in the pre-stage now; the relaxed state came from the file; a pre-stage ran */
+    PetscReal t, vmax;                /* its length and the largest speed at its end */
+    PetscInt  steps;
+  } relax;
+
   /* checkpoint and restart */
   PetscInt  ckpt_interval, ckpt_last;
   char      ckpt_file[PETSC_MAX_PATH_LEN], restart_file[PETSC_MAX_PATH_LEN];
@@ -384,6 +394,11 @@ static inline PetscInt64 RiftParticleWeight(const struct _p_Rift *rift, PetscInt
   return w[rift->st->phase[i]];
 }
 PETSC_INTERN PetscErrorCode RiftParticlesSetUp(Rift);
+PETSC_INTERN PetscErrorCode RiftRelaxSetFromOptions_Private(Rift, PetscOptionItems *);
+PETSC_INTERN PetscErrorCode RiftRelaxSetUp_Private(Rift, PetscBool beforeload);
+PETSC_INTERN PetscErrorCode RiftRelaxSolve_Private(Rift);
+PETSC_INTERN PetscErrorCode RiftRelaxPostStep_Private(Rift);
+PETSC_INTERN PetscErrorCode RiftRelaxView_Private(Rift, PetscViewer);
 PETSC_INTERN PetscErrorCode RiftNeighborsBuild(Rift);
 PETSC_INTERN PetscErrorCode RiftRedistribute(Rift, PetscBool fromxref);
 PETSC_INTERN PetscErrorCode RiftCensus(Rift, const char when[]);

@@ -43,6 +43,8 @@ if(RIFT_HAVE_AVX2_LOOPS)
 endif()
 # the mixed-precision trial (float pair arithmetic, any instruction set): float round-off, 3e-7 of the stress
 rift_ranks_test(loops_rock_mixed_vs_double 1 -test variant -variant rift_rock_mixed_precision -sizes 1 -rift_scene compression -ts_max_steps 50 -tol 1e-2)
+# the relaxed state of the pre-stage, written on 1 rank and read on 2 instead of relaxing: the same run, bit for bit
+rift_ranks_test(relax_file_1_to_2_ranks 2 -test relaxfile -sizes 1,2 -checkpoint relax_file_1_to_2.h5 -rift_scene tunnel -rift_dp 0.5 -rift_relax_time 3 -ts_max_time 0.02)
 add_test(NAME restart_bad_files COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.sh $<TARGET_FILE:ex1_tank> ${CMAKE_CURRENT_BINARY_DIR}/restart_bad_files)
 set_tests_properties(restart_bad_files PROPERTIES ENVIRONMENT "${RIFT_TEST_ENV}" PASS_REGULAR_EXPRESSION "restart checks: PASS" FAIL_REGULAR_EXPRESSION "FAIL")
 # a particle lost in a migration stops the run with its id
@@ -75,6 +77,8 @@ rift_error_test(bad_geometry_inconsistent "exceeds the tank length" ex2_dambreak
 rift_error_test(fixed_dt_too_large "exceeds the stable limit" ex2_dambreak -rift_dambreak_nx 10 -ts_adapt_type none -ts_dt 0.01)
 rift_error_test(periodic_too_short "Periodic length .* is below twice the support" ex4_channel -rift_channel_length 0.05)
 rift_error_test(bad_partition "Unknown option nosuch for -rift_partition" ex1_tank -rift_partition nosuch)
+rift_error_test(bad_relax_damping "Relaxation damping 0. must be finite and positive" ex13_tunnel -rift_dp 0.5 -rift_relax_time 1 -rift_relax_damping 0)
+rift_error_test(relax_not_converged "The relaxation pre-stage did not bring the largest speed below 0.001 m/s within 0.01 s" ex13_tunnel -rift_dp 0.5 -rift_relax_time 0.01)
 rift_error_test(particle_leaves_domain "left the domain" ex2_dambreak -rift_dambreak_nx 10 -rift_dambreak_far_wall false -ts_max_time 5)
 set_tests_properties(io_series_3ranks stability_tank_20s stability_dambreak_impact modules_only_what_the_scene_needs PROPERTIES ENVIRONMENT "${RIFT_TEST_ENV}")
 

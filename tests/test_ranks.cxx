@@ -7,6 +7,9 @@ static const char help[] = "Same answer on any number of ranks, and restarts tha
                            "                 (no leading dash; e.g. rift_water_scalar_loop, the same sums in another\n"
                            "                 order) and compare within -tol; the two must differ somewhere (else the\n"
                            "                 option changed nothing and the comparison proves nothing)\n"
+                           "  -test relaxfile  relax (-rift_relax_time) on -sizes[0] ranks writing the relaxed state to\n"
+                           "                 -checkpoint, then read it on -sizes[1] ranks instead of relaxing: the two end\n"
+                           "                 states must agree within -tol (0: bitwise)\n"
                            "  -max_imbalance m  also require max/mean particles per rank <= m at the end\n"
                            "  -tol t         largest allowed |difference| / (|value| + 1) (0: bitwise)\n"
                            "  -expect_nonzero f  also require particles with a non-zero field f at the end (e.g. asleep:\n"
@@ -27,6 +30,7 @@ struct State {
   std::vector<PetscReal>  x; /* bs per particle, in gid order: the state, then every other checkpointed field */
   std::vector<PetscReal>  pairs; /* every pair-store entry [store, owner gid, partner gid, values...], sorted */
   PetscInt                bs = 0, steps = 0, nghost = 0, start = 0;
+  PetscBool               relaxed = PETSC_FALSE, relaxloaded = PETSC_FALSE; /* a relaxation pre-stage ran; its state was read */
   PetscReal               t = 0;
   PetscInt64              moved = 0;
   PetscReal               imbalance = 1;
@@ -173,6 +177,7 @@ static PetscErrorCode Run(PetscInt k, const std::vector<std::string> &opts, Stat
     PetscCall(RiftGetStepNumber(rift, &s->start)); /* a restart starts at the checkpoint's step */
     PetscCall(RiftSolve(rift));
     PetscCall(Gather(rift, comm, s));
+    PetscCall(RiftGetRelaxation(rift, &s->relaxed, &s->relaxloaded, NULL, NULL, NULL));
     {
       char      fname[64];
       PetscBool has;
@@ -298,7 +303,21 @@ int main(int argc, char **argv)
       PetscCall(PetscPrintf(PETSC_COMM_SELF, "the variant changes the arithmetic (some value differs): %s\n", differ ? "PASS" : "FAIL"));
       ok = (PetscBool)(ok && differ);
     }
-  } else SETERRQ(PETSC_COMM_WORLD, PETSC_ERR_ARG_UNKNOWN_TYPE, "Unknown -test %s: use ranks, restart or variant", test);
+  } else if (!std::string(test).compare("relaxfile")) {
+    State a, b;
+    char  what[192];
+    PetscCheck(ns >= 2, PETSC_COMM_WORLD, PETSC_ERR_ARG_WRONG, "-test relaxfile needs -sizes a,b");
+    if (!wrank) unlink(ckpt); /* the first run must relax */
+    PetscCallMPI(MPI_Barrier(PETSC_COMM_WORLD));
+    PetscCall(Run(sizes[0], {"-rift_relax_file", ckpt}, &a));
+    PetscCall(Run(sizes[1], {"-rift_relax_file", ckpt}, &b));
+    PetscCall(PetscSNPrintf(what, sizeof(what), "relaxed on %d ranks vs the relaxed state read on %d ranks", (int)sizes[0], (int)sizes[1]));
+    if (!wrank) {
+      ok = Compare(a, b, tol, what);
+      PetscCall(PetscPrintf(PETSC_COMM_SELF, "first run relaxed (%s), second read the relaxed state (%s): %s\n", a.relaxed ? "yes" : "no", b.relaxloaded ? "yes" : "no", a.relaxed && b.relaxloaded && !b.relaxed ? "PASS" : "FAIL"));
+      ok = (PetscBool)(ok && a.relaxed && b.relaxloaded && !b.relaxed);
+    }
+  } else SETERRQ(PETSC_COMM_WORLD, PETSC_ERR_ARG_UNKNOWN_TYPE, "Unknown -test %s: use ranks, restart, variant or relaxfile", test);
   PetscCallMPI(MPI_Bcast(&ok, 1, MPIU_BOOL, 0, PETSC_COMM_WORLD));
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s\n", ok ? "PASS" : "FAIL"));
   PetscCall(PetscFinalize());

@@ -12,7 +12,8 @@ static const char help[] = "Water inrush into the Jigongling karst tunnel (scene
                            "drop, crack counts, peak P_t and the time above the limit, and the inrush stages I-V.  Checks (PASS/FAIL):\n"
                            "finite state, water count and mass conserved, speeds below -tunnel_speed_bound 5 v_ff (a blow-up check: the blow-ups\n"
                            "seen were at 10^2-10^4 m/s; water falling from the cave top reaches 1.3-1.6 v_ff); with -tunnel_expect_stable\n"
-                           "no crack and quiet rock and water.\n"
+                           "no crack and quiet rock and water; with -tunnel_expect_relaxed a relaxed start (-rift_relax_time; docs/starts.md)\n"
+                           "whose largest speed at t0 is below 1e-3 m/s.\n"
                            "Options: -tunnel_prefix P (tunnel), -tunnel_monitor_interval N (10 steps), -tunnel_channel_width H_c (3 m,\n"
                            "  1.5-6), -tunnel_pt_limit (100 kPa), -tunnel_inrush_fraction (0.01 of the cave water in the tunnel),\n"
                            "  -tunnel_stage_fast (0.2: stage III once the max water speed exceeds this fraction of the free-fall speed\n"
@@ -201,10 +202,10 @@ int main(int argc, char **argv)
   Rift           rift;
   Ctx            c;
   char           prefix[PETSC_MAX_PATH_LEN] = "tunnel", file[PETSC_MAX_PATH_LEN + 32];
-  PetscReal      plimit = 100, finrush = 0.01, fast = 0.2, decay = 0.5, window = 0.1, quiet = 0.05, vbound = 5, tend, h, gv[2];
+  PetscReal      plimit = 100, finrush = 0.01, fast = 0.2, decay = 0.5, window = 0.1, quiet = 0.05, vbound = 5, vrelax = 1e-3, tend, h, gv[2];
   PetscReal      snaps[64];
   PetscInt       nsnap = 64, steps, N;
-  PetscBool      stable = PETSC_FALSE, hassnap;
+  PetscBool      stable = PETSC_FALSE, relaxed = PETSC_FALSE, hassnap;
   PetscMPIInt    size;
   PetscLogDouble w0, w1;
 
@@ -222,6 +223,7 @@ int main(int argc, char **argv)
   PetscCall(PetscOptionsGetReal(NULL, NULL, "-tunnel_stage_window", &window, NULL));
   PetscCall(PetscOptionsGetReal(NULL, NULL, "-tunnel_quiet_fraction", &quiet, NULL));
   PetscCall(PetscOptionsGetBool(NULL, NULL, "-tunnel_expect_stable", &stable, NULL));
+  PetscCall(PetscOptionsGetBool(NULL, NULL, "-tunnel_expect_relaxed", &relaxed, NULL));
   PetscCall(PetscOptionsGetReal(NULL, NULL, "-tunnel_speed_bound", &vbound, NULL));
   PetscCall(PetscOptionsGetRealArray(NULL, NULL, "-tunnel_snapshot_times", snaps, &nsnap, &hassnap));
   PetscCheck(c.every > 0, PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "-tunnel_monitor_interval %" PetscInt_FMT " must be positive (steps)", c.every);
@@ -298,6 +300,15 @@ int main(int argc, char **argv)
 #define ADD(...) (snprintf(line, sizeof(line), __VA_ARGS__), out += line)
   ADD("Karst tunnel: cave R = %g m, thickness D = %g m, strength reduction K = %g, strength scale S = %g, fill %g; dp = %g m, %" PetscInt_FMT " particles (%" PetscInt_FMT " water), t = %.3g s, %d rank%s\n", (double)c.geo.R, (double)c.geo.D, (double)c.geo.K, (double)c.geo.S, (double)c.geo.fill, (double)c.dp, N, c.nwater0, (double)tend, size, size > 1 ? "s" : "");
   ADD("free-fall speed cave bottom -> tunnel floor v_ff = %.3g m/s; channel width H = %g m\n", (double)c.vff, (double)c.Hc);
+  { /* how the run started (docs/starts.md) */
+    PetscBool rdone, rloaded;
+    PetscReal rt, rv;
+    PetscInt  rsteps;
+    PetscCall(RiftGetRelaxation(rift, &rdone, &rloaded, &rt, &rsteps, &rv));
+    if (rdone) ADD("start: relaxed (pre-stage of %.3g s in %" PetscInt_FMT " steps, failure off, damped; largest speed at t0 = 0: %.2g m/s)\n", (double)rt, rsteps, (double)rv);
+    else if (rloaded) ADD("start: the relaxed state of an earlier run (-rift_relax_file)\n");
+    else ADD("start: unrelaxed (the geostatic stress of the uncut ground on the cut section, failure on from t = 0)\n");
+  }
   ADD("inrush (water in the tunnel above %g %% of the cave water at some time): %s (at most %" PetscInt_FMT " water particles, %.2f %%, in the tunnel)\n", (double)(100 * finrush), inrush ? "yes" : "no", ntunmax, (double)(c.nwater0 > 0 ? 100.0 * ntunmax / c.nwater0 : 0));
   ADD("inrush starts (that fraction first exceeded): %s\n", Tm(tinrush).c_str());
   ADD("first crack: %s\n", Tm(tcrack).c_str());
@@ -330,6 +341,12 @@ int main(int argc, char **argv)
     PetscReal vr = 0, vw = 0;
     for (size_t k = 0; k < K; k++) vr = PetscMax(vr, c.col[VROCK][k]), vw = PetscMax(vw, c.col[VMAX][k]);
     CHK("bounded speeds (no blow-up): max water speed %.3g m/s, max free-rock speed %.3g m/s, both below %g v_ff = %.3g m/s: %s\n", (double)vw, (double)vr, (double)vbound, (double)(vbound * c.vff), vw < vbound * c.vff && vr < vbound * c.vff ? "PASS" : "FAIL");
+  }
+  if (relaxed) {
+    PetscBool rdone, rloaded;
+    PetscReal rv;
+    PetscCall(RiftGetRelaxation(rift, &rdone, &rloaded, NULL, NULL, &rv));
+    CHK("relaxed start: largest speed at t0 %.2g m/s below %g m/s: %s\n", (double)rv, (double)vrelax, (rdone || rloaded) && rv < vrelax ? "PASS" : "FAIL");
   }
   if (stable) {
     PetscReal vr = 0, vw = 0;

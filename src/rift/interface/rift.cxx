@@ -92,6 +92,8 @@ PetscErrorCode RiftCreate(MPI_Comm comm, Rift *out)
   rift->last_monitor_step = -1;
   rift->default_tmax   = 1.0;
   rift->st->nb.skin    = RIFT_SKIN_DEFAULT;
+  rift->relax.damping  = 20.0; /* docs/starts.md: near critical for the tunnel section's lowest modes */
+  rift->relax.speed    = 1e-3;
   for (PetscInt ph = 0; ph < RIFT_NUM_PHASES; ph++) rift->st->nb.skinph[ph] = ph == RIFT_PHASE_WATER ? RIFT_SKIN_WATER_DEFAULT : RIFT_SKIN_DEFAULT;
   rift->parttype       = RIFT_PARTITION_RCB;
   rift->droptest       = -1;
@@ -235,6 +237,7 @@ PetscErrorCode RiftSetFromOptions(Rift rift)
   PetscCheck(rift->ckpt_interval >= 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_checkpoint_interval %" PetscInt_FMT " must be >= 0 (steps between checkpoints)", rift->ckpt_interval);
   PetscCall(PetscOptionsString("-rift_checkpoint_file", "Checkpoint file (HDF5; written to a temporary name, then renamed)", "RiftCheckpointWrite", rift->ckpt_file, rift->ckpt_file, sizeof(rift->ckpt_file), NULL));
   PetscCall(PetscOptionsString("-rift_restart", "Restart from this checkpoint file (same scene and options; any number of ranks)", "RiftSetUp", rift->restart_file, rift->restart_file, sizeof(rift->restart_file), NULL));
+  PetscCall(RiftRelaxSetFromOptions_Private(rift, PetscOptionsObject));
   PetscOptionsEnd();
   PetscFunctionReturn(0);
 }
@@ -244,7 +247,7 @@ static PetscErrorCode RiftTSMonitor(TS ts, PetscInt step, PetscReal t, Vec X, vo
   Rift rift = (Rift)ctx;
 
   PetscFunctionBegin;
-  if (step == rift->last_monitor_step) PetscFunctionReturn(0);
+  if (step == rift->last_monitor_step || rift->relax.on) PetscFunctionReturn(0); /* no output nor monitors in the pre-stage */
   rift->last_monitor_step = step;
   if (rift->output && (t >= rift->nextout - 1e-12 * PetscMax(1.0, PetscAbsReal(t)) || ts->reason || (ts->max_time - t) <= 1e-12 * PetscMax(1.0, t))) {
     PetscCall(RiftWriteOutput(rift));
@@ -309,7 +312,8 @@ static PetscErrorCode RiftTSPostStep(TS ts)
       PetscCall(PetscLogEventEnd(rift->phys[k]->event, rift, 0, 0, 0));
     }
   rift->stepping = PETSC_FALSE;
-  if (rift->ckpt_interval > 0 && ts->steps % rift->ckpt_interval == 0) {
+  PetscCall(RiftRelaxPostStep_Private(rift));
+  if (rift->ckpt_interval > 0 && ts->steps % rift->ckpt_interval == 0 && !rift->relax.on) {
     PetscCall(RiftCheckpointWrite(rift, NULL));
     rift->ckpt_last = ts->steps;
   }
@@ -386,6 +390,7 @@ PetscErrorCode RiftSetUp(Rift rift)
       const PetscReal L = rift->hi[d] - rift->lo[d], cs = rift->rc + RiftMaxSkin(rift) * rift->dp;
       PetscCheck(L >= 2 * cs, comm, PETSC_ERR_ARG_OUTOFRANGE, "Periodic length %g in direction %" PetscInt_FMT " is below twice the support + skin (%g): a particle would meet its own image; enlarge the domain or lower -rift_skin", (double)L, d, (double)(2 * cs));
     }
+  PetscCall(RiftRelaxSetUp_Private(rift, PETSC_TRUE)); /* an existing relaxed state becomes the restart */
   if (rift->restart_file[0]) PetscCall(RiftCheckpointLoad(rift)); /* particles, positions at build, rates */
   else {
     const PetscReal *x;
@@ -411,6 +416,7 @@ PetscErrorCode RiftSetUp(Rift rift)
   PetscCall(TSSetExactFinalTime(rift->ts, TS_EXACTFINALTIME_MATCHSTEP));
   PetscCall(TSSetSolution(rift->ts, rift->X));
   PetscCall(TSRiftKDKSetBlockLayout(rift->ts, rift->bs, rift->dim, rift->xoff, rift->voff));
+  PetscCall(RiftRelaxSetUp_Private(rift, PETSC_FALSE)); /* the pre-stage, if due: failure off, damping on, before the first failure check */
   if (!rift->restarted) { /* initial rates give the first stable step */
     Vec F;
     PetscCall(VecDuplicate(rift->X, &F));
@@ -460,6 +466,7 @@ PetscErrorCode RiftSolve(Rift rift)
   PetscCall(RiftSetUp(rift));
   PetscCall(PetscLogEventBegin(RIFT_Solve, rift, 0, 0, 0));
   rift->stop = PETSC_FALSE;
+  PetscCall(RiftRelaxSolve_Private(rift)); /* the relaxation pre-stage, if asked for (docs/starts.md) */
   PetscCall(TSSolve(rift->ts, NULL)); /* the TS owns the solution: a migration replaces it (and rift->X) */
   PetscCall(PetscLogEventEnd(RIFT_Solve, rift, 0, 0, 0));
   if (rift->ckpt_interval > 0 && rift->ckpt_last != rift->ts->steps) { /* the final state too, to continue later */
@@ -553,6 +560,7 @@ PetscErrorCode RiftView(Rift rift, PetscViewer viewer)
     }
     if (rift->cfl_rock > 0 && rift->hasphase[RIFT_PHASE_ROCK]) PetscCall(PetscViewerASCIIPrintf(viewer, "gravity: (%g, %g%s); stable dt %g (CFL %g, of the rock %g; force %g)\n", (double)rift->g[0], (double)rift->g[1], rift->dim == 3 ? ", ..." : "", (double)rift->dtstable, (double)rift->cfl, (double)rift->cfl_rock, (double)rift->cforce));
     else PetscCall(PetscViewerASCIIPrintf(viewer, "gravity: (%g, %g%s); stable dt %g (CFL %g, force %g)\n", (double)rift->g[0], (double)rift->g[1], rift->dim == 3 ? ", ..." : "", (double)rift->dtstable, (double)rift->cfl, (double)rift->cforce));
+    PetscCall(RiftRelaxView_Private(rift, viewer));
     if (rift->output) PetscCall(PetscViewerASCIIPrintf(viewer, "output: HDF5 + XDMF in %s every %g\n", rift->outdir, (double)rift->outinterval));
     PetscCall(TSView(rift->ts, viewer));
   }

@@ -1444,6 +1444,19 @@ PetscErrorCode RiftRockGetDamage(Rift rift, PetscInt dmg[])
   PetscFunctionReturn(0);
 }
 
+/* the relaxation pre-stage (docs/starts.md): failure off and damping c on the free rock; off: as set */
+static PetscErrorCode PreStage_Rock(RiftPhysics p, PetscBool on, PetscReal c)
+{
+  Rock *r = (Rock *)p->data;
+
+  PetscFunctionBegin;
+  if (on) {
+    r->prestage_failure = r->failure, r->prestage_damping = r->damping;
+    r->failure = PETSC_FALSE, r->damping = c;
+  } else r->failure = r->prestage_failure, r->damping = r->prestage_damping;
+  PetscFunctionReturn(0);
+}
+
 PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Rock(RiftPhysics p)
 {
   Rock *r = new Rock();
@@ -1472,6 +1485,7 @@ PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Rock(RiftPhysics p)
   p->ops->rhs            = RHS_Rock;
   p->ops->poststep       = PostStep_Rock;
   p->ops->view           = View_Rock;
+  p->ops->prestage       = PreStage_Rock;
   p->ops->destroy        = Destroy_Rock;
   PetscFunctionReturn(0);
 }

@@ -26,6 +26,8 @@ typedef struct {
   PetscBool        failure;                     /* Mohr-Coulomb / tension cut-off on */
   PetscBool        scalar;                      /* the scalar pair loop instead of the vectorised one (-rift_rock_scalar_loop) */
   PetscBool        generic;                     /* the compiler-vectorised loop instead of the AVX2 one (-rift_rock_generic_simd) */
+  PetscBool        prestage_failure;            /* failure as set, kept while the relaxation pre-stage turns it off */
+  PetscReal        prestage_damping;            /* damping as set, likewise */
   PetscBool        mixed;                       /* trial: float pair arithmetic in the vectorised loop (-rift_rock_mixed_precision) */
   /* sleeping far-field rock (docs/performance.md): intact rock far from activity and quiet for a while is not integrated */
   PetscBool        sleep;

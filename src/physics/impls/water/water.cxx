@@ -13,6 +13,7 @@ typedef struct {
   PetscReal      rhomin, rhomax; /* admissible density range, in units of rho0 */
   PetscInt       aux_p, aux_wall; /* pressure; wall state [rho_w, v_w] (or -1) */
   PetscBool      scalar;          /* the scalar pair loop instead of the vectorised one (-rift_water_scalar_loop) */
+  PetscReal      damping;         /* a -= c v, in the relaxation pre-stage only (docs/starts.md) */
 } Water;
 
 /* Tait EOS and its inverse (PHYSICS.md §4 and §5) */
@@ -288,7 +289,7 @@ static PetscErrorCode RHS_Water_Loop(Rift rift, const Water *w)
       }
     PetscReal *fa = F + perm[a] * bs;
     for (PetscInt d = 0; d < D; d++) {
-      fa[vo + d] += acc[d];
+      fa[vo + d] += acc[d] - w->damping * ya[HV + d];
       fa[xo + d] += xs[d];
     }
     fa[ro] += drho;
@@ -359,6 +360,15 @@ static PetscErrorCode PostStep_Water(RiftPhysics p)
   PetscFunctionReturn(0);
 }
 
+/* the relaxation pre-stage (docs/starts.md): the water is damped too, so that it settles into its hydrostatic
+   state on the relaxed rock */
+static PetscErrorCode PreStage_Water(RiftPhysics p, PetscBool on, PetscReal c)
+{
+  PetscFunctionBegin;
+  ((Water *)p->data)->damping = on ? c : 0.0;
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode View_Water(RiftPhysics p, PetscViewer viewer)
 {
   Water *w = (Water *)p->data;
@@ -409,6 +419,7 @@ PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Water(RiftPhysics p)
   p->ops->rhs            = RHS_Water;
   p->ops->poststep       = PostStep_Water;
   p->ops->view           = View_Water;
+  p->ops->prestage       = PreStage_Water;
   p->ops->destroy        = Destroy_Water;
   PetscFunctionReturn(0);
 }

@@ -1,0 +1,221 @@
+/* The relaxation pre-stage (docs/starts.md): before the event, the scene is brought to static equilibrium
+   with failure off and mass-proportional damping on every module that integrates motion (dynamic
+   relaxation), then failure comes on and the damping off, the clock is set to t0 = 0, and the event runs.
+   The relaxed state can be written to a checkpoint and read back by every later run of the same
+   geometry and material, so that a study pays the relaxation once. */
+#include <riftimpl.h>
+#include <cmath>
+#include <unistd.h>
+
+/*@
+  RiftSetRelaxation - asks for a relaxation pre-stage before the event (docs/starts.md): failure off and
+  damping a -= c v on the rock and the water until the largest speed is below `speed`, at most `tmax` of
+  simulated time; then failure on, damping off, and the event starts at t = 0 from the relaxed state.
+
+  Logically collective
+
+  Input Parameters:
++ rift    - the Rift
+. tmax    - longest pre-stage (s); 0 switches it off
+. damping - the damping c (1/s) of the pre-stage; about twice the lowest angular frequency of the
+            structure damps it critically (docs/starts.md gives the tunnel's)
+. speed   - the pre-stage ends once no particle moves faster (m/s); if it has not after tmax, RiftSolve()
+            stops with an error
+- file    - the relaxed state: read instead of relaxing if the file exists, else written after the
+            pre-stage (NULL or "": neither).  It holds the particles, so it fits the same scene, dp and
+            material only (the strengths do not matter: failure is off in the pre-stage)
+
+  Options Database Keys:
++ -rift_relax_time <tmax>     - longest pre-stage (0: none)
+. -rift_relax_damping <c>     - its damping (1/s)
+. -rift_relax_speed <speed>   - its end: the largest speed (m/s)
+- -rift_relax_file <file>     - the relaxed state to read, or to write
+
+  Level: intermediate
+
+.seealso: `RiftGetRelaxation()`, `RiftRockSetDamping()`, `RiftRockSetFailure()`, `RiftSolve()`
+@*/
+PetscErrorCode RiftSetRelaxation(Rift rift, PetscReal tmax, PetscReal damping, PetscReal speed, const char file[])
+{
+  MPI_Comm comm;
+
+  PetscFunctionBegin;
+  PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
+  PetscCall(PetscObjectGetComm((PetscObject)rift, &comm));
+  PetscCheck(!rift->setupcalled, comm, PETSC_ERR_ORDER, "Set the relaxation before RiftSetUp()");
+  PetscCheck(tmax >= 0 && std::isfinite(tmax), comm, PETSC_ERR_ARG_OUTOFRANGE, "Relaxation time %g must be finite and non-negative (-rift_relax_time, s; 0: no pre-stage)", (double)tmax);
+  PetscCheck(damping > 0 && std::isfinite(damping), comm, PETSC_ERR_ARG_OUTOFRANGE, "Relaxation damping %g must be finite and positive (-rift_relax_damping, 1/s)", (double)damping);
+  PetscCheck(speed > 0 && std::isfinite(speed), comm, PETSC_ERR_ARG_OUTOFRANGE, "Relaxation end speed %g must be finite and positive (-rift_relax_speed, m/s)", (double)speed);
+  rift->relax.time    = tmax;
+  rift->relax.damping = damping;
+  rift->relax.speed   = speed;
+  PetscCall(PetscStrncpy(rift->relax.file, file ? file : "", sizeof(rift->relax.file)));
+  PetscFunctionReturn(0);
+}
+
+/*@
+  RiftGetRelaxation - what the relaxation pre-stage did.
+
+  Not collective
+
+  Input Parameter:
+. rift - the Rift, after RiftSolve() (or after RiftSetUp() for `loaded`)
+
+  Output Parameters (each may be NULL):
++ done   - whether a pre-stage ran in this run
+. loaded - whether the relaxed state was read from the file instead
+. t      - the pre-stage's length of simulated time (s)
+. steps  - its steps
+- vmax   - the largest speed at its end (m/s)
+
+  Level: intermediate
+
+.seealso: `RiftSetRelaxation()`
+@*/
+PetscErrorCode RiftGetRelaxation(Rift rift, PetscBool *done, PetscBool *loaded, PetscReal *t, PetscInt *steps, PetscReal *vmax)
+{
+  PetscFunctionBegin;
+  PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
+  if (done) *done = rift->relax.done;
+  if (loaded) *loaded = rift->relax.loaded;
+  if (t) *t = rift->relax.t;
+  if (steps) *steps = rift->relax.steps;
+  if (vmax) *vmax = rift->relax.vmax;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftRelaxSetFromOptions_Private(Rift rift, PetscOptionItems *PetscOptionsObject)
+{
+  PetscReal tmax = rift->relax.time, c = rift->relax.damping, v = rift->relax.speed;
+  char      file[PETSC_MAX_PATH_LEN];
+
+  PetscFunctionBegin;
+  PetscCall(PetscStrncpy(file, rift->relax.file, sizeof(file)));
+  PetscCall(PetscOptionsReal("-rift_relax_time", "Longest relaxation pre-stage before the event (s; 0: none): failure off, damping on, until the largest speed is below -rift_relax_speed", "RiftSetRelaxation", tmax, &tmax, NULL));
+  PetscCall(PetscOptionsReal("-rift_relax_damping", "Damping c of the relaxation pre-stage, a -= c v (1/s)", "RiftSetRelaxation", c, &c, NULL));
+  PetscCall(PetscOptionsReal("-rift_relax_speed", "The relaxation pre-stage ends once no particle is faster (m/s)", "RiftSetRelaxation", v, &v, NULL));
+  PetscCall(PetscOptionsString("-rift_relax_file", "Relaxed state: read instead of relaxing if it exists, else written after the pre-stage", "RiftSetRelaxation", file, file, sizeof(file), NULL));
+  PetscCall(RiftSetRelaxation(rift, tmax, c, v, file));
+  PetscFunctionReturn(0);
+}
+
+/* at set-up, before a checkpoint is read: an existing relaxed state replaces the pre-stage (and is read as
+   the restart); after it, if the pre-stage is due: failure off and damping on in every module */
+PetscErrorCode RiftRelaxSetUp_Private(Rift rift, PetscBool beforeload)
+{
+  MPI_Comm comm = PetscObjectComm((PetscObject)rift);
+
+  PetscFunctionBegin;
+  if (rift->relax.time <= 0) PetscFunctionReturn(0);
+  if (beforeload) {
+    if (!rift->relax.file[0]) PetscFunctionReturn(0);
+    PetscMPIInt rank;
+    PetscBool   exists = PETSC_FALSE;
+    PetscCallMPI(MPI_Comm_rank(comm, &rank));
+    if (!rank) exists = (PetscBool)(access(rift->relax.file, R_OK) == 0);
+    PetscCallMPI(MPI_Bcast(&exists, 1, MPIU_BOOL, 0, comm));
+    if (exists) {
+      PetscCheck(!rift->restart_file[0], comm, PETSC_ERR_ARG_INCOMP, "Both -rift_restart %s and the relaxed state -rift_relax_file %s exist: give one", rift->restart_file, rift->relax.file);
+      PetscCall(PetscStrncpy(rift->restart_file, rift->relax.file, sizeof(rift->restart_file)));
+      rift->relax.loaded = PETSC_TRUE;
+    }
+    PetscFunctionReturn(0);
+  }
+  if (rift->restarted) PetscFunctionReturn(0); /* relaxed already (the file), or a restart of the event */
+  rift->relax.on = PETSC_TRUE;
+  for (PetscInt k = 0; k < rift->nphys; k++)
+    if (rift->phys[k]->ops->prestage) PetscCall((*rift->phys[k]->ops->prestage)(rift->phys[k], PETSC_TRUE, rift->relax.damping));
+  PetscFunctionReturn(0);
+}
+
+/* the largest speed of any owned particle, over all ranks */
+static PetscErrorCode MaxSpeed(Rift rift, PetscReal *vmax)
+{
+  const PetscReal *x;
+  PetscReal        m = 0;
+
+  PetscFunctionBegin;
+  PetscCall(VecGetArrayRead(rift->X, &x));
+  for (PetscInt i = 0; i < rift->nlocal; i++) {
+    PetscReal v2 = 0;
+    for (PetscInt d = 0; d < rift->dim; d++) v2 += x[i * rift->bs + rift->voff + d] * x[i * rift->bs + rift->voff + d];
+    m = PetscMax(m, v2);
+  }
+  PetscCall(VecRestoreArrayRead(rift->X, &x));
+  PetscCallMPI(MPI_Allreduce(&m, vmax, 1, MPIU_REAL, MPI_MAX, PetscObjectComm((PetscObject)rift)));
+  *vmax = std::sqrt(*vmax);
+  PetscFunctionReturn(0);
+}
+
+/* after every step of the pre-stage: it ends once nothing moves faster than the end speed (tested every
+   10 steps: a global reduction) */
+PetscErrorCode RiftRelaxPostStep_Private(Rift rift)
+{
+  PetscInt step;
+
+  PetscFunctionBegin;
+  if (!rift->relax.on) PetscFunctionReturn(0);
+  PetscCall(TSGetStepNumber(rift->ts, &step));
+  if (step % 10) PetscFunctionReturn(0);
+  PetscCall(MaxSpeed(rift, &rift->relax.vmax));
+  if (rift->relax.vmax < rift->relax.speed) PetscCall(TSSetConvergedReason(rift->ts, TS_CONVERGED_USER));
+  PetscFunctionReturn(0);
+}
+
+/* RiftSolve's first part: the pre-stage, then the switch to the event at t0 = 0 */
+PetscErrorCode RiftRelaxSolve_Private(Rift rift)
+{
+  MPI_Comm  comm = PetscObjectComm((PetscObject)rift);
+  PetscReal tmax, t;
+  PetscInt  steps;
+
+  PetscFunctionBegin;
+  if (!rift->relax.on) PetscFunctionReturn(0);
+  PetscCall(TSGetMaxTime(rift->ts, &tmax));
+  PetscCall(TSSetMaxTime(rift->ts, rift->relax.time));
+  PetscCall(TSSolve(rift->ts, NULL));
+  PetscCall(TSGetTime(rift->ts, &t));
+  PetscCall(TSGetStepNumber(rift->ts, &steps));
+  PetscCall(MaxSpeed(rift, &rift->relax.vmax));
+  rift->relax.t = t, rift->relax.steps = steps;
+  PetscCheck(rift->relax.vmax < rift->relax.speed, comm, PETSC_ERR_NOT_CONVERGED, "The relaxation pre-stage did not bring the largest speed below %g m/s within %g s (%" PetscInt_FMT " steps; it is %g m/s): raise -rift_relax_time, or set -rift_relax_damping near twice the lowest angular frequency of the structure (docs/starts.md)", (double)rift->relax.speed, (double)rift->relax.time, steps, (double)rift->relax.vmax);
+  /* the event: failure on, damping off, the clock at t0 = 0, the rates of the relaxed state without damping */
+  for (PetscInt k = 0; k < rift->nphys; k++)
+    if (rift->phys[k]->ops->prestage) PetscCall((*rift->phys[k]->ops->prestage)(rift->phys[k], PETSC_FALSE, 0.0));
+  rift->relax.on   = PETSC_FALSE;
+  rift->relax.done = PETSC_TRUE;
+  PetscCall(TSSetTime(rift->ts, 0.0));
+  PetscCall(TSSetStepNumber(rift->ts, 0));
+  PetscCall(TSSetMaxTime(rift->ts, tmax));
+  PetscCall(TSSetConvergedReason(rift->ts, TS_CONVERGED_ITERATING));
+  rift->last_monitor_step = -1;
+  rift->nextout           = 0;
+  {
+    Vec       F0, Y, F;
+    PetscBool fsal;
+    PetscCall(TSRiftKDKGetRates_Private(rift->ts, &F0, &Y, &fsal));
+    if (fsal) {
+      const PetscReal *f, *x;
+      PetscCall(VecDuplicate(rift->X, &F));
+      PetscCall(RiftRHSFunction(rift->ts, 0.0, rift->X, F, rift));
+      PetscCall(VecGetArrayRead(F, &f));
+      PetscCall(VecGetArrayRead(rift->X, &x));
+      PetscCall(TSRiftKDKSetRates_Private(rift->ts, f, x));
+      PetscCall(VecRestoreArrayRead(rift->X, &x));
+      PetscCall(VecRestoreArrayRead(F, &f));
+      PetscCall(VecDestroy(&F));
+    }
+  }
+  if (rift->relax.file[0]) PetscCall(RiftCheckpointWrite(rift, rift->relax.file)); /* for the next run of this geometry */
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiftRelaxView_Private(Rift rift, PetscViewer viewer)
+{
+  PetscFunctionBegin;
+  if (rift->relax.time <= 0) PetscFunctionReturn(0);
+  if (rift->relax.loaded) PetscCall(PetscViewerASCIIPrintf(viewer, "relaxation pre-stage: the relaxed state read from %s\n", rift->relax.file));
+  else if (rift->relax.done) PetscCall(PetscViewerASCIIPrintf(viewer, "relaxation pre-stage: %g s in %" PetscInt_FMT " steps (damping %g 1/s, failure off), largest speed at its end %g m/s (bound %g)%s%s\n", (double)rift->relax.t, rift->relax.steps, (double)rift->relax.damping, (double)rift->relax.vmax, (double)rift->relax.speed, rift->relax.file[0] ? "; written to " : "", rift->relax.file));
+  else PetscCall(PetscViewerASCIIPrintf(viewer, "relaxation pre-stage: at most %g s, damping %g 1/s, failure off, until no particle is faster than %g m/s%s%s\n", (double)rift->relax.time, (double)rift->relax.damping, (double)rift->relax.speed, rift->relax.file[0] ? "; relaxed state to " : "", rift->relax.file));
+  PetscFunctionReturn(0);
+}
