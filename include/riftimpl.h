@@ -125,6 +125,7 @@ typedef struct {
                                   restores them rebuilds the very same lists */
   PetscReal             skin;                    /* the default skin, in units of dp (-rift_skin) */
   PetscReal             skinph[RIFT_NUM_PHASES]; /* each phase's skin (docs/performance.md): a pair uses the mean */
+  PetscInt              triggered[RIFT_NUM_PHASES]; /* rebuilds each phase's Verlet test asked for (several may at once) */
   PetscInt              nbuilds;
   PetscInt64            npairs_water; /* listed pairs of owned water particles (all phases) */
   /* packed indices of the owned particles of each phase, in packed order, and of the owned rock particles with

@@ -821,6 +821,15 @@ PetscErrorCode RiftDecompView(Rift rift, PetscViewer viewer)
   PetscCall(RiftLoad(rift, &imb));
   PetscCall(PetscViewerASCIIPrintf(viewer, "ranks: %d, partition %s, %s; particles per rank %" PetscInt_FMT " to %" PetscInt_FMT " (max/mean %.3f); work imbalance max/mean %.3f (phase-weighted; rebalance above %.3f)\n", size, rift->parttype == RIFT_PARTITION_RCB ? "rcb" : "dmda", per, mn[0], mx[0], (double)(mx[0] * (PetscReal)size / (PetscReal)PetscMax(rift->nglobal, 1)), (double)imb, (double)rift->balance_threshold));
   PetscCall(PetscViewerASCIIPrintf(viewer, "ghosts per rank %" PetscInt_FMT " to %" PetscInt_FMT " (%.3f of the particles); %" PetscInt_FMT " rebuilds, %" PetscInt_FMT " migrations moved %" PetscInt64_FMT " particles, %" PetscInt_FMT " rebalances\n", mn[1], mx[1], (double)gs / (double)PetscMax(rift->nglobal, 1), rift->nbuildcalls, rift->nmigrate, rift->nmoved, rift->nrebalance));
+  { /* which phase's Verlet test asked for the rebuilds (docs/performance.md: skins per phase) */
+    char line[256] = "rebuilds asked for by the Verlet test of:", piece[64];
+    for (PetscInt p = 0; p < RIFT_NUM_PHASES; p++)
+      if (rift->nphase[p] && rift->mobile[p]) {
+        PetscCall(PetscSNPrintf(piece, sizeof(piece), " %s %" PetscInt_FMT, RiftPhases[p], rift->st->nb.triggered[p]));
+        PetscCall(PetscStrlcat(line, piece, sizeof(line)));
+      }
+    PetscCall(PetscViewerASCIIPrintf(viewer, "%s\n", line));
+  }
   PetscFunctionReturn(0);
 }
 

@@ -181,6 +181,6 @@ PetscErrorCode RiftNeighborsCheck(Rift rift, const PetscReal *x, PetscReal dt, P
   PetscCallMPI(MPI_Allreduce(m, g, NP, MPIU_REAL, MPI_MAX, PetscObjectComm((PetscObject)rift)));
   *rebuild = PETSC_FALSE;
   for (PetscInt p = 0; p < NP; p++)
-    if (2.0 * g[p] >= nb.skinph[p] * rift->dp && g[p] > 0) *rebuild = PETSC_TRUE;
+    if (2.0 * g[p] >= nb.skinph[p] * rift->dp && g[p] > 0) *rebuild = PETSC_TRUE, rift->st->nb.triggered[p]++;
   PetscFunctionReturn(0);
 }

@@ -92,6 +92,7 @@ PetscErrorCode RiftCreate(MPI_Comm comm, Rift *out)
   rift->last_monitor_step = -1;
   rift->default_tmax   = 1.0;
   rift->st->nb.skin    = RIFT_SKIN_DEFAULT;
+  for (PetscInt ph = 0; ph < RIFT_NUM_PHASES; ph++) rift->st->nb.triggered[ph] = 0;
   rift->relax.damping  = 40.0; /* docs/starts.md: the fastest of 5-80 1/s on the tunnel section */
   rift->relax.speed    = 1e-3;
   for (PetscInt ph = 0; ph < RIFT_NUM_PHASES; ph++) rift->st->nb.skinph[ph] = ph == RIFT_PHASE_WATER ? RIFT_SKIN_WATER_DEFAULT : RIFT_SKIN_DEFAULT;
