@@ -2,7 +2,9 @@
    fixed outer boundaries, a horseshoe tunnel face (a semicircular crown of radius r_c on a
    rectangle 2 r_c wide and h_w high) whose floor is at y_f, and above its crown a circular karst
    cave of radius R whose lowest point is D (the water-resistant wall) above the crown, filled with
-   water to the fraction `fill` of its height, at hydrostatic pressure plus `cave_pressure`.
+   water to the fraction `fill` of its height, at hydrostatic pressure plus `cave_pressure`.  The default
+   fill is the paper's: its 1,512 water particles at dp 0.2 m cover 53.5 % of a 6 m cave's area, a free
+   surface at 0.527 of the cave's height (the same fraction for every R, docs/starts.md).
    The rock starts in a geostatic state (RiftRockSetInitialStress): sigma_yy = -(rho g (H - y) +
    p_top), sigma_xx = sigma_zz = K0 sigma_yy, K0 = nu/(1 - nu) by default.  The outer boundary is
    `nl` layers of fixed rock (motion group 1) bonded to the section.  Material: Table 2 (E 3 GPa,
@@ -29,9 +31,23 @@ static PetscErrorCode Geostatic(const PetscReal x[], PetscReal sigma[], void *ct
   PetscFunctionReturn(0);
 }
 
+/* the fraction of a circle's height below the level that covers the paper's fraction of its area: 1,512
+   particles of dp^2 = 0.04 m^2 in a cave of radius 6 m; a segment of half-angle a covers (a - sin a cos a)/pi */
+static PetscReal PaperFill(void)
+{
+  const PetscReal farea = 1512 * 0.04 / (PETSC_PI * 36.0);
+  PetscReal       lo = 0, hi = 1;
+  for (int k = 0; k < 60; k++) {
+    const PetscReal x = 0.5 * (lo + hi), a = std::acos(1 - 2 * x), f = (a - std::sin(a) * std::cos(a)) / PETSC_PI;
+    if (f < farea) lo = x;
+    else hi = x;
+  }
+  return 0.5 * (lo + hi);
+}
+
 PETSC_INTERN PetscErrorCode RiftSceneCreate_Tunnel(Rift rift)
 {
-  PetscReal        W = 70, H = 70, yf = 20, rc = 5, hw = 4, R = 6, D = 1, fill = 1, pcave = 0, ptop = 0, K = 1, S = 1.0 / 15, K0 = -1, dp0 = 0.2, hfac = 1.3, hrock = 1.0, c0 = 0, tmax = 2, gmag = 9.8;
+  PetscReal        W = 70, H = 70, yf = 20, rc = 5, hw = 4, R = 6, D = 1, fill = PaperFill(), pcave = 0, ptop = 0, K = 1, S = 1.0 / 15, K0 = -1, dp0 = 0.2, hfac = 1.3, hrock = 1.0, c0 = 0, tmax = 2, gmag = 9.8;
   PetscInt         nl = -1;
   PetscBool        geostatic = PETSC_TRUE;
   RiftRockMaterial m    = {2500.0, 3e9, 0.3, 25e6, 12.5e6, 35.0, 1.0};
@@ -47,7 +63,7 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Tunnel(Rift rift)
   PetscCall(PetscOptionsReal("-rift_tunnel_wall_height", "Height h_w of the straight tunnel walls below the crown (m)", "", hw, &hw, NULL));
   PetscCall(PetscOptionsReal("-rift_tunnel_cave_radius", "Radius R of the karst cave (m)", "", R, &R, NULL));
   PetscCall(PetscOptionsReal("-rift_tunnel_thickness", "Thickness D of the water-resistant rock between crown and cave (m)", "", D, &D, NULL));
-  PetscCall(PetscOptionsReal("-rift_tunnel_fill", "Fraction of the cave's height filled with water", "", fill, &fill, NULL));
+  PetscCall(PetscOptionsReal("-rift_tunnel_fill", "Fraction of the cave's height filled with water (default: the paper's 53.5 % of the area; 1: full)", "", fill, &fill, NULL));
   PetscCall(PetscOptionsReal("-rift_tunnel_cave_pressure", "Extra water pressure in the cave (Pa; the field event had 0.2 MPa)", "", pcave, &pcave, NULL));
   PetscCall(PetscOptionsReal("-rift_tunnel_overburden", "Vertical stress on the top of the section (Pa)", "", ptop, &ptop, NULL));
   PetscCall(PetscOptionsReal("-rift_tunnel_strength_reduction", "Strength-reduction factor K (c/K, R_t/K; Table 3)", "", K, &K, NULL));
