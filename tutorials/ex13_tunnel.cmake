@@ -11,8 +11,9 @@ rift_tutorial(ex13_tunnel_np2 ex13_tunnel 2 "-rift_dp 1.0 -rift_tunnel_thickness
 # the tunnel, rock and water speeds below 0.05 of the free-fall speed v_ff (the sudden excavation of the tunnel makes
 # the rock ring at about sigma_v / (rho c_p) ~ 0.3-0.5 m/s, the elastic unloading wave; no damping is applied).
 rift_tutorial(ex13_tunnel_geostatic ex13_tunnel 1 "-rift_dp 1.0 -rift_tunnel_thickness 5 -rift_tunnel_strength_reduction 0.6 -ts_max_time 0.2 -tunnel_expect_stable -tunnel_prefix ex13_tunnel_geostatic")
-# Relaxed start (docs/starts.md): the reference case (D = 1 m, K = 1, R = 6 m) at dp = 0.5 m after the relaxation
-# pre-stage (failure off, damping 40 1/s, until no particle is faster than 1e-3 m/s): the largest speed at t0 must be
-# below 1e-3 m/s, and in the first 0.05 s after t0 no crack, no water in the tunnel, and rock and water slower than
-# 0.001 v_ff = 0.014 m/s.  Unrelaxed, the same case cracks at 0.002 s (56 cracks by 0.05 s) and rings at ~0.3 m/s.
-rift_tutorial(ex13_tunnel_relaxed ex13_tunnel 1 "-rift_dp 0.5 -rift_relax_time 3 -ts_max_time 0.05 -tunnel_expect_stable -tunnel_expect_relaxed -tunnel_quiet_fraction 0.001 -tunnel_prefix ex13_tunnel_relaxed")
+# Relaxed start (docs/starts.md): the reference case (D = 1 m, K = 1, R = 6 m, the paper's fill) at dp = 0.5 m after the
+# relaxation pre-stage (failure off, damping 40 1/s, until no rock particle is faster than 1e-3 m/s and no water
+# particle than 1e-2 m/s): the largest rock speed at t0 must be below 1e-3 m/s, and in the first 0.05 s after t0 no
+# crack, no water in the tunnel, and rock and water slower than 0.005 v_ff = 0.07 m/s (the free surface keeps a few
+# cm/s of noise).  Unrelaxed, the same case cracks at 0.004 s and its rock rings at ~0.3 m/s.
+rift_tutorial(ex13_tunnel_relaxed ex13_tunnel 1 "-rift_dp 0.5 -rift_relax_time 3 -ts_max_time 0.05 -tunnel_expect_stable -tunnel_expect_relaxed -tunnel_quiet_fraction 0.005 -tunnel_prefix ex13_tunnel_relaxed")

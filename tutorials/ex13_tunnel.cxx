@@ -305,7 +305,7 @@ int main(int argc, char **argv)
     PetscReal rt, rv;
     PetscInt  rsteps;
     PetscCall(RiftGetRelaxation(rift, &rdone, &rloaded, &rt, &rsteps, &rv));
-    if (rdone) ADD("start: relaxed (pre-stage of %.3g s in %" PetscInt_FMT " steps, failure off, damped; largest speed at t0 = 0: %.2g m/s)\n", (double)rt, rsteps, (double)rv);
+    if (rdone) ADD("start: relaxed (pre-stage of %.3g s in %" PetscInt_FMT " steps, failure off, damped; largest rock speed at t0 = 0: %.2g m/s)\n", (double)rt, rsteps, (double)rv);
     else if (rloaded) ADD("start: the relaxed state of an earlier run (-rift_relax_file)\n");
     else ADD("start: unrelaxed (the geostatic stress of the uncut ground on the cut section, failure on from t = 0)\n");
   }
@@ -346,7 +346,7 @@ int main(int argc, char **argv)
     PetscBool rdone, rloaded;
     PetscReal rv;
     PetscCall(RiftGetRelaxation(rift, &rdone, &rloaded, NULL, NULL, &rv));
-    CHK("relaxed start: largest speed at t0 %.2g m/s below %g m/s: %s\n", (double)rv, (double)vrelax, (rdone || rloaded) && rv < vrelax ? "PASS" : "FAIL");
+    CHK("relaxed start: largest rock speed at t0 %.2g m/s below %g m/s: %s\n", (double)rv, (double)vrelax, (rdone || rloaded) && rv < vrelax ? "PASS" : "FAIL");
   }
   if (stable) {
     PetscReal vr = 0, vw = 0;

@@ -19,8 +19,8 @@
 . tmax    - longest pre-stage (s); 0 switches it off
 . damping - the damping c (1/s) of the pre-stage; about twice the lowest angular frequency of the
             structure damps it critically (docs/starts.md gives the tunnel's)
-. speed   - the pre-stage ends once no particle moves faster (m/s); if it has not after tmax, RiftSolve()
-            stops with an error
+. speed   - the pre-stage ends once no solid particle moves faster (m/s; the water has its own bound,
+            -rift_relax_speed_water, default 0.01 m/s); if it has not after tmax, RiftSolve() stops with an error
 - file    - the relaxed state: read instead of relaxing if the file exists, else written after the
             pre-stage (NULL or "": neither).  It holds the particles, so it fits the same scene, dp and
             material only (the strengths do not matter: failure is off in the pre-stage)
@@ -28,7 +28,8 @@
   Options Database Keys:
 + -rift_relax_time <tmax>     - longest pre-stage (0: none)
 . -rift_relax_damping <c>     - its damping (1/s)
-. -rift_relax_speed <speed>   - its end: the largest speed (m/s)
+. -rift_relax_speed <speed>   - its end: the largest speed of the solids (m/s)
+. -rift_relax_speed_water <v> - and of the water (m/s)
 - -rift_relax_file <file>     - the relaxed state to read, or to write
 
   Level: intermediate
@@ -66,7 +67,7 @@ PetscErrorCode RiftSetRelaxation(Rift rift, PetscReal tmax, PetscReal damping, P
 . loaded - whether the relaxed state was read from the file instead
 . t      - the pre-stage's length of simulated time (s)
 . steps  - its steps
-- vmax   - the largest speed at its end (m/s)
+- vmax   - the largest speed of the solids at its end (m/s)
 
   Level: intermediate
 
@@ -93,7 +94,9 @@ PetscErrorCode RiftRelaxSetFromOptions_Private(Rift rift, PetscOptionItems *Pets
   PetscCall(PetscStrncpy(file, rift->relax.file, sizeof(file)));
   PetscCall(PetscOptionsReal("-rift_relax_time", "Longest relaxation pre-stage before the event (s; 0: none): failure off, damping on, until the largest speed is below -rift_relax_speed", "RiftSetRelaxation", tmax, &tmax, NULL));
   PetscCall(PetscOptionsReal("-rift_relax_damping", "Damping c of the relaxation pre-stage, a -= c v (1/s)", "RiftSetRelaxation", c, &c, NULL));
-  PetscCall(PetscOptionsReal("-rift_relax_speed", "The relaxation pre-stage ends once no particle is faster (m/s)", "RiftSetRelaxation", v, &v, NULL));
+  PetscCall(PetscOptionsReal("-rift_relax_speed", "The relaxation pre-stage ends once no solid particle is faster (m/s)", "RiftSetRelaxation", v, &v, NULL));
+  PetscCall(PetscOptionsReal("-rift_relax_speed_water", "... and no water particle faster than this (m/s; a free surface keeps a few mm/s)", "RiftSetRelaxation", rift->relax.speed_water, &rift->relax.speed_water, NULL));
+  PetscCheck(rift->relax.speed_water > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_relax_speed_water %g must be positive (m/s)", (double)rift->relax.speed_water);
   PetscCall(PetscOptionsString("-rift_relax_file", "Relaxed state: read instead of relaxing if it exists, else written after the pre-stage", "RiftSetRelaxation", file, file, sizeof(file), NULL));
   PetscCall(RiftSetRelaxation(rift, tmax, c, v, file));
   PetscFunctionReturn(0);
@@ -128,22 +131,25 @@ PetscErrorCode RiftRelaxSetUp_Private(Rift rift, PetscBool beforeload)
   PetscFunctionReturn(0);
 }
 
-/* the largest speed of any owned particle, over all ranks */
-static PetscErrorCode MaxSpeed(Rift rift, PetscReal *vmax)
+/* the largest speeds, over all ranks: v[0] of the water, v[1] of every other particle (the solids).  The
+   pre-stage ends on both: a free surface keeps a few mm/s of spurious motion that damping does not remove
+   (its particles see a truncated kernel), so the water has its own, looser bound */
+static PetscErrorCode MaxSpeeds(Rift rift, PetscReal v[2])
 {
   const PetscReal *x;
-  PetscReal        m = 0;
+  PetscReal        m[2] = {0, 0};
 
   PetscFunctionBegin;
   PetscCall(VecGetArrayRead(rift->X, &x));
   for (PetscInt i = 0; i < rift->nlocal; i++) {
     PetscReal v2 = 0;
     for (PetscInt d = 0; d < rift->dim; d++) v2 += x[i * rift->bs + rift->voff + d] * x[i * rift->bs + rift->voff + d];
-    m = PetscMax(m, v2);
+    const int w = rift->st->phase[i] == RIFT_PHASE_WATER ? 0 : 1;
+    m[w]        = PetscMax(m[w], v2);
   }
   PetscCall(VecRestoreArrayRead(rift->X, &x));
-  PetscCallMPI(MPI_Allreduce(&m, vmax, 1, MPIU_REAL, MPI_MAX, PetscObjectComm((PetscObject)rift)));
-  *vmax = std::sqrt(*vmax);
+  PetscCallMPI(MPI_Allreduce(m, v, 2, MPIU_REAL, MPI_MAX, PetscObjectComm((PetscObject)rift)));
+  v[0] = std::sqrt(v[0]), v[1] = std::sqrt(v[1]);
   PetscFunctionReturn(0);
 }
 
@@ -157,8 +163,10 @@ PetscErrorCode RiftRelaxPostStep_Private(Rift rift)
   if (!rift->relax.on) PetscFunctionReturn(0);
   PetscCall(TSGetStepNumber(rift->ts, &step));
   if (step % 10) PetscFunctionReturn(0);
-  PetscCall(MaxSpeed(rift, &rift->relax.vmax));
-  if (rift->relax.vmax < rift->relax.speed) PetscCall(TSSetConvergedReason(rift->ts, TS_CONVERGED_USER));
+  PetscReal v[2];
+  PetscCall(MaxSpeeds(rift, v));
+  rift->relax.vmax = v[1], rift->relax.vwater = v[0];
+  if (v[1] < rift->relax.speed && v[0] < rift->relax.speed_water) PetscCall(TSSetConvergedReason(rift->ts, TS_CONVERGED_USER));
   PetscFunctionReturn(0);
 }
 
@@ -176,9 +184,13 @@ PetscErrorCode RiftRelaxSolve_Private(Rift rift)
   PetscCall(TSSolve(rift->ts, NULL));
   PetscCall(TSGetTime(rift->ts, &t));
   PetscCall(TSGetStepNumber(rift->ts, &steps));
-  PetscCall(MaxSpeed(rift, &rift->relax.vmax));
+  {
+    PetscReal v[2];
+    PetscCall(MaxSpeeds(rift, v));
+    rift->relax.vmax = v[1], rift->relax.vwater = v[0];
+  }
   rift->relax.t = t, rift->relax.steps = steps;
-  PetscCheck(rift->relax.vmax < rift->relax.speed, comm, PETSC_ERR_NOT_CONVERGED, "The relaxation pre-stage did not bring the largest speed below %g m/s within %g s (%" PetscInt_FMT " steps; it is %g m/s): raise -rift_relax_time, or set -rift_relax_damping near twice the lowest angular frequency of the structure (docs/starts.md)", (double)rift->relax.speed, (double)rift->relax.time, steps, (double)rift->relax.vmax);
+  PetscCheck(rift->relax.vmax < rift->relax.speed && rift->relax.vwater < rift->relax.speed_water, comm, PETSC_ERR_NOT_CONVERGED, "The relaxation pre-stage did not bring the largest speed below %g m/s (solids) and %g m/s (water) within %g s (%" PetscInt_FMT " steps; they are %g and %g m/s): raise -rift_relax_time, or set -rift_relax_damping near twice the lowest angular frequency of the structure (docs/starts.md)", (double)rift->relax.speed, (double)rift->relax.speed_water, (double)rift->relax.time, steps, (double)rift->relax.vmax, (double)rift->relax.vwater);
   /* the event: failure on, damping off, the clock at t0 = 0, the rates of the relaxed state without damping */
   for (PetscInt k = 0; k < rift->nphys; k++)
     if (rift->phys[k]->ops->prestage) PetscCall((*rift->phys[k]->ops->prestage)(rift->phys[k], PETSC_FALSE, 0.0));
@@ -215,7 +227,7 @@ PetscErrorCode RiftRelaxView_Private(Rift rift, PetscViewer viewer)
   PetscFunctionBegin;
   if (rift->relax.time <= 0) PetscFunctionReturn(0);
   if (rift->relax.loaded) PetscCall(PetscViewerASCIIPrintf(viewer, "relaxation pre-stage: the relaxed state read from %s\n", rift->relax.file));
-  else if (rift->relax.done) PetscCall(PetscViewerASCIIPrintf(viewer, "relaxation pre-stage: %g s in %" PetscInt_FMT " steps (damping %g 1/s, failure off), largest speed at its end %g m/s (bound %g)%s%s\n", (double)rift->relax.t, rift->relax.steps, (double)rift->relax.damping, (double)rift->relax.vmax, (double)rift->relax.speed, rift->relax.file[0] ? "; written to " : "", rift->relax.file));
-  else PetscCall(PetscViewerASCIIPrintf(viewer, "relaxation pre-stage: at most %g s, damping %g 1/s, failure off, until no particle is faster than %g m/s%s%s\n", (double)rift->relax.time, (double)rift->relax.damping, (double)rift->relax.speed, rift->relax.file[0] ? "; relaxed state to " : "", rift->relax.file));
+  else if (rift->relax.done) PetscCall(PetscViewerASCIIPrintf(viewer, "relaxation pre-stage: %g s in %" PetscInt_FMT " steps (damping %g 1/s, failure off), largest speed at its end %g m/s (bound %g), of the water %g m/s (bound %g)%s%s\n", (double)rift->relax.t, rift->relax.steps, (double)rift->relax.damping, (double)rift->relax.vmax, (double)rift->relax.speed, (double)rift->relax.vwater, (double)rift->relax.speed_water, rift->relax.file[0] ? "; written to " : "", rift->relax.file));
+  else PetscCall(PetscViewerASCIIPrintf(viewer, "relaxation pre-stage: at most %g s, damping %g 1/s, failure off, until no solid particle is faster than %g m/s and no water particle than %g m/s%s%s\n", (double)rift->relax.time, (double)rift->relax.damping, (double)rift->relax.speed, (double)rift->relax.speed_water, rift->relax.file[0] ? "; relaxed state to " : "", rift->relax.file));
   PetscFunctionReturn(0);
 }

@@ -95,6 +95,7 @@ PetscErrorCode RiftCreate(MPI_Comm comm, Rift *out)
   for (PetscInt ph = 0; ph < RIFT_NUM_PHASES; ph++) rift->st->nb.triggered[ph] = 0;
   rift->relax.damping  = 40.0; /* docs/starts.md: the fastest of 5-80 1/s on the tunnel section */
   rift->relax.speed    = 1e-3;
+  rift->relax.speed_water = 1e-2;
   for (PetscInt ph = 0; ph < RIFT_NUM_PHASES; ph++) rift->st->nb.skinph[ph] = ph == RIFT_PHASE_WATER ? RIFT_SKIN_WATER_DEFAULT : RIFT_SKIN_DEFAULT;
   rift->parttype       = RIFT_PARTITION_RCB;
   rift->droptest       = -1;
