@@ -327,6 +327,7 @@ struct _p_Rift {
     PetscReal time, damping, speed;   /* longest pre-stage (s; 0: none), damping c (1/s), speed below which it ends (m/s) */
     char      file[PETSC_MAX_PATH_LEN]; /* the relaxed state: read if it exists, else written */
     PetscBool on, loaded, done;       /* in the pre-stage now; the relaxed state came from the file; a pre-stage ran */
+    PetscBool hold_water;             /* "held": the water does not move and loads nothing in the pre-stage (sudden FSI activation at t0) */
     PetscReal t, vmax, vwater;        /* its length and the largest speeds at its end (solids, water) */
     PetscReal speed_water;            /* the water's bound (a free surface keeps a few mm/s) */
     PetscInt  steps;

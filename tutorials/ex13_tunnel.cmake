@@ -17,3 +17,6 @@ rift_tutorial(ex13_tunnel_geostatic ex13_tunnel 1 "-rift_dp 1.0 -rift_tunnel_thi
 # crack, no water in the tunnel, and rock and water slower than 0.005 v_ff = 0.07 m/s (the free surface keeps a few
 # cm/s of noise).  Unrelaxed, the same case cracks at 0.004 s and its rock rings at ~0.3 m/s.
 rift_tutorial(ex13_tunnel_relaxed ex13_tunnel 1 "-rift_dp 0.5 -rift_relax_time 3 -ts_max_time 0.05 -tunnel_expect_stable -tunnel_expect_relaxed -tunnel_quiet_fraction 0.005 -tunnel_prefix ex13_tunnel_relaxed")
+# The same with the water held in the pre-stage ("sudden FSI activation": fixed and without load until t0, then
+# its load comes on at once): no crack in [t0, t0 + 0.05 s], rock and water below 0.01 v_ff = 0.14 m/s.
+rift_tutorial(ex13_tunnel_relaxed_held ex13_tunnel 1 "-rift_dp 0.5 -rift_relax_time 3 -rift_relax_water held -ts_max_time 0.05 -tunnel_expect_stable -tunnel_expect_relaxed -tunnel_quiet_fraction 0.01 -tunnel_prefix ex13_tunnel_relaxed_held")

@@ -97,6 +97,12 @@ PetscErrorCode RiftRelaxSetFromOptions_Private(Rift rift, PetscOptionItems *Pets
   PetscCall(PetscOptionsReal("-rift_relax_speed", "The relaxation pre-stage ends once no solid particle is faster (m/s)", "RiftSetRelaxation", v, &v, NULL));
   PetscCall(PetscOptionsReal("-rift_relax_speed_water", "... and no water particle faster than this (m/s; a free surface keeps a few mm/s)", "RiftSetRelaxation", rift->relax.speed_water, &rift->relax.speed_water, NULL));
   PetscCheck(rift->relax.speed_water > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_relax_speed_water %g must be positive (m/s)", (double)rift->relax.speed_water);
+  {
+    const char *const modes[] = {"coupled", "held"};
+    PetscInt          mode    = rift->relax.hold_water ? 1 : 0;
+    PetscCall(PetscOptionsEList("-rift_relax_water", "The water in the pre-stage: coupled (it loads the rock and settles with it) or held (fixed and without load; the load comes on at t0: sudden FSI activation)", "RiftSetRelaxation", modes, 2, modes[mode], &mode, NULL));
+    rift->relax.hold_water = (PetscBool)(mode == 1);
+  }
   PetscCall(PetscOptionsString("-rift_relax_file", "Relaxed state: read instead of relaxing if it exists, else written after the pre-stage", "RiftSetRelaxation", file, file, sizeof(file), NULL));
   PetscCall(RiftSetRelaxation(rift, tmax, c, v, file));
   PetscFunctionReturn(0);
@@ -227,7 +233,7 @@ PetscErrorCode RiftRelaxView_Private(Rift rift, PetscViewer viewer)
   PetscFunctionBegin;
   if (rift->relax.time <= 0) PetscFunctionReturn(0);
   if (rift->relax.loaded) PetscCall(PetscViewerASCIIPrintf(viewer, "relaxation pre-stage: the relaxed state read from %s\n", rift->relax.file));
-  else if (rift->relax.done) PetscCall(PetscViewerASCIIPrintf(viewer, "relaxation pre-stage: %g s in %" PetscInt_FMT " steps (damping %g 1/s, failure off), largest speed at its end %g m/s (bound %g), of the water %g m/s (bound %g)%s%s\n", (double)rift->relax.t, rift->relax.steps, (double)rift->relax.damping, (double)rift->relax.vmax, (double)rift->relax.speed, (double)rift->relax.vwater, (double)rift->relax.speed_water, rift->relax.file[0] ? "; written to " : "", rift->relax.file));
-  else PetscCall(PetscViewerASCIIPrintf(viewer, "relaxation pre-stage: at most %g s, damping %g 1/s, failure off, until no solid particle is faster than %g m/s and no water particle than %g m/s%s%s\n", (double)rift->relax.time, (double)rift->relax.damping, (double)rift->relax.speed, (double)rift->relax.speed_water, rift->relax.file[0] ? "; relaxed state to " : "", rift->relax.file));
+  else if (rift->relax.done) PetscCall(PetscViewerASCIIPrintf(viewer, "relaxation pre-stage: %g s in %" PetscInt_FMT " steps (damping %g 1/s, failure off, water %s), largest speed at its end %g m/s (bound %g), of the water %g m/s (bound %g)%s%s\n", (double)rift->relax.t, rift->relax.steps, (double)rift->relax.damping, rift->relax.hold_water ? "held" : "coupled", (double)rift->relax.vmax, (double)rift->relax.speed, (double)rift->relax.vwater, (double)rift->relax.speed_water, rift->relax.file[0] ? "; written to " : "", rift->relax.file));
+  else PetscCall(PetscViewerASCIIPrintf(viewer, "relaxation pre-stage: at most %g s, damping %g 1/s, failure off, water %s, until no solid particle is faster than %g m/s and no water particle than %g m/s%s%s\n", (double)rift->relax.time, (double)rift->relax.damping, rift->relax.hold_water ? "held" : "coupled", (double)rift->relax.speed, (double)rift->relax.speed_water, rift->relax.file[0] ? "; relaxed state to " : "", rift->relax.file));
   PetscFunctionReturn(0);
 }

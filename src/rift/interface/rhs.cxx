@@ -82,6 +82,10 @@ PetscErrorCode RiftRHSFunction(TS ts, PetscReal t, Vec X, Vec F, void *ctx)
       if (sl[i] != 0)
         for (PetscInt c = 0; c < bs; c++) f[(size_t)i * bs + c] = 0;
   }
+  if (rift->relax.on && rift->relax.hold_water) /* the "held" pre-stage (docs/starts.md): the water does not move */
+    for (PetscInt i = 0; i < nl; i++)
+      if (rift->st->phase[i] == RIFT_PHASE_WATER)
+        for (PetscInt c = 0; c < bs; c++) f[(size_t)i * bs + c] = 0;
   {
     PetscReal amax = 0;
     for (PetscInt i = 0; i < nl; i++) {

@@ -207,6 +207,7 @@ static PetscErrorCode RHS_Coupling_Loop(Rift rift, Coupling *c)
 static PetscErrorCode RHS_Coupling(RiftPhysics p)
 {
   PetscFunctionBegin;
+  if (p->rift->relax.on && p->rift->relax.hold_water) PetscFunctionReturn(0); /* the held pre-stage: no load either way */
   RIFT_DISPATCH(p->rift, RHS_Coupling_Loop, p->rift, (Coupling *)p->data);
   PetscFunctionReturn(0);
 }
