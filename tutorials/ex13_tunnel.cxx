@@ -7,7 +7,9 @@ static const char help[] = "Water inrush into the Jigongling karst tunnel (scene
                            "  (Eq. 18, vbar the mean speed of the water in the tunnel, H_c the channel width; 0 while no water is in the\n"
                            "  tunnel), max_speed_rock (free rock), failure_index and failure_index_wall (largest RiftRockGetFailureIndex,\n"
                            "  1 = failure, of the intact free rock and of the water-resistant wall above the crown), rock_asleep (sleeping\n"
-                           "  rock particles, -rift_rock_sleep).\n"
+                           "  rock particles, -rift_rock_sleep), p99_speed_water (the 99th percentile of the water speed: robust beside the\n"
+                           "  maximum, which one splash particle sets) and discharge_crown (m^2/s: the water's volume flux per metre of\n"
+                           "  tunnel down through the crown line y = y_crown, |x - x_c| < r_c).\n"
                            "At the end a hazard summary (also P_summary.md): inrush, first crack, tunnel face filled, peak velocity, level\n"
                            "drop, crack counts, peak P_t and the time above the limit, and the inrush stages I-V.  Checks (PASS/FAIL):\n"
                            "finite state, water count and mass conserved, speeds below -tunnel_speed_bound 5 v_ff (a blow-up check: the blow-ups\n"
@@ -27,11 +29,12 @@ static const char help[] = "Water inrush into the Jigongling karst tunnel (scene
 #include <rift.h>
 #include <cmath>
 #include <cstdio>
+#include <algorithm>
 #include <cstring>
 #include <string>
 #include <vector>
 
-#define NCOL 14
+#define NCOL 16
 typedef struct {
   RiftTunnelGeometry     geo;
   PetscReal              dp, rhow, g, Hc, vff, drop;
@@ -44,7 +47,7 @@ typedef struct {
   FILE                  *csv;
 } Ctx;
 
-enum { LEVEL, FRAC, VMAX, VTMAX, VTMEAN, NTUN, TENS, SHEAR, PT, VROCK, FIMAX, FIWALL, YTUN, ASLEEP };
+enum { LEVEL, FRAC, VMAX, VTMAX, VTMEAN, NTUN, TENS, SHEAR, PT, VROCK, FIMAX, FIWALL, YTUN, ASLEEP, V99, QCROWN };
 
 
 /* The water-resistant rock: above the centre of the crown, below the centre of the cave, within the tunnel's width */
@@ -55,7 +58,7 @@ static inline bool InWall(const RiftTunnelGeometry *g, PetscReal x, PetscReal y)
 
 static PetscErrorCode Measure(Rift rift, Ctx *c, PetscInt step, PetscReal t)
 {
-  PetscInt          n, bs, xo, vo;
+  PetscInt          n, bs, xo, vo, ro;
   const PetscReal  *X, *m;
   const PetscInt   *ph;
   std::vector<PetscInt> grp;
@@ -63,7 +66,7 @@ static PetscErrorCode Measure(Rift rift, Ctx *c, PetscInt step, PetscReal t)
 
   PetscFunctionBegin;
   PetscCall(RiftGetLocalSize(rift, &n));
-  PetscCall(RiftGetStateLayout(rift, &bs, &xo, &vo, NULL));
+  PetscCall(RiftGetStateLayout(rift, &bs, &xo, &vo, &ro));
   PetscCall(RiftGetPhases(rift, &ph));
   PetscCall(RiftGetMasses(rift, &m));
   grp.resize(n), fi.resize(n);
@@ -72,7 +75,8 @@ static PetscErrorCode Measure(Rift rift, Ctx *c, PetscInt step, PetscReal t)
   PetscCall(RiftGetState(rift, &X));
   /* pass 1: maxima (speed of water, of water in the tunnel, of free rock, highest cave water) and sums */
   PetscReal lmax[7] = {0, 0, 0, -PETSC_MAX_REAL, -PETSC_MAX_REAL, 0, 0}, gmax[7]; /* [4]: minus the lowest tunnel water; [5], [6]: failure index, all free rock and the wall */
-  PetscReal lsum[6] = {0, 0, 0, 0, 0, 0}, gsum[6]; /* n water, mass water, n cave, n tunnel, sum speed tunnel, nonfinite */
+  PetscReal lsum[7] = {0, 0, 0, 0, 0, 0, 0}, gsum[7]; /* n water, mass water, n cave, n tunnel, sum speed tunnel, nonfinite, discharge */
+  std::vector<double> wspeed; /* every water speed, for the 99th percentile (robust beside the maximum: one splash particle sets that) */
   for (PetscInt i = 0; i < n; i++) {
     const PetscReal *p = X + i * bs;
     bool             fin = true;
@@ -84,6 +88,10 @@ static PetscErrorCode Measure(Rift rift, Ctx *c, PetscInt step, PetscReal t)
     const PetscReal x = p[xo], y = p[xo + 1], s = std::sqrt(p[vo] * p[vo] + p[vo + 1] * p[vo + 1]);
     if (ph[i] == RIFT_PHASE_WATER) {
       lsum[0] += 1, lsum[1] += m[i];
+      wspeed.push_back(s);
+      /* discharge down through the crown line (y = y_crown, |x - x_c| < r_c) per metre of tunnel: the volume of
+         the water within dp/2 of the line times its downward speed, over dp (m^2/s) */
+      if (PetscAbsReal(y - c->geo.ycrown) < 0.5 * c->dp && PetscAbsReal(x - c->geo.xc) < c->geo.rc && p[ro] > 0) lsum[6] += m[i] / p[ro] * (-p[vo + 1]) / c->dp;
       lmax[0] = PetscMax(lmax[0], s);
       if (RiftTunnelInCave(&c->geo, x, y)) lsum[2] += 1, lmax[3] = PetscMax(lmax[3], y);
       if (RiftTunnelInOpening(&c->geo, x, y)) lsum[3] += 1, lsum[4] += s, lmax[1] = PetscMax(lmax[1], s), lmax[4] = PetscMax(lmax[4], -y);
@@ -93,7 +101,24 @@ static PetscErrorCode Measure(Rift rift, Ctx *c, PetscInt step, PetscReal t)
     }
   }
   PetscCallMPI(MPI_Allreduce(lmax, gmax, 7, MPIU_REAL, MPI_MAX, PETSC_COMM_WORLD));
-  PetscCallMPI(MPI_Allreduce(lsum, gsum, 6, MPIU_REAL, MPI_SUM, PETSC_COMM_WORLD));
+  PetscCallMPI(MPI_Allreduce(lsum, gsum, 7, MPIU_REAL, MPI_SUM, PETSC_COMM_WORLD));
+  PetscReal v99 = 0;
+  { /* the 99th percentile of the water speed over all ranks (nearest rank of the sorted speeds: the same on any layout) */
+    PetscMPIInt size, rank, nloc = (PetscMPIInt)wspeed.size();
+    PetscCallMPI(MPI_Comm_size(PETSC_COMM_WORLD, &size));
+    PetscCallMPI(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
+    std::vector<PetscMPIInt> cnt(size), displ(size, 0);
+    PetscCallMPI(MPI_Gather(&nloc, 1, MPI_INT, cnt.data(), 1, MPI_INT, 0, PETSC_COMM_WORLD));
+    for (PetscMPIInt r = 1; r < size; r++) displ[r] = displ[r - 1] + cnt[r - 1];
+    std::vector<double> all(rank == 0 ? (size_t)(displ[size - 1] + cnt[size - 1]) : 0);
+    PetscCallMPI(MPI_Gatherv(wspeed.data(), nloc, MPI_DOUBLE, all.data(), cnt.data(), displ.data(), MPI_DOUBLE, 0, PETSC_COMM_WORLD));
+    if (rank == 0 && !all.empty()) {
+      const size_t k = (size_t)std::ceil(0.99 * (double)all.size()) - 1;
+      std::nth_element(all.begin(), all.begin() + k, all.end());
+      v99 = all[k];
+    }
+    PetscCallMPI(MPI_Bcast(&v99, 1, MPIU_REAL, 0, PETSC_COMM_WORLD));
+  }
   /* pass 2: the top layer of the cave water (within dp of the highest) */
   PetscReal l2[2] = {0, 0}, g2[2];
   for (PetscInt i = 0; i < n; i++) {
@@ -117,11 +142,11 @@ static PetscErrorCode Measure(Rift rift, Ctx *c, PetscInt step, PetscReal t)
   const PetscReal level = g2[1] > 0 ? g2[0] / g2[1] : c->geo.ycave - c->geo.R; /* empty cave: its bottom */
   const PetscReal vbar  = ntun > 0 ? gsum[4] / ntun : 0;
   const PetscReal Pt    = ntun > 0 ? (c->rhow * c->g * c->Hc + c->rhow * vbar * vbar) / 1000 : 0;
-  const PetscReal row[NCOL] = {level, c->nwater0 > 0 ? gsum[2] / c->nwater0 : 0, gmax[0], gmax[1], vbar, (PetscReal)ntun, (PetscReal)nt, (PetscReal)ns, Pt, gmax[2], gmax[5], gmax[6], ntun > 0 ? -gmax[4] : PETSC_MAX_REAL, (PetscReal)nsleep};
+  const PetscReal row[NCOL] = {level, c->nwater0 > 0 ? gsum[2] / c->nwater0 : 0, gmax[0], gmax[1], vbar, (PetscReal)ntun, (PetscReal)nt, (PetscReal)ns, Pt, gmax[2], gmax[5], gmax[6], ntun > 0 ? -gmax[4] : PETSC_MAX_REAL, (PetscReal)nsleep, v99, gsum[6]};
   c->t.push_back(t);
   for (int k = 0; k < NCOL; k++) c->col[k].push_back(row[k]);
   if (c->csv)
-    PetscCall(PetscFPrintf(PETSC_COMM_WORLD, c->csv, "%.6e,%.6e,%.6e,%.6e,%.6e,%.6e,%" PetscInt_FMT ",%lld,%lld,%.6e,%.6e,%.6e,%.6e,%lld\n", (double)t, (double)level, (double)row[FRAC], (double)gmax[0], (double)gmax[1], (double)vbar, ntun, (long long)nt, (long long)ns, (double)Pt, (double)gmax[2], (double)gmax[5], (double)gmax[6], (long long)nsleep));
+    PetscCall(PetscFPrintf(PETSC_COMM_WORLD, c->csv, "%.6e,%.6e,%.6e,%.6e,%.6e,%.6e,%" PetscInt_FMT ",%lld,%lld,%.6e,%.6e,%.6e,%.6e,%lld,%.6e,%.6e\n", (double)t, (double)level, (double)row[FRAC], (double)gmax[0], (double)gmax[1], (double)vbar, ntun, (long long)nt, (long long)ns, (double)Pt, (double)gmax[2], (double)gmax[5], (double)gmax[6], (long long)nsleep, (double)v99, (double)gsum[6]));
   if (c->csv) fflush(c->csv);
   PetscFunctionReturn(0);
 }
@@ -258,7 +283,7 @@ int main(int argc, char **argv)
   c.g   = std::sqrt(gv[0] * gv[0] + gv[1] * gv[1]);
   c.vff = std::sqrt(2 * c.g * (c.geo.ycave - c.geo.R - c.geo.yf));
   PetscCall(PetscSNPrintf(file, sizeof(file), "%s_monitor.csv", prefix));
-  PetscCall(RiftCSVOpen(PETSC_COMM_WORLD, file, "t,water_level_m,cave_water_fraction,max_speed_water,max_speed_tunnel,mean_speed_tunnel,n_water_tunnel,tensile,shear,Pt_kPa,max_speed_rock,failure_index,failure_index_wall,rock_asleep", &c.csv));
+  PetscCall(RiftCSVOpen(PETSC_COMM_WORLD, file, "t,water_level_m,cave_water_fraction,max_speed_water,max_speed_tunnel,mean_speed_tunnel,n_water_tunnel,tensile,shear,Pt_kPa,max_speed_rock,failure_index,failure_index_wall,rock_asleep,p99_speed_water,discharge_crown", &c.csv));
   PetscCall(RiftMonitorSet(rift, TunnelMonitor, &c, NULL));
   PetscCall(PetscTime(&w0));
   PetscCall(RiftSolve(rift));
@@ -273,7 +298,11 @@ int main(int argc, char **argv)
   const size_t K = c.t.size();
   PetscReal    tcrack = -1, tfill = -1, vpk = 0, tvpk = 0, vtpk = 0, tvtpk = 0, ptpk = 0, tptpk = 0, tabove = 0, lvmin = c.col[LEVEL][0], fimax = 0, tfimax = 0, fiwall = 0, tfiwall = 0;
   PetscInt     ntunmax = 0;
+  PetscReal    v99pk = 0, tv99 = 0, qpk = 0, tqpk = 0, qvol = 0; /* robust monitors: 99th-percentile water speed, crown discharge */
   for (size_t k = 0; k < K; k++) {
+    if (c.col[V99][k] > v99pk) v99pk = c.col[V99][k], tv99 = c.t[k];
+    if (c.col[QCROWN][k] > qpk) qpk = c.col[QCROWN][k], tqpk = c.t[k];
+    if (k > 0) qvol += 0.5 * (c.col[QCROWN][k] + c.col[QCROWN][k - 1]) * (c.t[k] - c.t[k - 1]);
     if (tcrack < 0 && c.col[TENS][k] + c.col[SHEAR][k] > 0) tcrack = c.t[k];
     if (c.col[VMAX][k] > vpk) vpk = c.col[VMAX][k], tvpk = c.t[k];
     if (c.col[VTMAX][k] > vtpk) vtpk = c.col[VTMAX][k], tvtpk = c.t[k];
@@ -326,6 +355,7 @@ int main(int argc, char **argv)
     const PetscReal vtop = std::sqrt(2 * c.g * (c.geo.ycave + c.geo.R - c.geo.yf));
     ADD("free fall from the cave top to the tunnel floor: %.3g m/s; the peak water speed is %.2f of it\n", (double)vtop, (double)(vpk / vtop));
   }
+  ADD("robust monitors: peak 99th-percentile water speed %.3g m/s at %.3f s; peak discharge down through the crown line %.3g m^2/s at %.3f s, %.3g m^2 through it in all\n", (double)v99pk, (double)tv99, (double)qpk, (double)tqpk, (double)qvol);
   ADD("water level: %.3f m at the start, %.3f m at the end, lowest %.3f m: drop %.3f m; water left in the cave %.1f %%\n", (double)lv0, (double)lvend, (double)lvmin, (double)(lv0 - lvmin), (double)(100 * c.col[FRAC][K - 1]));
   ADD("cracks: %lld tensile, %lld shear\n", nt, ns);
   {

@@ -93,6 +93,8 @@ def curves(d, st, out, title):
     ax.plot(t, d["max_speed_water"], "k-", label="max speed, all water")
     if "max_speed_tunnel" in d:
         ax.plot(t, d["max_speed_tunnel"], "r--", label="max speed in the tunnel")
+    if "p99_speed_water" in d:
+        ax.plot(t, d["p99_speed_water"], "g:", label="99th percentile of the water speed")
     if "mean_speed_tunnel" in d:
         ax.plot(t, d["mean_speed_tunnel"], "b:", label="mean speed in the tunnel")
     ax.set_xlabel("t (s)"), ax.set_ylabel("speed (m/s)"), ax.set_title(title + ": inrush velocity (Fig. 11a)")
