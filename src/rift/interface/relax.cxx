@@ -123,8 +123,7 @@ PetscErrorCode RiftRelaxSetUp_Private(Rift rift, PetscBool beforeload)
     PetscCallMPI(MPI_Comm_rank(comm, &rank));
     if (!rank) exists = (PetscBool)(access(rift->relax.file, R_OK) == 0);
     PetscCallMPI(MPI_Bcast(&exists, 1, MPIU_BOOL, 0, comm));
-    if (exists) {
-      PetscCheck(!rift->restart_file[0], comm, PETSC_ERR_ARG_INCOMP, "Both -rift_restart %s and the relaxed state -rift_relax_file %s exist: give one", rift->restart_file, rift->relax.file);
+    if (exists && !rift->restart_file[0]) { /* with -rift_restart the run continues an event: no pre-stage, no relaxed state */
       PetscCall(PetscStrncpy(rift->restart_file, rift->relax.file, sizeof(rift->restart_file)));
       rift->relax.loaded = PETSC_TRUE;
     }
@@ -180,12 +179,13 @@ PetscErrorCode RiftRelaxPostStep_Private(Rift rift)
 PetscErrorCode RiftRelaxSolve_Private(Rift rift)
 {
   MPI_Comm  comm = PetscObjectComm((PetscObject)rift);
-  PetscReal tmax, t;
+  PetscReal tmax, t, dt0;
   PetscInt  steps;
 
   PetscFunctionBegin;
   if (!rift->relax.on) PetscFunctionReturn(0);
   PetscCall(TSGetMaxTime(rift->ts, &tmax));
+  PetscCall(TSGetTimeStep(rift->ts, &dt0)); /* the event starts with it: the pre-stage's last step may be cut short to land on its end */
   PetscCall(TSSetMaxTime(rift->ts, rift->relax.time));
   PetscCall(TSSolve(rift->ts, NULL));
   PetscCall(TSGetTime(rift->ts, &t));
@@ -205,6 +205,7 @@ PetscErrorCode RiftRelaxSolve_Private(Rift rift)
   PetscCall(TSSetTime(rift->ts, 0.0));
   PetscCall(TSSetStepNumber(rift->ts, 0));
   PetscCall(TSSetMaxTime(rift->ts, tmax));
+  PetscCall(TSSetTimeStep(rift->ts, dt0));
   PetscCall(TSSetConvergedReason(rift->ts, TS_CONVERGED_ITERATING));
   rift->last_monitor_step = -1;
   rift->nextout           = 0;

@@ -140,7 +140,7 @@ PetscErrorCode RiftOutputSetUp(Rift rift)
   rift->output = (PetscBool)(rift->outdir[0] != 0);
   if (!rift->output) PetscFunctionReturn(0);
   PetscCall(RiftIOSeriesCreate(PetscObjectComm((PetscObject)rift), rift->outdir, rift->scenetype, &rift->series));
-  if (rift->restarted) PetscCall(RiftIOSeriesSetIndex(rift->series, rift->restart_oidx)); /* nextout came with the checkpoint */
+  if (rift->restarted && !rift->relax.loaded) PetscCall(RiftIOSeriesSetIndex(rift->series, rift->restart_oidx)); /* nextout came with the checkpoint */
   else rift->nextout = 0;
   PetscFunctionReturn(0);
 }
@@ -213,7 +213,7 @@ PetscErrorCode RiftCSVOpenContinue(Rift rift, const char file[], const char head
   PetscMPIInt rank;
 
   PetscFunctionBegin;
-  if (!rift->restarted) {
+  if (!rift->restarted || rift->relax.loaded) { /* a run from a relaxed state starts its event afresh */
     PetscCall(RiftCSVOpen(comm, file, header, fp));
     PetscFunctionReturn(0);
   }

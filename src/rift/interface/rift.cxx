@@ -436,6 +436,7 @@ PetscErrorCode RiftSetUp(Rift rift)
   PetscCall(TSMonitorSet(rift->ts, RiftTSMonitor, rift, NULL));
   PetscCall(TSSetFromOptions(rift->ts));
   if (rift->restarted) PetscCall(RiftCheckpointRestoreTS(rift)); /* time, step, dt and the KDK rates of the checkpoint */
+  if (rift->relax.loaded) rift->last_monitor_step = -1, rift->nextout = 0; /* the relaxed state: its event has not reported t0 yet */
   {
     PetscMPIInt size;
     PetscBool   ok1, ok2;
