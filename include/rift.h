@@ -102,7 +102,7 @@ PETSC_EXTERN PetscErrorCode RiftSetFromOptions(Rift);
 PETSC_EXTERN PetscErrorCode RiftSetUp(Rift);
 PETSC_EXTERN PetscErrorCode RiftSolve(Rift);
 PETSC_EXTERN PetscErrorCode RiftSetRelaxation(Rift, PetscReal tmax, PetscReal damping, PetscReal speed, const char file[]);
-PETSC_EXTERN PetscErrorCode RiftGetRelaxation(Rift, PetscBool *done, PetscBool *loaded, PetscReal *t, PetscInt *steps, PetscReal *vmax);
+PETSC_EXTERN PetscErrorCode RiftGetRelaxation(Rift, PetscBool *done, PetscBool *loaded, PetscReal *t, PetscInt *steps, PetscReal *vmax, PetscBool *held);
 PETSC_EXTERN PetscErrorCode RiftView(Rift, PetscViewer);
 PETSC_EXTERN PetscErrorCode RiftDestroy(Rift *);
 PETSC_EXTERN PetscErrorCode RiftGetTS(Rift, TS *);

@@ -177,7 +177,7 @@ static PetscErrorCode Run(PetscInt k, const std::vector<std::string> &opts, Stat
     PetscCall(RiftGetStepNumber(rift, &s->start)); /* a restart starts at the checkpoint's step */
     PetscCall(RiftSolve(rift));
     PetscCall(Gather(rift, comm, s));
-    PetscCall(RiftGetRelaxation(rift, &s->relaxed, &s->relaxloaded, NULL, NULL, NULL));
+    PetscCall(RiftGetRelaxation(rift, &s->relaxed, &s->relaxloaded, NULL, NULL, NULL, NULL));
     {
       char      fname[64];
       PetscBool has;

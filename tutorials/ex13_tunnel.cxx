@@ -30,7 +30,6 @@ static const char help[] = "Water inrush into the Jigongling karst tunnel (scene
 #include <cmath>
 #include <cstdio>
 #include <algorithm>
-#include <cstring>
 #include <string>
 #include <vector>
 
@@ -334,14 +333,8 @@ int main(int argc, char **argv)
     PetscBool rdone, rloaded;
     PetscReal rt, rv;
     PetscInt  rsteps;
-    PetscBool hold = PETSC_FALSE;
-    PetscCall(RiftGetRelaxation(rift, &rdone, &rloaded, &rt, &rsteps, &rv));
-    { /* the pre-stage's water mode (docs/starts.md) */
-      char      mode[16] = "coupled";
-      PetscBool set;
-      PetscCall(PetscOptionsGetString(NULL, NULL, "-rift_relax_water", mode, sizeof(mode), &set));
-      hold = (PetscBool)(set && !strcmp(mode, "held"));
-    }
+    PetscBool hold;
+    PetscCall(RiftGetRelaxation(rift, &rdone, &rloaded, &rt, &rsteps, &rv, &hold));
     if (rdone) ADD("start: relaxed (pre-stage of %.3g s in %" PetscInt_FMT " steps, failure off, damped, water %s; largest rock speed at t0 = 0: %.2g m/s)\n", (double)rt, rsteps, hold ? "held (its load on at t0)" : "coupled", (double)rv);
     else if (rloaded) ADD("start: the relaxed state of an earlier run (-rift_relax_file)\n");
     else ADD("start: unrelaxed (the geostatic stress of the uncut ground on the cut section, failure on from t = 0)\n");
@@ -383,7 +376,7 @@ int main(int argc, char **argv)
   if (relaxed) {
     PetscBool rdone, rloaded;
     PetscReal rv;
-    PetscCall(RiftGetRelaxation(rift, &rdone, &rloaded, NULL, NULL, &rv));
+    PetscCall(RiftGetRelaxation(rift, &rdone, &rloaded, NULL, NULL, &rv, NULL));
     CHK("relaxed start: largest rock speed at t0 %.2g m/s below %g m/s: %s\n", (double)rv, (double)vrelax, (rdone || rloaded) && rv < vrelax ? "PASS" : "FAIL");
   }
   if (stable) {

@@ -67,13 +67,14 @@ PetscErrorCode RiftSetRelaxation(Rift rift, PetscReal tmax, PetscReal damping, P
 . loaded - whether the relaxed state was read from the file instead
 . t      - the pre-stage's length of simulated time (s)
 . steps  - its steps
-- vmax   - the largest speed of the solids at its end (m/s)
+. vmax   - the largest speed of the solids at its end (m/s)
+- held   - whether the water was held in it (-rift_relax_water held)
 
   Level: intermediate
 
 .seealso: `RiftSetRelaxation()`
 @*/
-PetscErrorCode RiftGetRelaxation(Rift rift, PetscBool *done, PetscBool *loaded, PetscReal *t, PetscInt *steps, PetscReal *vmax)
+PetscErrorCode RiftGetRelaxation(Rift rift, PetscBool *done, PetscBool *loaded, PetscReal *t, PetscInt *steps, PetscReal *vmax, PetscBool *held)
 {
   PetscFunctionBegin;
   PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
@@ -82,6 +83,7 @@ PetscErrorCode RiftGetRelaxation(Rift rift, PetscBool *done, PetscBool *loaded, 
   if (t) *t = rift->relax.t;
   if (steps) *steps = rift->relax.steps;
   if (vmax) *vmax = rift->relax.vmax;
+  if (held) *held = rift->relax.hold_water;
   PetscFunctionReturn(0);
 }
 

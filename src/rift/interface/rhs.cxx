@@ -76,16 +76,14 @@ PetscErrorCode RiftRHSFunction(TS ts, PetscReal t, Vec X, Vec F, void *ctx)
       PetscCall((*rift->phys[k]->ops->rhs)(rift->phys[k]));
       PetscCall(PetscLogEventEnd(rift->phys[k]->event, rift, 0, 0, 0));
     }
-  if (rift->fid_asleep >= 0) { /* sleeping particles are not integrated: whatever a module added, no rate */
-    const PetscReal *sl = RiftFieldArray(rift, rift->fid_asleep);
-    for (PetscInt i = 0; i < nl; i++)
-      if (sl[i] != 0)
-        for (PetscInt c = 0; c < bs; c++) f[(size_t)i * bs + c] = 0;
+  { /* particles not integrated, whatever a module added: sleeping rock, and the water of the "held" pre-stage (docs/starts.md) */
+    const PetscReal *sl   = rift->fid_asleep >= 0 ? RiftFieldArray(rift, rift->fid_asleep) : NULL;
+    const PetscBool  held = (PetscBool)(rift->relax.on && rift->relax.hold_water);
+    if (sl || held)
+      for (PetscInt i = 0; i < nl; i++)
+        if ((sl && sl[i] != 0) || (held && rift->st->phase[i] == RIFT_PHASE_WATER))
+          for (PetscInt c = 0; c < bs; c++) f[(size_t)i * bs + c] = 0;
   }
-  if (rift->relax.on && rift->relax.hold_water) /* the "held" pre-stage (docs/starts.md): the water does not move */
-    for (PetscInt i = 0; i < nl; i++)
-      if (rift->st->phase[i] == RIFT_PHASE_WATER)
-        for (PetscInt c = 0; c < bs; c++) f[(size_t)i * bs + c] = 0;
   {
     PetscReal amax = 0;
     for (PetscInt i = 0; i < nl; i++) {

@@ -92,11 +92,10 @@ PetscErrorCode RiftCreate(MPI_Comm comm, Rift *out)
   rift->last_monitor_step = -1;
   rift->default_tmax   = 1.0;
   rift->st->nb.skin    = RIFT_SKIN_DEFAULT;
-  for (PetscInt ph = 0; ph < RIFT_NUM_PHASES; ph++) rift->st->nb.triggered[ph] = 0;
   rift->relax.damping  = 40.0; /* docs/starts.md: the fastest of 5-80 1/s on the tunnel section */
   rift->relax.speed    = 1e-3;
   rift->relax.speed_water = 1e-2;
-  for (PetscInt ph = 0; ph < RIFT_NUM_PHASES; ph++) rift->st->nb.skinph[ph] = ph == RIFT_PHASE_WATER ? RIFT_SKIN_WATER_DEFAULT : RIFT_SKIN_DEFAULT;
+  for (PetscInt ph = 0; ph < RIFT_NUM_PHASES; ph++) rift->st->nb.skinph[ph] = ph == RIFT_PHASE_WATER ? RIFT_SKIN_WATER_DEFAULT : RIFT_SKIN_DEFAULT, rift->st->nb.triggered[ph] = 0;
   rift->parttype       = RIFT_PARTITION_RCB;
   rift->droptest       = -1;
   rift->ckpt_last      = -1;
@@ -513,8 +512,6 @@ PetscErrorCode RiftView(Rift rift, PetscViewer viewer)
         PetscCall(PetscStrlcat(sk, piece0, sizeof(sk)));
       }
     PetscCall(PetscViewerASCIIPrintf(viewer, "%s\n", sk));
-  }
-  if (rift->setupcalled) {
     size_t      bytes = 0;
     char line[1024], piece[256];
     PetscCall(PetscSNPrintf(line, sizeof(line), "particles: %" PetscInt64_FMT " total", rift->nglobal));

@@ -30,6 +30,7 @@ typedef struct {
   /* packed, owned + ghosts: rock as wall [P^f/rho^f^2, m^f] */
   std::vector<PetscReal> wall;
   PetscInt    aux_pf;                /* output: the fluid pressure on the rock */
+  PetscBool   held;                  /* the pre-stage holds the water (-rift_relax_water held): no coupling */
 } Coupling;
 
 PetscErrorCode RiftCouplingSetRepulsion(Rift rift, PetscReal chi)
@@ -207,8 +208,16 @@ static PetscErrorCode RHS_Coupling_Loop(Rift rift, Coupling *c)
 static PetscErrorCode RHS_Coupling(RiftPhysics p)
 {
   PetscFunctionBegin;
-  if (p->rift->relax.on && p->rift->relax.hold_water) PetscFunctionReturn(0); /* the held pre-stage: no load either way */
+  if (((Coupling *)p->data)->held) PetscFunctionReturn(0); /* the held pre-stage: no load either way */
   RIFT_DISPATCH(p->rift, RHS_Coupling_Loop, p->rift, (Coupling *)p->data);
+  PetscFunctionReturn(0);
+}
+
+/* the relaxation pre-stage (docs/starts.md): with the water held, neither side loads the other until t0 */
+static PetscErrorCode PreStage_Coupling(RiftPhysics p, PetscBool on, PetscReal c)
+{
+  PetscFunctionBegin;
+  ((Coupling *)p->data)->held = (PetscBool)(on && p->rift->relax.hold_water);
   PetscFunctionReturn(0);
 }
 
@@ -249,6 +258,7 @@ PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Coupling(RiftPhysics p)
   p->ops->prepare2       = Prepare2_Coupling;
   p->ops->rhs            = RHS_Coupling;
   p->ops->view           = View_Coupling;
+  p->ops->prestage       = PreStage_Coupling;
   p->ops->destroy        = Destroy_Coupling;
   PetscFunctionReturn(0);
 }
