@@ -2,8 +2,8 @@
    normal penalty F_n = k_n U_n A n with optional damping -eta_n (v_ab.n) n,
    eta_n = 2 zeta sqrt(m_eff k_n A), and an incremental tangential spring capped by Coulomb,
      dF_s/dt = -k_s A v_t,   |F_s| <= mu |F_n|.
-   A pair is in contact when it is not kernel-bonded (bonds: both intact, same body, not across a
-   pre-cut of RiftRockAddCut) and closer
+   A pair is in contact when it is not kernel-bonded (RiftRockBonded: both intact, same body, not across a
+   pre-cut of RiftRockAddCut, not hidden by broken rock between them) and closer
    than r_c = 2 R (R the contact radius, default dp/2).
 
    The tangential spring is history on the pair.  It lives in the sparse pair store "contact" (RiftPairStore),
@@ -175,16 +175,17 @@ static PetscErrorCode RHS_Contact_Loop(Rift rift, Contact *c)
     const PetscReal *ya = hot + a * HS, ma = ya[HM];
     PetscReal        force[D];
     for (PetscInt d = 0; d < D; d++) force[d] = 0;
+    const bool test = ncut || RiftRockSeesBroken(c->rock, a); /* else bonded iff the keys are equal */
     for (PetscInt k = off[a * NP + RIFT_PHASE_ROCK]; k < off[a * NP + RIFT_PHASE_ROCK + 1]; k++) {
       const PetscInt b = nbr[k];
       const bool same = bkey[a] >= 0 && bkey[a] == bkey[b];
-      if (same && !ncut) continue;   /* kernel-bonded */
+      if (same && !test) continue;   /* kernel-bonded */
       if (grp[a] && grp[b]) continue;                    /* two prescribed particles */
       const PetscReal *yb = hot + b * HS;
       PetscReal        dx[D], dv[D], r2 = 0;
       for (PetscInt d = 0; d < D; d++) dx[d] = ya[d] - yb[d], dv[d] = ya[HV + d] - yb[HV + d], r2 += dx[d] * dx[d];
       if (r2 >= rc2 || r2 <= 0) continue;
-      if (same && !RiftRockCutBetween(cuts, ncut, ya, yb)) continue; /* kernel-bonded: not across a pre-cut */
+      if (same && RiftRockBonded<D>(c->rock, hot, cuts, a, b)) continue; /* kernel-bonded: not across a pre-cut, not hidden by a crack */
       const PetscReal r = std::sqrt(r2), Un = c->rcon - r;
       PetscReal       n[D], vn = 0;
       for (PetscInt d = 0; d < D; d++) n[d] = dx[d] / r, vn += dv[d] * n[d];

@@ -3,12 +3,15 @@
    artificial stress of Monaghan (2000) / Gray, Monaghan & Swift (2001), and Mohr-Coulomb failure
    with a tension cut-off that breaks every kernel bond of the failed particle ("kernel broken").
 
-   Kernel bonds psi_ij = 1 iff both particles are intact, belong to the same body and the pair does
-   not cross a pre-cut (RiftRockAddCut, a fixed segment), so the bond state follows from
-   per-particle data (damage, body) that migrate and restart with the particles and from the
-   positions: nothing is keyed by local index.  Broken particles (DP) keep no stress; the contact module moves
-   them.  Particles of a motion group g > 0 keep their velocity (fixed rock, platens) and carry
-   stress; the force the rest exerts on them is the group's reaction. */
+   Kernel bonds psi_ij = 1 iff both particles are intact, belong to the same body, the pair does
+   not cross a pre-cut (RiftRockAddCut, a fixed segment) and no broken rock lies between them
+   (visibility, -rift_rock_visibility: a crack one particle wide cuts the bonds across it even where
+   the support reaches over it; RiftRockHidden), so the bond state follows from per-particle data
+   (damage, body) that migrate and restart with the particles and from the positions: nothing is
+   keyed by local index.  One predicate, RiftRockBonded (rockimpl.h), decides it for every loop.
+   Broken particles (DP) keep no stress; the contact module moves them.  Particles of a motion
+   group g > 0 keep their velocity (fixed rock, platens) and carry stress; the force the rest
+   exerts on them is the group's reaction. */
 #include "rockimpl.h"
 #include <Eigen/Dense>
 #include <cmath>
@@ -160,6 +163,7 @@ static PetscErrorCode SetFromOptions_Rock(RiftPhysics p, PetscOptionItems *Petsc
   Rock            *r    = (Rock *)p->data;
   Rift             rift = p->rift;
   RiftRockMaterial *m   = &r->mat;
+  PetscBool        visset = PETSC_FALSE;
 
   PetscFunctionBegin;
   if (rift->rockmat_set) *m = rift->rockmat;
@@ -182,6 +186,7 @@ static PetscErrorCode SetFromOptions_Rock(RiftPhysics p, PetscOptionItems *Petsc
   PetscCall(PetscOptionsEnum("-rift_rock_correction", "Kernel gradient correction: none, of the velocity gradient, or also of the stress divergence (full)", "", RiftRockCorrections, (PetscEnum)r->corr, (PetscEnum *)&r->corr, NULL));
   PetscCall(PetscOptionsReal("-rift_rock_damping", "Mass-proportional damping c of free rock, a -= c v (1/s; dynamic relaxation)", "RiftRockSetDamping", r->damping, &r->damping, NULL));
   PetscCall(PetscOptionsBool("-rift_rock_failure", "Mohr-Coulomb failure with tension cut-off (kernel-broken cracking)", "", r->failure, &r->failure, NULL));
+  PetscCall(PetscOptionsBool("-rift_rock_visibility", "No kernel bond between intact particles with broken rock between them (a crack one particle wide; 2D)", "", r->visibility, &r->visibility, &visset));
   PetscCall(PetscOptionsBool("-rift_rock_scalar_loop", "The scalar pair loop instead of the vectorised one (the same sums in another order; for comparison)", "", r->scalar, &r->scalar, NULL));
   PetscCall(PetscOptionsBool("-rift_rock_mixed_precision", "Trial: float pair arithmetic on relative positions in the vectorised loop, double state (docs/performance.md: not adopted)", "", r->mixed, &r->mixed, NULL));
   PetscCall(PetscOptionsBool("-rift_rock_generic_simd", "The compiler-vectorised pair loop instead of the hand-written AVX2 one (for comparison)", "", r->generic, &r->generic, NULL));
@@ -200,6 +205,8 @@ static PetscErrorCode SetFromOptions_Rock(RiftPhysics p, PetscOptionItems *Petsc
   PetscCheck(r->sleep_eps > 0 && r->sleep_eps < 1, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_rock_sleep_stress %g must lie in (0, 1): a fraction of the tensile strength", (double)r->sleep_eps);
   PetscCheck(r->sleep_dist >= 4, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_rock_sleep_distance %g must be at least 4 (dp): activity must not reach a sleeping particle between two decisions", (double)r->sleep_dist);
   PetscCheck(r->sleep_every >= 1 && r->sleep_nquiet >= 1, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_rock_sleep_interval %" PetscInt_FMT " and -rift_rock_sleep_quiet %" PetscInt_FMT " must be at least 1", r->sleep_every, r->sleep_nquiet);
+  PetscCheck(!(visset && r->visibility && rift->dim == 3), PetscObjectComm((PetscObject)rift), PETSC_ERR_SUP, "-rift_rock_visibility tests segments against a crack row: 2D only (3D scenes run without it)");
+  if (rift->dim == 3) r->visibility = PETSC_FALSE;
   rift->rockmat     = *m;
   rift->rockmat_set = PETSC_TRUE;
   r->K      = m->E / (3.0 * (1.0 - 2.0 * m->nu));
@@ -229,6 +236,8 @@ static PetscErrorCode SetUp_Rock(RiftPhysics p)
   for (PetscInt k = 0; k < r->ncut; k++)
     if (rift->st->cuts[5 * k + 4] > 0) r->cutload = PETSC_TRUE;
   PetscCheck(rift->kernel.f.support * rift->hph[RIFT_PHASE_ROCK] > rift->dp, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "The rock's kernel support %g does not reach the nearest neighbour at dp = %g: raise -rift_h_over_dp (or -rift_h_over_dp_rock)", (double)(rift->kernel.f.support * rift->hph[RIFT_PHASE_ROCK]), (double)rift->dp);
+  r->vis_rc = rift->kernel.f.support * rift->hph[RIFT_PHASE_ROCK], r->vis_dp = rift->dp; /* the rock's support radius */
+  r->nvis = 0, r->vis_builds = -1, r->vis_broken = 0, r->nhidden = 0, r->vsight_of = -1, r->nsight = 0;
   PetscCall(RiftStateAddComponent(rift, "density", 1, &rift->rhooff));
   PetscCall(RiftStateAddComponent(rift, "stress", r->ntau, &r->off_tau)); /* deviatoric */
   /* history that travels and restarts with the particle; neighbours read the bond key from damage and body */
@@ -366,6 +375,42 @@ static inline bool InvertSmall(const PetscReal M[D][D], PetscReal Mi[D][D])
   return true;
 }
 
+/* The pools of the visibility test (Rock::vstart, vpool; RiftRockHidden): for each owned intact rock particle the
+   broken rock particles of its neighbour list.  Only where cracks are: nothing while no broken particle is owned or a
+   ghost here, and made again only at a list build or when a particle broke (failure never heals, and the owned and
+   ghost particles change only at a build, so the same count means the same broken set). */
+static PetscErrorCode RockVisibilityPools(Rift rift, Rock *r)
+{
+  const PetscInt  NP = RIFT_NUM_PHASES, nall = rift->nlocal + rift->nghost;
+  const PetscInt *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data(), *bkey = r->bkey.data();
+
+  PetscFunctionBegin;
+  r->vsight_of = -1; /* positions of a new right-hand side */
+  if (!r->visibility || !r->nbroken) {
+    r->nvis = 0, r->vis_builds = -1;
+    PetscFunctionReturn(0);
+  }
+  if (r->vis_builds == rift->st->nb.nbuilds && r->vis_broken == r->nbroken) PetscFunctionReturn(0);
+  r->vstart.assign(nall + 2, 0); /* + 1: the phantom particle (see RiftNeighborsBuild) has an empty pool */
+  r->vpool.clear();
+  r->nvis = 0;
+  size_t longest = 0;
+  for (PetscInt a = 0; a < nall; a++) {
+    r->vstart[a] = (PetscInt)r->vpool.size();
+    if (bkey[a] >= 0) /* intact rock (ghosts have empty lists) */
+      for (PetscInt k = off[a * NP + RIFT_PHASE_ROCK]; k < off[a * NP + RIFT_PHASE_ROCK + 1]; k++)
+        if (bkey[nbr[k]] == -1) r->vpool.push_back(nbr[k]);
+    const size_t n = r->vpool.size() - (size_t)r->vstart[a];
+    r->nvis += n > 0;
+    longest = std::max(longest, n);
+  }
+  r->vstart[nall] = r->vstart[nall + 1] = (PetscInt)r->vpool.size();
+  r->vsight.resize(longest), r->vcand.resize(longest), r->vcd2.resize(longest);
+  r->vis_builds = rift->st->nb.nbuilds;
+  r->vis_broken = r->nbroken;
+  PetscFunctionReturn(0);
+}
+
 /* per particle (owned + ghosts, packed order): sigma/rho^2 (times the correction matrix B of the
    state with the full correction), artificial stress, bond key, group.  Row of SR: SB (D x D), R (NS). */
 template <int D>
@@ -419,6 +464,7 @@ static PetscErrorCode Prepare_Rock_D(Rift rift, Rock *r)
     else
       for (PetscInt c = 0; c < NS; c++) sr[D * D + c] = 0;
   }
+  PetscCall(RockVisibilityPools(rift, r));
   PetscFunctionReturn(0);
 }
 
@@ -520,6 +566,7 @@ static PetscErrorCode RHS_Rock_Impl(Rift rift, Rock *r)
       continue;
     }
     const PetscInt   kb = bkey[a];
+    const bool       test = ncut || RiftRockSeesBroken(r, a); /* else bonded iff the keys are equal */
     const PetscReal *sa = SR + (size_t)a * WS, ra = ya[HR];
     PetscReal        Sa[D][D], Ra[D][D], acc[D], L[D][D], M[D][D], drho = 0;
     for (PetscInt d = 0; d < D; d++)
@@ -541,7 +588,10 @@ static PetscErrorCode RHS_Rock_Impl(Rift rift, Rock *r)
         vdx += dv[d] * dx[d];
       }
       if (r2 >= rc2 || r2 <= 0) continue;
-      if (ncut && RiftRockCutBetween(cuts, ncut, ya, yb)) continue; /* psi_ab = 0 across a pre-cut */
+      if (test && !RiftRockBonded<D>(r, hot, cuts, a, b)) { /* psi_ab = 0 across a pre-cut or a crack */
+        r->nhidden += RiftRockSeesBroken(r, a) && !(ncut && RiftRockCutBetween(cuts, ncut, ya, yb)); /* hidden by broken rock */
+        continue;
+      }
       npair++;
       const PetscReal rr = std::sqrt(r2), q = rr * ih, dWr = K::dW(q) * f1 / rr;
       const PetscReal mb = yb[HM], Vb = yb[HVL];
@@ -618,6 +668,7 @@ static void BuildBonds(Rift rift, Rock *r)
   const std::vector<PetscInt> &own = rift->st->nb.owned[RIFT_PHASE_ROCK];
   std::vector<std::pair<PetscReal, PetscInt64>> key;
   std::vector<PetscInt>                         tmp;
+  size_t                                        longest = 0;
 
   r->bstart.assign(own.size() + 1, 0);
   r->bonds.clear();
@@ -642,8 +693,34 @@ static void BuildBonds(Rift rift, Rock *r)
     }
     while ((r->bonds.size() - r->bstart[j]) % Wl) r->bonds.push_back(phantom);
     r->bstart[j + 1] = (PetscInt)r->bonds.size();
+    longest = std::max(longest, (size_t)(r->bstart[j + 1] - r->bstart[j]));
   }
+  r->vones.assign(longest, 1.0);
+  r->vmask.resize(longest);
   r->bond_builds = rift->st->nb.nbuilds;
+}
+
+/* psi_ab over the bonds of the j-th owned rock particle a in the vectorised loops, beyond the equal keys the loops
+   compare themselves: all ones, unless a sees broken rock (RiftRockSeesBroken); then 0 where RiftRockBonded says no
+   for a bond of equal key.  Judged up to a hair beyond the support, not only for r^2 < rc^2: the loops evaluate the
+   kernel there, and at r = rc within rounding q = r/h may fall below the support (in float too) and leave a term
+   of 1e-47; further out the kernels give exact zeros */
+template <int D>
+static inline const PetscReal *RockBondMask(Rift rift, Rock *r, size_t j, PetscInt a)
+{
+  const PetscInt   HS = RIFT_HOT(D), *bond = r->bonds.data(), *bkey = r->bkey.data(), k0 = r->bstart[j], n = r->bstart[j + 1] - k0;
+  const PetscReal *hot = rift->st->hot.data(), *cuts = rift->st->cuts.data(), *xa = hot + (size_t)a * HS, rc2 = r->vis_rc * r->vis_rc, rj2 = rc2 * (1 + 1e-5);
+  if (!RiftRockSeesBroken(r, a)) return r->vones.data();
+  RiftRockSight(r, hot, HS, a);
+  if (!r->nsight) return r->vones.data(); /* no broken rock within the support: nothing to hide */
+  for (PetscInt q = 0; q < n; q++) {
+    const PetscInt b  = bond[k0 + q];
+    PetscReal      r2 = 0;
+    for (PetscInt d = 0; d < D; d++) r2 += (xa[d] - hot[(size_t)b * HS + d]) * (xa[d] - hot[(size_t)b * HS + d]);
+    r->vmask[q] = bkey[b] == bkey[a] && r2 < rj2 && !RiftRockBonded<D>(r, hot, cuts, a, b) ? 0.0 : 1.0;
+    r->nhidden += r->vmask[q] == 0 && r2 < rc2 && r2 > 0; /* counted as the scalar loop counts: within the support */
+  }
+  return r->vmask.data();
 }
 
 /* The same sums as RHS_Rock_Impl, vectorised over the bonds of one particle: RIFT_SIMD_W lanes, each summing
@@ -717,12 +794,14 @@ static PetscErrorCode RHS_Rock_SIMD(Rift rift, Rock *r)
       if (mr < rc2) ck[nck++] = k;
     }
     PetscCheck(bstart[j + 1] - bstart[j] <= 64 * W, PETSC_COMM_SELF, PETSC_ERR_PLIB, "More than %d bonds for one particle", 64 * W);
+    const PetscReal *vm = RockBondMask<D>(rift, r, j, a); /* psi_ab beyond the keys (visibility), from bstart[j] */
+    const PetscInt   k0 = bstart[j];
     for (PetscInt q = 0; q < nck; q++) {
       const PetscInt k = ck[q];
 #pragma omp simd simdlen(W)
       for (PetscInt l = 0; l < W; l++) {
         const PetscInt  ib = bond[k + l] * HS, is = bond[k + l] * WS; /* indices, not pointers: the compiler gathers */
-        const T         bf = (T)(bkey[bond[k + l]] == kb);                 /* psi_ab: 0 once either particle broke */
+        const T         bf = (T)(bkey[bond[k + l]] == kb) * (T)vm[k - k0 + l]; /* psi_ab: 0 once either particle broke, or hidden */
         T               dx[D], dv[D], r2 = 0, vdx = 0;
         for (PetscInt d = 0; d < D; d++) {
           /* the difference in double, then rounded: float sees relative positions only; clamped so that the
@@ -848,6 +927,7 @@ static PetscErrorCode RHS_Rock_AVX2(Rift rift, Rock *r)
     const __m256d    sa0 = _mm256_set1_pd(sa[0]), sa1 = _mm256_set1_pd(sa[1]), sa2 = _mm256_set1_pd(sa[2]), sa3 = _mm256_set1_pd(sa[3]);
     const __m256d    rxa = _mm256_set1_pd(AS ? sa[4] : 0.0), rya = _mm256_set1_pd(AS ? sa[5] : 0.0), rxya = _mm256_set1_pd(AS ? sa[6] : 0.0);
     __m256d          ax = zero, ay = zero, dr = zero, l00 = zero, l01 = zero, l10 = zero, l11 = zero, m00 = zero, m01 = zero, m11 = zero;
+    const PetscReal *vm = RockBondMask<D>(rift, r, j, a); /* psi_ab beyond the keys (visibility), from bstart[j] */
     for (PetscInt k = bstart[j]; k < bstart[j + 1]; k += W) {
       const PetscInt b0 = bond[k], b1 = bond[k + 1], b2 = bond[k + 2], b3 = bond[k + 3];
       __m256d        P[4], Q[4];
@@ -857,7 +937,7 @@ static PetscErrorCode RHS_Rock_AVX2(Rift rift, Rock *r)
       const __m256d dvx = vxa - P[2], dvy = vya - P[3], vdx = dvx * dx + dvy * dy;
       Transpose4(_mm256_loadu_pd(hot + (size_t)b0 * HS + 4), _mm256_loadu_pd(hot + (size_t)b1 * HS + 4), _mm256_loadu_pd(hot + (size_t)b2 * HS + 4), _mm256_loadu_pd(hot + (size_t)b3 * HS + 4), Q);
       const __m256d rb = Q[0], Vb = Q[2], mb = Q[3];
-      const __m256d bf = _mm256_set_pd(bkey[b3] == kb, bkey[b2] == kb, bkey[b1] == kb, bkey[b0] == kb);
+      const __m256d bf = _mm256_set_pd(bkey[b3] == kb, bkey[b2] == kb, bkey[b1] == kb, bkey[b0] == kb) * _mm256_loadu_pd(vm + (k - bstart[j]));
       const __m256d rr = _mm256_sqrt_pd(r2), rs = ra + rb, re = r2 + veta2, inv = one / (rr * re * rs);
       __m256d       w, dw;
       WdW4<K>(rr * vih, w, dw);
@@ -1011,6 +1091,7 @@ static PetscErrorCode RHS_Rock(RiftPhysics p)
   Rock *r = (Rock *)p->data;
 
   PetscFunctionBegin;
+  r->nhidden = 0;
   RIFT_DISPATCH(p->rift, RHS_Rock_Loop, p->rift, r);
   PetscCall(RockLoads(p->rift, r));
   PetscCall(RockPrescribed(p->rift, r));
@@ -1077,17 +1158,20 @@ static PetscErrorCode KeepInField(Rift rift, const std::vector<PetscReal> &v, Pe
    neighbours is below 0.9, its kernel support cut by an opening, a crack or the end of its body.  From the
    positions of now, not of the last list build, so that a restart (which builds the lists anew) decides the same. */
 template <int D, class K>
-static inline bool RockOnSurface(Rift rift, const Rock *r, PetscInt a)
+static inline bool RockOnSurface(Rift rift, Rock *r, PetscInt a)
 {
   const PetscInt   NP = RIFT_NUM_PHASES, HS = RIFT_HOT(D), HVL = RIFT_HOT_VOL(D);
   const PetscInt  *off = rift->st->nb.off.data(), *nbr = rift->st->nb.nbr.data(), *bkey = r->bkey.data();
-  const PetscReal *hot = rift->st->hot.data(), ih = 1.0 / rift->hph[RIFT_PHASE_ROCK];
+  const PetscReal *hot = rift->st->hot.data(), ih = 1.0 / rift->hph[RIFT_PHASE_ROCK], *cuts = rift->st->cuts.data();
+  const PetscReal  rc2 = r->vis_rc * r->vis_rc;
+  const bool       test = r->ncut || RiftRockSeesBroken(r, a);
   PetscReal        s = hot[a * HS + HVL] * K::W(0.0);
   for (PetscInt k = off[a * NP + RIFT_PHASE_ROCK]; k < off[a * NP + RIFT_PHASE_ROCK + 1]; k++) {
     const PetscInt b = nbr[k];
     if (bkey[b] != bkey[a]) continue;
     PetscReal r2 = 0;
     for (PetscInt d = 0; d < D; d++) r2 += (hot[a * HS + d] - hot[b * HS + d]) * (hot[a * HS + d] - hot[b * HS + d]);
+    if (test && r2 < rc2 && !RiftRockBonded<D>(r, hot, cuts, a, b)) continue; /* psi_ab = 0: the support is cut there */
     s += hot[b * HS + HVL] * K::W(std::sqrt(r2) * ih);
   }
   return s * std::pow(ih, (PetscReal)D) < 0.9;
@@ -1241,6 +1325,12 @@ static PetscErrorCode View_Rock(RiftPhysics p, PetscViewer viewer)
   PetscCall(PetscViewerASCIIPrintf(viewer, "rock: rho0 %g, E %g, nu %g (K %g, G %g, c %g m/s); viscosity alpha %g beta %g; artificial stress %g (n %g)\n", (double)r->mat.rho0, (double)r->mat.E, (double)r->mat.nu, (double)r->K, (double)r->G, (double)std::sqrt((r->K + 4 * r->G / 3) / r->mat.rho0), (double)r->alpha, (double)r->beta, (double)r->as_eps, (double)r->as_n));
   if (r->failure) PetscCall(PetscViewerASCIIPrintf(viewer, "rock failure: tension cut-off R_t %g, Mohr-Coulomb c %g, phi %g deg (strength reduction K %g), kernel-broken bonds\n", (double)r->Rt, (double)r->c, (double)r->mat.friction, (double)r->mat.strength_reduction));
   else PetscCall(PetscViewerASCIIPrintf(viewer, "rock failure: off (elastic)\n"));
+  {
+    PetscInt64 nh;
+    PetscCallMPI(MPI_Allreduce(&r->nhidden, &nh, 1, MPIU_INT64, MPI_SUM, PetscObjectComm((PetscObject)p->rift)));
+    if (r->visibility) PetscCall(PetscViewerASCIIPrintf(viewer, "rock visibility: no bond across broken rock (within dp/2 of the pair, or a chain link across it); %" PetscInt64_FMT " bonds hidden at the last right-hand side\n", nh / 2));
+    else PetscCall(PetscViewerASCIIPrintf(viewer, "rock visibility: off (%s), bonds reach over a crack row\n", p->rift->dim == 2 ? "-rift_rock_visibility 0" : "2D only"));
+  }
   if (r->damping > 0) PetscCall(PetscViewerASCIIPrintf(viewer, "rock damping: a -= %g v (free rock)\n", (double)r->damping));
   if (r->sleep) PetscCall(PetscViewerASCIIPrintf(viewer, "sleeping rock: beyond %g dp of activity (water, cracks, free surfaces, rock faster than %g m/s), after %" PetscInt_FMT " quiet decisions every %" PetscInt_FMT " steps; %" PetscInt64_FMT " asleep\n", (double)r->sleep_dist, (double)r->sleep_vtol, r->sleep_nquiet, r->sleep_every, r->nasleep));
   for (PetscInt k = 0; k < r->ncut; k++) {
@@ -1468,6 +1558,7 @@ PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Rock(RiftPhysics p)
   r->as_eps              = 0.3;
   r->as_n                = 4.0;
   r->failure             = PETSC_TRUE;
+  r->visibility          = PETSC_TRUE;
   r->damping             = 0;
   r->corr                = RIFT_ROCK_CORRECTION_FULL;
   r->sleep               = PETSC_FALSE;

@@ -3,6 +3,7 @@
 #define RIFT_ROCKIMPL_H
 #include <riftimpl.h>
 #include <vector>
+#include <utility>
 
 /* damage codes stored in the "damage" state component, entry 0 */
 #define RIFT_ROCK_INTACT  0
@@ -57,6 +58,19 @@ typedef struct {
      masked in the loop) */
   std::vector<PetscInt>  bstart, bonds;
   PetscInt               bond_builds;
+  /* visibility (RiftRockBonded): for each owned intact rock particle a (packed index) the broken rock particles in
+     its neighbour list, [vstart[a], vstart[a+1]) of vpool; made again at a list build and when a particle broke
+     (from the lists and the damage only, so the same on every rank layout and after a restart); nvis: particles
+     with a non-empty pool (0: no pair is tested) */
+  PetscBool              visibility;  /* -rift_rock_visibility (2D) */
+  std::vector<PetscInt>  vstart, vpool;
+  PetscInt               nvis, vis_builds, vis_broken;
+  PetscInt64             nhidden;     /* pair ends hidden in the last rhs (each hidden pair counts from both owners) */
+  std::vector<PetscInt>  vsight, vcand; /* the sight of vsight_of (RiftRockSight), nsight of them; scratch of RiftRockHidden */
+  std::vector<PetscReal> vcd2;
+  PetscInt               vsight_of, nsight;
+  PetscReal              vis_rc, vis_dp; /* the rock's support radius, the spacing */
+  std::vector<PetscReal> vmask, vones; /* the vectorised loops' bond mask of one particle (1: bonded), and all ones */
   PetscBool              Bfresh, Afresh; /* Bnew, Anew hold the last rhs's values */
   PetscReal              react[RIFT_MAX_GROUPS][RIFT_MAX_DIM]; /* local reaction of the last rhs */
 } Rock;
@@ -76,6 +90,88 @@ static inline bool RiftRockCutBetween(const PetscReal *cuts, PetscInt ncut, cons
     if (s0 != s1) return true; /* the cut's ends lie on both sides of the pair's line */
   }
   return false;
+}
+
+/* Is the kernel bond of the intact pair (x_a, x_b) hidden by broken rock between them (visibility, 2D; README, Rock)?
+   The candidates are the broken rock particles k within the support of both, |ak| < rc and |bk| < rc at the current
+   positions.  sight[0..n) holds those within the support of a (RiftRockSight, from the broken rock in a's neighbour
+   list): the Verlet lists hold every such k, and b's list holds every k near b, so both owners of the pair find the
+   same candidates.  Hidden if
+     (i)  a candidate lies within dp/2 of the segment ab: any segment across a straight crack row passes that close
+          to one of its particles, or
+     (ii) the segment kl of two candidates less than 1.75 dp apart (lattice neighbours along a chain, dp or sqrt(2) dp:
+          a 45-degree row leaves gaps that (i) misses; not second neighbours at 2 dp) crosses ab.  One end of a
+          crossing link lies within half the link of ab, so only those candidates start a link.
+   Both segments are put in a fixed order first, as in RiftRockCutBetween, so both owners get the same answer bitwise;
+   the answer does not depend on the order of the candidates.  cand, cd2: scratch of n entries. */
+static inline bool RiftRockHidden(const PetscReal *hot, PetscInt HS, const PetscInt *sight, PetscInt n, PetscInt *cand, PetscReal *cd2, const PetscReal *xa, const PetscReal *xb, PetscReal rc2, PetscReal dp)
+{
+  const PetscReal *p = xa, *q = xb;
+  if (xa[0] > xb[0] || (xa[0] == xb[0] && xa[1] > xb[1])) p = xb, q = xa;
+  const PetscReal ux = q[0] - p[0], uy = q[1] - p[1], iL2 = 1.0 / (ux * ux + uy * uy);
+  const PetscReal near2 = 0.25 * dp * dp, link2 = 1.75 * 1.75 * dp * dp, half2 = 0.9 * 0.9 * dp * dp; /* (half the link)^2, with a margin */
+  PetscInt        m = 0;
+  for (PetscInt i = 0; i < n; i++) {
+    const PetscReal *k = hot + (size_t)sight[i] * HS, bx = k[0] - xb[0], by = k[1] - xb[1];
+    if (!(bx * bx + by * by < rc2)) continue; /* |ak| < rc holds for the sight of a */
+    const PetscReal wx = k[0] - p[0], wy = k[1] - p[1], t = PetscMin(PetscMax((wx * ux + wy * uy) * iL2, 0.0), 1.0), ex = wx - t * ux, ey = wy - t * uy;
+    cd2[m] = ex * ex + ey * ey;
+    if (cd2[m] < near2) return true; /* (i) */
+    cand[m++] = sight[i];
+  }
+  for (PetscInt i = 0; i < m; i++) {
+    if (!(cd2[i] < half2)) continue;
+    for (PetscInt j = 0; j < m; j++) { /* (ii) */
+      if (j == i) continue;
+      const PetscReal *k = hot + (size_t)cand[i] * HS, *l = hot + (size_t)cand[j] * HS;
+      if (k[0] > l[0] || (k[0] == l[0] && k[1] > l[1])) std::swap(k, l);
+      const PetscReal lx = l[0] - k[0], ly = l[1] - k[1];
+      if (!(lx * lx + ly * ly < link2)) continue;
+      const bool sk = ux * (k[1] - p[1]) - uy * (k[0] - p[0]) > 0, sl = ux * (l[1] - p[1]) - uy * (l[0] - p[0]) > 0;
+      if (sk == sl) continue; /* k and l on one side of the pair's line */
+      const bool sp = lx * (p[1] - k[1]) - ly * (p[0] - k[0]) > 0, sq = lx * (q[1] - k[1]) - ly * (q[0] - k[0]) > 0;
+      if (sp != sq) return true;
+    }
+  }
+  return false;
+}
+
+/* whether the owned particle a (packed index) has broken rock in its list: only its pairs may be hidden */
+static inline bool RiftRockSeesBroken(const Rock *r, PetscInt a)
+{
+  return r->nvis && r->vstart[a + 1] > r->vstart[a];
+}
+
+/* the sight of the owned particle a: the broken rock of its pool within the support at the current positions, kept
+   for the next pairs of a (Prepare forgets it: the positions change with every right-hand side) */
+static inline void RiftRockSight(Rock *r, const PetscReal *hot, PetscInt HS, PetscInt a)
+{
+  if (r->vsight_of == a) return;
+  const PetscReal *xa = hot + (size_t)a * HS, rc2 = r->vis_rc * r->vis_rc;
+  r->vsight_of = a, r->nsight = 0;
+  for (PetscInt i = r->vstart[a]; i < r->vstart[a + 1]; i++) {
+    const PetscReal *k = hot + (size_t)r->vpool[i] * HS, dx = k[0] - xa[0], dy = k[1] - xa[1];
+    if (dx * dx + dy * dy < rc2) r->vsight[r->nsight++] = r->vpool[i];
+  }
+}
+
+/* psi_ab, the one kernel-bond predicate (PHYSICS.md §2) of two rock particles a, b (packed indices; a owned) within
+   the support: both intact, of one body, not across a pre-cut, and not hidden by broken rock between them
+   (RiftRockHidden).  Every loop over bonded pairs asks it: the rock's pair loops (and with them the kernel
+   correction M), the sleeping rock's surface test, contact's "not bonded".  The loops may skip it where its answer
+   is known: bkey[a] != bkey[b] (not bonded), or no pre-cut and !RiftRockSeesBroken(r, a) (bonded iff equal keys). */
+template <int D>
+static inline bool RiftRockBonded(Rock *r, const PetscReal *hot, const PetscReal *cuts, PetscInt a, PetscInt b)
+{
+  const PetscInt  *bkey = r->bkey.data(), HS = RIFT_HOT(D);
+  const PetscReal *xa = hot + (size_t)a * HS, *xb = hot + (size_t)b * HS;
+  if (bkey[a] < 0 || bkey[a] != bkey[b]) return false;
+  if (r->ncut && RiftRockCutBetween(cuts, r->ncut, xa, xb)) return false;
+  if (RiftRockSeesBroken(r, a)) {
+    RiftRockSight(r, hot, HS, a);
+    if (r->nsight && RiftRockHidden(hot, HS, r->vsight.data(), r->nsight, r->vcand.data(), r->vcd2.data(), xa, xb, r->vis_rc * r->vis_rc, r->vis_dp)) return false;
+  }
+  return true;
 }
 
 PETSC_INTERN PetscErrorCode RiftRockGetData_Private(Rift, Rock **);
