@@ -335,6 +335,7 @@ struct _p_Rift {
     void *hookctx;
     PetscErrorCode (*hookdestroy)(void **);
     PetscInt  steps;
+    PetscInt  monitor;                /* -rift_relax_monitor: print the largest speeds every this many steps (0: never) */
   } relax;
 
   /* checkpoint and restart */

@@ -21,6 +21,11 @@ foreach(crack straight diagonal)
     endif()
   endforeach()
 endforeach()
+# a hidden bond stays broken: the straight row's debris slides out along the crack, the faces (2 dp apart, inside the
+# support at h/dp 1.3) stay unbonded; with -rift_rock_visibility_keep 0 they bond again once it has gone (B moves)
+rift_visibility_test(rock_visibility_vanish_h13 1 -crack vanish -rift_h_over_dp 1.3 -steps 300 -expect hidden)
+rift_visibility_test(rock_visibility_vanish_h13_nokeep 1 -crack vanish -rift_h_over_dp 1.3 -steps 300 -rift_rock_visibility_keep 0 -expect bonded)
+rift_visibility_test(rock_visibility_vanish_h13_np2 2 -crack vanish -rift_h_over_dp 1.3 -steps 300 -expect hidden)
 # the owners of a pair on different ranks find the same broken particles between them
 rift_visibility_test(rock_visibility_diagonal_h13_np3 3 -crack diagonal -rift_h_over_dp 1.3 -expect hidden)
 # one body with scattered holes (broken particles) deforming: both owners of a pair hide it or neither, so the pair

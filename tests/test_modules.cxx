@@ -110,12 +110,15 @@ static PetscErrorCode Check(const char *scene, std::set<std::string> expect_phys
     if (!okaux) (*fails)++;
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s: %" PetscInt_FMT " per-particle fields besides the state, no water fields without water: %s\n", scene, nwork, okaux ? "PASS" : "FAIL"));
   }
-  { /* the contact springs live in a sparse pair store, there only with contact */
-    const PetscBool contact = (PetscBool)(expect_phys.count(RIFTPHYSICSCONTACT) > 0);
-    PetscBool       ok      = (PetscBool)(rift->npairstore == (contact ? 1 : 0));
-    if (ok && contact) PetscCall(PetscStrcmp(rift->st->pairs[0].name, "contact", &ok));
+  { /* the contact springs and the bonds kept hidden by cracks live in sparse pair stores, there only in a scene that
+       cracks (here the scenes with contact; the elastic plates have neither) */
+    const PetscBool       contact = (PetscBool)(expect_phys.count(RIFTPHYSICSCONTACT) > 0);
+    std::set<std::string> want, got;
+    if (contact) want = {"contact", "rock_hidden"};
+    for (PetscInt p = 0; p < rift->npairstore; p++) got.insert(rift->st->pairs[p].name);
+    const PetscBool ok = (PetscBool)(got == want && (PetscInt)got.size() == rift->npairstore);
     if (!ok) (*fails)++;
-    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s: %" PetscInt_FMT " pair store(s)%s: %s\n", scene, rift->npairstore, contact ? " (contact springs)" : "", ok ? "PASS" : "FAIL"));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s: %" PetscInt_FMT " pair store(s)%s: %s\n", scene, rift->npairstore, contact ? " (contact springs, kept hidden bonds)" : "", ok ? "PASS" : "FAIL"));
   }
   for (const char *t : {RIFTPHYSICSWATER, RIFTPHYSICSWALL, RIFTPHYSICSGRAVITY, RIFTPHYSICSROCK, RIFTPHYSICSCONTACT, RIFTPHYSICSCOUPLING}) {
     PetscLogEvent      ev;

@@ -7,23 +7,27 @@ static const char help[] = "No kernel bond across a crack one particle wide (roc
                            "momentum is above -tol times A's (some bond crosses).  Run it with -rift_h_over_dp and -rift_rock_visibility.\n"
                            "-crack holes: one body with scattered broken particles (holes whose neighbours lose the bonds across them) in\n"
                            "a pure-strain velocity field: the pair forces must stay equal and opposite, so the momentum is conserved to\n"
-                           "round-off (-expect conserved, within -tol of the sum of |m v|): both owners of a pair hide it or neither.\n";
+                           "round-off (-expect conserved, within -tol of the sum of |m v|): both owners of a pair hide it or neither.\n"
+                           "-crack vanish: the straight row's debris slides out along the crack at -vd (no contact: nothing stops it) while\n"
+                           "A slides at -v0; once it has gone the faces are 2 dp apart, within the support at h/dp > 1: a hidden bond stays\n"
+                           "broken (-expect hidden, B exactly at rest), and with -rift_rock_visibility_keep 0 it forms again (-expect bonded).\n";
 #include <rift.h>
 #include <cmath>
 #include <cstring>
 #include <vector>
 
-typedef enum { CRACK_STRAIGHT, CRACK_DIAGONAL, CRACK_HOLES } CrackType;
-static const char *const CrackTypes[] = {"straight", "diagonal", "holes", "CrackType", "CRACK_", NULL};
+typedef enum { CRACK_STRAIGHT, CRACK_DIAGONAL, CRACK_HOLES, CRACK_VANISH } CrackType;
+static const char *const CrackTypes[] = {"straight", "diagonal", "holes", "vanish", "CrackType", "CRACK_", NULL};
 static CrackType         crack        = CRACK_STRAIGHT;
 static PetscInt          nlat         = 12;
 static PetscReal         v0           = 1.0;
+static PetscReal         vd           = 200.0; /* -crack vanish: the debris' speed along the crack */
 
 /* the side of lattice site (i, j): +1 block A, -1 block B, 0 the crack (holes: 0 a broken site, 1 the body) */
 static PetscInt Side(PetscInt i, PetscInt j)
 {
   if (crack == CRACK_HOLES) return (3 * i + 5 * j) % 11 == 0 && i > 0 && j > 0 && i < nlat - 1 && j < nlat - 1 ? 0 : 1;
-  const PetscInt s = crack == CRACK_STRAIGHT ? nlat / 2 - j : i - j;
+  const PetscInt s = crack != CRACK_DIAGONAL ? nlat / 2 - j : i - j;
   return s > 0 ? 1 : (s < 0 ? -1 : 0);
 }
 
@@ -31,12 +35,12 @@ static PetscErrorCode SceneCrack(Rift rift)
 {
   const PetscReal  dp = 1.0; /* lattice sites at half-integers: distances across the crack are exact */
   RiftRockMaterial m  = {2500.0, 1e9, 0.25, 1e6, 1e6, 30.0, 1.0};
-  const PetscReal  u[2] = {crack == CRACK_STRAIGHT ? 1.0 : std::sqrt(0.5), crack == CRACK_STRAIGHT ? 0.0 : std::sqrt(0.5)}; /* along the crack */
+  const PetscReal  u[2] = {crack != CRACK_DIAGONAL ? 1.0 : std::sqrt(0.5), crack != CRACK_DIAGONAL ? 0.0 : std::sqrt(0.5)}; /* along the crack */
 
   PetscFunctionBegin;
   PetscCall(RiftSetDimension(rift, 2));
   PetscCall(RiftSetSpacing(rift, dp, 1.3));
-  const PetscReal lo[2] = {-4 * dp, -4 * dp}, hi[2] = {(nlat + 4) * dp, (nlat + 4) * dp};
+  const PetscReal lo[2] = {-4 * dp, -4 * dp}, hi[2] = {(crack == CRACK_VANISH ? 6 * nlat : nlat + 4) * dp, (nlat + 4) * dp}; /* room for the debris to leave */
   PetscCall(RiftSetDomain(rift, lo, hi));
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSROCK)); /* no gravity, no contact: only kernel bonds act */
   PetscCall(RiftRockSetMaterial(rift, &m));
@@ -49,6 +53,7 @@ static PetscErrorCode SceneCrack(Rift rift)
         const PetscReal xi = (i + 0.5) * dp, yj = (j + 0.5) * dp, c = 0.5 * nlat * dp;
         x.push_back(xi), x.push_back(yj);
         if (crack == CRACK_HOLES) v.push_back(side ? v0 * (xi - c) / c : 0.0), v.push_back(side ? -v0 * (yj - c) / c : 0.0); /* pure strain */
+        else if (crack == CRACK_VANISH && side == 0) v.push_back(vd), v.push_back(0.0);
         else v.push_back(side == 1 ? v0 * u[0] : 0.0), v.push_back(side == 1 ? v0 * u[1] : 0.0);
       }
     PetscCall(RiftSetBody(rift, side ? 0 : RIFT_BODY_DEBRIS, 0)); /* both blocks one body: bonded but for the crack */
@@ -97,10 +102,12 @@ int main(int argc, char **argv)
   PetscCall(PetscOptionsInt("-n", "Lattice sites per side", "", nlat, &nlat, NULL));
   PetscCall(PetscOptionsInt("-steps", "Steps", "", steps, &steps, NULL));
   PetscCall(PetscOptionsReal("-v0", "Speed of block A along the crack (m/s)", "", v0, &v0, NULL));
+  PetscCall(PetscOptionsReal("-vd", "-crack vanish: speed of the debris along the crack (m/s)", "", vd, &vd, NULL));
   PetscCall(PetscOptionsEList("-expect", "hidden: B stays exactly at rest; bonded: B's momentum exceeds -tol times A's; conserved: the momentum (-crack holes)", "", expects, 3, expects[expect], &expect, NULL));
   PetscCall(PetscOptionsReal("-tol", "-expect bonded: smallest |P_B|/|P_A|; -expect conserved: largest momentum change over the sum of |m v|", "", tol, &tol, NULL));
   PetscCall(PetscOptionsGetBool(NULL, NULL, "-rift_rock_visibility", &vis, NULL));
   PetscOptionsEnd();
+  PetscCheck(crack != CRACK_VANISH || vd > 0, PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "-vd must be positive");
   PetscCheck(nlat >= 6 && steps >= 1 && v0 > 0, PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "-n must be at least 6, -steps at least 1 and -v0 positive");
   PetscCheck((crack == CRACK_HOLES) == (expect == 2), PETSC_COMM_WORLD, PETSC_ERR_ARG_INCOMP, "-expect conserved goes with -crack holes, and only with it");
   PetscCall(RiftSceneRegister("crack", SceneCrack));
@@ -142,10 +149,14 @@ int main(int argc, char **argv)
     for (PetscInt i = 0; i < nlat; i++) nB += Side(i, j) == -1;
   PetscCall(RiftGetState(rift, &x));
   PetscReal l[6] = {0, 0, 0, 0, 0, 0}, g[6]; /* P_A (2), P_B (2), largest speed in B, moving particles in B */
+  PetscReal xdmin = PETSC_MAX_REAL, gxdmin;
   for (PetscInt i = 0; i < n; i++) {
     const PetscReal *y  = x + (size_t)i * bs;
     const PetscInt   bl = gid[i] < nA ? 0 : (gid[i] < nA + nB ? 1 : 2);
-    if (bl == 2) continue;
+    if (bl == 2) {
+      xdmin = PetscMin(xdmin, y[xo]); /* the debris (-crack vanish: must have left) */
+      continue;
+    }
     for (PetscInt d = 0; d < 2; d++) l[2 * bl + d] += m[i] * y[vo + d];
     const PetscReal sp = std::sqrt(y[vo] * y[vo] + y[vo + 1] * y[vo + 1]);
     if (bl == 1) l[4] = PetscMax(l[4], sp), l[5] += sp != 0;
@@ -154,6 +165,11 @@ int main(int argc, char **argv)
   PetscCallMPI(MPI_Allreduce(l, g, 4, MPIU_REAL, MPI_SUM, PETSC_COMM_WORLD));
   PetscCallMPI(MPI_Allreduce(l + 4, g + 4, 1, MPIU_REAL, MPI_MAX, PETSC_COMM_WORLD));
   PetscCallMPI(MPI_Allreduce(l + 5, g + 5, 1, MPIU_REAL, MPI_SUM, PETSC_COMM_WORLD));
+  PetscCallMPI(MPI_Allreduce(&xdmin, &gxdmin, 1, MPIU_REAL, MPI_MIN, PETSC_COMM_WORLD));
+  if (crack == CRACK_VANISH) {
+    PetscCheck(gxdmin > nlat * dp + 2 * h, PETSC_COMM_WORLD, PETSC_ERR_NOT_CONVERGED, "The debris has not left the lattice's reach (its last particle at x = %g, the reach ends at %g): raise -steps or -vd", (double)gxdmin, (double)(nlat * dp + 2 * h));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "the debris has gone: its last particle at x = %g dp, beyond the lattice's reach (%g dp)\n", (double)(gxdmin / dp), (double)((nlat * dp + 2 * h) / dp)));
+  }
   const PetscReal PA = std::sqrt(g[0] * g[0] + g[1] * g[1]), PB = std::sqrt(g[2] * g[2] + g[3] * g[3]);
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "Crack %s one particle wide, h/dp %g, visibility %s, %" PetscInt64_FMT " + %" PetscInt64_FMT " intact particles, %" PetscInt_FMT " steps, %d rank%s\n", CrackTypes[crack], (double)(h / dp), vis ? "on" : "off", nA, nB, steps, size, size > 1 ? "s" : ""));
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "block A momentum %.6e kg m/s; block B momentum %.6e kg m/s (%.3e of A), largest speed %.3e m/s, %d of its particles moving\n", (double)PA, (double)PB, (double)(PB / PA), (double)g[4], (int)g[5]));

@@ -10,14 +10,22 @@ rift_tutorial(ex10_hydrofrac_np2 ex10_hydrofrac 2 "-rift_dp 1.6e-3")
 # flaw tips or not depending on a few percent of strength, which makes E_app jump between 3.6 and 5.4 GPa; at
 # P = 0 the UCS grows smoothly with the strength and E_app linearly with E.
 rift_tutorial(ex10_hydrofrac_calibrate ex10_hydrofrac 1 "-rift_dp 3.2e-3 -rift_hydrofrac_pressure 0 -hf_calibrate -hf_calibrate_tie -hf_calibrate_E -hf_calibrate_truth 24e6,18e6,6e9 -hf_calibrate_start 21e6,15.75e6,6.6e9 -hf_calibrate_rtol 0.002 -hf_calibrate_max_evals 20 -hf_calibrate_monitor 0")
-# Stability past failure at the highest flaw pressure: P = 8 MPa, no stop at the peak, run to 1.6 ms (about twice the
-# failure strain): finite state, water count and mass, no water inside intact rock.
-rift_tutorial(ex10_hydrofrac_P8_past_failure ex10_hydrofrac 1 "-rift_dp 1.6e-3 -rift_hydrofrac_pressure 8e6 -hf_stop_fraction 0 -ts_max_time 1.6e-3 -hf_csv none -hf_cracks_csv none")
+# Stability past failure: sealed flaws at P = 5 MPa, the highest of 4, 5, 6, 7, 8 MPa that this sample takes in
+# the pressurisation (docs/flaws.md: from 6 MPa on the pumped flaws crack it before the loading), no stop at the
+# peak, run to 1.6 ms (about four times the failure strain): finite state, water count and mass, no water inside
+# intact rock, P within 5 % at the start of the loading.
+rift_tutorial(ex10_hydrofrac_P5_past_failure ex10_hydrofrac 1 "-rift_dp 1.6e-3 -rift_hydrofrac_pressure 5e6 -hf_stop_fraction 0 -ts_max_time 1.6e-3 -hf_csv none -hf_cracks_csv none")
 # The pressurised start (docs/flaws.md): every run above prints and checks the mean flaw-water pressure over the first
-# 10 us of the loading (P +- 5 %); ex10_hydrofrac is P = 4 MPa sealed, ex10_hydrofrac_P8_past_failure 8 MPa sealed.
-# The held flaws at 4 MPa, and the hard case: 8 MPa held past failure (the pump drives hydraulic fractures).
+# 10 us of the loading (P +- 5 %); ex10_hydrofrac is P = 4 MPa sealed.
+# The held flaws at 4 MPa, and the hard case: 8 MPa held past failure (the pump drives hydraulic fractures).  8 MPa
+# lies above the sample's breakdown pressure, so it is pressurised without failure (-rift_relax_failure 0): the
+# overstressed flaw tips break as the loading starts.
 rift_tutorial(ex10_hydrofrac_P4_hold ex10_hydrofrac 1 "-rift_dp 1.6e-3 -rift_hydrofrac_flaw hold -hf_csv none -hf_cracks_csv none")
-rift_tutorial(ex10_hydrofrac_P8_hold_past_failure ex10_hydrofrac 1 "-rift_dp 1.6e-3 -rift_hydrofrac_pressure 8e6 -rift_hydrofrac_flaw hold -hf_stop_fraction 0 -ts_max_time 1.6e-3 -hf_csv none -hf_cracks_csv none")
+rift_tutorial(ex10_hydrofrac_P8_hold_past_failure ex10_hydrofrac 1 "-rift_dp 1.6e-3 -rift_hydrofrac_pressure 8e6 -rift_hydrofrac_flaw hold -rift_relax_failure 0 -hf_stop_fraction 0 -ts_max_time 1.6e-3 -hf_csv none -hf_cracks_csv none")
+# Above the breakdown pressure the pressurisation with failure on (the scene's default) cannot come to rest (a crack
+# runs from the pumped flaw to the sample's side): the run must stop with the message that says why and what to do.
+add_test(NAME ex10_hydrofrac_P8_breakdown COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ex10_hydrofrac> -rift_dp 1.6e-3 -rift_hydrofrac_pressure 8e6 -rift_relax_time 2.5e-3 -hf_csv none -hf_cracks_csv none" "-DREGEX=did not bring the largest speed below.*Failure was on in the pre-stage" -P ${PROJECT_SOURCE_DIR}/tests/check_error.cmake)
+set_tests_properties(ex10_hydrofrac_P8_breakdown PROPERTIES LABELS tutorial)
 # The check can fail: without the pre-stage (the water at P in unstressed rock) the sealed flaws lose most of P within
 # microseconds (4 -> 1.8 MPa averaged over the first 10 us): the check must say FAIL.
 add_test(NAME tutorial_ex10_hydrofrac_sudden_sealed_fails COMMAND $<TARGET_FILE:ex10_hydrofrac> -rift_dp 1.6e-3 -rift_hydrofrac_prestage 0 -hf_csv none -hf_cracks_csv none)

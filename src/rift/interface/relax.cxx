@@ -30,7 +30,8 @@
 . -rift_relax_damping <c>     - its damping (1/s)
 . -rift_relax_speed <speed>   - its end: the largest speed of the solids (m/s)
 . -rift_relax_speed_water <v> - and of the water (m/s)
-- -rift_relax_file <file>     - the relaxed state to read, or to write
+. -rift_relax_file <file>     - the relaxed state to read, or to write
+- -rift_relax_monitor <n>     - print the time and the largest speeds of the pre-stage every n steps (0: never)
 
   Level: intermediate
 
@@ -138,6 +139,8 @@ PetscErrorCode RiftRelaxSetFromOptions_Private(Rift rift, PetscOptionItems *Pets
     rift->relax.hold_water = (PetscBool)(mode == 1);
   }
   PetscCall(PetscOptionsBool("-rift_relax_failure", "Keep failure on in the relaxation pre-stage (what the load of the pre-stage alone breaks is broken when the event starts)", "RiftSetRelaxation", rift->relax.failure, &rift->relax.failure, NULL));
+  PetscCall(PetscOptionsInt("-rift_relax_monitor", "Print the time and the largest speeds of the relaxation pre-stage every n steps (0: never)", "RiftSetRelaxation", rift->relax.monitor, &rift->relax.monitor, NULL));
+  PetscCheck(rift->relax.monitor >= 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_relax_monitor %" PetscInt_FMT " must be non-negative (steps; 0: never)", rift->relax.monitor);
   PetscCall(PetscOptionsString("-rift_relax_file", "Relaxed state: read instead of relaxing if it exists, else written after the pre-stage", "RiftSetRelaxation", file, file, sizeof(file), NULL));
   PetscCall(RiftSetRelaxation(rift, tmax, c, v, file));
   PetscFunctionReturn(0);
@@ -197,6 +200,33 @@ static PetscErrorCode MaxSpeeds(Rift rift, PetscReal v[2])
   PetscFunctionReturn(0);
 }
 
+/* where the fastest solid particle is (for -rift_relax_monitor; the lowest rank holding it tells).  Collective */
+static PetscErrorCode FastestSolid(Rift rift, PetscReal at[3])
+{
+  const PetscReal *x;
+  MPI_Comm         comm = PetscObjectComm((PetscObject)rift);
+  struct {
+    double v;
+    int    rank;
+  } loc = {-1, 0}, glob; /* MPI_DOUBLE_INT */
+  PetscInt best = -1;
+
+  PetscFunctionBegin;
+  PetscCallMPI(MPI_Comm_rank(comm, &loc.rank));
+  PetscCall(VecGetArrayRead(rift->X, &x));
+  for (PetscInt i = 0; i < rift->nlocal; i++) {
+    if (rift->st->phase[i] == RIFT_PHASE_WATER) continue;
+    PetscReal v2 = 0;
+    for (PetscInt d = 0; d < rift->dim; d++) v2 += x[i * rift->bs + rift->voff + d] * x[i * rift->bs + rift->voff + d];
+    if (v2 > loc.v) loc.v = (double)v2, best = i;
+  }
+  for (PetscInt d = 0; d < 3; d++) at[d] = best >= 0 && d < rift->dim ? x[best * rift->bs + rift->xoff + d] : 0;
+  PetscCall(VecRestoreArrayRead(rift->X, &x));
+  PetscCallMPI(MPI_Allreduce(&loc, &glob, 1, MPI_DOUBLE_INT, MPI_MAXLOC, comm));
+  PetscCallMPI(MPI_Bcast(at, 3, MPIU_REAL, glob.rank, comm));
+  PetscFunctionReturn(0);
+}
+
 /* after every step of the pre-stage: it ends once nothing moves faster than the end speed (tested every
    10 steps: a global reduction) */
 PetscErrorCode RiftRelaxPostStep_Private(Rift rift)
@@ -208,10 +238,18 @@ PetscErrorCode RiftRelaxPostStep_Private(Rift rift)
   PetscBool wait = PETSC_FALSE;
   if (rift->relax.hook) PetscCall((*rift->relax.hook)(rift, RIFT_PRESTAGE_STEP, &wait, rift->relax.hookctx));
   PetscCall(TSGetStepNumber(rift->ts, &step));
-  if (step % 10 || wait) PetscFunctionReturn(0);
+  const PetscBool show = (PetscBool)(rift->relax.monitor > 0 && step % rift->relax.monitor == 0);
+  if ((step % 10 || wait) && !show) PetscFunctionReturn(0);
   PetscReal v[2];
   PetscCall(MaxSpeeds(rift, v));
   rift->relax.vmax = v[1], rift->relax.vwater = v[0];
+  if (show) {
+    PetscReal t, at[3] = {0, 0, 0};
+    PetscCall(TSGetTime(rift->ts, &t));
+    PetscCall(FastestSolid(rift, at));
+    PetscCall(PetscPrintf(PetscObjectComm((PetscObject)rift), "pre-stage step %" PetscInt_FMT " t %.6e s: largest speed %.4e m/s (solids, at %g %g %g m), %.4e m/s (water)%s\n", step, (double)t, (double)v[1], (double)at[0], (double)at[1], (double)at[2], (double)v[0], wait ? " (the scene waits)" : ""));
+  }
+  if (step % 10 || wait) PetscFunctionReturn(0);
   if (v[1] < rift->relax.speed && v[0] < rift->relax.speed_water) PetscCall(TSSetConvergedReason(rift->ts, TS_CONVERGED_USER));
   PetscFunctionReturn(0);
 }
@@ -237,7 +275,8 @@ PetscErrorCode RiftRelaxSolve_Private(Rift rift)
     rift->relax.vmax = v[1], rift->relax.vwater = v[0];
   }
   rift->relax.t = t, rift->relax.steps = steps;
-  PetscCheck(rift->relax.vmax < rift->relax.speed && rift->relax.vwater < rift->relax.speed_water, comm, PETSC_ERR_NOT_CONVERGED, "The relaxation pre-stage did not bring the largest speed below %g m/s (solids) and %g m/s (water) within %g s (%" PetscInt_FMT " steps; they are %g and %g m/s): raise -rift_relax_time, or set -rift_relax_damping near twice the lowest angular frequency of the structure (docs/starts.md)", (double)rift->relax.speed, (double)rift->relax.speed_water, (double)rift->relax.time, steps, (double)rift->relax.vmax, (double)rift->relax.vwater);
+  PetscCheck(rift->relax.vmax < rift->relax.speed && rift->relax.vwater < rift->relax.speed_water, comm, PETSC_ERR_NOT_CONVERGED, "The relaxation pre-stage did not bring the largest speed below %g m/s (solids) and %g m/s (water) within %g s (%" PetscInt_FMT " steps; they are %g and %g m/s): raise -rift_relax_time, or set -rift_relax_damping near twice the lowest angular frequency of the structure (docs/starts.md)%s", (double)rift->relax.speed, (double)rift->relax.speed_water, (double)rift->relax.time, steps, (double)rift->relax.vmax, (double)rift->relax.vwater,
+             rift->relax.failure ? ".  Failure was on in the pre-stage (-rift_relax_failure): if its load alone keeps breaking the structure (a crack that runs, loose fragments), it cannot come to rest; -rift_relax_monitor <n> shows where the fastest particle is, -rift_relax_failure 0 relaxes without failure (what is overstressed then breaks when the event starts), or lower the load" : "");
   /* the event: failure on, damping off, the clock at t0 = 0, the rates of the relaxed state without damping */
   for (PetscInt k = 0; k < rift->nphys; k++)
     if (rift->phys[k]->ops->prestage) PetscCall((*rift->phys[k]->ops->prestage)(rift->phys[k], PETSC_FALSE, 0.0));

@@ -156,7 +156,7 @@ static PetscErrorCode RHS_Contact_Loop(Rift rift, Contact *c)
   if (rift->st->nb.nbuilds != c->cand_builds || c->rock->nbroken != c->cand_broken) {
     c->cand.clear();
     for (const PetscInt a : rift->st->nb.owned[RIFT_PHASE_ROCK]) {
-      bool may = ncut > 0 || bkey[a] < 0; /* a pre-cut's faces: every particle, its lists decide */
+      bool may = ncut > 0 || bkey[a] < 0 || RiftRockKept(c->rock, a); /* a pre-cut's faces: every particle, its lists decide; pairs hidden before */
       for (PetscInt k = off[a * NP + RIFT_PHASE_ROCK]; k < off[a * NP + RIFT_PHASE_ROCK + 1] && !may; k++) may = bkey[nbr[k]] != bkey[a];
       if (may) c->cand.push_back(a);
     }

@@ -187,6 +187,7 @@ static PetscErrorCode SetFromOptions_Rock(RiftPhysics p, PetscOptionItems *Petsc
   PetscCall(PetscOptionsReal("-rift_rock_damping", "Mass-proportional damping c of free rock, a -= c v (1/s; dynamic relaxation)", "RiftRockSetDamping", r->damping, &r->damping, NULL));
   PetscCall(PetscOptionsBool("-rift_rock_failure", "Mohr-Coulomb failure with tension cut-off (kernel-broken cracking)", "", r->failure, &r->failure, NULL));
   PetscCall(PetscOptionsBool("-rift_rock_visibility", "No kernel bond between intact particles with broken rock between them (a crack one particle wide; 2D)", "", r->visibility, &r->visibility, &visset));
+  PetscCall(PetscOptionsBool("-rift_rock_visibility_keep", "A bond hidden by broken rock stays broken when the broken particles move away (kernel broken for good; 0: judged afresh at every right-hand side)", "", r->vis_keep, &r->vis_keep, NULL));
   PetscCall(PetscOptionsBool("-rift_rock_scalar_loop", "The scalar pair loop instead of the vectorised one (the same sums in another order; for comparison)", "", r->scalar, &r->scalar, NULL));
   PetscCall(PetscOptionsBool("-rift_rock_mixed_precision", "Trial: float pair arithmetic on relative positions in the vectorised loop, double state (docs/performance.md: not adopted)", "", r->mixed, &r->mixed, NULL));
   PetscCall(PetscOptionsBool("-rift_rock_generic_simd", "The compiler-vectorised pair loop instead of the hand-written AVX2 one (for comparison)", "", r->generic, &r->generic, NULL));
@@ -238,6 +239,13 @@ static PetscErrorCode SetUp_Rock(RiftPhysics p)
   PetscCheck(rift->kernel.f.support * rift->hph[RIFT_PHASE_ROCK] > rift->dp, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "The rock's kernel support %g does not reach the nearest neighbour at dp = %g: raise -rift_h_over_dp (or -rift_h_over_dp_rock)", (double)(rift->kernel.f.support * rift->hph[RIFT_PHASE_ROCK]), (double)rift->dp);
   r->vis_rc = rift->kernel.f.support * rift->hph[RIFT_PHASE_ROCK], r->vis_dp = rift->dp; /* the rock's support radius */
   r->nvis = 0, r->vis_builds = -1, r->vis_broken = 0, r->nhidden = 0, r->vsight_of = -1, r->nsight = 0;
+  r->ps_hid = -1, r->hid = NULL, r->vperm = NULL, r->vgid = NULL, r->hid_stamp = -1, r->nkept = 0;
+  if (r->visibility && r->vis_keep) { /* kernels broken by a crack (Rock::hid): only where rock can be broken, by failure or from the start */
+    PetscBool debris = PETSC_FALSE, any;
+    for (const RiftStagedParticle &sp : rift->st->staged) debris = (PetscBool)(debris || (sp.phase == RIFT_PHASE_ROCK && sp.body == RIFT_BODY_DEBRIS));
+    PetscCallMPI(MPI_Allreduce(&debris, &any, 1, MPIU_BOOL, MPI_LOR, PetscObjectComm((PetscObject)rift)));
+    if (r->failure || any) PetscCall(RiftPairStoreRegister(rift, "rock_hidden", 1, &r->ps_hid));
+  }
   PetscCall(RiftStateAddComponent(rift, "density", 1, &rift->rhooff));
   PetscCall(RiftStateAddComponent(rift, "stress", r->ntau, &r->off_tau)); /* deviatoric */
   /* history that travels and restarts with the particle; neighbours read the bond key from damage and body */
@@ -429,6 +437,8 @@ static PetscErrorCode Prepare_Rock_D(Rift rift, Rock *r)
   r->grp.resize(nall + 1);
   r->bkey[nall] = -3, r->grp[nall] = 0; /* the phantom particle: bonded to nothing */
   r->nbroken = 0;
+  r->hid   = r->ps_hid >= 0 ? &rift->st->pairs[r->ps_hid] : NULL;
+  r->vperm = perm, r->vgid = rift->st->gid.data();
   for (PetscInt k = 0; k < nall; k++) {
     PetscReal *sr = r->SR.data() + (size_t)k * W;
     if (hph[k] != RIFT_PHASE_ROCK) {
@@ -588,9 +598,13 @@ static PetscErrorCode RHS_Rock_Impl(Rift rift, Rock *r)
         vdx += dv[d] * dx[d];
       }
       if (r2 >= rc2 || r2 <= 0) continue;
-      if (test && !RiftRockBonded<D>(r, hot, cuts, a, b)) { /* psi_ab = 0 across a pre-cut or a crack */
-        r->nhidden += RiftRockSeesBroken(r, a) && !(ncut && RiftRockCutBetween(cuts, ncut, ya, yb)); /* hidden by broken rock */
-        continue;
+      if (test) {
+        const RiftRockBondState bs_ab = RiftRockBond<D>(r, hot, cuts, a, b);
+        if (bs_ab != RIFT_ROCK_BONDED) { /* psi_ab = 0 across a pre-cut or a crack */
+          r->nhidden += bs_ab == RIFT_ROCK_HIDDEN || bs_ab == RIFT_ROCK_KEPT; /* hidden by broken rock */
+          if (bs_ab == RIFT_ROCK_HIDDEN) r->hidnew.push_back({perm[a], rift->st->gid[perm[b]]});
+          continue;
+        }
       }
       npair++;
       const PetscReal rr = std::sqrt(r2), q = rr * ih, dWr = K::dW(q) * f1 / rr;
@@ -712,13 +726,15 @@ static inline const PetscReal *RockBondMask(Rift rift, Rock *r, size_t j, PetscI
   const PetscReal *hot = rift->st->hot.data(), *cuts = rift->st->cuts.data(), *xa = hot + (size_t)a * HS, rc2 = r->vis_rc * r->vis_rc, rj2 = rc2 * (1 + 1e-5);
   if (!RiftRockSeesBroken(r, a)) return r->vones.data();
   RiftRockSight(r, hot, HS, a);
-  if (!r->nsight) return r->vones.data(); /* no broken rock within the support: nothing to hide */
+  if (!r->nsight && !RiftRockKept(r, a)) return r->vones.data(); /* no broken rock within the support, none hidden before: nothing to hide */
   for (PetscInt q = 0; q < n; q++) {
     const PetscInt b  = bond[k0 + q];
     PetscReal      r2 = 0;
     for (PetscInt d = 0; d < D; d++) r2 += (xa[d] - hot[(size_t)b * HS + d]) * (xa[d] - hot[(size_t)b * HS + d]);
-    r->vmask[q] = bkey[b] == bkey[a] && r2 < rj2 && !RiftRockBonded<D>(r, hot, cuts, a, b) ? 0.0 : 1.0;
+    const RiftRockBondState bs_ab = bkey[b] == bkey[a] && r2 < rj2 ? RiftRockBond<D>(r, hot, cuts, a, b) : RIFT_ROCK_BONDED;
+    r->vmask[q] = bs_ab == RIFT_ROCK_BONDED ? 1.0 : 0.0;
     r->nhidden += r->vmask[q] == 0 && r2 < rc2 && r2 > 0; /* counted as the scalar loop counts: within the support */
+    if (bs_ab == RIFT_ROCK_HIDDEN && r2 < rc2 && r2 > 0) r->hidnew.push_back({rift->st->perm[a], rift->st->gid[rift->st->perm[b]]}); /* kept as the scalar loop keeps */
   }
   return r->vmask.data();
 }
@@ -1092,6 +1108,7 @@ static PetscErrorCode RHS_Rock(RiftPhysics p)
 
   PetscFunctionBegin;
   r->nhidden = 0;
+  r->hidnew.clear(), r->hid_stamp = p->rift->nbuildcalls;
   RIFT_DISPATCH(p->rift, RHS_Rock_Loop, p->rift, r);
   PetscCall(RockLoads(p->rift, r));
   PetscCall(RockPrescribed(p->rift, r));
@@ -1260,6 +1277,30 @@ static PetscErrorCode RockSleepDecide(Rift rift, Rock *r)
 
 static PetscErrorCode RockFailure(Rift, Rock *);
 
+/* after a step: the pairs the last right-hand side found hidden are kept (Rock::hid), both owners of a pair at the
+   same step (the predicate is symmetric and both see the same candidates), so the store is the same on every rank
+   layout; the entries of an owner that broke go (it has no bond left to judge) */
+static PetscErrorCode RockKeepHidden(Rift rift, Rock *r)
+{
+  PetscFunctionBegin;
+  if (r->ps_hid < 0) PetscFunctionReturn(0);
+  const RiftPairStore &ps  = rift->st->pairs[r->ps_hid];
+  const PetscReal     *dmg = RiftFieldArray(rift, r->fid_dmg);
+  if (r->hid_stamp != rift->nbuildcalls) r->hidnew.clear(); /* a new layout since that rhs (not in a step: its rhs comes after the rebuild) */
+  std::vector<char> keep((size_t)ps.Size(), 1);
+  bool              drop = false;
+  for (PetscInt i = 0; i < rift->nlocal; i++)
+    if (ps.start[i + 1] > ps.start[i] && dmg[2 * i] != RIFT_ROCK_INTACT)
+      for (PetscInt e = ps.start[i]; e < ps.start[i + 1]; e++) keep[e] = 0, drop = true;
+  std::sort(r->hidnew.begin(), r->hidnew.end()); /* one entry per pair, whatever the loops visited twice */
+  r->hidnew.erase(std::unique(r->hidnew.begin(), r->hidnew.end()), r->hidnew.end());
+  r->hidnew.erase(std::remove_if(r->hidnew.begin(), r->hidnew.end(), [&](const std::pair<PetscInt, PetscInt64> &f) { return dmg[2 * f.first] != RIFT_ROCK_INTACT || ps.Find(f.first, f.second) >= 0; }), r->hidnew.end());
+  if (drop || !r->hidnew.empty()) PetscCall(RiftPairStoreUpdate(rift, r->ps_hid, keep.data(), r->hidnew));
+  r->hidnew.clear();
+  r->nkept = rift->st->pairs[r->ps_hid].Size();
+  PetscFunctionReturn(0);
+}
+
 /* PHYSICS.md §2, failure: tension cut-off sigma1 >= R_t, else Mohr-Coulomb
    (sigma1 - sigma3)/2 >= c cos phi - (sigma1 + sigma3)/2 sin phi.  A failed particle drops its
    deviatoric stress and any tension (brittle) and loses every bond. */
@@ -1280,6 +1321,7 @@ static PetscErrorCode PostStep_Rock(RiftPhysics p)
   if (r->fid_acc >= 0 && step > 0) PetscCall(KeepInField(rift, r->Anew, &r->Afresh, r->fid_acc, rift->dim));
   r->Afresh = PETSC_FALSE;
   if (r->failure) PetscCall(RockFailure(rift, r)); /* before a particle falls asleep: its last rates may have broken it */
+  PetscCall(RockKeepHidden(rift, r));
   if (r->sleep && step % r->sleep_every == 0) PetscCall(RockSleepDecide(rift, r));
   PetscFunctionReturn(0);
 }
@@ -1328,7 +1370,9 @@ static PetscErrorCode View_Rock(RiftPhysics p, PetscViewer viewer)
   {
     PetscInt64 nh;
     PetscCallMPI(MPI_Allreduce(&r->nhidden, &nh, 1, MPIU_INT64, MPI_SUM, PetscObjectComm((PetscObject)p->rift)));
-    if (r->visibility) PetscCall(PetscViewerASCIIPrintf(viewer, "rock visibility: no bond across broken rock (within dp/2 of the pair, or a chain link across it); %" PetscInt64_FMT " bonds hidden at the last right-hand side\n", nh / 2));
+    PetscInt64 nk;
+    PetscCallMPI(MPI_Allreduce(&r->nkept, &nk, 1, MPIU_INT64, MPI_SUM, PetscObjectComm((PetscObject)p->rift)));
+    if (r->visibility) PetscCall(PetscViewerASCIIPrintf(viewer, "rock visibility: no bond across broken rock (within dp/2 of the pair, or a chain link across it), and none again once hidden; %" PetscInt64_FMT " bonds hidden at the last right-hand side, %" PetscInt64_FMT " kept\n", nh / 2, nk / 2));
     else PetscCall(PetscViewerASCIIPrintf(viewer, "rock visibility: off (%s), bonds reach over a crack row\n", p->rift->dim == 2 ? "-rift_rock_visibility 0" : "2D only"));
   }
   if (r->damping > 0) PetscCall(PetscViewerASCIIPrintf(viewer, "rock damping: a -= %g v (free rock)\n", (double)r->damping));
@@ -1559,6 +1603,7 @@ PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Rock(RiftPhysics p)
   r->as_n                = 4.0;
   r->failure             = PETSC_TRUE;
   r->visibility          = PETSC_TRUE;
+  r->vis_keep            = PETSC_TRUE;
   r->damping             = 0;
   r->corr                = RIFT_ROCK_CORRECTION_FULL;
   r->sleep               = PETSC_FALSE;

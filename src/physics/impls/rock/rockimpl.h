@@ -71,6 +71,18 @@ typedef struct {
   PetscInt               vsight_of, nsight;
   PetscReal              vis_rc, vis_dp; /* the rock's support radius, the spacing */
   std::vector<PetscReal> vmask, vones; /* the vectorised loops' bond mask of one particle (1: bonded), and all ones */
+  /* a kernel broken by a crack stays broken (PHYSICS.md §2: the bond is lost, it does not heal): every pair found
+     hidden once is kept in the pair store "rock_hidden" (owner, partner's global id; migrated and checkpointed with
+     the owner, both owners of a pair keep it at the same step), so that the bond does not form again when the broken
+     particles between move away (two faces pushed together by a crack's debris met at 0.46 dp and bonded there) */
+  PetscBool              vis_keep;     /* -rift_rock_visibility_keep */
+  PetscInt               ps_hid;       /* the store (-1: none, no visibility or not kept) */
+  const RiftPairStore   *hid;          /* rift->st->pairs[ps_hid], or NULL; its vectors are read afresh at every use */
+  const PetscInt        *vperm;        /* packed to local index, and the global ids, of the last prepare */
+  const PetscInt64      *vgid;
+  std::vector<std::pair<PetscInt, PetscInt64>> hidnew; /* pairs hidden at the last rhs and not kept yet: (owner local, partner gid) */
+  PetscInt               hid_stamp;    /* nbuildcalls of that rhs: hidnew is kept only in the same layout */
+  PetscInt64             nkept;        /* entries of the store after the last step (this rank) */
   PetscBool              Bfresh, Afresh; /* Bnew, Anew hold the last rhs's values */
   PetscReal              react[RIFT_MAX_GROUPS][RIFT_MAX_DIM]; /* local reaction of the last rhs */
 } Rock;
@@ -136,10 +148,24 @@ static inline bool RiftRockHidden(const PetscReal *hot, PetscInt HS, const Petsc
   return false;
 }
 
-/* whether the owned particle a (packed index) has broken rock in its list: only its pairs may be hidden */
-static inline bool RiftRockSeesBroken(const Rock *r, PetscInt a)
+/* whether the owned particle a (packed index) has broken rock in its list (its pool) */
+static inline bool RiftRockPool(const Rock *r, PetscInt a)
 {
   return r->nvis && r->vstart[a + 1] > r->vstart[a];
+}
+
+/* whether the owned particle a (packed index) keeps hidden pairs (Rock::hid) */
+static inline bool RiftRockKept(const Rock *r, PetscInt a)
+{
+  if (!r->hid || r->hid->partner.empty()) return false;
+  const PetscInt i = r->vperm[a];
+  return r->hid->start[i + 1] > r->hid->start[i];
+}
+
+/* whether pairs of the owned particle a may be hidden: broken rock in its list, or pairs hidden before */
+static inline bool RiftRockSeesBroken(const Rock *r, PetscInt a)
+{
+  return RiftRockPool(r, a) || RiftRockKept(r, a);
 }
 
 /* the sight of the owned particle a: the broken rock of its pool within the support at the current positions, kept
@@ -147,31 +173,43 @@ static inline bool RiftRockSeesBroken(const Rock *r, PetscInt a)
 static inline void RiftRockSight(Rock *r, const PetscReal *hot, PetscInt HS, PetscInt a)
 {
   if (r->vsight_of == a) return;
-  const PetscReal *xa = hot + (size_t)a * HS, rc2 = r->vis_rc * r->vis_rc;
   r->vsight_of = a, r->nsight = 0;
+  if (!RiftRockPool(r, a)) return;
+  const PetscReal *xa = hot + (size_t)a * HS, rc2 = r->vis_rc * r->vis_rc;
   for (PetscInt i = r->vstart[a]; i < r->vstart[a + 1]; i++) {
     const PetscReal *k = hot + (size_t)r->vpool[i] * HS, dx = k[0] - xa[0], dy = k[1] - xa[1];
     if (dx * dx + dy * dy < rc2) r->vsight[r->nsight++] = r->vpool[i];
   }
 }
 
+/* why two rock particles are bonded or not (RiftRockBond) */
+typedef enum { RIFT_ROCK_BONDED, RIFT_ROCK_UNBONDED, RIFT_ROCK_CUT, RIFT_ROCK_KEPT, RIFT_ROCK_HIDDEN } RiftRockBondState;
+
 /* psi_ab, the one kernel-bond predicate (PHYSICS.md §2) of two rock particles a, b (packed indices; a owned) within
-   the support: both intact, of one body, not across a pre-cut, and not hidden by broken rock between them
-   (RiftRockHidden).  Every loop over bonded pairs asks it: the rock's pair loops (and with them the kernel
-   correction M), the sleeping rock's surface test, contact's "not bonded".  The loops may skip it where its answer
-   is known: bkey[a] != bkey[b] (not bonded), or no pre-cut and !RiftRockSeesBroken(r, a) (bonded iff equal keys). */
+   the support: both intact, of one body, not across a pre-cut, not hidden before (Rock::hid) and not hidden now by
+   broken rock between them (RiftRockHidden).  Every loop over bonded pairs asks it: the rock's pair loops (and with
+   them the kernel correction M), the sleeping rock's surface test, contact's "not bonded".  The loops may skip it
+   where its answer is known: bkey[a] != bkey[b] (not bonded), or no pre-cut and !RiftRockSeesBroken(r, a) (bonded
+   iff equal keys).  The rock's pair loops hand RIFT_ROCK_HIDDEN pairs on to be kept (Rock::hidnew). */
 template <int D>
-static inline bool RiftRockBonded(Rock *r, const PetscReal *hot, const PetscReal *cuts, PetscInt a, PetscInt b)
+static inline RiftRockBondState RiftRockBond(Rock *r, const PetscReal *hot, const PetscReal *cuts, PetscInt a, PetscInt b)
 {
   const PetscInt  *bkey = r->bkey.data(), HS = RIFT_HOT(D);
   const PetscReal *xa = hot + (size_t)a * HS, *xb = hot + (size_t)b * HS;
-  if (bkey[a] < 0 || bkey[a] != bkey[b]) return false;
-  if (r->ncut && RiftRockCutBetween(cuts, r->ncut, xa, xb)) return false;
-  if (RiftRockSeesBroken(r, a)) {
+  if (bkey[a] < 0 || bkey[a] != bkey[b]) return RIFT_ROCK_UNBONDED;
+  if (r->ncut && RiftRockCutBetween(cuts, r->ncut, xa, xb)) return RIFT_ROCK_CUT;
+  if (RiftRockKept(r, a) && r->hid->Find(r->vperm[a], r->vgid[r->vperm[b]]) >= 0) return RIFT_ROCK_KEPT;
+  if (RiftRockPool(r, a)) {
     RiftRockSight(r, hot, HS, a);
-    if (r->nsight && RiftRockHidden(hot, HS, r->vsight.data(), r->nsight, r->vcand.data(), r->vcd2.data(), xa, xb, r->vis_rc * r->vis_rc, r->vis_dp)) return false;
+    if (r->nsight && RiftRockHidden(hot, HS, r->vsight.data(), r->nsight, r->vcand.data(), r->vcd2.data(), xa, xb, r->vis_rc * r->vis_rc, r->vis_dp)) return RIFT_ROCK_HIDDEN;
   }
-  return true;
+  return RIFT_ROCK_BONDED;
+}
+
+template <int D>
+static inline bool RiftRockBonded(Rock *r, const PetscReal *hot, const PetscReal *cuts, PetscInt a, PetscInt b)
+{
+  return RiftRockBond<D>(r, hot, cuts, a, b) == RIFT_ROCK_BONDED;
 }
 
 PETSC_INTERN PetscErrorCode RiftRockGetData_Private(Rift, Rock **);
