@@ -67,7 +67,7 @@ if(TARGET ex10_hydrofrac)
             OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
             ${RIFT_PYTHON} ${PROJECT_SOURCE_DIR}/share/rift/hydrofrac_study.py pressures
             --exe $<TARGET_FILE:ex10_hydrofrac> --outdir ${CMAKE_BINARY_DIR}/hydrofrac
-            --mpiexec ${MPIEXEC_EXECUTABLE} ${_rift_hydrofrac_args}
+            --mpiexec ${MPIEXEC_EXECUTABLE} --keep-going ${_rift_hydrofrac_args}
     DEPENDS ex10_hydrofrac
     WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
     USES_TERMINAL

@@ -103,12 +103,17 @@ PETSC_EXTERN PetscErrorCode RiftSetUp(Rift);
 PETSC_EXTERN PetscErrorCode RiftSolve(Rift);
 PETSC_EXTERN PetscErrorCode RiftSetRelaxation(Rift, PetscReal tmax, PetscReal damping, PetscReal speed, const char file[]);
 PETSC_EXTERN PetscErrorCode RiftGetRelaxation(Rift, PetscBool *done, PetscBool *loaded, PetscReal *t, PetscInt *steps, PetscReal *vmax, PetscBool *held);
+PETSC_EXTERN PetscErrorCode RiftSetRelaxationWater(Rift, PetscBool held, PetscReal speed);
+PETSC_EXTERN PetscErrorCode RiftSetRelaxationFailure(Rift, PetscBool);
+PETSC_EXTERN PetscErrorCode RiftGetRelaxationSettings(Rift, PetscReal *tmax, PetscReal *damping, PetscReal *speed, PetscReal *speed_water, PetscBool *failure, PetscBool *held);
 /* What the relaxation pre-stage means for a scene's boundary conditions (docs/starts.md): the hook is called when the
    pre-stage begins (RIFT_PRESTAGE_BEGIN, in RiftSetUp before the first rates), after each of its steps
    (RIFT_PRESTAGE_STEP; setting *wait keeps the pre-stage going, e.g. while a load ramps up) and when the event
    begins (RIFT_PRESTAGE_END, before the event's first rates); not when the relaxed state is read from a file (the
-   file holds the state the END hook made). */
-typedef enum { RIFT_PRESTAGE_BEGIN, RIFT_PRESTAGE_STEP, RIFT_PRESTAGE_END } RiftPreStagePoint;
+   file holds the state the END hook made).  RIFT_PRESTAGE_SETUP: once in RiftSetUp, after the -rift_relax_* options
+   were read (they override what the scene set with RiftSetRelaxation()), whether or not a pre-stage will run: the
+   scene checks the settings it needs (RiftGetRelaxationSettings()). */
+typedef enum { RIFT_PRESTAGE_BEGIN, RIFT_PRESTAGE_STEP, RIFT_PRESTAGE_END, RIFT_PRESTAGE_SETUP } RiftPreStagePoint;
 PETSC_EXTERN PetscErrorCode RiftSetPreStageHook(Rift, PetscErrorCode (*)(Rift, RiftPreStagePoint, PetscBool *wait, void *), void *, PetscErrorCode (*)(void **));
 PETSC_EXTERN PetscErrorCode RiftView(Rift, PetscViewer);
 PETSC_EXTERN PetscErrorCode RiftDestroy(Rift *);

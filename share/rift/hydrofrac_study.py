@@ -126,12 +126,14 @@ def run_ex10(a, exe, opts, rundir, label):
         tail = "\n".join("    " + ln[:300] for ln in keep[-25:])
         print(" failed", flush=True)
         msg = "%s failed (exit %s, %.1f s):\n  %s\nlast lines of %s:\n%s" % (label, rc, time.time() - t0, pretty, logpath, tail)
+        # above the breakdown pressure the pressurisation alone cracks the sample and cannot come to rest (docs/flaws.md)
+        breakdown = "Failure was on in the pre-stage" in out
         if not a.keep_going:
             die(msg)
-        sys.stderr.write("hydrofrac_study.py: warning: %s\n(--keep-going: the run is tabulated as ERROR)\n" % msg)
+        sys.stderr.write("hydrofrac_study.py: warning: %s\n(--keep-going: the run is tabulated as %s)\n" % (msg, "BREAKDOWN" if breakdown else "ERROR"))
         nan = float("nan")
         return dict(P_MPa=nan, ucs_MPa=nan, E_GPa=nan, tensile=0, shear=0, rock=0, water=0, steps=0, t_end_s=nan, wall_s=time.time() - t0,
-                    pw_peak_MPa=nan, checks="ERROR", fails=[msg], dp_mm=nan, h_over_dp=nan, c_MPa=nan, Rt_MPa=nan, Emat_GPa=nan)
+                    pw_peak_MPa=nan, checks="BREAKDOWN" if breakdown else "ERROR", fails=[msg], dp_mm=nan, h_over_dp=nan, c_MPa=nan, Rt_MPa=nan, Emat_GPa=nan)
     P, E, ucs, nt, ns, nr, nw, steps, t, wall, rest = m[-1]
     extra = dict(kv.split("=", 1) for kv in rest.split() if "=" in kv)
     pw = PW_RE.findall(out)
@@ -294,7 +296,7 @@ def cmd_pressures(a):
     cols = ["P_MPa", "ucs_MPa", "E_GPa", "tensile", "shear", "pw_peak_MPa", "rock", "water", "steps", "wall_s", "checks",
             "dp_mm", "h_over_dp", "c_MPa", "Rt_MPa", "Emat_GPa"]
     write_csv(os.path.join(out, "hydrofrac.csv"), rows, cols)
-    r0 = next((r for r in rows if r["checks"] != "ERROR"), rows[0])
+    r0 = next((r for r in rows if r["checks"] not in ("ERROR", "BREAKDOWN")), rows[0])
     lines = ["Hydraulic fracturing, ex10 at dp = %.3g mm, h/dp = %.4g; material c = %.4g MPa, R_t = %.4g MPa, E = %.4g GPa "
              "(%d rock + %d water particles, 1 run at a time%s)." % (r0["dp_mm"], r0["h_over_dp"], r0["c_MPa"], r0["Rt_MPa"],
                                                                      r0["Emat_GPa"], r0["rock"], r0["water"],
@@ -325,12 +327,12 @@ def cmd_pressures(a):
         return 0
     plt = pyplot()
     curves = [("P = %g MPa: UCS %.2f MPa" % (r["P_MPa"], r["ucs_MPa"]), os.path.join(r["dir"], "stress_strain.csv")) for r in rows
-              if os.path.isfile(os.path.join(r["dir"], "stress_strain.csv")) and r["checks"] != "ERROR"]
+              if os.path.isfile(os.path.join(r["dir"], "stress_strain.csv")) and r["checks"] not in ("ERROR", "BREAKDOWN")]
     plot_stress_strain(plt, curves, os.path.join(out, "stress_strain.png"),
                        "ex10 hydrofrac, dp %.3g mm, c %.3g MPa, R_t %.3g MPa, E %.3g GPa" % (r0["dp_mm"], r0["c_MPa"], r0["Rt_MPa"], r0["Emat_GPa"]))
     panels = []
     for r in rows:
-        if r["checks"] == "ERROR":
+        if r["checks"] in ("ERROR", "BREAKDOWN"):
             continue
         h5 = last_h5(os.path.join(r["dir"], "out"))
         if not h5:
@@ -372,7 +374,7 @@ def cmd_sensitivity(a):
             r["spread_ucs_vs_finest_dp"] = r["ucs_MPa"] / f[0]["ucs_MPa"] - 1
             r["spread_E_vs_finest_dp"] = r["E_GPa"] / f[0]["E_GPa"] - 1
     write_csv(csvpath, rows, cols)
-    r0 = next((r for r in rows if r["checks"] != "ERROR"), rows[0])
+    r0 = next((r for r in rows if r["checks"] not in ("ERROR", "BREAKDOWN")), rows[0])
     lines = ["| dp (mm) | h/dp | h (mm) | particles | steps | wall (s) | UCS (MPa) | UCS error | E (GPa) | E error | UCS vs finest dp | E vs finest dp | cracks t/s |",
              "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for r in rows:

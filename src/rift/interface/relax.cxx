@@ -22,8 +22,12 @@
 . speed   - the pre-stage ends once no solid particle moves faster (m/s; the water has its own bound,
             -rift_relax_speed_water, default 0.01 m/s); if it has not after tmax, RiftSolve() stops with an error
 - file    - the relaxed state: read instead of relaxing if the file exists, else written after the
-            pre-stage (NULL or "": neither).  It holds the particles, so it fits the same scene, dp and
-            material only (the strengths do not matter: failure is off in the pre-stage)
+            pre-stage ("": neither; NULL: keep the one set before).  It holds the particles, so it fits the same
+            scene, dp and material only (the strengths do not matter while failure is off in the pre-stage)
+
+  Notes:
+  A scene may call it in its set-up to give its own defaults: the -rift_relax_* options are read after the scene
+  (in RiftSetUp()) and override them.
 
   Options Database Keys:
 + -rift_relax_time <tmax>     - longest pre-stage (0: none)
@@ -51,7 +55,97 @@ PetscErrorCode RiftSetRelaxation(Rift rift, PetscReal tmax, PetscReal damping, P
   rift->relax.time    = tmax;
   rift->relax.damping = damping;
   rift->relax.speed   = speed;
-  PetscCall(PetscStrncpy(rift->relax.file, file ? file : "", sizeof(rift->relax.file)));
+  if (file && file != rift->relax.file) PetscCall(PetscStrncpy(rift->relax.file, file, sizeof(rift->relax.file))); /* NULL (or the current one passed back): kept */
+  PetscFunctionReturn(0);
+}
+
+/*@
+  RiftSetRelaxationWater - the water in the relaxation pre-stage.
+
+  Logically collective
+
+  Input Parameters:
++ rift  - the Rift (before RiftSetUp(), e.g. in the scene)
+. held  - PETSC_TRUE: the water does not move and loads nothing in the pre-stage (its load comes on at t0: sudden FSI
+          activation); PETSC_FALSE: coupled, it loads the rock and settles with it
+- speed - the pre-stage ends only once no water particle is faster (m/s; a free surface keeps a few mm/s)
+
+  Options Database Keys:
++ -rift_relax_water <coupled,held> - the mode
+- -rift_relax_speed_water <speed>  - the bound
+
+  Level: intermediate
+
+.seealso: `RiftSetRelaxation()`, `RiftGetRelaxationSettings()`
+@*/
+PetscErrorCode RiftSetRelaxationWater(Rift rift, PetscBool held, PetscReal speed)
+{
+  PetscFunctionBegin;
+  PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
+  PetscCheck(!rift->setupcalled, PetscObjectComm((PetscObject)rift), PETSC_ERR_ORDER, "Set the relaxation before RiftSetUp()");
+  PetscCheck(speed > 0 && std::isfinite(speed), PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "The water's relaxation end speed %g must be finite and positive (-rift_relax_speed_water, m/s)", (double)speed);
+  rift->relax.hold_water = held, rift->relax.speed_water = speed;
+  PetscFunctionReturn(0);
+}
+
+/*@
+  RiftSetRelaxationFailure - whether failure stays on in the relaxation pre-stage.
+
+  Logically collective
+
+  Input Parameters:
++ rift    - the Rift (before RiftSetUp(), e.g. in the scene)
+- failure - PETSC_TRUE: what the pre-stage's load alone breaks is broken when the event starts (a load that keeps
+            breaking the structure cannot come to rest); PETSC_FALSE (the default): elastic, what is overstressed
+            breaks when the event starts
+
+  Options Database Key:
+. -rift_relax_failure <bool> - the same
+
+  Level: intermediate
+
+.seealso: `RiftSetRelaxation()`, `RiftGetRelaxationSettings()`
+@*/
+PetscErrorCode RiftSetRelaxationFailure(Rift rift, PetscBool failure)
+{
+  PetscFunctionBegin;
+  PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
+  PetscCheck(!rift->setupcalled, PetscObjectComm((PetscObject)rift), PETSC_ERR_ORDER, "Set the relaxation before RiftSetUp()");
+  rift->relax.failure = failure;
+  PetscFunctionReturn(0);
+}
+
+/*@
+  RiftGetRelaxationSettings - how the relaxation pre-stage is set (after the options are read: in the
+  RIFT_PRESTAGE_SETUP call of the pre-stage hook, or after RiftSetUp()).
+
+  Not collective
+
+  Input Parameter:
+. rift - the Rift
+
+  Output Parameters (each may be NULL):
++ tmax        - the longest pre-stage (s; 0: none)
+. damping     - its damping (1/s)
+. speed       - the solids' end speed (m/s)
+. speed_water - the water's end speed (m/s)
+. failure     - whether failure stays on in it
+- held        - whether the water is held in it
+
+  Level: intermediate
+
+.seealso: `RiftSetRelaxation()`, `RiftSetRelaxationWater()`, `RiftSetRelaxationFailure()`, `RiftGetRelaxation()`
+@*/
+PetscErrorCode RiftGetRelaxationSettings(Rift rift, PetscReal *tmax, PetscReal *damping, PetscReal *speed, PetscReal *speed_water, PetscBool *failure, PetscBool *held)
+{
+  PetscFunctionBegin;
+  PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
+  if (tmax) *tmax = rift->relax.time;
+  if (damping) *damping = rift->relax.damping;
+  if (speed) *speed = rift->relax.speed;
+  if (speed_water) *speed_water = rift->relax.speed_water;
+  if (failure) *failure = rift->relax.failure;
+  if (held) *held = rift->relax.hold_water;
   PetscFunctionReturn(0);
 }
 
@@ -99,7 +193,8 @@ PetscErrorCode RiftGetRelaxation(Rift rift, PetscBool *done, PetscBool *loaded, 
 . hook    - called with RIFT_PRESTAGE_BEGIN when the pre-stage begins (in RiftSetUp(), after the modules' prestage
             operation and before the first rates), RIFT_PRESTAGE_STEP after each of its steps (setting *wait to
             PETSC_TRUE there keeps the pre-stage going whatever the speeds, e.g. while a load ramps up; the hook
-            must say the same on every rank), RIFT_PRESTAGE_END when
+            must say the same on every rank), RIFT_PRESTAGE_SETUP once in RiftSetUp() after the -rift_relax_* options
+            were read (to check the settings the scene needs; also without a pre-stage), RIFT_PRESTAGE_END when
             the event begins (after the modules' prestage operation, before the event's first rates are computed);
             it may change the state (TSGetSolution() of RiftGetTS()).  Not called when the relaxed state is read from
             -rift_relax_file (that file is written after the END call) nor without a pre-stage

@@ -238,7 +238,6 @@ PetscErrorCode RiftSetFromOptions(Rift rift)
   PetscCheck(rift->ckpt_interval >= 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_checkpoint_interval %" PetscInt_FMT " must be >= 0 (steps between checkpoints)", rift->ckpt_interval);
   PetscCall(PetscOptionsString("-rift_checkpoint_file", "Checkpoint file (HDF5; written to a temporary name, then renamed)", "RiftCheckpointWrite", rift->ckpt_file, rift->ckpt_file, sizeof(rift->ckpt_file), NULL));
   PetscCall(PetscOptionsString("-rift_restart", "Restart from this checkpoint file (same scene and options; any number of ranks)", "RiftSetUp", rift->restart_file, rift->restart_file, sizeof(rift->restart_file), NULL));
-  PetscCall(RiftRelaxSetFromOptions_Private(rift, PetscOptionsObject));
   PetscOptionsEnd();
   PetscFunctionReturn(0);
 }
@@ -339,6 +338,15 @@ PetscErrorCode RiftSetUp(Rift rift)
   if (!rift->scene.setup) PetscCall(RiftSetSceneType(rift, rift->scenetype));
   PetscCall((*rift->scene.setup)(rift));
   rift->curbody = rift->curgroup = 0; /* RiftSetBody() is the scene's business */
+  { /* the relaxation pre-stage: after the scene, whose settings (RiftSetRelaxation() &c.) are defaults the options override */
+    PetscObjectOptionsBegin((PetscObject)rift);
+    PetscCall(RiftRelaxSetFromOptions_Private(rift, PetscOptionsObject));
+    PetscOptionsEnd();
+    if (rift->relax.hook) {
+      PetscBool wait = PETSC_FALSE;
+      PetscCall((*rift->relax.hook)(rift, RIFT_PRESTAGE_SETUP, &wait, rift->relax.hookctx));
+    }
+  }
   PetscCheck(rift->dp > 0, comm, PETSC_ERR_ARG_WRONGSTATE, "Scene '%s' set no particle spacing: call RiftSetSpacing() with a positive dp", rift->scenetype);
   PetscCheck(rift->nstaged_global > 0, comm, PETSC_ERR_ARG_WRONGSTATE, "Scene '%s' added no particles: check its geometry options", rift->scenetype);
   for (PetscInt d = 0; d < rift->dim; d++)

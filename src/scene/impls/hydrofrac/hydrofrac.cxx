@@ -72,15 +72,17 @@
    (-rift_relax_failure, the scene's default; -rift_relax_failure 0 turns it off): with failure off the flaw
    tips of the relaxed state lie beyond the strength at P = 8 MPa, crack in the first microseconds of the
    loading, and the sealed flaws lose 13 % of P within 10 us; with failure on and the ramp, what P alone breaks
-   breaks quasi-statically before the loading, refilled by the pump.  The
+   breaks quasi-statically before the loading, refilled by the pump; above the sample's breakdown pressure
+   (between 5 and 6 MPa at dp 1.6 mm with the present strengths, docs/flaws.md) the pumped cracks run and the
+   pre-stage cannot come to rest (the core's error says so).  The
    loading then starts from that state: the platens at +-v and the homogeneous velocity field of the loading
    added to the relaxed one (RiftSetPreStageHook, RIFT_PRESTAGE_END).  During the loading the flaw is
    -rift_hydrofrac_flaw sealed (default: no pump, the water keeps its mass and its pressure follows the flaw's
    volume) or hold (the pump goes on: -rift_hydrofrac_hold_pressure, kept as a synonym).  The pre-stage's
    defaults are the scene's (-rift_relax_failure 1, -rift_relax_time 5e-3 s at most, -rift_relax_damping 2e4 1/s, -rift_relax_speed
    1e-2 m/s, 2 % of the platen speed: at 8 MPa the broken tip particles keep a few mm/s; -rift_relax_speed_water
-   1e-2 m/s: measured in docs/flaws.md); the -rift_relax_* options override
-   them.  -rift_hydrofrac_prestage 0 gives the sudden start of before (the water at P at t = 0 in unstressed rock).
+   1e-2 m/s: measured in docs/flaws.md), set with RiftSetRelaxation() and friends; the -rift_relax_* options,
+   read after the scene, override them, and the hook checks the result (RIFT_PRESTAGE_SETUP).  -rift_hydrofrac_prestage 0 gives the sudden start of before (the water at P at t = 0 in unstressed rock).
 
    Lattice jitter (-rift_hydrofrac_jitter j, in dp, default 0; -rift_hydrofrac_seed): every sample site (rock
    and water, not the platens) is moved by a uniform random amount in [-j dp, j dp] in each direction, a hash of
@@ -153,6 +155,7 @@ typedef struct {
   HoldCtx   pump;
   PetscReal v, erate, nups; /* platen speed, strain rate 2 v / H, lateral factor of the smooth ends */
   PetscReal ramp;           /* the pump's pressure rises linearly from 0 to P in this time (s; 0: P at once) */
+  PetscBool pre;            /* the pressurised start (else the hook only checks that no pre-stage is asked for) */
 } PreCtx;
 
 static PetscErrorCode PreStage(Rift rift, RiftPreStagePoint at, PetscBool *wait, void *ctx)
@@ -165,6 +168,20 @@ static PetscErrorCode PreStage(Rift rift, RiftPreStagePoint at, PetscBool *wait,
   PetscInt    n, bs, xo, vo;
 
   PetscFunctionBegin;
+  if (at == RIFT_PRESTAGE_SETUP) { /* the -rift_relax_* options are read: do they fit the scene's start? */
+    MPI_Comm  comm = PetscObjectComm((PetscObject)rift);
+    PetscReal tr;
+    PetscBool held;
+    PetscCall(RiftGetRelaxationSettings(rift, &tr, NULL, NULL, NULL, NULL, &held));
+    if (!pc->pre) {
+      PetscCheck(tr <= 0, comm, PETSC_ERR_ARG_INCOMP, "-rift_relax_time %g asks for a pre-stage, but -rift_hydrofrac_prestage 0 (or -rift_hydrofrac_dry) starts without one: drop one of them", (double)tr);
+      PetscFunctionReturn(0);
+    }
+    PetscCheck(tr > 0, comm, PETSC_ERR_ARG_INCOMP, "-rift_relax_time 0 switches off the pre-stage that -rift_hydrofrac_prestage (on by default) needs: give -rift_hydrofrac_prestage 0 instead");
+    PetscCheck(!held, comm, PETSC_ERR_ARG_INCOMP, "-rift_relax_water held takes the water's load off the rock in the pre-stage, so the flaws would not be pressurised: drop it (or give -rift_hydrofrac_prestage 0)");
+    PetscCheck(tr > pc->ramp, comm, PETSC_ERR_ARG_INCOMP, "-rift_relax_time %g ends the pre-stage before the ramp of the flaw pressure (-rift_hydrofrac_prestage_ramp %g s) is done", (double)tr, (double)pc->ramp);
+    PetscFunctionReturn(0);
+  }
   PetscCall(RiftGetTS(rift, &ts));
   { /* the pump: P ramped up over pc->ramp (quasi-static: no dynamic overshoot to crack the flaw tips), then held; the
        pre-stage goes on at least until the ramp is done.  END: the loading starts with the water at rho(P) */
@@ -285,25 +302,12 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Hydrofrac(Rift rift)
   PetscCheck(jit >= 0 && jit < 0.25, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_hydrofrac_jitter %g must lie in [0, 0.25) (units of dp: larger moves change which pairs the kernel support holds)", (double)jit);
   PetscCheck(ramp >= 0 && std::isfinite(ramp), comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_hydrofrac_prestage_ramp %g must be finite and non-negative (s)", (double)ramp);
   PetscCheck(seed >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_hydrofrac_seed %" PetscInt_FMT " must be non-negative", seed);
-  {
-    /* the pressurised start is the relaxation pre-stage with the scene's defaults; -rift_relax_* override them.
-       -rift_relax_time 0 with the pre-stage asked for is a contradiction, not a way to switch it off */
-    const char *pfx = ((PetscObject)rift)->prefix;
-    PetscBool   tset, cset, vset, wset, fset;
-    PetscReal   tr = rift->relax.time;
-    PetscCall(PetscOptionsGetReal(NULL, pfx, "-rift_relax_time", &tr, &tset));
-    PetscCall(PetscOptionsHasName(NULL, pfx, "-rift_relax_damping", &cset));
-    PetscCall(PetscOptionsHasName(NULL, pfx, "-rift_relax_speed", &vset));
-    PetscCall(PetscOptionsHasName(NULL, pfx, "-rift_relax_speed_water", &wset));
-    PetscCall(PetscOptionsHasName(NULL, pfx, "-rift_relax_failure", &fset));
-    if (pre) {
-      PetscCheck(!tset || tr > 0, comm, PETSC_ERR_ARG_INCOMP, "-rift_relax_time 0 switches off the pre-stage that -rift_hydrofrac_prestage (on by default) needs: give -rift_hydrofrac_prestage 0 instead");
-      PetscCheck(!rift->relax.hold_water, comm, PETSC_ERR_ARG_INCOMP, "-rift_relax_water held takes the water's load off the rock in the pre-stage, so the flaws would not be pressurised: drop it (or give -rift_hydrofrac_prestage 0)");
-      if (!wset) rift->relax.speed_water = 1e-2;
-      if (!fset) rift->relax.failure = PETSC_TRUE; /* what P alone breaks (the flaw tips at 8 MPa) breaks before the loading */
-      PetscCheck(tr <= 0 || !tset || tr > ramp, comm, PETSC_ERR_ARG_INCOMP, "-rift_relax_time %g ends the pre-stage before the ramp of the flaw pressure (-rift_hydrofrac_prestage_ramp %g s) is done", (double)tr, (double)ramp);
-      PetscCall(RiftSetRelaxation(rift, tset ? tr : 5e-3, cset ? rift->relax.damping : 2e4, vset ? rift->relax.speed : 1e-2, rift->relax.file));
-    } else PetscCheck(!(tset && tr > 0), comm, PETSC_ERR_ARG_INCOMP, "-rift_relax_time %g asks for a pre-stage, but -rift_hydrofrac_prestage 0 (or -rift_hydrofrac_dry) starts without one: drop one of them", (double)tr);
+  /* the pressurised start is the relaxation pre-stage with the scene's defaults; the -rift_relax_* options, read after
+     the scene, override them, and the pre-stage hook checks the result (RIFT_PRESTAGE_SETUP) */
+  if (pre) {
+    PetscCall(RiftSetRelaxation(rift, 5e-3, 2e4, 1e-2, NULL));
+    PetscCall(RiftSetRelaxationWater(rift, PETSC_FALSE, 1e-2));
+    PetscCall(RiftSetRelaxationFailure(rift, PETSC_TRUE)); /* what P alone breaks breaks before the loading */
   }
 
   PetscCall(RiftSetDimension(rift, 2));
@@ -431,10 +435,10 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Hydrofrac(Rift rift)
     hc->P = P, hc->rho = -1;
     PetscCall(RiftMonitorSet(rift, HoldPressure, hc, HoldDestroy));
   }
-  if (pre) {
+  { /* with the pressurised start the pump and the platens; without it, only the check of the options */
     PreCtx *pc;
     PetscCall(PetscNew(&pc));
-    pc->pump.P = P, pc->pump.rho = -1, pc->v = v, pc->erate = erate, pc->nups = nups, pc->ramp = ramp;
+    pc->pump.P = P, pc->pump.rho = -1, pc->v = v, pc->erate = erate, pc->nups = nups, pc->ramp = ramp, pc->pre = pre;
     PetscCall(RiftSetPreStageHook(rift, PreStage, pc, HoldDestroy));
   }
   PetscCall(PetscInfo(NULL, "hydrofrac: flaws %s during the loading, %s start, lattice jitter %g dp (seed %" PetscInt_FMT ")\n", HydrofracFlaws[flaw], pre ? "pressurised (pre-stage)" : "sudden", (double)jit, seed));
