@@ -22,15 +22,20 @@
 . speed   - the pre-stage ends once no solid particle moves faster (m/s; the water has its own bound,
             -rift_relax_speed_water, default 0.01 m/s); if it has not after tmax, RiftSolve() stops with an error
 - file    - the relaxed state: read instead of relaxing if the file exists, else written after the
-            pre-stage (NULL or "": neither).  It holds the particles, so it fits the same scene, dp and
-            material only (the strengths do not matter: failure is off in the pre-stage)
+            pre-stage ("": neither; NULL: keep the one set before).  It holds the particles, so it fits the same
+            scene, dp and material only (the strengths do not matter while failure is off in the pre-stage)
+
+  Notes:
+  A scene may call it in its set-up to give its own defaults: the -rift_relax_* options are read after the scene
+  (in RiftSetUp()) and override them.
 
   Options Database Keys:
 + -rift_relax_time <tmax>     - longest pre-stage (0: none)
 . -rift_relax_damping <c>     - its damping (1/s)
 . -rift_relax_speed <speed>   - its end: the largest speed of the solids (m/s)
 . -rift_relax_speed_water <v> - and of the water (m/s)
-- -rift_relax_file <file>     - the relaxed state to read, or to write
+. -rift_relax_file <file>     - the relaxed state to read, or to write
+- -rift_relax_monitor <n>     - print the time and the largest speeds of the pre-stage every n steps (0: never)
 
   Level: intermediate
 
@@ -50,7 +55,97 @@ PetscErrorCode RiftSetRelaxation(Rift rift, PetscReal tmax, PetscReal damping, P
   rift->relax.time    = tmax;
   rift->relax.damping = damping;
   rift->relax.speed   = speed;
-  PetscCall(PetscStrncpy(rift->relax.file, file ? file : "", sizeof(rift->relax.file)));
+  if (file && file != rift->relax.file) PetscCall(PetscStrncpy(rift->relax.file, file, sizeof(rift->relax.file))); /* NULL (or the current one passed back): kept */
+  PetscFunctionReturn(0);
+}
+
+/*@
+  RiftSetRelaxationWater - the water in the relaxation pre-stage.
+
+  Logically collective
+
+  Input Parameters:
++ rift  - the Rift (before RiftSetUp(), e.g. in the scene)
+. held  - PETSC_TRUE: the water does not move and loads nothing in the pre-stage (its load comes on at t0: sudden FSI
+          activation); PETSC_FALSE: coupled, it loads the rock and settles with it
+- speed - the pre-stage ends only once no water particle is faster (m/s; a free surface keeps a few mm/s)
+
+  Options Database Keys:
++ -rift_relax_water <coupled,held> - the mode
+- -rift_relax_speed_water <speed>  - the bound
+
+  Level: intermediate
+
+.seealso: `RiftSetRelaxation()`, `RiftGetRelaxationSettings()`
+@*/
+PetscErrorCode RiftSetRelaxationWater(Rift rift, PetscBool held, PetscReal speed)
+{
+  PetscFunctionBegin;
+  PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
+  PetscCheck(!rift->setupcalled, PetscObjectComm((PetscObject)rift), PETSC_ERR_ORDER, "Set the relaxation before RiftSetUp()");
+  PetscCheck(speed > 0 && std::isfinite(speed), PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "The water's relaxation end speed %g must be finite and positive (-rift_relax_speed_water, m/s)", (double)speed);
+  rift->relax.hold_water = held, rift->relax.speed_water = speed;
+  PetscFunctionReturn(0);
+}
+
+/*@
+  RiftSetRelaxationFailure - whether failure stays on in the relaxation pre-stage.
+
+  Logically collective
+
+  Input Parameters:
++ rift    - the Rift (before RiftSetUp(), e.g. in the scene)
+- failure - PETSC_TRUE: what the pre-stage's load alone breaks is broken when the event starts (a load that keeps
+            breaking the structure cannot come to rest); PETSC_FALSE (the default): elastic, what is overstressed
+            breaks when the event starts
+
+  Options Database Key:
+. -rift_relax_failure <bool> - the same
+
+  Level: intermediate
+
+.seealso: `RiftSetRelaxation()`, `RiftGetRelaxationSettings()`
+@*/
+PetscErrorCode RiftSetRelaxationFailure(Rift rift, PetscBool failure)
+{
+  PetscFunctionBegin;
+  PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
+  PetscCheck(!rift->setupcalled, PetscObjectComm((PetscObject)rift), PETSC_ERR_ORDER, "Set the relaxation before RiftSetUp()");
+  rift->relax.failure = failure;
+  PetscFunctionReturn(0);
+}
+
+/*@
+  RiftGetRelaxationSettings - how the relaxation pre-stage is set (after the options are read: in the
+  RIFT_PRESTAGE_SETUP call of the pre-stage hook, or after RiftSetUp()).
+
+  Not collective
+
+  Input Parameter:
+. rift - the Rift
+
+  Output Parameters (each may be NULL):
++ tmax        - the longest pre-stage (s; 0: none)
+. damping     - its damping (1/s)
+. speed       - the solids' end speed (m/s)
+. speed_water - the water's end speed (m/s)
+. failure     - whether failure stays on in it
+- held        - whether the water is held in it
+
+  Level: intermediate
+
+.seealso: `RiftSetRelaxation()`, `RiftSetRelaxationWater()`, `RiftSetRelaxationFailure()`, `RiftGetRelaxation()`
+@*/
+PetscErrorCode RiftGetRelaxationSettings(Rift rift, PetscReal *tmax, PetscReal *damping, PetscReal *speed, PetscReal *speed_water, PetscBool *failure, PetscBool *held)
+{
+  PetscFunctionBegin;
+  PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
+  if (tmax) *tmax = rift->relax.time;
+  if (damping) *damping = rift->relax.damping;
+  if (speed) *speed = rift->relax.speed;
+  if (speed_water) *speed_water = rift->relax.speed_water;
+  if (failure) *failure = rift->relax.failure;
+  if (held) *held = rift->relax.hold_water;
   PetscFunctionReturn(0);
 }
 
@@ -98,7 +193,8 @@ PetscErrorCode RiftGetRelaxation(Rift rift, PetscBool *done, PetscBool *loaded, 
 . hook    - called with RIFT_PRESTAGE_BEGIN when the pre-stage begins (in RiftSetUp(), after the modules' prestage
             operation and before the first rates), RIFT_PRESTAGE_STEP after each of its steps (setting *wait to
             PETSC_TRUE there keeps the pre-stage going whatever the speeds, e.g. while a load ramps up; the hook
-            must say the same on every rank), RIFT_PRESTAGE_END when
+            must say the same on every rank), RIFT_PRESTAGE_SETUP once in RiftSetUp() after the -rift_relax_* options
+            were read (to check the settings the scene needs; also without a pre-stage), RIFT_PRESTAGE_END when
             the event begins (after the modules' prestage operation, before the event's first rates are computed);
             it may change the state (TSGetSolution() of RiftGetTS()).  Not called when the relaxed state is read from
             -rift_relax_file (that file is written after the END call) nor without a pre-stage
@@ -138,6 +234,8 @@ PetscErrorCode RiftRelaxSetFromOptions_Private(Rift rift, PetscOptionItems *Pets
     rift->relax.hold_water = (PetscBool)(mode == 1);
   }
   PetscCall(PetscOptionsBool("-rift_relax_failure", "Keep failure on in the relaxation pre-stage (what the load of the pre-stage alone breaks is broken when the event starts)", "RiftSetRelaxation", rift->relax.failure, &rift->relax.failure, NULL));
+  PetscCall(PetscOptionsInt("-rift_relax_monitor", "Print the time and the largest speeds of the relaxation pre-stage every n steps (0: never)", "RiftSetRelaxation", rift->relax.monitor, &rift->relax.monitor, NULL));
+  PetscCheck(rift->relax.monitor >= 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_relax_monitor %" PetscInt_FMT " must be non-negative (steps; 0: never)", rift->relax.monitor);
   PetscCall(PetscOptionsString("-rift_relax_file", "Relaxed state: read instead of relaxing if it exists, else written after the pre-stage", "RiftSetRelaxation", file, file, sizeof(file), NULL));
   PetscCall(RiftSetRelaxation(rift, tmax, c, v, file));
   PetscFunctionReturn(0);
@@ -197,6 +295,33 @@ static PetscErrorCode MaxSpeeds(Rift rift, PetscReal v[2])
   PetscFunctionReturn(0);
 }
 
+/* where the fastest solid particle is (for -rift_relax_monitor; the lowest rank holding it tells).  Collective */
+static PetscErrorCode FastestSolid(Rift rift, PetscReal at[3])
+{
+  const PetscReal *x;
+  MPI_Comm         comm = PetscObjectComm((PetscObject)rift);
+  struct {
+    double v;
+    int    rank;
+  } loc = {-1, 0}, glob; /* MPI_DOUBLE_INT */
+  PetscInt best = -1;
+
+  PetscFunctionBegin;
+  PetscCallMPI(MPI_Comm_rank(comm, &loc.rank));
+  PetscCall(VecGetArrayRead(rift->X, &x));
+  for (PetscInt i = 0; i < rift->nlocal; i++) {
+    if (rift->st->phase[i] == RIFT_PHASE_WATER) continue;
+    PetscReal v2 = 0;
+    for (PetscInt d = 0; d < rift->dim; d++) v2 += x[i * rift->bs + rift->voff + d] * x[i * rift->bs + rift->voff + d];
+    if (v2 > loc.v) loc.v = (double)v2, best = i;
+  }
+  for (PetscInt d = 0; d < 3; d++) at[d] = best >= 0 && d < rift->dim ? x[best * rift->bs + rift->xoff + d] : 0;
+  PetscCall(VecRestoreArrayRead(rift->X, &x));
+  PetscCallMPI(MPI_Allreduce(&loc, &glob, 1, MPI_DOUBLE_INT, MPI_MAXLOC, comm));
+  PetscCallMPI(MPI_Bcast(at, 3, MPIU_REAL, glob.rank, comm));
+  PetscFunctionReturn(0);
+}
+
 /* after every step of the pre-stage: it ends once nothing moves faster than the end speed (tested every
    10 steps: a global reduction) */
 PetscErrorCode RiftRelaxPostStep_Private(Rift rift)
@@ -208,10 +333,18 @@ PetscErrorCode RiftRelaxPostStep_Private(Rift rift)
   PetscBool wait = PETSC_FALSE;
   if (rift->relax.hook) PetscCall((*rift->relax.hook)(rift, RIFT_PRESTAGE_STEP, &wait, rift->relax.hookctx));
   PetscCall(TSGetStepNumber(rift->ts, &step));
-  if (step % 10 || wait) PetscFunctionReturn(0);
+  const PetscBool show = (PetscBool)(rift->relax.monitor > 0 && step % rift->relax.monitor == 0);
+  if ((step % 10 || wait) && !show) PetscFunctionReturn(0);
   PetscReal v[2];
   PetscCall(MaxSpeeds(rift, v));
   rift->relax.vmax = v[1], rift->relax.vwater = v[0];
+  if (show) {
+    PetscReal t, at[3] = {0, 0, 0};
+    PetscCall(TSGetTime(rift->ts, &t));
+    PetscCall(FastestSolid(rift, at));
+    PetscCall(PetscPrintf(PetscObjectComm((PetscObject)rift), "pre-stage step %" PetscInt_FMT " t %.6e s: largest speed %.4e m/s (solids, at %g %g %g m), %.4e m/s (water)%s\n", step, (double)t, (double)v[1], (double)at[0], (double)at[1], (double)at[2], (double)v[0], wait ? " (the scene waits)" : ""));
+  }
+  if (step % 10 || wait) PetscFunctionReturn(0);
   if (v[1] < rift->relax.speed && v[0] < rift->relax.speed_water) PetscCall(TSSetConvergedReason(rift->ts, TS_CONVERGED_USER));
   PetscFunctionReturn(0);
 }
@@ -237,7 +370,8 @@ PetscErrorCode RiftRelaxSolve_Private(Rift rift)
     rift->relax.vmax = v[1], rift->relax.vwater = v[0];
   }
   rift->relax.t = t, rift->relax.steps = steps;
-  PetscCheck(rift->relax.vmax < rift->relax.speed && rift->relax.vwater < rift->relax.speed_water, comm, PETSC_ERR_NOT_CONVERGED, "The relaxation pre-stage did not bring the largest speed below %g m/s (solids) and %g m/s (water) within %g s (%" PetscInt_FMT " steps; they are %g and %g m/s): raise -rift_relax_time, or set -rift_relax_damping near twice the lowest angular frequency of the structure (docs/starts.md)", (double)rift->relax.speed, (double)rift->relax.speed_water, (double)rift->relax.time, steps, (double)rift->relax.vmax, (double)rift->relax.vwater);
+  PetscCheck(rift->relax.vmax < rift->relax.speed && rift->relax.vwater < rift->relax.speed_water, comm, PETSC_ERR_NOT_CONVERGED, "The relaxation pre-stage did not bring the largest speed below %g m/s (solids) and %g m/s (water) within %g s (%" PetscInt_FMT " steps; they are %g and %g m/s): raise -rift_relax_time, or set -rift_relax_damping near twice the lowest angular frequency of the structure (docs/starts.md)%s", (double)rift->relax.speed, (double)rift->relax.speed_water, (double)rift->relax.time, steps, (double)rift->relax.vmax, (double)rift->relax.vwater,
+             rift->relax.failure ? ".  Failure was on in the pre-stage (-rift_relax_failure): if its load alone keeps breaking the structure (a crack that runs, loose fragments), it cannot come to rest; -rift_relax_monitor <n> shows where the fastest particle is, -rift_relax_failure 0 relaxes without failure (what is overstressed then breaks when the event starts), or lower the load" : "");
   /* the event: failure on, damping off, the clock at t0 = 0, the rates of the relaxed state without damping */
   for (PetscInt k = 0; k < rift->nphys; k++)
     if (rift->phys[k]->ops->prestage) PetscCall((*rift->phys[k]->ops->prestage)(rift->phys[k], PETSC_FALSE, 0.0));
