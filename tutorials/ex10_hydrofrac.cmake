@@ -10,6 +10,11 @@ rift_tutorial(ex10_hydrofrac_np2 ex10_hydrofrac 2 "-rift_dp 1.6e-3")
 # flaw tips or not depending on a few percent of strength, which makes E_app jump between 3.6 and 5.4 GPa; at
 # P = 0 the UCS grows smoothly with the strength and E_app linearly with E.
 rift_tutorial(ex10_hydrofrac_calibrate ex10_hydrofrac 1 "-rift_dp 3.2e-3 -rift_hydrofrac_pressure 0 -hf_calibrate -hf_calibrate_tie -hf_calibrate_E -hf_calibrate_truth 24e6,18e6,6e9 -hf_calibrate_start 21e6,15.75e6,6.6e9 -hf_calibrate_rtol 0.002 -hf_calibrate_max_evals 20 -hf_calibrate_monitor 0")
+# The same self-test on the ensemble mean (-hf_calibrate_ensemble 3: every evaluation the mean of 3 runs with a 1 %
+# lattice jitter, seeds 1-3; issue 14 item 5).  The targets must be met within 2 %; the truth is recovered within 5 %
+# only: the ensemble-mean UCS at this dp moves in steps with c (c 22.95 and 22.93 MPa gave 25.08 and 25.88 MPa, 3 %
+# apart), so c is fixed no better than that (docs/flaws.md).
+rift_tutorial(ex10_hydrofrac_calibrate_ensemble ex10_hydrofrac 1 "-rift_dp 3.2e-3 -rift_hydrofrac_pressure 0 -hf_calibrate -hf_calibrate_tie -hf_calibrate_E -hf_calibrate_truth 24e6,18e6,6e9 -hf_calibrate_start 21e6,15.75e6,6.6e9 -hf_calibrate_rtol 0.002 -hf_calibrate_max_evals 20 -hf_calibrate_monitor 0 -hf_calibrate_ensemble 3 -hf_calibrate_recover_tol 0.05")
 # Stability past failure: sealed flaws at P = 5 MPa, the highest of 4, 5, 6, 7, 8 MPa that this sample takes in
 # the pressurisation (docs/flaws.md: from 6 MPa on the pumped flaws crack it before the loading), no stop at the
 # peak, run to 1.6 ms (about four times the failure strain): finite state, water count and mass, no water inside

@@ -25,6 +25,8 @@ static const char help[] = "Hydraulic fracturing of a rock sample with two water
                            "  -hf_calibrate_start c,R_t[,E] (Pa; default the scene's material), -hf_calibrate_rtol 0.005 (stop when both\n"
                            "  relative errors are below), -hf_calibrate_max_evals 30, -hf_calibrate_bounds 0.2,5 (of the start value),\n"
                            "  -hf_calibrate_monitor (one line per evaluation), -hf_calibrate_csv FILE (the evaluations),\n"
+                           "  -hf_calibrate_ensemble N: every evaluation (and the truth) is the mean E_app and UCS of N runs with the lattice\n"
+                           "  jitter -hf_calibrate_ensemble_jitter (0.01 dp) and seeds 1..N (default 1: one run on the regular lattice),\n"
                            "  -hf_calibrate_truth c,R_t[,E]: self-test: the targets are the run's own E and UCS at this material and the\n"
                            "  calibration must recover it within -hf_calibrate_recover_tol (0.02), -hf_calibrate_then_study: then run\n"
                            "  -hf_study (P = 0, 4, 8 MPa) with the calibrated material.\n";
@@ -366,6 +368,8 @@ typedef struct {
 typedef struct {
   PetscBool         tie, calE, monitor;
   PetscInt          n, maxevals;
+  PetscInt          nens;   /* -hf_calibrate_ensemble: every evaluation is the mean of this many jittered runs (1: one run) */
+  PetscReal         jitter; /* their lattice jitter (dp) */
   PetscMPIInt       size;
   RiftRockMaterial  start;
   PetscReal         Et, Ut, rtol, lo, hi; /* targets, stop tolerance, bounds of the scaled unknowns */
@@ -383,6 +387,42 @@ static void CalibMaterial(const Calib *cal, const PetscReal x[], RiftRockMateria
   if (cal->calE) m->E = cal->start.E * x[cal->n - 1];
 }
 
+/* one evaluation: the run at material m, or with -hf_calibrate_ensemble N the mean E_app and UCS of N runs with the
+   lattice jitter and seeds 1..N (docs/flaws.md: the UCS scatters by 1-2 MPa between seeds); the first run that
+   stops with an error ends the evaluation (its code in *ierr) */
+static PetscErrorCode CalibRun(const Calib *cal, const RiftRockMaterial *m, Result *res, PetscErrorCode *ierr)
+{
+  char      buf[64];
+  PetscReal E = 0, U = 0, wall = 0;
+  PetscBool ok = PETSC_TRUE;
+
+  PetscFunctionBegin;
+  *ierr = 0;
+  for (PetscInt k = 0; k < cal->nens && !*ierr; k++) {
+    if (cal->nens > 1) {
+      PetscCall(PetscSNPrintf(buf, sizeof(buf), "%.17g", (double)cal->jitter));
+      PetscCall(PetscOptionsSetValue(NULL, "-rift_hydrofrac_jitter", buf));
+      PetscCall(PetscSNPrintf(buf, sizeof(buf), "%" PetscInt_FMT, k + 1));
+      PetscCall(PetscOptionsSetValue(NULL, "-rift_hydrofrac_seed", buf));
+    }
+    if (cal->size == 1) { /* a run that stops with an error (e.g. a contact-slot overflow while the broken sample
+                             compacts, or a pressurisation above the breakdown pressure) is a failed evaluation, not
+                             the end of the calibration; its Rift leaks */
+      PetscCall(PetscPushErrorHandler(PetscReturnErrorHandler, NULL));
+      *ierr = RunOne(0, PETSC_FALSE, "none", "none", m, PETSC_TRUE, res);
+      PetscCall(PetscPopErrorHandler());
+    } else PetscCall(RunOne(0, PETSC_FALSE, "none", "none", m, PETSC_TRUE, res));
+    if (*ierr) break;
+    E += res->E / cal->nens, U += res->ucs / cal->nens, wall += res->wall, ok = (PetscBool)(ok && res->ok);
+  }
+  if (cal->nens > 1) {
+    PetscCall(PetscOptionsClearValue(NULL, "-rift_hydrofrac_jitter"));
+    PetscCall(PetscOptionsClearValue(NULL, "-rift_hydrofrac_seed"));
+  }
+  if (!*ierr) res->E = E, res->ucs = U, res->wall = wall, res->ok = ok;
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode CalibResidual(Tao tao, Vec X, Vec F, void *ctx)
 {
   Calib            *cal = (Calib *)ctx;
@@ -398,16 +438,11 @@ static PetscErrorCode CalibResidual(Tao tao, Vec X, Vec F, void *ctx)
   for (PetscInt k = 0; k < 3; k++) e.x[k] = k < cal->n ? PetscMin(PetscMax(PetscRealPart(x[k]), cal->lo), cal->hi) : 0; /* -tao_type nm ignores the bounds */
   PetscCall(VecRestoreArrayRead(X, &x));
   CalibMaterial(cal, e.x, &m);
-  if (cal->size == 1) { /* a run that stops with an error (e.g. a contact-slot overflow while the broken sample
-                           compacts) is a failed evaluation, not the end of the calibration; its Rift leaks */
-    PetscCall(PetscPushErrorHandler(PetscReturnErrorHandler, NULL));
-    ierr = RunOne(0, PETSC_FALSE, "none", "none", &m, PETSC_TRUE, &res);
-    PetscCall(PetscPopErrorHandler());
-    if (ierr) {
-      PetscCall(PetscPrintf(PETSC_COMM_WORLD, "  evaluation %2d: c %7.4f MPa, R_t %7.4f MPa, E %6.4f GPa: the run stopped with PETSc error %d; counted as a residual of 1 (100 %%) in both targets\n", (int)cal->evals.size() + 1, (double)(m.cohesion / 1e6), (double)(m.tensile / 1e6), (double)(m.E / 1e9), (int)ierr));
-      res.E = 2 * cal->Et, res.ucs = 2 * cal->Ut, res.wall = 0, res.ok = PETSC_FALSE;
-    }
-  } else PetscCall(RunOne(0, PETSC_FALSE, "none", "none", &m, PETSC_TRUE, &res));
+  PetscCall(CalibRun(cal, &m, &res, &ierr));
+  if (ierr) {
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "  evaluation %2d: c %7.4f MPa, R_t %7.4f MPa, E %6.4f GPa: a run stopped with PETSc error %d; counted as a residual of 1 (100 %%) in both targets\n", (int)cal->evals.size() + 1, (double)(m.cohesion / 1e6), (double)(m.tensile / 1e6), (double)(m.E / 1e9), (int)ierr));
+    res.E = 2 * cal->Et, res.ucs = 2 * cal->Ut, res.wall = 0, res.ok = PETSC_FALSE;
+  }
   e.Eapp = res.E, e.ucs = res.ucs, e.wall = res.wall, e.ok = res.ok;
   e.r[0] = res.E / cal->Et - 1, e.r[1] = res.ucs / cal->Ut - 1;
   cal->evals.push_back(e);
@@ -489,6 +524,17 @@ static PetscErrorCode Calibrate(const char csv[], const char ccsv[])
   PetscCall(PetscOptionsGetBool(NULL, NULL, "-hf_calibrate_monitor", &cal.monitor, NULL));
   PetscCall(PetscOptionsGetBool(NULL, NULL, "-hf_calibrate_then_study", &then, NULL));
   PetscCall(PetscOptionsGetInt(NULL, NULL, "-hf_calibrate_max_evals", &cal.maxevals, NULL));
+  cal.nens = 1, cal.jitter = 0.01;
+  PetscCall(PetscOptionsGetInt(NULL, NULL, "-hf_calibrate_ensemble", &cal.nens, NULL));
+  PetscCall(PetscOptionsGetReal(NULL, NULL, "-hf_calibrate_ensemble_jitter", &cal.jitter, NULL));
+  PetscCheck(cal.nens >= 1, PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "-hf_calibrate_ensemble %" PetscInt_FMT " must be at least 1 (runs per evaluation)", cal.nens);
+  PetscCheck(cal.nens == 1 || (cal.jitter > 0 && cal.jitter < 0.25), PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "-hf_calibrate_ensemble_jitter %g must lie in (0, 0.25) (dp): the ensemble's runs differ by their jitter", (double)cal.jitter);
+  {
+    PetscBool js, ss;
+    PetscCall(PetscOptionsHasName(NULL, NULL, "-rift_hydrofrac_jitter", &js));
+    PetscCall(PetscOptionsHasName(NULL, NULL, "-rift_hydrofrac_seed", &ss));
+    PetscCheck(cal.nens == 1 || !(js || ss), PETSC_COMM_WORLD, PETSC_ERR_ARG_INCOMP, "-hf_calibrate_ensemble sets the jitter and the seeds of its runs: give -hf_calibrate_ensemble_jitter instead of -rift_hydrofrac_jitter, and drop -rift_hydrofrac_seed");
+  }
   PetscCall(PetscOptionsGetReal(NULL, NULL, "-hf_calibrate_E_target", &cal.Et, &setE));
   PetscCall(PetscOptionsGetReal(NULL, NULL, "-hf_calibrate_ucs_target", &cal.Ut, &setU));
   PetscCall(PetscOptionsGetReal(NULL, NULL, "-hf_calibrate_rtol", &cal.rtol, NULL));
@@ -529,7 +575,9 @@ static PetscErrorCode Calibrate(const char csv[], const char ccsv[])
     truthm = cal.start, truthm.cohesion = truth[0], truthm.tensile = truth[1];
     if (cal.calE) truthm.E = truth[2];
     PetscCheck(truthm.cohesion > 0 && truthm.tensile > 0 && truthm.E > 0, PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "-hf_calibrate_truth: c, R_t and E must be positive (Pa)");
-    PetscCall(RunOne(0, PETSC_FALSE, "none", "none", &truthm, PETSC_TRUE, &r));
+    PetscErrorCode ierr;
+    PetscCall(CalibRun(&cal, &truthm, &r, &ierr));
+    PetscCheck(!ierr, PETSC_COMM_WORLD, PETSC_ERR_NOT_CONVERGED, "-hf_calibrate_truth: the run at the truth stopped with PETSc error %d: no targets", (int)ierr);
     cal.Et = Etruth = r.E, cal.Ut = Utruth = r.ucs;
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "calibration self-test: the run at the truth c %.4g MPa, R_t %.4g MPa, E %.4g GPa gives E_app %.4g GPa and UCS %.4g MPa: these are the targets\n", (double)(truthm.cohesion / 1e6), (double)(truthm.tensile / 1e6), (double)(truthm.E / 1e9), (double)(Etruth / 1e9), (double)(Utruth / 1e6)));
   }
@@ -556,6 +604,7 @@ static PetscErrorCode Calibrate(const char csv[], const char ccsv[])
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "calibration (TAO %s) at dp %.3g mm, P = %.4g MPa: unknowns %s%s (scaled by the start, bounds [%g, %g] of it); targets E_app %.4g GPa, UCS %.4g MPa; stop when both within %.3g %% or after %" PetscInt_FMT " evaluations\n", type, (double)(1e3 * dp), (double)(P / 1e6),
                         cal.tie ? "c and R_t together (fixed R_t/c)" : "c, R_t", cal.calE ? ", E" : "", (double)bounds[0], (double)bounds[1], (double)(cal.Et / 1e9), (double)(cal.Ut / 1e6), (double)(100 * cal.rtol), cal.maxevals));
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "start: c %.4g MPa, R_t %.4g MPa (R_t/c %.3g), E %.4g GPa\n", (double)(cal.start.cohesion / 1e6), (double)(cal.start.tensile / 1e6), (double)(cal.start.tensile / cal.start.cohesion), (double)(cal.start.E / 1e9)));
+  if (cal.nens > 1) PetscCall(PetscPrintf(PETSC_COMM_WORLD, "every evaluation: the mean of %" PetscInt_FMT " runs, lattice jitter %g dp, seeds 1-%" PetscInt_FMT "\n", cal.nens, (double)cal.jitter, cal.nens));
   if (cal.n > 2) PetscCall(PetscPrintf(PETSC_COMM_WORLD, "note: %" PetscInt_FMT " unknowns for 2 targets: the answer is not unique (E_app and the UCS fix E and one combination of c and R_t); -hf_calibrate_tie fixes R_t/c\n", cal.n));
   PetscCall(TaoSolve(tao));
   PetscCall(TaoGetIterationNumber(tao, &its));
