@@ -39,3 +39,8 @@ rift_visibility_test(rock_visibility_holes_h13_np2 2 -crack holes -n 16 -rift_h_
 # on hidden pairs): the hidden bonds are the same on 1-3 ranks and across a restart on another rank count, bit for bit
 rift_ranks_test(ranks_hydrofrac_cracking_1to3 3 -rift_scene hydrofrac -rift_dp 1.6e-3 -ts_max_time 8e-4)
 rift_ranks_test(restart_hydrofrac_cracking_2_to_3_ranks 3 -test restart -rift_scene hydrofrac -rift_dp 1.6e-3 -steps 2000 -restart_sizes 2,3 -checkpoint restart_hydrofrac.h5)
+# -help lists the pre-stage's options (read in RiftSetUp, after the scene, in a block of their own: -help prints a
+# block's title once) and the visibility options, with their real defaults
+add_test(NAME help_lists_relax_and_visibility COMMAND $<TARGET_FILE:test_rock_visibility> -crack straight -steps 1 -help)
+set_tests_properties(help_lists_relax_and_visibility PROPERTIES ENVIRONMENT "${RIFT_TEST_ENV}" LABELS unit
+  PASS_REGULAR_EXPRESSION "-rift_relax_time <0\\. : 0\\.>.*-rift_relax_monitor <now 0 : formerly 0>.*-rift_rock_visibility_keep: <TRUE : TRUE>")

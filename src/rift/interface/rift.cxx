@@ -339,7 +339,8 @@ PetscErrorCode RiftSetUp(Rift rift)
   PetscCall((*rift->scene.setup)(rift));
   rift->curbody = rift->curgroup = 0; /* RiftSetBody() is the scene's business */
   { /* the relaxation pre-stage: after the scene, whose settings (RiftSetRelaxation() &c.) are defaults the options override */
-    PetscObjectOptionsBegin((PetscObject)rift);
+    /* a block of its own title: -help prints a (prefix, title) pair once, and the Rift's own block came before */
+    PetscOptionsBegin(PetscObjectComm((PetscObject)rift), ((PetscObject)rift)->prefix, "Rift relaxation pre-stage options (docs/starts.md)", "RiftSetRelaxation");
     PetscCall(RiftRelaxSetFromOptions_Private(rift, PetscOptionsObject));
     PetscOptionsEnd();
     if (rift->relax.hook) {
