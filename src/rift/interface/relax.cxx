@@ -83,7 +83,7 @@ PetscErrorCode RiftSetRelaxationWater(Rift rift, PetscBool held, PetscReal speed
   PetscFunctionBegin;
   PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
   PetscCheck(!rift->setupcalled, PetscObjectComm((PetscObject)rift), PETSC_ERR_ORDER, "Set the relaxation before RiftSetUp()");
-  PetscCheck(speed > 0 && std::isfinite(speed), PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "The water's relaxation end speed %g must be finite and positive (-rift_relax_speed_water, m/s)", (double)speed);
+  PetscCheck(speed > 0 && std::isfinite(speed), PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_relax_speed_water %g must be positive and finite (m/s: the water's end speed of the relaxation pre-stage, RiftSetRelaxationWater())", (double)speed);
   rift->relax.hold_water = held, rift->relax.speed_water = speed;
   PetscFunctionReturn(0);
 }
@@ -225,15 +225,17 @@ PetscErrorCode RiftRelaxSetFromOptions_Private(Rift rift, PetscOptionItems *Pets
   PetscCall(PetscOptionsReal("-rift_relax_time", "Longest relaxation pre-stage before the event (s; 0: none): failure off, damping on, until the largest speed is below -rift_relax_speed", "RiftSetRelaxation", tmax, &tmax, NULL));
   PetscCall(PetscOptionsReal("-rift_relax_damping", "Damping c of the relaxation pre-stage, a -= c v (1/s)", "RiftSetRelaxation", c, &c, NULL));
   PetscCall(PetscOptionsReal("-rift_relax_speed", "The relaxation pre-stage ends once no solid particle is faster (m/s)", "RiftSetRelaxation", v, &v, NULL));
-  PetscCall(PetscOptionsReal("-rift_relax_speed_water", "... and no water particle faster than this (m/s; a free surface keeps a few mm/s)", "RiftSetRelaxation", rift->relax.speed_water, &rift->relax.speed_water, NULL));
-  PetscCheck(rift->relax.speed_water > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_relax_speed_water %g must be positive (m/s)", (double)rift->relax.speed_water);
   {
     const char *const modes[] = {"coupled", "held"};
     PetscInt          mode    = rift->relax.hold_water ? 1 : 0;
-    PetscCall(PetscOptionsEList("-rift_relax_water", "The water in the pre-stage: coupled (it loads the rock and settles with it) or held (fixed and without load; the load comes on at t0: sudden FSI activation)", "RiftSetRelaxation", modes, 2, modes[mode], &mode, NULL));
-    rift->relax.hold_water = (PetscBool)(mode == 1);
+    PetscReal         vw      = rift->relax.speed_water;
+    PetscBool         fail    = rift->relax.failure;
+    PetscCall(PetscOptionsReal("-rift_relax_speed_water", "... and no water particle faster than this (m/s; a free surface keeps a few mm/s)", "RiftSetRelaxationWater", vw, &vw, NULL));
+    PetscCall(PetscOptionsEList("-rift_relax_water", "The water in the pre-stage: coupled (it loads the rock and settles with it) or held (fixed and without load; the load comes on at t0: sudden FSI activation)", "RiftSetRelaxationWater", modes, 2, modes[mode], &mode, NULL));
+    PetscCall(RiftSetRelaxationWater(rift, (PetscBool)(mode == 1), vw));
+    PetscCall(PetscOptionsBool("-rift_relax_failure", "Keep failure on in the relaxation pre-stage (what the load of the pre-stage alone breaks is broken when the event starts)", "RiftSetRelaxationFailure", fail, &fail, NULL));
+    PetscCall(RiftSetRelaxationFailure(rift, fail));
   }
-  PetscCall(PetscOptionsBool("-rift_relax_failure", "Keep failure on in the relaxation pre-stage (what the load of the pre-stage alone breaks is broken when the event starts)", "RiftSetRelaxation", rift->relax.failure, &rift->relax.failure, NULL));
   PetscCall(PetscOptionsInt("-rift_relax_monitor", "Print the time and the largest speeds of the relaxation pre-stage every n steps (0: never)", "RiftSetRelaxation", rift->relax.monitor, &rift->relax.monitor, NULL));
   PetscCheck(rift->relax.monitor >= 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_relax_monitor %" PetscInt_FMT " must be non-negative (steps; 0: never)", rift->relax.monitor);
   PetscCall(PetscOptionsString("-rift_relax_file", "Relaxed state: read instead of relaxing if it exists, else written after the pre-stage", "RiftSetRelaxation", file, file, sizeof(file), NULL));
@@ -276,10 +278,11 @@ PetscErrorCode RiftRelaxSetUp_Private(Rift rift, PetscBool beforeload)
 /* the largest speeds, over all ranks: v[0] of the water, v[1] of every other particle (the solids).  The
    pre-stage ends on both: a free surface keeps a few mm/s of spurious motion that damping does not remove
    (its particles see a truncated kernel), so the water has its own, looser bound */
-static PetscErrorCode MaxSpeeds(Rift rift, PetscReal v[2])
+static PetscErrorCode MaxSpeeds(Rift rift, PetscReal v[2], PetscReal at[3])
 {
   const PetscReal *x;
   PetscReal        m[2] = {0, 0};
+  PetscInt         best = -1; /* the fastest solid particle here */
 
   PetscFunctionBegin;
   PetscCall(VecGetArrayRead(rift->X, &x));
@@ -287,38 +290,23 @@ static PetscErrorCode MaxSpeeds(Rift rift, PetscReal v[2])
     PetscReal v2 = 0;
     for (PetscInt d = 0; d < rift->dim; d++) v2 += x[i * rift->bs + rift->voff + d] * x[i * rift->bs + rift->voff + d];
     const int w = rift->st->phase[i] == RIFT_PHASE_WATER ? 0 : 1;
-    m[w]        = PetscMax(m[w], v2);
+    if (w && v2 > m[1]) best = i;
+    m[w] = PetscMax(m[w], v2);
+  }
+  if (at) { /* -rift_relax_monitor: where the fastest solid is (the lowest rank holding it tells) */
+    MPI_Comm comm = PetscObjectComm((PetscObject)rift);
+    struct {
+      double v;
+      int    rank;
+    } loc = {best >= 0 ? (double)m[1] : -1.0, 0}, glob; /* MPI_DOUBLE_INT */
+    PetscCallMPI(MPI_Comm_rank(comm, &loc.rank));
+    for (PetscInt d = 0; d < 3; d++) at[d] = best >= 0 && d < rift->dim ? x[best * rift->bs + rift->xoff + d] : 0;
+    PetscCallMPI(MPI_Allreduce(&loc, &glob, 1, MPI_DOUBLE_INT, MPI_MAXLOC, comm));
+    PetscCallMPI(MPI_Bcast(at, 3, MPIU_REAL, glob.rank, comm));
   }
   PetscCall(VecRestoreArrayRead(rift->X, &x));
   PetscCallMPI(MPI_Allreduce(m, v, 2, MPIU_REAL, MPI_MAX, PetscObjectComm((PetscObject)rift)));
   v[0] = std::sqrt(v[0]), v[1] = std::sqrt(v[1]);
-  PetscFunctionReturn(0);
-}
-
-/* where the fastest solid particle is (for -rift_relax_monitor; the lowest rank holding it tells).  Collective */
-static PetscErrorCode FastestSolid(Rift rift, PetscReal at[3])
-{
-  const PetscReal *x;
-  MPI_Comm         comm = PetscObjectComm((PetscObject)rift);
-  struct {
-    double v;
-    int    rank;
-  } loc = {-1, 0}, glob; /* MPI_DOUBLE_INT */
-  PetscInt best = -1;
-
-  PetscFunctionBegin;
-  PetscCallMPI(MPI_Comm_rank(comm, &loc.rank));
-  PetscCall(VecGetArrayRead(rift->X, &x));
-  for (PetscInt i = 0; i < rift->nlocal; i++) {
-    if (rift->st->phase[i] == RIFT_PHASE_WATER) continue;
-    PetscReal v2 = 0;
-    for (PetscInt d = 0; d < rift->dim; d++) v2 += x[i * rift->bs + rift->voff + d] * x[i * rift->bs + rift->voff + d];
-    if (v2 > loc.v) loc.v = (double)v2, best = i;
-  }
-  for (PetscInt d = 0; d < 3; d++) at[d] = best >= 0 && d < rift->dim ? x[best * rift->bs + rift->xoff + d] : 0;
-  PetscCall(VecRestoreArrayRead(rift->X, &x));
-  PetscCallMPI(MPI_Allreduce(&loc, &glob, 1, MPI_DOUBLE_INT, MPI_MAXLOC, comm));
-  PetscCallMPI(MPI_Bcast(at, 3, MPIU_REAL, glob.rank, comm));
   PetscFunctionReturn(0);
 }
 
@@ -333,19 +321,17 @@ PetscErrorCode RiftRelaxPostStep_Private(Rift rift)
   PetscBool wait = PETSC_FALSE;
   if (rift->relax.hook) PetscCall((*rift->relax.hook)(rift, RIFT_PRESTAGE_STEP, &wait, rift->relax.hookctx));
   PetscCall(TSGetStepNumber(rift->ts, &step));
-  const PetscBool show = (PetscBool)(rift->relax.monitor > 0 && step % rift->relax.monitor == 0);
-  if ((step % 10 || wait) && !show) PetscFunctionReturn(0);
-  PetscReal v[2];
-  PetscCall(MaxSpeeds(rift, v));
+  const PetscBool show = (PetscBool)(rift->relax.monitor > 0 && step % rift->relax.monitor == 0), test = (PetscBool)(step % 10 == 0 && !wait);
+  if (!test && !show) PetscFunctionReturn(0);
+  PetscReal v[2], at[3];
+  PetscCall(MaxSpeeds(rift, v, show ? at : NULL));
   rift->relax.vmax = v[1], rift->relax.vwater = v[0];
   if (show) {
-    PetscReal t, at[3] = {0, 0, 0};
+    PetscReal t;
     PetscCall(TSGetTime(rift->ts, &t));
-    PetscCall(FastestSolid(rift, at));
     PetscCall(PetscPrintf(PetscObjectComm((PetscObject)rift), "pre-stage step %" PetscInt_FMT " t %.6e s: largest speed %.4e m/s (solids, at %g %g %g m), %.4e m/s (water)%s\n", step, (double)t, (double)v[1], (double)at[0], (double)at[1], (double)at[2], (double)v[0], wait ? " (the scene waits)" : ""));
   }
-  if (step % 10 || wait) PetscFunctionReturn(0);
-  if (v[1] < rift->relax.speed && v[0] < rift->relax.speed_water) PetscCall(TSSetConvergedReason(rift->ts, TS_CONVERGED_USER));
+  if (test && v[1] < rift->relax.speed && v[0] < rift->relax.speed_water) PetscCall(TSSetConvergedReason(rift->ts, TS_CONVERGED_USER));
   PetscFunctionReturn(0);
 }
 
@@ -366,7 +352,7 @@ PetscErrorCode RiftRelaxSolve_Private(Rift rift)
   PetscCall(TSGetStepNumber(rift->ts, &steps));
   {
     PetscReal v[2];
-    PetscCall(MaxSpeeds(rift, v));
+    PetscCall(MaxSpeeds(rift, v, NULL));
     rift->relax.vmax = v[1], rift->relax.vwater = v[0];
   }
   rift->relax.t = t, rift->relax.steps = steps;

@@ -1287,6 +1287,7 @@ static PetscErrorCode RockKeepHidden(Rift rift, Rock *r)
   const RiftPairStore &ps  = rift->st->pairs[r->ps_hid];
   const PetscReal     *dmg = RiftFieldArray(rift, r->fid_dmg);
   if (r->hid_stamp != rift->nbuildcalls) r->hidnew.clear(); /* a new layout since that rhs (not in a step: its rhs comes after the rebuild) */
+  if (!ps.Size() && r->hidnew.empty()) PetscFunctionReturn(0); /* no crack near: nothing to keep or drop */
   std::vector<char> keep((size_t)ps.Size(), 1);
   bool              drop = false;
   for (PetscInt i = 0; i < rift->nlocal; i++)
@@ -1368,11 +1369,9 @@ static PetscErrorCode View_Rock(RiftPhysics p, PetscViewer viewer)
   if (r->failure) PetscCall(PetscViewerASCIIPrintf(viewer, "rock failure: tension cut-off R_t %g, Mohr-Coulomb c %g, phi %g deg (strength reduction K %g), kernel-broken bonds\n", (double)r->Rt, (double)r->c, (double)r->mat.friction, (double)r->mat.strength_reduction));
   else PetscCall(PetscViewerASCIIPrintf(viewer, "rock failure: off (elastic)\n"));
   {
-    PetscInt64 nh;
-    PetscCallMPI(MPI_Allreduce(&r->nhidden, &nh, 1, MPIU_INT64, MPI_SUM, PetscObjectComm((PetscObject)p->rift)));
-    PetscInt64 nk;
-    PetscCallMPI(MPI_Allreduce(&r->nkept, &nk, 1, MPIU_INT64, MPI_SUM, PetscObjectComm((PetscObject)p->rift)));
-    if (r->visibility) PetscCall(PetscViewerASCIIPrintf(viewer, "rock visibility: no bond across broken rock (within dp/2 of the pair, or a chain link across it), and none again once hidden; %" PetscInt64_FMT " bonds hidden at the last right-hand side, %" PetscInt64_FMT " kept\n", nh / 2, nk / 2));
+    PetscInt64 l[2] = {r->nhidden, r->nkept}, g[2];
+    PetscCallMPI(MPI_Allreduce(l, g, 2, MPIU_INT64, MPI_SUM, PetscObjectComm((PetscObject)p->rift)));
+    if (r->visibility) PetscCall(PetscViewerASCIIPrintf(viewer, "rock visibility: no bond across broken rock (within dp/2 of the pair, or a chain link across it), and none again once hidden; %" PetscInt64_FMT " bonds hidden at the last right-hand side, %" PetscInt64_FMT " kept\n", g[0] / 2, g[1] / 2));
     else PetscCall(PetscViewerASCIIPrintf(viewer, "rock visibility: off (%s), bonds reach over a crack row\n", p->rift->dim == 2 ? "-rift_rock_visibility 0" : "2D only"));
   }
   if (r->damping > 0) PetscCall(PetscViewerASCIIPrintf(viewer, "rock damping: a -= %g v (free rock)\n", (double)r->damping));
