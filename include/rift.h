@@ -47,26 +47,7 @@ typedef const char *RiftSceneType;
 #define RIFTSCENEGATE "gate"
 #define RIFTSCENESLIT      "slit"
 #define RIFTSCENETUNNEL    "tunnel"
-/* Geometry of the tunnel scene as built (after RiftSetUp with -rift_scene tunnel; one source of truth for
-   monitors): section W x H, tunnel floor y_f, crown radius r_c, wall height h_w, cave radius R, thickness D,
-   fill fraction, tunnel axis x_c, crown top y_crown = y_f + h_w + r_c, cave centre y_cave = y_crown + D + R,
-   initial water surface y_fill, strength reduction K. */
-typedef struct {
-  PetscReal W, H, yf, rc, hw, R, D, fill, xc, ycrown, ycave, yfill, K, S; /* S: factor on the particle strengths (-rift_tunnel_strength_scale) */
-} RiftTunnelGeometry;
-PETSC_EXTERN PetscErrorCode RiftTunnelGetGeometry(Rift, RiftTunnelGeometry *);
-/* Whether (x, y) lies inside the horseshoe tunnel opening, or inside the cave circle: the scene builds its
-   lattice with these, and monitors classify particles with them. */
-static inline PetscBool RiftTunnelInOpening(const RiftTunnelGeometry *g, PetscReal x, PetscReal y)
-{
-  const PetscReal dx = x - g->xc, dy = y - (g->yf + g->hw);
-  return (PetscBool)((PetscAbsReal(dx) < g->rc && y > g->yf && y < g->yf + g->hw) || (y >= g->yf + g->hw && dx * dx + dy * dy < g->rc * g->rc));
-}
-static inline PetscBool RiftTunnelInCave(const RiftTunnelGeometry *g, PetscReal x, PetscReal y)
-{
-  const PetscReal dx = x - g->xc, dy = y - g->ycave;
-  return (PetscBool)(dx * dx + dy * dy < g->R * g->R);
-}
+/* The tunnel scene's own API (its geometry as built) is in rifttunnel.h. */
 
 typedef const char *RiftKernelType;
 #define RIFTKERNELCUBIC    "cubic"
@@ -79,7 +60,7 @@ typedef const char *RiftPhysicsType;
 #define RIFTPHYSICSGRAVITY "gravity"
 #define RIFTPHYSICSROCK    "rock"
 #define RIFTPHYSICSCONTACT "contact"
-#define RIFTPHYSICSCOUPLING "coupling" /* added by RiftSetUp() when a scene has both water and rock */
+#define RIFTPHYSICSCOUPLING "coupling" /* added by RiftAddPhysics() with the second of water and rock */
 
 /* TS and TSAdapt types Rift registers */
 #define TSRIFTKDK    "riftkdk"
@@ -99,6 +80,10 @@ PETSC_EXTERN PetscErrorCode RiftGetSceneType(Rift, RiftSceneType *);
 PETSC_EXTERN PetscErrorCode RiftSetKernelType(Rift, RiftKernelType);
 PETSC_EXTERN PetscErrorCode RiftSetRockCFL(Rift, PetscReal);
 PETSC_EXTERN PetscErrorCode RiftSetFromOptions(Rift);
+PETSC_EXTERN PetscErrorCode RiftSetOptionsPrefix(Rift rift, const char prefix[]);
+PETSC_EXTERN PetscErrorCode RiftAppendOptionsPrefix(Rift rift, const char prefix[]);
+PETSC_EXTERN PetscErrorCode RiftGetOptionsPrefix(Rift rift, const char *prefix[]);
+PETSC_EXTERN PetscErrorCode RiftViewFromOptions(Rift rift, PetscObject obj, const char name[]);
 PETSC_EXTERN PetscErrorCode RiftSetUp(Rift);
 PETSC_EXTERN PetscErrorCode RiftSolve(Rift);
 PETSC_EXTERN PetscErrorCode RiftSetRelaxation(Rift, PetscReal tmax, PetscReal damping, PetscReal speed, const char file[]);
@@ -134,6 +119,7 @@ PETSC_EXTERN PetscFunctionList RiftPhysicsList;
 PETSC_EXTERN PetscErrorCode    RiftSceneRegister(const char[], PetscErrorCode (*)(Rift));
 PETSC_EXTERN PetscErrorCode    RiftPhysicsRegister(const char[], PetscErrorCode (*)(RiftPhysics));
 PETSC_EXTERN PetscErrorCode    RiftPhysicsGetLogEvent(RiftPhysicsType, PetscLogEvent *);
+PETSC_EXTERN PetscErrorCode    RiftPhysicsSetRunAfter(RiftPhysics p, RiftPhysicsType type);
 
 /*S
   RiftKernelFunctions - a user kernel: W(q) and dW/dq for q = r/h, normalised for dimension dim
@@ -152,7 +138,7 @@ PETSC_EXTERN PetscErrorCode RiftSetDimension(Rift, PetscInt);
 PETSC_EXTERN PetscErrorCode RiftSetDomain(Rift, const PetscReal lo[], const PetscReal hi[]);
 PETSC_EXTERN PetscErrorCode RiftGetDomain(Rift, PetscReal lo[], PetscReal hi[]);
 PETSC_EXTERN PetscErrorCode RiftSetSpacing(Rift, PetscReal dp, PetscReal h_over_dp);
-/* The scene's h/dp of the water or the rock phase (pairs use the mean h); -rift_h_over_dp_water|rock override. */
+/* The scene's h/dp of the water or the rock phase (a pair uses the larger h); -rift_h_over_dp_water|rock override. */
 PETSC_EXTERN PetscErrorCode RiftSetPhaseSmoothing(Rift, RiftPhase, PetscReal h_over_dp);
 PETSC_EXTERN PetscErrorCode RiftGetSpacing(Rift, PetscReal *dp, PetscReal *h);
 /* h/dp of a phase (water or rock; walls take the water's) */
@@ -177,6 +163,10 @@ PETSC_EXTERN PetscErrorCode RiftGetNumLayers(Rift, PetscInt *);
 PETSC_EXTERN PetscErrorCode RiftSetPeriodic(Rift, const PetscBool per[]);
 PETSC_EXTERN PetscErrorCode RiftGetPeriodic(Rift, PetscBool per[]);
 PETSC_EXTERN PetscErrorCode RiftSetDefaultFinalTime(Rift, PetscReal);
+/* A scene's private data and view (called by the scene's set-up function) */
+PETSC_EXTERN PetscErrorCode RiftSceneSetContext(Rift rift, void *ctx, PetscErrorCode (*destroy)(void **));
+PETSC_EXTERN PetscErrorCode RiftSceneGetContext(Rift rift, void *ctx);
+PETSC_EXTERN PetscErrorCode RiftSceneSetView(Rift rift, PetscErrorCode (*view)(Rift, PetscViewer));
 
 /* Water (delta-WCSPH) parameters; defaults the scene sets, options override. */
 PETSC_EXTERN PetscErrorCode RiftWaterSetReference(Rift, PetscReal rho0, PetscReal c0);

@@ -61,13 +61,19 @@ struct _p_RiftPhysics {
   PETSCHEADER(struct _RiftPhysicsOps);
   Rift          rift;
   void         *data;
-  PetscInt      priority; /* modules run in increasing priority */
   PetscLogEvent event;
+  /* the order modules run in is declared: each names the modules that must run before it when present (they add
+     to the same rates, so the order fixes the sums; RiftPhysicsSetRunAfter()); ties keep the order of addition */
+  char          after[RIFT_MAX_PHYSICS][64];
+  PetscInt      nafter;
 };
 
 /* ---- scene hooks */
 typedef struct {
-  PetscErrorCode (*setup)(Rift); /* the registered function: declares everything, adds particles */
+  PetscErrorCode (*setup)(Rift);              /* the registered function: declares everything, adds particles */
+  PetscErrorCode (*view)(Rift, PetscViewer);  /* RiftSceneSetView(): what the scene built, in RiftView() */
+  PetscErrorCode (*destroy)(void **);         /* RiftSceneSetContext(): the scene's private data */
+  void *data;
 } RiftSceneOps;
 
 /* A staged particle (added by the scene before the swarm exists). */
@@ -221,30 +227,16 @@ struct _p_Rift {
   PetscInt  dim;
   PetscReal lo[RIFT_MAX_DIM], hi[RIFT_MAX_DIM];
   PetscReal dp, hfac, h, rc; /* spacing, h/dp, smoothing length (the largest of the phases'), support radius of h */
-  PetscReal hph[RIFT_NUM_PHASES], hphfac[RIFT_NUM_PHASES]; /* h of each phase (a pair uses the mean); the scene's h/dp per phase (0: hfac) */
+  PetscReal hph[RIFT_NUM_PHASES], hphfac[RIFT_NUM_PHASES]; /* h of each phase (a pair uses the larger: RiftPairH); the scene's h/dp per phase (0: hfac) */
   PetscReal g[RIFT_MAX_DIM];
   PetscInt  nlayers; /* wall layers needed for a full support */
   RiftKernel kernel;
 
-  /* water reference values (set by the scene, options override) */
-  PetscReal water_rho0, water_c0;
-  /* rock material and contact defaults (set by the scene, options override) */
-  RiftRockMaterial rockmat;
-  PetscBool        rockmat_set;
-  PetscBool        rock_failure; /* RiftRockSetFailure() */
-  PetscReal        rock_aseps;   /* RiftRockSetArtificialStress() (< 0: module default) */
-  PetscReal        rock_damping; /* RiftRockSetDamping() (< 0: module default) */
-  PetscInt         rock_sleep;   /* RiftRockSetSleep() (< 0: module default) */
-  PetscReal        rock_visc[2], water_visc[2], coupling_chi;
-  PetscInt         coupling_dpwall; /* < 0: the module's default */ /* scene defaults (< 0: the module's) */
+  PetscBool        inscene;      /* the scene's set-up function is running: its module settings are defaults (RiftSettingFromScene_Private) */
   PetscBool        stop;         /* RiftStop() */
   PetscErrorCode (*gfun)(PetscReal, PetscReal[], void *); /* RiftSetGravityFunction() */
   void            *gctx;
   PetscErrorCode (*gdestroy)(void **);
-  PetscErrorCode (*sigma0)(const PetscReal[], PetscReal[], void *); /* RiftRockSetInitialStress() */
-  void            *sigma0ctx;
-  PetscReal        contact_kn, contact_friction;
-  PetscInt         contact_slots; /* RiftContactSetSlots() (0: the module's default) */
   PetscInt         curbody, curgroup; /* RiftSetBody() */
 
   /* physics */
@@ -347,7 +339,9 @@ struct _p_Rift {
   PetscBool restart_fsal;
   int       restart_oidx;
 
-  PetscBool view;
+  PetscBool view;              /* -rift_view given: RiftView() after set-up and at the end of RiftSolve() */
+  PetscViewer       viewer;     /* its viewer (stdout, ascii:file), open for the run so both views land in one file */
+  PetscViewerFormat viewfmt;
   PetscInt  nswarmfields;
   size_t    swarmbytes;
   char      swarmfieldnames[512];
@@ -383,6 +377,17 @@ PETSC_EXTERN PetscLogEvent RIFT_SetUp, RIFT_Solve, RIFT_RHS, RIFT_Neighbors, RIF
 PETSC_INTERN PetscErrorCode RiftKernelSetType_Private(Rift, const char[]);
 PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Private(Rift, const char[], RiftPhysics *);
 PETSC_INTERN PetscErrorCode RiftPhysicsDestroy_Private(RiftPhysics *);
+PETSC_INTERN PetscErrorCode RiftPhysicsSort_Private(Rift);
+PETSC_INTERN PetscErrorCode RiftGetPhysicsOf_Private(Rift, RiftPhysicsType, const char setter[], RiftPhysics *);
+/* A module setting from one of its setters: a program's call (outside the scene) beats the scene's (inside it), so
+   that a program may set, say, the rock material before RiftSetUp() and the scene's default does not replace it.
+   Returns true when this call is the scene's and the program set the value already (bit of *userset). */
+static inline PetscBool RiftSettingFromScene_Private(Rift rift, PetscInt *userset, PetscInt bit)
+{
+  if (rift->inscene) return (PetscBool)((*userset & bit) != 0);
+  *userset |= bit;
+  return PETSC_FALSE;
+}
 PETSC_INTERN PetscErrorCode RiftStateAddComponent(Rift, const char[], PetscInt bs, PetscInt *off);
 PETSC_INTERN PetscErrorCode RiftFieldRegister(Rift, const char[], PetscInt bs, PetscInt flags, PetscInt *id);
 PETSC_INTERN PetscErrorCode RiftFieldFind(Rift, const char[], PetscInt *id);
@@ -432,8 +437,9 @@ PETSC_INTERN PetscErrorCode RiftSyncStateToSwarm(Rift);
 PETSC_INTERN PetscErrorCode RiftStateCreate(Rift, PetscInt n, Vec *);
 PETSC_INTERN PetscErrorCode RiftParticleError(Rift, PetscInt bad, const PetscReal *x, PetscErrorCode, const char what[], PetscInt step);
 PETSC_INTERN PetscErrorCode RiftMonitorSetFromOptions(Rift);
+PETSC_INTERN PetscErrorCode RiftPassOptionsPrefix_Private(Rift);
 PETSC_INTERN PetscErrorCode RiftRockGetReactions_Private(Rift, PetscReal f[]);
-PETSC_INTERN PetscErrorCode RiftCSVOpenContinue(Rift, const char file[], const char header[], PetscInt tcol, FILE **fp);
+PETSC_INTERN PetscErrorCode RiftCSVTrimForRestart(Rift, const char file[], PetscInt tcol, PetscBool *append);
 
 /* The cell grid of the neighbour search: cells of size support + skin anchored one cell below the
    domain's low corner (rank independent; ghosts and periodic images lie within one cell outside). */
@@ -537,7 +543,7 @@ struct RiftQuintic {
     w  = s * (a4 * a - (T)6 * b4 * b + (T)15 * c4 * c);
     dw = s * ((T)-5 * a4 + (T)30 * b4 - (T)75 * c4);
   }
-  static constexpr PetscReal sigma() { return D == 2 ? 7.0 / (478.0 * M_PI) : 3.0 / (359.0 * M_PI); }
+  static constexpr PetscReal sigma() { return D == 2 ? 7.0 / (478.0 * M_PI) : 1.0 / (120.0 * M_PI); /* 3D: exact (Liu & Liu print 3/(359 pi), 0.28 % off) */ }
   static inline PetscReal W(PetscReal q)
   {
     if (q >= 3.0) return 0.0;

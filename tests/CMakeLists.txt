@@ -7,6 +7,22 @@ add_executable(test_modules test_modules.cxx)
 target_link_libraries(test_modules PRIVATE rift)
 add_test(NAME modules_only_what_the_scene_needs COMMAND test_modules)
 
+add_executable(test_kernels test_kernels.cxx)
+target_link_libraries(test_kernels PRIVATE rift)
+add_test(NAME kernels_normalised COMMAND test_kernels)
+set_tests_properties(kernels_normalised PROPERTIES PASS_REGULAR_EXPRESSION "kernel test: PASS" FAIL_REGULAR_EXPRESSION "FAIL|ERROR")
+
+add_executable(test_settings test_settings.cxx)
+target_link_libraries(test_settings PRIVATE rift)
+add_test(NAME modules_settings_and_order COMMAND test_settings)
+set_tests_properties(modules_settings_and_order PROPERTIES PASS_REGULAR_EXPRESSION "settings test: PASS" FAIL_REGULAR_EXPRESSION "FAIL|ERROR")
+
+add_executable(test_prefix test_prefix.cxx)
+target_link_libraries(test_prefix PRIVATE rift)
+add_test(NAME options_prefix_two_rifts COMMAND test_prefix)
+add_test(NAME options_prefix_two_rifts_np2 COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -n 2 $<TARGET_FILE:test_prefix>)
+set_tests_properties(options_prefix_two_rifts options_prefix_two_rifts_np2 PROPERTIES PASS_REGULAR_EXPRESSION "prefix test: PASS" FAIL_REGULAR_EXPRESSION "FAIL|ERROR")
+
 add_executable(test_io_series test_io_series.cxx ${PROJECT_SOURCE_DIR}/src/io/series.cxx)
 target_include_directories(test_io_series PRIVATE ${PROJECT_SOURCE_DIR}/include ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(test_io_series PRIVATE PkgConfig::PETSC MPI::MPI_CXX ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES})

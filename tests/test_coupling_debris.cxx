@@ -31,8 +31,8 @@ static PetscErrorCode SceneDebris(Rift rift)
   PetscFunctionBegin;
   PetscCall(RiftSetDimension(rift, 2));
   PetscCall(RiftSetSpacing(rift, dp, 1.3));
-  PetscCall(RiftWaterSetReference(rift, 1000.0, 10.0 * std::sqrt(box.g * box.depth)));
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSWATER));
+  PetscCall(RiftWaterSetReference(rift, 1000.0, 10.0 * std::sqrt(box.g * box.depth)));
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSROCK));
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSCONTACT));
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSGRAVITY));

@@ -17,8 +17,8 @@ static PetscErrorCode SceneDrop(Rift rift)
   PetscCall(RiftSetSpacing(rift, 0.05, 1.5));
   PetscCall(RiftSetDomain(rift, lo, hi));
   PetscCall(RiftSetGravity(rift, g));
-  PetscCall(RiftWaterSetReference(rift, 1000.0, 20.0));
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSWATER));
+  PetscCall(RiftWaterSetReference(rift, 1000.0, 20.0));
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSGRAVITY));
   PetscCall(RiftAddLatticeBox(rift, RIFT_PHASE_WATER, blo, bhi, NULL));
   PetscFunctionReturn(0);

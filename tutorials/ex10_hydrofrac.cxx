@@ -186,7 +186,8 @@ typedef struct {
 
 /* One run of the scene: the stress-strain curve, the apparent modulus (least-squares line through the rising
    part between flo and fhi of the peak), the UCS (peak stress), crack counts and the checks.  mat (if not NULL)
-   is set with RiftRockSetMaterial() before RiftSetUp() (the scene keeps it; -rift_rock_* options still apply).
+   is set with RiftRockSetMaterial() before RiftSetUp(), after adding the rock module (the scene keeps it; -rift_rock_*
+   options still apply).
    quiet: no report (calibration evaluations). */
 static PetscErrorCode RunOne(PetscReal Pset, PetscBool setP, const char csv[], const char ccsv[], const RiftRockMaterial *mat, PetscBool quiet, Result *res)
 {
@@ -237,7 +238,10 @@ static PetscErrorCode RunOne(PetscReal Pset, PetscBool setP, const char csv[], c
   PetscCall(RiftCreate(PETSC_COMM_WORLD, &rift));
   PetscCall(RiftSetSceneType(rift, RIFTSCENEHYDROFRAC));
   PetscCall(RiftSetFromOptions(rift));
-  if (mat) PetscCall(RiftRockSetMaterial(rift, mat));
+  if (mat) { /* the program's material beats the scene's default: the rock module first, then its setter */
+    PetscCall(RiftAddPhysics(rift, RIFTPHYSICSROCK));
+    PetscCall(RiftRockSetMaterial(rift, mat));
+  }
   PetscCall(RiftSetUp(rift));
   PetscCall(RiftRockGetMaterial(rift, &m));
   PetscCall(RiftGetSpacing(rift, &dp, &h));

@@ -26,7 +26,7 @@ static const char help[] = "Water inrush into the Jigongling karst tunnel (scene
                            "  0.05 of v_ff), -tunnel_snapshot_times t1,t2,... (HDF5 snapshots at these times; needs -rift_output_dir).\n"
                            "Scene options: -rift_tunnel_cave_radius R, -rift_tunnel_thickness D, -rift_tunnel_strength_reduction K, ...\n";
 
-#include <rift.h>
+#include <rifttunnel.h> /* the tunnel scene's geometry; it includes rift.h */
 #include <cmath>
 #include <cstdio>
 #include <algorithm>

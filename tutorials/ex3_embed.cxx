@@ -21,8 +21,8 @@ static PetscErrorCode SceneBlob(Rift rift)
   PetscCall(RiftSetSpacing(rift, 1.0 / n, 1.5));
   PetscCall(RiftSetDomain(rift, lo, hi));
   PetscCall(RiftSetGravity(rift, g));
-  PetscCall(RiftWaterSetReference(rift, 1000.0, 20.0));
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSWATER));
+  PetscCall(RiftWaterSetReference(rift, 1000.0, 20.0));
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSGRAVITY));
   PetscCall(RiftSetDefaultFinalTime(rift, 0.5));
   {

@@ -3,7 +3,7 @@ add_executable(ex9_waterplate ex9_waterplate.cxx)
 target_link_libraries(ex9_waterplate PRIVATE rift)
 rift_tutorial(ex9_waterplate ex9_waterplate 1 "-rift_waterplate_nt 5")
 rift_tutorial(ex9_waterplate_np2 ex9_waterplate 2 "-rift_waterplate_nt 5")
-# h per phase (rock 1.2 dp, water 1.5 dp; pairs use the mean): the same checks must hold (with the paper's tunnel
+# h per phase (rock 1.2 dp, water 1.5 dp; a pair uses the larger): the same checks must hold (with the paper's tunnel
 # values, rock h = dp, the pressure on the plate is +3.5 %, beyond the 3 % of the check)
 add_test(NAME tutorial_ex9_waterplate_phase_h
   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ex9_waterplate> -DNP=1 -DMPIEXEC=${MPIEXEC_EXECUTABLE}

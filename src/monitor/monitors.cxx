@@ -1,4 +1,5 @@
-/* Built-in CSV monitors, switched on by options:
+/* Built-in CSV monitors, switched on by options whose value is a PETSc viewer spec, ascii:FILE[:ascii_csv]
+   (a bare FILE means ascii:FILE; ascii alone: the terminal), kept in a PetscViewerAndFormat:
      -rift_monitor_energy FILE   step, t, dt, kinetic, potential, total energy
      -rift_monitor_front FILE    t, largest x and largest y of any water particle
      -rift_monitor_probe FILE with -rift_monitor_probe_points x0,y0[,x1,y1...]   t, pressure at each point
@@ -10,9 +11,9 @@
 #include <cstdio>
 
 typedef struct {
-  FILE     *fp;
-  PetscInt  kind, every, npts;
-  PetscReal pts[3 * 16];
+  PetscViewerAndFormat *vf;
+  PetscInt              kind, every, npts;
+  PetscReal             pts[3 * 16];
 } RiftCSVMonitor;
 
 static PetscErrorCode RiftCSVMonitorDestroy(void **ctx)
@@ -20,8 +21,62 @@ static PetscErrorCode RiftCSVMonitorDestroy(void **ctx)
   RiftCSVMonitor *m = (RiftCSVMonitor *)*ctx;
 
   PetscFunctionBegin;
-  if (m->fp) fclose(m->fp);
+  PetscCall(PetscViewerAndFormatDestroy(&m->vf));
   PetscCall(PetscFree(m));
+  PetscFunctionReturn(0);
+}
+
+/* The viewer of a CSV monitor from its option's value: FILE (compatibility: ascii:FILE), ascii:FILE[:ascii_csv], or
+   ascii / stdout (the terminal).  A restarted run keeps the lines of FILE up to its restart time and appends;
+   otherwise the file is written afresh with its header.  Collective. */
+static PetscErrorCode RiftCSVMonitorViewer(Rift rift, const char opt[], const char value[], const char header[], PetscInt tcol, PetscViewerAndFormat **vf)
+{
+  MPI_Comm    comm = PetscObjectComm((PetscObject)rift);
+  char        spec[PETSC_MAX_PATH_LEN], *type = spec, *file = NULL, *fmt = NULL;
+  PetscViewer v;
+  PetscBool   append = PETSC_FALSE, isascii, isstdout, iscsv, isdefault;
+
+  PetscFunctionBegin;
+  PetscCall(PetscStrncpy(spec, value, sizeof(spec)));
+  PetscCall(PetscStrchr(spec, ':', &file));
+  if (file) {
+    *file++ = 0;
+    PetscCall(PetscStrchr(file, ':', &fmt));
+    if (fmt) *fmt++ = 0;
+  }
+  PetscCall(PetscStrcmp(type, PETSCVIEWERASCII, &isascii));
+  PetscCall(PetscStrcmp(type, "stdout", &isstdout));
+  if (!file && !isascii && !isstdout) file = type, type = (char *)PETSCVIEWERASCII, isascii = PETSC_TRUE; /* a bare file name */
+  PetscCheck(isascii || (isstdout && !file), comm, PETSC_ERR_ARG_WRONG, "%s %s: the CSV monitors write text; give FILE, ascii:FILE, ascii:FILE:ascii_csv, or ascii for the terminal", opt, value);
+  PetscCall(PetscStrcmp(fmt ? fmt : "", "", &iscsv));
+  if (!iscsv) PetscCall(PetscStrcasecmp(fmt, PetscViewerFormats[PETSC_VIEWER_ASCII_CSV], &iscsv));
+  PetscCall(PetscStrcasecmp(fmt ? fmt : "", PetscViewerFormats[PETSC_VIEWER_DEFAULT], &isdefault));
+  PetscCheck(iscsv || isdefault, comm, PETSC_ERR_ARG_WRONG, "%s %s: format %s is not one a CSV monitor writes; use ascii_csv (or leave it out)", opt, value, fmt);
+  if (!file || !file[0]) { /* the terminal */
+    PetscCall(PetscViewerASCIIGetStdout(comm, &v));
+    PetscCall(PetscObjectReference((PetscObject)v));
+  } else {
+    PetscMPIInt rank, ok = 1;
+    PetscCall(RiftCSVTrimForRestart(rift, file, tcol, &append));
+    PetscCallMPI(MPI_Comm_rank(comm, &rank));
+    if (rank == 0) { /* a clear message instead of the viewer's, agreed on by all ranks */
+      FILE *fp = fopen(file, "a");
+      ok       = fp != NULL;
+      if (fp) fclose(fp);
+    }
+    PetscCallMPI(MPI_Bcast(&ok, 1, MPI_INT, 0, comm));
+    PetscCheck(ok, comm, PETSC_ERR_FILE_OPEN, "Cannot open CSV file %s for writing (%s): check that its folder exists and is writable", file, opt);
+    PetscCall(PetscViewerCreate(comm, &v));
+    PetscCall(PetscViewerSetType(v, PETSCVIEWERASCII));
+    PetscCall(PetscViewerFileSetMode(v, append ? FILE_MODE_APPEND : FILE_MODE_WRITE));
+    PetscCall(PetscViewerFileSetName(v, file));
+  }
+  PetscCall(PetscViewerAndFormatCreate(v, PETSC_VIEWER_ASCII_CSV, vf));
+  PetscCall(PetscViewerDestroy(&v));
+  if (!append) {
+    PetscCall(PetscViewerASCIIPrintf((*vf)->viewer, "%s\n", header));
+    PetscCall(PetscViewerFlush((*vf)->viewer));
+  }
   PetscFunctionReturn(0);
 }
 
@@ -47,6 +102,7 @@ PetscErrorCode RiftComputeWaterExtent(Rift rift, PetscReal xmax[])
 static PetscErrorCode RiftCSVMonitorRun(Rift rift, PetscInt step, PetscReal t, void *ctx)
 {
   RiftCSVMonitor *m = (RiftCSVMonitor *)ctx;
+  PetscViewer     v = m->vf->viewer;
 
   PetscFunctionBegin;
   if (step % m->every) PetscFunctionReturn(0);
@@ -58,34 +114,34 @@ static PetscErrorCode RiftCSVMonitorRun(Rift rift, PetscInt step, PetscReal t, v
     if (rift->ts) PetscCall(TSGetTimeStep(rift->ts, &dt));
     if (rock) {
       PetscCall(RiftRockComputeEnergy(rift, &ee, &ec));
-      if (m->fp) fprintf(m->fp, "%" PetscInt_FMT ",%.10e,%.6e,%.10e,%.10e,%.10e,%.10e,%.10e\n", step, (double)t, (double)dt, (double)ek, (double)ep, (double)ee, (double)ec, (double)(ek + ep + ee + ec));
-    } else if (m->fp) fprintf(m->fp, "%" PetscInt_FMT ",%.10e,%.6e,%.10e,%.10e,%.10e\n", step, (double)t, (double)dt, (double)ek, (double)ep, (double)(ek + ep));
+      PetscCall(PetscViewerASCIIPrintf(v, "%" PetscInt_FMT ",%.10e,%.6e,%.10e,%.10e,%.10e,%.10e,%.10e\n", step, (double)t, (double)dt, (double)ek, (double)ep, (double)ee, (double)ec, (double)(ek + ep + ee + ec)));
+    } else PetscCall(PetscViewerASCIIPrintf(v, "%" PetscInt_FMT ",%.10e,%.6e,%.10e,%.10e,%.10e\n", step, (double)t, (double)dt, (double)ek, (double)ep, (double)(ek + ep)));
   } else if (m->kind == 3) {
     PetscInt64 nt, ns;
     PetscCall(RiftRockGetCrackCounts(rift, &nt, &ns));
-    if (m->fp) fprintf(m->fp, "%.10e,%" PetscInt64_FMT ",%" PetscInt64_FMT "\n", (double)t, nt, ns);
+    PetscCall(PetscViewerASCIIPrintf(v, "%.10e,%" PetscInt64_FMT ",%" PetscInt64_FMT "\n", (double)t, nt, ns));
   } else if (m->kind == 4) {
-    if (m->fp) fprintf(m->fp, "%.10e", (double)t);
+    PetscCall(PetscViewerASCIIPrintf(v, "%.10e", (double)t));
     PetscReal f[RIFT_MAX_GROUPS * RIFT_MAX_DIM];
     PetscCall(RiftRockGetReactions_Private(rift, f));
     for (PetscInt g = 1; g < RIFT_MAX_GROUPS; g++)
       for (PetscInt d = 0; d < rift->dim; d++)
-        if (m->fp) fprintf(m->fp, ",%.10e", (double)f[g * rift->dim + d]);
-    if (m->fp) fprintf(m->fp, "\n");
+        PetscCall(PetscViewerASCIIPrintf(v, ",%.10e", (double)f[g * rift->dim + d]));
+    PetscCall(PetscViewerASCIIPrintf(v, "\n"));
   } else if (m->kind == 1) {
     PetscReal e[RIFT_MAX_DIM];
     PetscCall(RiftComputeWaterExtent(rift, e));
-    if (m->fp) fprintf(m->fp, "%.10e,%.10e,%.10e\n", (double)t, (double)e[0], (double)e[1]);
+    PetscCall(PetscViewerASCIIPrintf(v, "%.10e,%.10e,%.10e\n", (double)t, (double)e[0], (double)e[1]));
   } else {
-    if (m->fp) fprintf(m->fp, "%.10e", (double)t);
+    PetscCall(PetscViewerASCIIPrintf(v, "%.10e", (double)t));
     for (PetscInt k = 0; k < m->npts; k++) {
       PetscReal p;
       PetscCall(RiftProbePressure(rift, m->pts + k * rift->dim, &p));
-      if (m->fp) fprintf(m->fp, ",%.10e", (double)p);
+      PetscCall(PetscViewerASCIIPrintf(v, ",%.10e", (double)p));
     }
-    if (m->fp) fprintf(m->fp, "\n");
+    PetscCall(PetscViewerASCIIPrintf(v, "\n"));
   }
-  if (m->fp) fflush(m->fp);
+  PetscCall(PetscViewerFlush(v));
   PetscFunctionReturn(0);
 }
 
@@ -98,7 +154,7 @@ PetscErrorCode RiftMonitorSetFromOptions(Rift rift)
 
   PetscFunctionBegin;
   PetscOptionsBegin(comm, ((PetscObject)rift)->prefix, "Rift monitors", "RiftMonitorSet");
-  PetscCall(PetscOptionsInt("-rift_monitor_every", "Write monitors every N steps", "", every, &every, NULL));
+  PetscCall(PetscOptionsInt("-rift_monitor_every", "Write monitors every N steps", "RiftMonitorSet", every, &every, NULL));
   PetscCheck(every >= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_monitor_every %" PetscInt_FMT " must be at least 1", every);
   const char *names[5] = {"-rift_monitor_energy", "-rift_monitor_front", "-rift_monitor_probe", "-rift_monitor_cracks", "-rift_monitor_reaction"};
   const char *help[5]  = {"CSV of kinetic, potential (elastic, contact) and total energy", "CSV of the water front (largest x, y)", "CSV of the water pressure at -rift_monitor_probe_points", "CSV of the cumulative tensile and shear crack counts", "CSV of the reaction force on each motion group (platens)"};
@@ -107,17 +163,19 @@ PetscErrorCode RiftMonitorSetFromOptions(Rift rift)
   PetscReal   pts[3 * 16];
   PetscInt    npts = 3 * 16;
   PetscBool   hasp;
-  PetscCall(PetscOptionsRealArray("-rift_monitor_probe_points", "Probe points x0,y0,x1,y1,... for -rift_monitor_probe", "", pts, &npts, &hasp));
+  PetscCall(PetscOptionsRealArray("-rift_monitor_probe_points", "Probe points x0,y0,x1,y1,... for -rift_monitor_probe", "RiftProbePressure", pts, &npts, &hasp));
   for (PetscInt k = 0; k < 5; k++) {
-    PetscCall(PetscOptionsString(names[k], help[k], "", "", file, sizeof(file), &flg));
+    char h[256];
+    PetscCall(PetscSNPrintf(h, sizeof(h), "%s: a viewer, ascii:FILE[:ascii_csv] (or just FILE; ascii: the terminal)", help[k]));
+    PetscCall(PetscOptionsString(names[k], h, "RiftMonitorSet", "", file, sizeof(file), &flg));
     if (!flg) continue;
     RiftCSVMonitor *m;
     PetscCall(PetscNew(&m));
     m->kind  = k;
     m->every = every;
     if (k >= 3) PetscCheck(rock, comm, PETSC_ERR_ARG_WRONG, "%s needs rock in the scene", names[k]);
-    if (k == 0) PetscCall(RiftCSVOpenContinue(rift, file, rock ? "step,t,dt,kinetic,potential,elastic,contact,total" : "step,t,dt,kinetic,potential,total", 1, &m->fp));
-    if (k == 3) PetscCall(RiftCSVOpenContinue(rift, file, "t,tensile,shear", 0, &m->fp));
+    if (k == 0) PetscCall(RiftCSVMonitorViewer(rift, names[k], file, rock ? "step,t,dt,kinetic,potential,elastic,contact,total" : "step,t,dt,kinetic,potential,total", 1, &m->vf));
+    if (k == 3) PetscCall(RiftCSVMonitorViewer(rift, names[k], file, "t,tensile,shear", 0, &m->vf));
     if (k == 4) {
       char header[1024] = "t";
       for (PetscInt g = 1; g < RIFT_MAX_GROUPS; g++)
@@ -126,9 +184,9 @@ PetscErrorCode RiftMonitorSetFromOptions(Rift rift)
           PetscCall(PetscSNPrintf(col, sizeof(col), ",f%c_%" PetscInt_FMT, (char)('x' + d), g));
           PetscCall(PetscStrlcat(header, col, sizeof(header)));
         }
-      PetscCall(RiftCSVOpenContinue(rift, file, header, 0, &m->fp));
+      PetscCall(RiftCSVMonitorViewer(rift, names[k], file, header, 0, &m->vf));
     }
-    if (k == 1) PetscCall(RiftCSVOpenContinue(rift, file, "t,xmax,ymax", 0, &m->fp));
+    if (k == 1) PetscCall(RiftCSVMonitorViewer(rift, names[k], file, "t,xmax,ymax", 0, &m->vf));
     if (k == 2) {
       char header[1024] = "t";
       PetscCheck(hasp && npts > 0 && npts % rift->dim == 0, comm, PETSC_ERR_ARG_WRONG, "-rift_monitor_probe needs -rift_monitor_probe_points with %" PetscInt_FMT " coordinates per point", rift->dim);
@@ -140,7 +198,7 @@ PetscErrorCode RiftMonitorSetFromOptions(Rift rift)
         PetscCall(PetscSNPrintf(col, sizeof(col), ",p%" PetscInt_FMT, j));
         PetscCall(PetscStrlcat(header, col, sizeof(header)));
       }
-      PetscCall(RiftCSVOpenContinue(rift, file, header, 0, &m->fp));
+      PetscCall(RiftCSVMonitorViewer(rift, names[k], file, header, 0, &m->vf));
     }
     PetscCall(RiftMonitorSet(rift, RiftCSVMonitorRun, m, RiftCSVMonitorDestroy));
   }

@@ -2,12 +2,10 @@
    (src/physics/impls/<type>) only fills the ops table. */
 #include <riftimpl.h>
 
-PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Water(RiftPhysics);
-PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Wall(RiftPhysics);
-PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Gravity(RiftPhysics);
-PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Rock(RiftPhysics);
-PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Contact(RiftPhysics);
-PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Coupling(RiftPhysics);
+/* the built-in modules: one line each in modules.def */
+#define RIFT_PHYSICS(name, create) PETSC_INTERN PetscErrorCode create(RiftPhysics);
+#include "../impls/modules.def"
+#undef RIFT_PHYSICS
 
 /*@C
   RiftPhysicsRegister - adds a physics module that scenes switch on with RiftAddPhysics().
@@ -23,12 +21,9 @@ PetscErrorCode RiftPhysicsRegister(const char name[], PetscErrorCode (*create)(R
 PetscErrorCode RiftPhysicsRegisterAll(void)
 {
   PetscFunctionBegin;
-  PetscCall(PetscFunctionListAdd(&RiftPhysicsList, RIFTPHYSICSWATER, RiftPhysicsCreate_Water));
-  PetscCall(PetscFunctionListAdd(&RiftPhysicsList, RIFTPHYSICSWALL, RiftPhysicsCreate_Wall));
-  PetscCall(PetscFunctionListAdd(&RiftPhysicsList, RIFTPHYSICSGRAVITY, RiftPhysicsCreate_Gravity));
-  PetscCall(PetscFunctionListAdd(&RiftPhysicsList, RIFTPHYSICSROCK, RiftPhysicsCreate_Rock));
-  PetscCall(PetscFunctionListAdd(&RiftPhysicsList, RIFTPHYSICSCONTACT, RiftPhysicsCreate_Contact));
-  PetscCall(PetscFunctionListAdd(&RiftPhysicsList, RIFTPHYSICSCOUPLING, RiftPhysicsCreate_Coupling));
+#define RIFT_PHYSICS(name, create) PetscCall(PetscFunctionListAdd(&RiftPhysicsList, name, create));
+#include "../impls/modules.def"
+#undef RIFT_PHYSICS
   PetscFunctionReturn(0);
 }
 
@@ -63,6 +58,76 @@ PetscErrorCode RiftPhysicsCreate_Private(Rift rift, const char type[], RiftPhysi
   PetscCall(RiftPhysicsGetLogEvent(type, &p->event));
   PetscCall((*create)(p));
   *out = p;
+  PetscFunctionReturn(0);
+}
+
+/**
+  @brief RiftPhysicsSetRunAfter - declares that a physics module runs after another one whenever both are present.
+
+  Modules add to the same rates (accelerations, density rates), so the order they run in fixes every sum; the
+  order is declared by each module in its create function, not numbered.  RiftSetUp() sorts the modules so that
+  every declaration holds (a module that is absent is ignored); modules with no order between them keep the order
+  in which they were added.  A cycle is an error.
+
+  @par Logically collective
+
+  @param[in] p     the module (in its create function)
+  @param[in] type  the type of the module that must run before it
+
+  @par Options Database Keys
+  none
+
+  @par Level
+  developer
+
+  @see RiftPhysicsRegister(), RiftAddPhysics()
+*/
+PetscErrorCode RiftPhysicsSetRunAfter(RiftPhysics p, RiftPhysicsType type)
+{
+  PetscFunctionBegin;
+  PetscValidHeaderSpecific(p, RIFTPHYSICS_CLASSID, 1);
+  PetscCheck(p->nafter < RIFT_MAX_PHYSICS, PetscObjectComm((PetscObject)p), PETSC_ERR_ARG_OUTOFRANGE, "A module runs after at most %d others", RIFT_MAX_PHYSICS);
+  PetscCall(PetscStrncpy(p->after[p->nafter++], type, sizeof(p->after[0])));
+  PetscFunctionReturn(0);
+}
+
+/* The declared order (RiftPhysicsSetRunAfter): repeatedly the first module, in the order of addition, whose
+   predecessors have all been placed.  The same on every rank (same scene, same calls). */
+PetscErrorCode RiftPhysicsSort_Private(Rift rift)
+{
+  const PetscInt n = rift->nphys;
+  RiftPhysics    sorted[RIFT_MAX_PHYSICS];
+  PetscBool      placed[RIFT_MAX_PHYSICS] = {PETSC_FALSE};
+
+  PetscFunctionBegin;
+  for (PetscInt m = 0; m < n; m++) {
+    PetscInt pick = -1;
+    for (PetscInt k = 0; k < n && pick < 0; k++) {
+      if (placed[k]) continue;
+      PetscBool ready = PETSC_TRUE;
+      for (PetscInt a = 0; a < rift->phys[k]->nafter && ready; a++)
+        for (PetscInt j = 0; j < n; j++) {
+          PetscBool same;
+          PetscCall(PetscObjectTypeCompare((PetscObject)rift->phys[j], rift->phys[k]->after[a], &same));
+          if (same && !placed[j]) ready = PETSC_FALSE;
+        }
+      if (ready) pick = k;
+    }
+    PetscCheck(pick >= 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_WRONG, "The physics modules' declared order (RiftPhysicsSetRunAfter) has a cycle: check the modules' create functions");
+    placed[pick] = PETSC_TRUE;
+    sorted[m]    = rift->phys[pick];
+  }
+  for (PetscInt m = 0; m < n; m++) rift->phys[m] = sorted[m];
+  PetscFunctionReturn(0);
+}
+
+/* The module of a type-specific setter (RiftRockSetMaterial &c.): it must have been added. */
+PetscErrorCode RiftGetPhysicsOf_Private(Rift rift, RiftPhysicsType type, const char setter[], RiftPhysics *p)
+{
+  PetscFunctionBegin;
+  PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
+  PetscCall(RiftGetPhysics(rift, type, p));
+  PetscCheck(*p, PetscObjectComm((PetscObject)rift), PETSC_ERR_ORDER, "%s() acts on the %s module, which this Rift does not have: call RiftAddPhysics(rift, \"%s\") first (a scene does so in its set-up; a program may too, before RiftSetUp(), to set values the scene must keep)", setter, type, type);
   PetscFunctionReturn(0);
 }
 

@@ -66,7 +66,7 @@ PetscErrorCode RiftSetSpacing(Rift rift, PetscReal dp, PetscReal hfac)
 
 /*@
   RiftSetPhaseSmoothing - the scene's h/dp of one phase (water or rock; walls take the water's), after
-  RiftSetSpacing and before adding particles.  A pair of phases uses the mean h.  The paper's tunnel uses
+  RiftSetSpacing and before adding particles.  A pair of phases uses the larger h (RiftPairH).  The paper's tunnel uses
   h = dp for rock and 1.5 dp for water.  -rift_h_over_dp_water|rock override it, and -rift_h_over_dp sets
   all phases alike.  0 restores the spacing's h/dp.
 @*/
@@ -201,6 +201,14 @@ PetscErrorCode RiftAddPhysics(Rift rift, RiftPhysicsType type)
   PetscCheck(rift->nphys < RIFT_MAX_PHYSICS, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "At most %d physics modules", RIFT_MAX_PHYSICS);
   PetscCall(RiftPhysicsCreate_Private(rift, type, &p));
   rift->phys[rift->nphys++] = p;
+  { /* water and rock together: the fluid-solid coupling (PHYSICS.md §5), and only then; added with the second of
+       the two, so that the scene can set it up (RiftCouplingSetRepulsion() &c.) */
+    PetscBool w, r, c;
+    PetscCall(RiftHasPhysics(rift, RIFTPHYSICSWATER, &w));
+    PetscCall(RiftHasPhysics(rift, RIFTPHYSICSROCK, &r));
+    PetscCall(RiftHasPhysics(rift, RIFTPHYSICSCOUPLING, &c));
+    if (w && r && !c) PetscCall(RiftAddPhysics(rift, RIFTPHYSICSCOUPLING));
+  }
   PetscFunctionReturn(0);
 }
 

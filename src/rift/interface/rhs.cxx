@@ -10,7 +10,7 @@
 
 /*
   RiftRHSFunction - F = dX/dt for the packed state X (positions are read from X, never from the
-  swarm, so any TS stage works).  Modules run in priority order: prepare (per particle), prepare2
+  swarm, so any TS stage works).  Modules run in their declared order (RiftPhysicsSetRunAfter): prepare (per particle), prepare2
   (needs every prepare: wall pressure), rhs (pair loops).
 */
 PetscErrorCode RiftRHSFunction(TS ts, PetscReal t, Vec X, Vec F, void *ctx)
@@ -202,28 +202,21 @@ PetscErrorCode RiftCSVOpen(MPI_Comm comm, const char file[], const char header[]
   PetscFunctionReturn(0);
 }
 
-/* A restarted run continues its CSV files: the lines up to the restart time (column tcol) are
-   kept, later ones (written by the interrupted run after its checkpoint) dropped, and the file is
-   reopened for appending.  Without an earlier file this is RiftCSVOpen(). */
-PetscErrorCode RiftCSVOpenContinue(Rift rift, const char file[], const char header[], PetscInt tcol, FILE **fp)
+/* A restarted run continues its CSV files: the lines up to the restart time (column tcol) are kept, later ones
+   (written by the interrupted run after its checkpoint) dropped.  *append: the file was trimmed and is to be
+   appended to; otherwise it is to be written afresh (with its header).  Collective. */
+PetscErrorCode RiftCSVTrimForRestart(Rift rift, const char file[], PetscInt tcol, PetscBool *append)
 {
   MPI_Comm    comm = PetscObjectComm((PetscObject)rift);
-  PetscMPIInt rank;
+  PetscMPIInt rank, exists = 0;
 
   PetscFunctionBegin;
-  if (!rift->restarted || rift->relax.loaded) { /* a run from a relaxed state starts its event afresh */
-    PetscCall(RiftCSVOpen(comm, file, header, fp));
-    PetscFunctionReturn(0);
-  }
-  *fp = NULL;
+  *append = PETSC_FALSE;
+  if (!rift->restarted || rift->relax.loaded) PetscFunctionReturn(0); /* a run from a relaxed state starts its event afresh */
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  PetscMPIInt exists = 0;
   if (rank == 0) exists = access(file, R_OK) == 0;
   PetscCallMPI(MPI_Bcast(&exists, 1, MPI_INT, 0, comm));
-  if (!exists) { /* nothing to continue */
-    PetscCall(RiftCSVOpen(comm, file, header, fp));
-    PetscFunctionReturn(0);
-  }
+  if (!exists) PetscFunctionReturn(0); /* nothing to continue */
   char msg[PETSC_MAX_PATH_LEN + 256] = "";
   if (rank == 0) { /* problems are agreed on below, so no rank runs on alone */
     FILE *in = fopen(file, "r");
@@ -251,12 +244,12 @@ PetscErrorCode RiftCSVOpenContinue(Rift rift, const char file[], const char head
         }
         fclose(out);
         if (rename(tmp.c_str(), file)) PetscCall(PetscSNPrintf(msg, sizeof(msg), "Cannot rename %s to %s", tmp.c_str(), file));
-        else if (!(*fp = fopen(file, "a"))) PetscCall(PetscSNPrintf(msg, sizeof(msg), "Cannot append to the CSV file %s after the restart", file));
       }
       fclose(in);
     }
   }
   PetscCallMPI(MPI_Bcast(msg, (PetscMPIInt)sizeof(msg), MPI_CHAR, 0, comm));
   PetscCheck(!msg[0], comm, PETSC_ERR_FILE_OPEN, "%s", msg);
+  *append = PETSC_TRUE;
   PetscFunctionReturn(0);
 }

@@ -100,12 +100,6 @@ PetscErrorCode RiftCreate(MPI_Comm comm, Rift *out)
   rift->droptest       = -1;
   rift->ckpt_last      = -1;
   rift->balance_threshold = 1.2;
-  rift->rock_failure   = PETSC_TRUE;
-  rift->rock_aseps     = -1;
-  rift->rock_damping   = -1;
-  rift->rock_sleep     = -1;
-  rift->rock_visc[0] = rift->rock_visc[1] = rift->water_visc[0] = rift->water_visc[1] = rift->coupling_chi = -1;
-  rift->coupling_dpwall = -1;
   rift->rowtype        = MPI_DATATYPE_NULL;
   rift->fieldtype      = MPI_DATATYPE_NULL;
   rift->ptype          = MPI_DATATYPE_NULL;
@@ -187,9 +181,9 @@ PetscErrorCode RiftSetFromOptions(Rift rift)
   if (flg || !rift->scene.setup) PetscCall(RiftSetSceneType(rift, flg ? buf : rift->scenetype));
   PetscCall(PetscOptionsFList("-rift_kernel", "Smoothing kernel", "RiftSetKernelType", RiftKernelList, rift->kernel.name, buf, sizeof(buf), &flg));
   if (flg) PetscCall(RiftSetKernelType(rift, buf));
-  PetscCall(PetscOptionsReal("-rift_dp", "Particle spacing (overrides the scene's default)", "RiftSetSpacing", rift->user_dp, &rift->user_dp, &flg));
+  PetscCall(PetscOptionsReal("-rift_dp", "Particle spacing (default 0: the scene's)", "RiftSetSpacing", rift->user_dp, &rift->user_dp, &flg));
   if (flg) PetscCheck(rift->user_dp > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_dp %g must be positive: it is the particle spacing", (double)rift->user_dp);
-  PetscCall(PetscOptionsReal("-rift_h_over_dp", "Smoothing length over spacing (overrides the scene's default)", "RiftSetSpacing", rift->user_hfac, &rift->user_hfac, &flg));
+  PetscCall(PetscOptionsReal("-rift_h_over_dp", "Smoothing length over spacing (default 0: the scene's)", "RiftSetSpacing", rift->user_hfac, &rift->user_hfac, &flg));
   if (flg) PetscCheck(rift->user_hfac > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_h_over_dp %g must be positive: h = h_over_dp * dp", (double)rift->user_hfac);
   PetscCall(PetscOptionsReal("-rift_h_over_dp_water", "Smoothing length over spacing of the water (and walls); a pair uses the larger h", "RiftSetPhaseSmoothing", rift->user_hphfac[RIFT_PHASE_WATER], &rift->user_hphfac[RIFT_PHASE_WATER], &flg));
   if (flg) PetscCheck(rift->user_hphfac[RIFT_PHASE_WATER] > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_h_over_dp_water %g must be positive", (double)rift->user_hphfac[RIFT_PHASE_WATER]);
@@ -225,7 +219,8 @@ PetscErrorCode RiftSetFromOptions(Rift rift)
   PetscCall(PetscOptionsString("-rift_output_dir", "Folder for HDF5 output and the XDMF index (empty: no output)", "RiftWriteOutput", rift->outdir, rift->outdir, sizeof(rift->outdir), NULL));
   PetscCall(PetscOptionsReal("-rift_output_interval", "Physical time between outputs (0: initial and final only)", "RiftWriteOutput", rift->outinterval, &rift->outinterval, NULL));
   PetscCheck(rift->outinterval >= 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_output_interval %g must be non-negative", (double)rift->outinterval);
-  PetscCall(PetscOptionsBool("-rift_view", "Print what the run does after set-up", "RiftView", rift->view, &rift->view, NULL));
+  PetscCall(PetscViewerDestroy(&rift->viewer)); /* a second RiftSetFromOptions() reopens it */
+  PetscCall(PetscOptionsViewer("-rift_view", "View the Rift after set-up and at the end of the run (a viewer: stdout, ascii:run.txt)", "RiftView", &rift->viewer, &rift->viewfmt, &rift->view));
   PetscCall(PetscOptionsEnum("-rift_partition", "Domain decomposition over MPI ranks: recursive coordinate bisection of the particles, or the slabs of the cell DMDA", "RiftRedistribute", RiftPartitionTypes, (PetscEnum)rift->parttype, (PetscEnum *)&rift->parttype, NULL));
   PetscCall(PetscOptionsReal("-rift_balance_threshold", "Recompute the bisection at a list rebuild when the work imbalance (max/mean phase-weighted particles per rank) exceeds this", "RiftRedistribute", rift->balance_threshold, &rift->balance_threshold, NULL));
   PetscCheck(rift->balance_threshold >= 1, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_balance_threshold %g must be >= 1 (it bounds max/mean work per rank)", (double)rift->balance_threshold);
@@ -239,6 +234,129 @@ PetscErrorCode RiftSetFromOptions(Rift rift)
   PetscCall(PetscOptionsString("-rift_checkpoint_file", "Checkpoint file (HDF5; written to a temporary name, then renamed)", "RiftCheckpointWrite", rift->ckpt_file, rift->ckpt_file, sizeof(rift->ckpt_file), NULL));
   PetscCall(PetscOptionsString("-rift_restart", "Restart from this checkpoint file (same scene and options; any number of ranks)", "RiftSetUp", rift->restart_file, rift->restart_file, sizeof(rift->restart_file), NULL));
   PetscOptionsEnd();
+  PetscFunctionReturn(0);
+}
+
+/**
+  @brief RiftSetOptionsPrefix - sets the prefix of all options of this Rift: its own, its scene's, its physics
+  modules' and its TS's (-<prefix>rift_dp, -<prefix>ts_max_time, ...), so that two Rift objects in one program can be
+  configured apart.
+
+  Call it before RiftSetFromOptions() and RiftSetUp(); the prefix must not start with a hyphen.  Options a tutorial
+  program reads for itself (-tunnel_*, -hf_*) are the program's and do not take the prefix.
+
+  @par Logically collective
+  on the Rift's communicator.
+
+  @param[in] rift   the Rift
+  @param[in] prefix the prefix (NULL or "" removes it)
+
+  @par Options Database Keys
+  none
+
+  @par Level
+  intermediate
+
+  @see RiftAppendOptionsPrefix(), RiftGetOptionsPrefix(), RiftSetFromOptions(), TSSetOptionsPrefix()
+*/
+PetscErrorCode RiftSetOptionsPrefix(Rift rift, const char prefix[])
+{
+  PetscFunctionBegin;
+  PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
+  PetscCall(PetscObjectSetOptionsPrefix((PetscObject)rift, prefix));
+  PetscCall(RiftPassOptionsPrefix_Private(rift));
+  PetscFunctionReturn(0);
+}
+
+/**
+  @brief RiftAppendOptionsPrefix - appends to the prefix of all options of this Rift (see RiftSetOptionsPrefix()).
+
+  @par Logically collective
+  on the Rift's communicator.
+
+  @param[in] rift   the Rift
+  @param[in] prefix the text to append
+
+  @par Options Database Keys
+  none
+
+  @par Level
+  intermediate
+
+  @see RiftSetOptionsPrefix(), RiftGetOptionsPrefix()
+*/
+PetscErrorCode RiftAppendOptionsPrefix(Rift rift, const char prefix[])
+{
+  PetscFunctionBegin;
+  PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
+  PetscCall(PetscObjectAppendOptionsPrefix((PetscObject)rift, prefix));
+  PetscCall(RiftPassOptionsPrefix_Private(rift));
+  PetscFunctionReturn(0);
+}
+
+/**
+  @brief RiftGetOptionsPrefix - the prefix of all options of this Rift (see RiftSetOptionsPrefix()).
+
+  @par Not collective
+
+  @param[in]  rift   the Rift
+  @param[out] prefix the prefix (NULL if none; owned by the Rift)
+
+  @par Options Database Keys
+  none
+
+  @par Level
+  intermediate
+
+  @see RiftSetOptionsPrefix(), RiftAppendOptionsPrefix()
+*/
+PetscErrorCode RiftGetOptionsPrefix(Rift rift, const char *prefix[])
+{
+  PetscFunctionBegin;
+  PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
+  PetscValidPointer(prefix, 2);
+  PetscCall(PetscObjectGetOptionsPrefix((PetscObject)rift, prefix));
+  PetscFunctionReturn(0);
+}
+
+/* the Rift's prefix on its children: the physics modules made so far (later ones take it at creation) and the TS */
+PetscErrorCode RiftPassOptionsPrefix_Private(Rift rift)
+{
+  const char *prefix = ((PetscObject)rift)->prefix;
+
+  PetscFunctionBegin;
+  for (PetscInt k = 0; k < rift->nphys; k++) PetscCall(PetscObjectSetOptionsPrefix((PetscObject)rift->phys[k], prefix));
+  if (rift->ts) PetscCall(TSSetOptionsPrefix(rift->ts, prefix));
+  PetscFunctionReturn(0);
+}
+
+/**
+  @brief RiftViewFromOptions - views the Rift with the viewer an option names, as PETSc's XxxViewFromOptions().
+
+  With `-rift_view` (or the given option, after the Rift's prefix) the Rift is viewed on stdout; with a viewer
+  spec, e.g. `-rift_view ascii:run.txt`, on that viewer.  RiftSetUp() and RiftSolve() view with `-rift_view` by
+  themselves; this is for a program that wants a view at another moment or under another option name.
+
+  @par Collective
+  on the Rift's communicator.
+
+  @param[in] rift the Rift
+  @param[in] obj  an object whose prefix to use instead of the Rift's (or NULL)
+  @param[in] name the option name, e.g. "-rift_view"
+
+  @par Options Database Keys
+  the option `name`: `<viewer>[:file[:format]]`
+
+  @par Level
+  intermediate
+
+  @see RiftView(), PetscObjectViewFromOptions()
+*/
+PetscErrorCode RiftViewFromOptions(Rift rift, PetscObject obj, const char name[])
+{
+  PetscFunctionBegin;
+  PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
+  PetscCall(PetscObjectViewFromOptions((PetscObject)rift, obj, name));
   PetscFunctionReturn(0);
 }
 
@@ -336,7 +454,9 @@ PetscErrorCode RiftSetUp(Rift rift)
   PetscCall(PetscObjectGetComm((PetscObject)rift, &comm));
   PetscCall(PetscLogEventBegin(RIFT_SetUp, rift, 0, 0, 0));
   if (!rift->scene.setup) PetscCall(RiftSetSceneType(rift, rift->scenetype));
+  rift->inscene = PETSC_TRUE; /* the scene's module settings are defaults a program's earlier calls beat */
   PetscCall((*rift->scene.setup)(rift));
+  rift->inscene = PETSC_FALSE;
   rift->curbody = rift->curgroup = 0; /* RiftSetBody() is the scene's business */
   { /* the relaxation pre-stage: after the scene, whose settings (RiftSetRelaxation() &c.) are defaults the options override */
     /* a block of its own title: -help prints a (prefix, title) pair once, and the Rift's own block came before */
@@ -353,27 +473,18 @@ PetscErrorCode RiftSetUp(Rift rift)
   for (PetscInt d = 0; d < rift->dim; d++)
     PetscCheck(rift->hi[d] > rift->lo[d], comm, PETSC_ERR_ARG_WRONG, "Domain of scene '%s' is empty in direction %" PetscInt_FMT " ([%g, %g]): set RiftSetDomain() with lo < hi", rift->scenetype, d, (double)rift->lo[d], (double)rift->hi[d]);
 
-  { /* water and rock together: the fluid-solid coupling (PHYSICS.md §5), and only then */
-    PetscBool w, r;
-    PetscCall(RiftHasPhysics(rift, RIFTPHYSICSWATER, &w));
-    PetscCall(RiftHasPhysics(rift, RIFTPHYSICSROCK, &r));
-    if (w && r) PetscCall(RiftAddPhysics(rift, RIFTPHYSICSCOUPLING));
-  }
   /* physics modules: options, order, set-up (declares state components, fields and aux arrays) */
   for (PetscInt k = 0; k < rift->nphys; k++) {
     RiftPhysics p = rift->phys[k];
-    if (p->ops->setfromoptions) {
-      PetscObjectOptionsBegin((PetscObject)p);
+    if (p->ops->setfromoptions) { /* a title per module: -help prints a (prefix, title) pair only once */
+      char title[128];
+      PetscCall(PetscSNPrintf(title, sizeof(title), "Rift %s module options", ((PetscObject)p)->type_name));
+      PetscOptionsBegin(PetscObjectComm((PetscObject)p), ((PetscObject)p)->prefix, title, "RiftPhysics");
       PetscCall((*p->ops->setfromoptions)(p, PetscOptionsObject));
       PetscOptionsEnd();
     }
   }
-  for (PetscInt k = 1; k < rift->nphys; k++)
-    for (PetscInt j = k; j > 0 && rift->phys[j - 1]->priority > rift->phys[j]->priority; j--) {
-      RiftPhysics t     = rift->phys[j];
-      rift->phys[j]     = rift->phys[j - 1];
-      rift->phys[j - 1] = t;
-    }
+  PetscCall(RiftPhysicsSort_Private(rift)); /* the declared order (RiftPhysicsSetRunAfter) */
   {
     PetscInt id;
     PetscCall(RiftFieldRegister(rift, "position", rift->dim, RIFT_FIELD_INTEGRATED, &id)); /* written as the coordinates */
@@ -415,6 +526,7 @@ PetscErrorCode RiftSetUp(Rift rift)
   /* time stepping */
   PetscCall(TSCreate(comm, &rift->ts));
   PetscCall(PetscObjectIncrementTabLevel((PetscObject)rift->ts, (PetscObject)rift, 1));
+  PetscCall(TSSetOptionsPrefix(rift->ts, ((PetscObject)rift)->prefix)); /* -<prefix>ts_max_time: two Rifts in one program apart */
   PetscCall(TSSetApplicationContext(rift->ts, rift));
   PetscCall(TSSetProblemType(rift->ts, TS_NONLINEAR));
   PetscCall(TSSetType(rift->ts, TSRIFTKDK));
@@ -466,7 +578,11 @@ PetscErrorCode RiftSetUp(Rift rift)
   PetscCall(RiftMonitorSetFromOptions(rift));
   rift->setupcalled = PETSC_TRUE;
   PetscCall(PetscLogEventEnd(RIFT_SetUp, rift, 0, 0, 0));
-  if (rift->view) PetscCall(RiftView(rift, PETSC_VIEWER_STDOUT_(comm)));
+  if (rift->view) {
+    PetscCall(PetscViewerPushFormat(rift->viewer, rift->viewfmt));
+    PetscCall(RiftView(rift, rift->viewer));
+    PetscCall(PetscViewerPopFormat(rift->viewer));
+  }
   PetscFunctionReturn(0);
 }
 
@@ -485,7 +601,7 @@ PetscErrorCode RiftSolve(Rift rift)
     rift->ckpt_last = rift->ts->steps;
   }
   if (rift->view) { /* how the run went: decomposition, balance and list rebuilds at the end */
-    PetscViewer v = PETSC_VIEWER_STDOUT_(PetscObjectComm((PetscObject)rift));
+    PetscViewer v = rift->viewer;
     PetscInt    steps;
     PetscCall(TSGetStepNumber(rift->ts, &steps));
     PetscCall(PetscViewerASCIIPrintf(v, "Rift at the end: %" PetscInt_FMT " steps\n", steps));
@@ -510,6 +626,11 @@ PetscErrorCode RiftView(Rift rift, PetscViewer viewer)
   PetscCall(PetscObjectPrintClassNamePrefixType((PetscObject)rift, viewer));
   PetscCall(PetscViewerASCIIPushTab(viewer));
   PetscCall(PetscViewerASCIIPrintf(viewer, "scene: %s, dimension %" PetscInt_FMT ", kernel %s (support %g h)\n", rift->scenetype, rift->dim, rift->kernel.name, (double)rift->kernel.f.support));
+  if (rift->scene.view) { /* what the scene built */
+    PetscCall(PetscViewerASCIIPushTab(viewer));
+    PetscCall((*rift->scene.view)(rift, viewer));
+    PetscCall(PetscViewerASCIIPopTab(viewer));
+  }
   PetscCall(PetscViewerASCIIPrintf(viewer, "domain: [%g, %g] x [%g, %g]%s\n", (double)rift->lo[0], (double)rift->hi[0], (double)rift->lo[1], (double)rift->hi[1], rift->dim == 3 ? " x [..]" : ""));
   PetscCall(PetscViewerASCIIPrintf(viewer, "dp = %g, h = %g (h/dp = %g), support radius %g, wall layers %" PetscInt_FMT "\n", (double)rift->dp, (double)rift->h, (double)(rift->h / rift->dp), (double)rift->rc, rift->nlayers));
   if (rift->hph[RIFT_PHASE_WATER] != rift->hph[RIFT_PHASE_ROCK]) PetscCall(PetscViewerASCIIPrintf(viewer, "h per phase: water %g (h/dp %g), rock %g (h/dp %g); a water-rock pair uses the larger\n", (double)rift->hph[RIFT_PHASE_WATER], (double)(rift->hph[RIFT_PHASE_WATER] / rift->dp), (double)rift->hph[RIFT_PHASE_ROCK], (double)(rift->hph[RIFT_PHASE_ROCK] / rift->dp)));
@@ -591,7 +712,9 @@ PetscErrorCode RiftDestroy(Rift *rift)
   if ((*rift)->relax.hookdestroy) PetscCall((*(*rift)->relax.hookdestroy)(&(*rift)->relax.hookctx));
   for (PetscInt k = 0; k < (*rift)->nphys; k++) PetscCall(RiftPhysicsDestroy_Private(&(*rift)->phys[k]));
   if ((*rift)->gdestroy) PetscCall((*(*rift)->gdestroy)(&(*rift)->gctx));
+  if ((*rift)->scene.destroy) PetscCall((*(*rift)->scene.destroy)(&(*rift)->scene.data));
   PetscCall(TSDestroy(&(*rift)->ts));
+  PetscCall(PetscViewerDestroy(&(*rift)->viewer));
   PetscCall(RiftParallelDestroy(*rift));
   PetscCall(VecDestroy(&(*rift)->X));
   PetscCall(DMDestroy(&(*rift)->swarm));

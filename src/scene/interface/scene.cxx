@@ -1,40 +1,17 @@
 /* Scene registry: built-in scenes register here; users add theirs with RiftSceneRegister(). */
 #include <riftimpl.h>
 
-PETSC_INTERN PetscErrorCode RiftSceneCreate_Tank(Rift);
-PETSC_INTERN PetscErrorCode RiftSceneCreate_DamBreak(Rift);
-PETSC_INTERN PetscErrorCode RiftSceneCreate_Channel(Rift);
-PETSC_INTERN PetscErrorCode RiftSceneCreate_Plate(Rift);
-PETSC_INTERN PetscErrorCode RiftSceneCreate_WaterPlate(Rift);
-PETSC_INTERN PetscErrorCode RiftSceneCreate_Tension(Rift);
-PETSC_INTERN PetscErrorCode RiftSceneCreate_Blocks(Rift);
-PETSC_INTERN PetscErrorCode RiftSceneCreate_Rings(Rift);
-PETSC_INTERN PetscErrorCode RiftSceneCreate_Incline(Rift);
-PETSC_INTERN PetscErrorCode RiftSceneCreate_Compression(Rift);
-PETSC_INTERN PetscErrorCode RiftSceneCreate_Disc(Rift);
-PETSC_INTERN PetscErrorCode RiftSceneCreate_Hydrofrac(Rift);
-PETSC_INTERN PetscErrorCode RiftSceneCreate_Gate(Rift);
-PETSC_INTERN PetscErrorCode RiftSceneCreate_Slit(Rift);
-PETSC_INTERN PetscErrorCode RiftSceneCreate_Tunnel(Rift);
+/* the built-in scenes: one line each in scenes.def */
+#define RIFT_SCENE(name, create) PETSC_INTERN PetscErrorCode create(Rift);
+#include "../impls/scenes.def"
+#undef RIFT_SCENE
 
 PetscErrorCode RiftSceneRegisterAll(void)
 {
   PetscFunctionBegin;
-  PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENETANK, RiftSceneCreate_Tank));
-  PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENEDAMBREAK, RiftSceneCreate_DamBreak));
-  PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENECHANNEL, RiftSceneCreate_Channel));
-  PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENEPLATE, RiftSceneCreate_Plate));
-  PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENEWATERPLATE, RiftSceneCreate_WaterPlate));
-  PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENETENSION, RiftSceneCreate_Tension));
-  PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENEBLOCKS, RiftSceneCreate_Blocks));
-  PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENERINGS, RiftSceneCreate_Rings));
-  PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENEINCLINE, RiftSceneCreate_Incline));
-  PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENECOMPRESSION, RiftSceneCreate_Compression));
-  PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENEDISC, RiftSceneCreate_Disc));
-  PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENEHYDROFRAC, RiftSceneCreate_Hydrofrac));
-  PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENEGATE, RiftSceneCreate_Gate));
-  PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENESLIT, RiftSceneCreate_Slit));
-  PetscCall(PetscFunctionListAdd(&RiftSceneList, RIFTSCENETUNNEL, RiftSceneCreate_Tunnel));
+#define RIFT_SCENE(name, create) PetscCall(PetscFunctionListAdd(&RiftSceneList, name, create));
+#include "../impls/scenes.def"
+#undef RIFT_SCENE
   PetscFunctionReturn(0);
 }
 
@@ -46,5 +23,84 @@ PetscErrorCode RiftSetDefaultFinalTime(Rift rift, PetscReal t)
   PetscFunctionBegin;
   PetscCheck(t > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Final time %g must be positive", (double)t);
   rift->default_tmax = t;
+  PetscFunctionReturn(0);
+}
+
+/**
+  @brief RiftSceneSetContext - gives the Rift a scene's private data (what it built, for its own API and view).
+
+  Called by a scene's set-up function; the Rift destroys the data with `destroy` in RiftDestroy().  A program's
+  own scene (RiftSceneRegister()) may keep its data here too.
+
+  @par Not collective
+
+  @param[in] rift    the Rift
+  @param[in] ctx     the data
+  @param[in] destroy frees it (NULL: the Rift does not)
+
+  @par Options Database Keys
+  none
+
+  @par Level
+  developer
+
+  @see RiftSceneGetContext(), RiftSceneSetView(), RiftSceneRegister()
+*/
+PetscErrorCode RiftSceneSetContext(Rift rift, void *ctx, PetscErrorCode (*destroy)(void **))
+{
+  PetscFunctionBegin;
+  PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
+  if (rift->scene.destroy) PetscCall((*rift->scene.destroy)(&rift->scene.data));
+  rift->scene.data    = ctx;
+  rift->scene.destroy = destroy;
+  PetscFunctionReturn(0);
+}
+
+/**
+  @brief RiftSceneGetContext - the scene's private data (RiftSceneSetContext()).
+
+  @par Not collective
+
+  @param[in]  rift the Rift
+  @param[out] ctx  the address of a pointer that receives the data (NULL if the scene set none)
+
+  @par Options Database Keys
+  none
+
+  @par Level
+  developer
+
+  @see RiftSceneSetContext()
+*/
+PetscErrorCode RiftSceneGetContext(Rift rift, void *ctx)
+{
+  PetscFunctionBegin;
+  PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
+  PetscValidPointer(ctx, 2);
+  *(void **)ctx = rift->scene.data;
+  PetscFunctionReturn(0);
+}
+
+/**
+  @brief RiftSceneSetView - the scene's part of RiftView(): what it built (its geometry, loads, materials).
+
+  @par Not collective
+
+  @param[in] rift the Rift
+  @param[in] view prints on an ASCII viewer (called with the viewer's tab pushed)
+
+  @par Options Database Keys
+  -rift_view - views the Rift, the scene's part included
+
+  @par Level
+  developer
+
+  @see RiftView(), RiftSceneSetContext()
+*/
+PetscErrorCode RiftSceneSetView(Rift rift, PetscErrorCode (*view)(Rift, PetscViewer))
+{
+  PetscFunctionBegin;
+  PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
+  rift->scene.view = view;
   PetscFunctionReturn(0);
 }

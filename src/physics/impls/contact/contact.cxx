@@ -36,23 +36,48 @@ typedef struct {
      rock neighbour in their list; made again at a list build and when a particle broke */
   std::vector<PetscInt> cand;
   PetscInt              cand_builds, cand_broken;
+  PetscInt userset; /* settings a program made before the scene (RiftSettingFromScene_Private) */
 } Contact;
+
+/* the contact module's type-specific settings, composed on the module */
+static PetscErrorCode RiftContactSetParameters_Contact(RiftPhysics p, PetscReal kn, PetscReal fric)
+{
+  Contact *c = (Contact *)p->data;
+
+  PetscFunctionBegin;
+  PetscCheck(kn > 0, PetscObjectComm((PetscObject)p), PETSC_ERR_ARG_OUTOFRANGE, "Contact stiffness k_n %g must be positive (Pa/m)", (double)kn);
+  PetscCheck(fric >= 0 && fric < 90, PetscObjectComm((PetscObject)p), PETSC_ERR_ARG_OUTOFRANGE, "Contact friction angle %g must lie in [0, 90) degrees", (double)fric);
+  if (!RiftSettingFromScene_Private(p->rift, &c->userset, 1)) c->kn = kn, c->friction = fric;
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode RiftContactSetSlots_Contact(RiftPhysics p, PetscInt nslot)
+{
+  Contact *c = (Contact *)p->data;
+
+  PetscFunctionBegin;
+  PetscCheck(nslot >= 1 && nslot <= 64, PetscObjectComm((PetscObject)p), PETSC_ERR_ARG_OUTOFRANGE, "Contact slots %" PetscInt_FMT " must lie in [1, 64]", nslot);
+  if (!RiftSettingFromScene_Private(p->rift, &c->userset, 2)) c->nslot = nslot;
+  PetscFunctionReturn(0);
+}
 
 PetscErrorCode RiftContactSetParameters(Rift rift, PetscReal kn, PetscReal fric)
 {
+  RiftPhysics p;
+
   PetscFunctionBegin;
-  PetscCheck(kn > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Contact stiffness k_n %g must be positive (Pa/m)", (double)kn);
-  PetscCheck(fric >= 0 && fric < 90, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Contact friction angle %g must lie in [0, 90) degrees", (double)fric);
-  rift->contact_kn       = kn;
-  rift->contact_friction = fric;
+  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSCONTACT, "RiftContactSetParameters", &p));
+  PetscUseMethod(p, "RiftContactSetParameters_C", (RiftPhysics, PetscReal, PetscReal), (p, kn, fric));
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode RiftContactSetSlots(Rift rift, PetscInt nslot)
 {
+  RiftPhysics p;
+
   PetscFunctionBegin;
-  PetscCheck(nslot >= 1 && nslot <= 64, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Contact slots %" PetscInt_FMT " must lie in [1, 64]", nslot);
-  rift->contact_slots = nslot;
+  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSCONTACT, "RiftContactSetSlots", &p));
+  PetscUseMethod(p, "RiftContactSetSlots_C", (RiftPhysics, PetscInt), (p, nslot));
   PetscFunctionReturn(0);
 }
 
@@ -63,16 +88,15 @@ static PetscErrorCode SetFromOptions_Contact(RiftPhysics p, PetscOptionItems *Pe
   MPI_Comm comm = PetscObjectComm((PetscObject)rift);
 
   PetscFunctionBegin;
-  if (rift->contact_kn > 0) c->kn = rift->contact_kn, c->friction = rift->contact_friction;
-  if (rift->contact_slots > 0) c->nslot = rift->contact_slots;
   PetscOptionsHeadBegin(PetscOptionsObject, "Rift contact options");
   PetscCall(PetscOptionsReal("-rift_contact_kn", "Normal stiffness k_n (Pa/m; force = k_n overlap dp)", "RiftContactSetParameters", c->kn, &c->kn, NULL));
-  PetscCall(PetscOptionsReal("-rift_contact_ks", "Tangential stiffness k_s (Pa/m; 0: k_n)", "", c->ks, &c->ks, NULL));
+  if (c->ks == 0) c->ks = c->kn; /* the real default, for -help (0 given: k_n as well, below) */
+  PetscCall(PetscOptionsReal("-rift_contact_ks", "Tangential stiffness k_s (Pa/m; default and 0: k_n)", "RIFTPHYSICSCONTACT", c->ks, &c->ks, NULL));
   PetscCall(PetscOptionsReal("-rift_contact_friction", "Contact friction angle (degrees): mu = tan", "RiftContactSetParameters", c->friction, &c->friction, NULL));
-  PetscCall(PetscOptionsReal("-rift_contact_damping", "Normal damping ratio zeta", "", c->zeta, &c->zeta, NULL));
-  PetscCall(PetscOptionsReal("-rift_contact_distance", "Contact distance 2R in units of dp", "", c->rfac, &c->rfac, NULL));
+  PetscCall(PetscOptionsReal("-rift_contact_damping", "Normal damping ratio zeta", "RIFTPHYSICSCONTACT", c->zeta, &c->zeta, NULL));
+  PetscCall(PetscOptionsReal("-rift_contact_distance", "Contact distance 2R in units of dp", "RIFTPHYSICSCONTACT", c->rfac, &c->rfac, NULL));
   PetscCall(PetscOptionsInt("-rift_contact_slots", "Most contacts one particle may have (a bound: more means particles overlap badly; the springs are stored sparsely)", "RiftContactSetSlots", c->nslot, &c->nslot, NULL));
-  PetscCall(PetscOptionsReal("-rift_contact_cdt", "Contact time-step number: dt <= cdt sqrt(m/(k_n A))", "", c->cdt, &c->cdt, NULL));
+  PetscCall(PetscOptionsReal("-rift_contact_cdt", "Contact time-step number: dt <= cdt sqrt(m/(k_n A))", "RIFTPHYSICSCONTACT", c->cdt, &c->cdt, NULL));
   PetscOptionsHeadEnd();
   PetscCheck(c->kn > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_contact_kn %g must be positive (Pa/m)", (double)c->kn);
   PetscCheck(c->ks >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_contact_ks %g must be non-negative (0: equal to k_n)", (double)c->ks);
@@ -307,6 +331,8 @@ static PetscErrorCode View_Contact(RiftPhysics p, PetscViewer viewer)
 static PetscErrorCode Destroy_Contact(RiftPhysics p)
 {
   PetscFunctionBegin;
+  PetscCall(PetscObjectComposeFunction((PetscObject)p, "RiftContactSetParameters_C", NULL));
+  PetscCall(PetscObjectComposeFunction((PetscObject)p, "RiftContactSetSlots_C", NULL));
   delete (Contact *)p->data;
   PetscFunctionReturn(0);
 }
@@ -327,7 +353,9 @@ PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Contact(RiftPhysics p)
   c->cand_builds         = -1;
   c->cand_broken         = -1;
   p->data                = c;
-  p->priority            = 40;
+  for (RiftPhysicsType before : {RIFTPHYSICSGRAVITY, RIFTPHYSICSWATER, RIFTPHYSICSWALL}) PetscCall(RiftPhysicsSetRunAfter(p, before)); /* its forces add to theirs */
+  PetscCall(PetscObjectComposeFunction((PetscObject)p, "RiftContactSetParameters_C", RiftContactSetParameters_Contact));
+  PetscCall(PetscObjectComposeFunction((PetscObject)p, "RiftContactSetSlots_C", RiftContactSetSlots_Contact));
   p->ops->setfromoptions = SetFromOptions_Contact;
   p->ops->setup          = SetUp_Contact;
   p->ops->rhs            = RHS_Contact;

@@ -31,13 +31,36 @@ typedef struct {
   std::vector<PetscReal> wall;
   PetscInt    aux_pf;                /* output: the fluid pressure on the rock */
   PetscBool   held;                  /* the pre-stage holds the water (-rift_relax_water held): no coupling */
+  PetscInt    userset;               /* settings a program made before the scene (RiftSettingFromScene_Private) */
 } Coupling;
+
+/* the coupling module's type-specific settings, composed on the module */
+static PetscErrorCode RiftCouplingSetRepulsion_Coupling(RiftPhysics p, PetscReal chi)
+{
+  Coupling *c = (Coupling *)p->data;
+
+  PetscFunctionBegin;
+  PetscCheck(chi >= 0, PetscObjectComm((PetscObject)p), PETSC_ERR_ARG_OUTOFRANGE, "Water-DP repulsion chi %g must be non-negative (0: the water's c0^2)", (double)chi);
+  if (!RiftSettingFromScene_Private(p->rift, &c->userset, 1)) c->chi = chi;
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode RiftCouplingSetBrokenAsWall_Coupling(RiftPhysics p, PetscBool on)
+{
+  Coupling *c = (Coupling *)p->data;
+
+  PetscFunctionBegin;
+  if (!RiftSettingFromScene_Private(p->rift, &c->userset, 2)) c->dpwall = on;
+  PetscFunctionReturn(0);
+}
 
 PetscErrorCode RiftCouplingSetRepulsion(Rift rift, PetscReal chi)
 {
+  RiftPhysics p;
+
   PetscFunctionBegin;
-  PetscCheck(chi >= 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Water-DP repulsion chi %g must be non-negative (0: the water's c0^2)", (double)chi);
-  rift->coupling_chi = chi;
+  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSCOUPLING, "RiftCouplingSetRepulsion", &p));
+  PetscUseMethod(p, "RiftCouplingSetRepulsion_C", (RiftPhysics, PetscReal), (p, chi));
   PetscFunctionReturn(0);
 }
 
@@ -50,8 +73,11 @@ PetscErrorCode RiftCouplingSetRepulsion(Rift rift, PetscReal chi)
 @*/
 PetscErrorCode RiftCouplingSetBrokenAsWall(Rift rift, PetscBool on)
 {
+  RiftPhysics p;
+
   PetscFunctionBegin;
-  rift->coupling_dpwall = on ? 1 : 0;
+  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSCOUPLING, "RiftCouplingSetBrokenAsWall", &p));
+  PetscUseMethod(p, "RiftCouplingSetBrokenAsWall_C", (RiftPhysics, PetscBool), (p, on));
   PetscFunctionReturn(0);
 }
 
@@ -62,16 +88,21 @@ static PetscErrorCode SetFromOptions_Coupling(RiftPhysics p, PetscOptionItems *P
   MPI_Comm  comm = PetscObjectComm((PetscObject)rift);
 
   PetscFunctionBegin;
-  if (rift->coupling_chi >= 0) c->chi = rift->coupling_chi;
-  if (rift->coupling_dpwall >= 0) c->dpwall = (PetscBool)rift->coupling_dpwall;
   PetscOptionsHeadBegin(PetscOptionsObject, "Rift fluid-solid coupling options");
-  PetscCall(PetscOptionsReal("-rift_coupling_chi", "Water-DP repulsion strength chi (m^2/s^2; 0: c0^2)", "", c->chi, &c->chi, NULL));
-  PetscCall(PetscOptionsReal("-rift_coupling_r0", "Water-DP repulsion range r0 in units of dp", "", c->r0fac, &c->r0fac, NULL));
-  PetscCall(PetscOptionsReal("-rift_coupling_q1", "Water-DP repulsion exponent q1", "", c->q1, &c->q1, NULL));
-  PetscCall(PetscOptionsReal("-rift_coupling_q2", "Water-DP repulsion exponent q2 (< q1)", "", c->q2, &c->q2, NULL));
-  PetscCall(PetscOptionsBool("-rift_coupling_wall_acceleration", "Extrapolate the wall pressure with g - a_i, a_i the rock particle's acceleration of the previous step (false: g)", "", c->wallacc, &c->wallacc, NULL));
+  if (c->chi == 0) { /* the real default, for -help: the water's c0^2 (its options were read before, it was added first) */
+    RiftPhysics w;
+    PetscReal   rho0, c0, alpha, beta;
+    PetscCall(RiftGetPhysics(rift, RIFTPHYSICSWATER, &w));
+    if (w) PetscCall(RiftWaterGetParameters_Private(w, &rho0, &c0, &alpha, &beta));
+    if (w) c->chi = c0 * c0;
+  }
+  PetscCall(PetscOptionsReal("-rift_coupling_chi", "Water-DP repulsion strength chi (m^2/s^2; default and 0: the water's c0^2)", "RIFTPHYSICSCOUPLING", c->chi, &c->chi, NULL));
+  PetscCall(PetscOptionsReal("-rift_coupling_r0", "Water-DP repulsion range r0 in units of dp", "RIFTPHYSICSCOUPLING", c->r0fac, &c->r0fac, NULL));
+  PetscCall(PetscOptionsReal("-rift_coupling_q1", "Water-DP repulsion exponent q1", "RIFTPHYSICSCOUPLING", c->q1, &c->q1, NULL));
+  PetscCall(PetscOptionsReal("-rift_coupling_q2", "Water-DP repulsion exponent q2 (< q1)", "RIFTPHYSICSCOUPLING", c->q2, &c->q2, NULL));
+  PetscCall(PetscOptionsBool("-rift_coupling_wall_acceleration", "Extrapolate the wall pressure with g - a_i, a_i the rock particle's acceleration of the previous step (false: g)", "RIFTPHYSICSCOUPLING", c->wallacc, &c->wallacc, NULL));
   PetscCall(PetscOptionsBool("-rift_coupling_broken_wall", "Broken particles are moving walls for the water like intact rock (no repulsion; no change of law when a particle breaks)", "RiftCouplingSetBrokenAsWall", c->dpwall, &c->dpwall, NULL));
-  PetscCall(PetscOptionsBool("-rift_coupling_clamp", "Clamp the pressures of the water-rock pair force at zero (water never pulls on rock)", "", c->clamp, &c->clamp, NULL));
+  PetscCall(PetscOptionsBool("-rift_coupling_clamp", "Clamp the pressures of the water-rock pair force at zero (water never pulls on rock)", "RIFTPHYSICSCOUPLING", c->clamp, &c->clamp, NULL));
   PetscOptionsHeadEnd();
   PetscCheck(c->chi >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_coupling_chi %g must be non-negative (0: the water's c0^2)", (double)c->chi);
   const PetscReal rcp = rift->kernel.f.support * RiftPairH(rift, RIFT_PHASE_WATER, RIFT_PHASE_ROCK);
@@ -234,6 +265,8 @@ static PetscErrorCode View_Coupling(RiftPhysics p, PetscViewer viewer)
 static PetscErrorCode Destroy_Coupling(RiftPhysics p)
 {
   PetscFunctionBegin;
+  PetscCall(PetscObjectComposeFunction((PetscObject)p, "RiftCouplingSetRepulsion_C", NULL));
+  PetscCall(PetscObjectComposeFunction((PetscObject)p, "RiftCouplingSetBrokenAsWall_C", NULL));
   delete (Coupling *)p->data;
   PetscFunctionReturn(0);
 }
@@ -252,7 +285,11 @@ PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Coupling(RiftPhysics p)
   c->dpwall              = PETSC_FALSE;
   c->aux_pf              = -1;
   p->data                = c;
-  p->priority            = 45; /* before the rock's prescribed-motion pass */
+  /* after the water and its walls (it reads the water's density rates and pressures) and after contact; before the
+     rock's prescribed-motion pass (the rock declares that) */
+  for (RiftPhysicsType before : {RIFTPHYSICSGRAVITY, RIFTPHYSICSWATER, RIFTPHYSICSWALL, RIFTPHYSICSCONTACT}) PetscCall(RiftPhysicsSetRunAfter(p, before));
+  PetscCall(PetscObjectComposeFunction((PetscObject)p, "RiftCouplingSetRepulsion_C", RiftCouplingSetRepulsion_Coupling));
+  PetscCall(PetscObjectComposeFunction((PetscObject)p, "RiftCouplingSetBrokenAsWall_C", RiftCouplingSetBrokenAsWall_Coupling));
   p->ops->setfromoptions = SetFromOptions_Coupling;
   p->ops->setup          = SetUp_Coupling;
   p->ops->prepare2       = Prepare2_Coupling;

@@ -45,7 +45,7 @@ static PetscErrorCode View_Gravity(RiftPhysics p, PetscViewer viewer)
 PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Gravity(RiftPhysics p)
 {
   PetscFunctionBegin;
-  p->priority            = 0;
+  /* runs first: nothing declares to run before it */
   p->ops->setfromoptions = SetFromOptions_Gravity;
   p->ops->rhs            = RHS_Gravity;
   p->ops->view           = View_Gravity;

@@ -37,17 +37,98 @@ static PetscErrorCode RockMaterialCheck(MPI_Comm comm, const RiftRockMaterial *m
 @*/
 PetscErrorCode RiftRockSetMaterial(Rift rift, const RiftRockMaterial *m)
 {
+  RiftPhysics p;
+
   PetscFunctionBegin;
-  PetscCall(RockMaterialCheck(PetscObjectComm((PetscObject)rift), m));
-  rift->rockmat     = *m;
-  rift->rockmat_set = PETSC_TRUE;
+  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSROCK, "RiftRockSetMaterial", &p));
+  PetscUseMethod(p, "RiftRockSetMaterial_C", (RiftPhysics, const RiftRockMaterial *), (p, m));
+  PetscFunctionReturn(0);
+}
+
+/* the rock module's type-specific settings (composed on the module: RiftRockSetMaterial &c. reach them by type) */
+enum { ROCK_SET_MAT = 1, ROCK_SET_FAILURE = 2, ROCK_SET_SLEEP = 4, ROCK_SET_VISC = 8, ROCK_SET_AS = 16, ROCK_SET_DAMPING = 32, ROCK_SET_SIGMA0 = 64 };
+
+static PetscErrorCode RiftRockSetMaterial_Rock(RiftPhysics p, const RiftRockMaterial *m)
+{
+  Rock *r = (Rock *)p->data;
+
+  PetscFunctionBegin;
+  PetscCall(RockMaterialCheck(PetscObjectComm((PetscObject)p), m));
+  if (!RiftSettingFromScene_Private(p->rift, &r->userset, ROCK_SET_MAT)) r->mat = *m;
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode RiftRockSetFailure_Rock(RiftPhysics p, PetscBool on)
+{
+  Rock *r = (Rock *)p->data;
+
+  PetscFunctionBegin;
+  if (!RiftSettingFromScene_Private(p->rift, &r->userset, ROCK_SET_FAILURE)) r->failure = on;
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode RiftRockSetSleep_Rock(RiftPhysics p, PetscBool on)
+{
+  Rock *r = (Rock *)p->data;
+
+  PetscFunctionBegin;
+  if (!RiftSettingFromScene_Private(p->rift, &r->userset, ROCK_SET_SLEEP)) r->sleep = on;
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode RiftRockSetViscosity_Rock(RiftPhysics p, PetscReal alpha, PetscReal beta)
+{
+  Rock *r = (Rock *)p->data;
+
+  PetscFunctionBegin;
+  PetscCheck(alpha >= 0 && beta >= 0, PetscObjectComm((PetscObject)p), PETSC_ERR_ARG_OUTOFRANGE, "Artificial viscosity alpha %g and beta %g must be non-negative", (double)alpha, (double)beta);
+  if (!RiftSettingFromScene_Private(p->rift, &r->userset, ROCK_SET_VISC)) r->alpha = alpha, r->beta = beta;
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode RiftRockSetArtificialStress_Rock(RiftPhysics p, PetscReal eps)
+{
+  Rock *r = (Rock *)p->data;
+
+  PetscFunctionBegin;
+  PetscCheck(eps >= 0 && eps < 1, PetscObjectComm((PetscObject)p), PETSC_ERR_ARG_OUTOFRANGE, "Artificial stress epsilon %g must lie in [0, 1)", (double)eps);
+  if (!RiftSettingFromScene_Private(p->rift, &r->userset, ROCK_SET_AS)) r->as_eps = eps;
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode RiftRockSetDamping_Rock(RiftPhysics p, PetscReal c)
+{
+  Rock *r = (Rock *)p->data;
+
+  PetscFunctionBegin;
+  PetscCheck(c >= 0 && std::isfinite(c), PetscObjectComm((PetscObject)p), PETSC_ERR_ARG_OUTOFRANGE, "Rock damping %g must be finite and non-negative (1/s)", (double)c);
+  if (!RiftSettingFromScene_Private(p->rift, &r->userset, ROCK_SET_DAMPING)) r->damping = c;
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode RiftRockSetInitialStress_Rock(RiftPhysics p, PetscErrorCode (*fn)(const PetscReal[], PetscReal[], void *), void *ctx)
+{
+  Rock *r = (Rock *)p->data;
+
+  PetscFunctionBegin;
+  if (!RiftSettingFromScene_Private(p->rift, &r->userset, ROCK_SET_SIGMA0)) r->sigma0 = fn, r->sigma0ctx = ctx;
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode RiftRockGetMaterial_Rock(RiftPhysics p, RiftRockMaterial *m)
+{
+  PetscFunctionBegin;
+  *m = ((Rock *)p->data)->mat;
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode RiftRockSetFailure(Rift rift, PetscBool on)
 {
+  RiftPhysics p;
+
   PetscFunctionBegin;
-  rift->rock_failure = on;
+  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSROCK, "RiftRockSetFailure", &p));
+  PetscUseMethod(p, "RiftRockSetFailure_C", (RiftPhysics, PetscBool), (p, on));
   PetscFunctionReturn(0);
 }
 
@@ -73,24 +154,31 @@ PetscErrorCode RiftRockSetFailure(Rift rift, PetscBool on)
 @*/
 PetscErrorCode RiftRockSetSleep(Rift rift, PetscBool on)
 {
+  RiftPhysics p;
+
   PetscFunctionBegin;
-  rift->rock_sleep = on ? 1 : 0;
+  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSROCK, "RiftRockSetSleep", &p));
+  PetscUseMethod(p, "RiftRockSetSleep_C", (RiftPhysics, PetscBool), (p, on));
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode RiftRockSetViscosity(Rift rift, PetscReal alpha, PetscReal beta)
 {
+  RiftPhysics p;
+
   PetscFunctionBegin;
-  PetscCheck(alpha >= 0 && beta >= 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Artificial viscosity alpha %g and beta %g must be non-negative", (double)alpha, (double)beta);
-  rift->rock_visc[0] = alpha, rift->rock_visc[1] = beta;
+  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSROCK, "RiftRockSetViscosity", &p));
+  PetscUseMethod(p, "RiftRockSetViscosity_C", (RiftPhysics, PetscReal, PetscReal), (p, alpha, beta));
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode RiftRockSetArtificialStress(Rift rift, PetscReal eps)
 {
+  RiftPhysics p;
+
   PetscFunctionBegin;
-  PetscCheck(eps >= 0 && eps < 1, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Artificial stress epsilon %g must lie in [0, 1)", (double)eps);
-  rift->rock_aseps = eps;
+  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSROCK, "RiftRockSetArtificialStress", &p));
+  PetscUseMethod(p, "RiftRockSetArtificialStress_C", (RiftPhysics, PetscReal), (p, eps));
   PetscFunctionReturn(0);
 }
 
@@ -121,18 +209,22 @@ PetscErrorCode RiftRockGetCuts(Rift rift, PetscInt *n, const PetscReal **cuts)
 
 PetscErrorCode RiftRockSetDamping(Rift rift, PetscReal c)
 {
+  RiftPhysics p;
+
   PetscFunctionBegin;
-  PetscCheck(c >= 0 && std::isfinite(c), PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Rock damping %g must be finite and non-negative (1/s)", (double)c);
-  rift->rock_damping = c;
+  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSROCK, "RiftRockSetDamping", &p));
+  PetscUseMethod(p, "RiftRockSetDamping_C", (RiftPhysics, PetscReal), (p, c));
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode RiftRockSetInitialStress(Rift rift, PetscErrorCode (*fn)(const PetscReal[], PetscReal[], void *), void *ctx)
 {
+  RiftPhysics p;
+
   PetscFunctionBegin;
   PetscCheck(!rift->setupcalled, PetscObjectComm((PetscObject)rift), PETSC_ERR_ORDER, "Set the initial stress before RiftSetUp() completes (in the scene)");
-  rift->sigma0    = fn;
-  rift->sigma0ctx = ctx;
+  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSROCK, "RiftRockSetInitialStress", &p));
+  PetscUseMethod(p, "RiftRockSetInitialStress_C", (RiftPhysics, PetscErrorCode(*)(const PetscReal[], PetscReal[], void *), void *), (p, fn, ctx));
   PetscFunctionReturn(0);
 }
 
@@ -145,8 +237,11 @@ PetscErrorCode RiftRockGetMaterial(Rift rift, RiftRockMaterial *m)
 {
   const char *pre = ((PetscObject)rift)->prefix;
 
+  RiftPhysics p;
+
   PetscFunctionBegin;
-  *m = rift->rockmat;
+  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSROCK, "RiftRockGetMaterial", &p));
+  PetscUseMethod(p, "RiftRockGetMaterial_C", (RiftPhysics, RiftRockMaterial *), (p, m));
   if (rift->setupcalled) PetscFunctionReturn(0);
   PetscCall(PetscOptionsGetReal(NULL, pre, "-rift_rock_rho0", &m->rho0, NULL));
   PetscCall(PetscOptionsGetReal(NULL, pre, "-rift_rock_E", &m->E, NULL));
@@ -166,11 +261,6 @@ static PetscErrorCode SetFromOptions_Rock(RiftPhysics p, PetscOptionItems *Petsc
   PetscBool        visset = PETSC_FALSE;
 
   PetscFunctionBegin;
-  if (rift->rockmat_set) *m = rift->rockmat;
-  r->failure = rift->rock_failure;
-  if (rift->rock_aseps >= 0) r->as_eps = rift->rock_aseps;
-  if (rift->rock_visc[0] >= 0) r->alpha = rift->rock_visc[0], r->beta = rift->rock_visc[1];
-  if (rift->rock_damping >= 0) r->damping = rift->rock_damping;
   PetscOptionsHeadBegin(PetscOptionsObject, "Rift rock (elastic-brittle SPH) options");
   PetscCall(PetscOptionsReal("-rift_rock_rho0", "Rock density (kg/m^3)", "RiftRockSetMaterial", m->rho0, &m->rho0, NULL));
   PetscCall(PetscOptionsReal("-rift_rock_E", "Young's modulus (Pa)", "RiftRockSetMaterial", m->E, &m->E, NULL));
@@ -179,19 +269,18 @@ static PetscErrorCode SetFromOptions_Rock(RiftPhysics p, PetscOptionItems *Petsc
   PetscCall(PetscOptionsReal("-rift_rock_tensile", "Tensile strength R_t (Pa)", "RiftRockSetMaterial", m->tensile, &m->tensile, NULL));
   PetscCall(PetscOptionsReal("-rift_rock_friction", "Internal friction angle phi (degrees)", "RiftRockSetMaterial", m->friction, &m->friction, NULL));
   PetscCall(PetscOptionsReal("-rift_rock_strength_reduction", "Strength-reduction factor K (c/K, R_t/K)", "RiftRockSetMaterial", m->strength_reduction, &m->strength_reduction, NULL));
-  PetscCall(PetscOptionsReal("-rift_rock_alpha", "Artificial viscosity alpha", "", r->alpha, &r->alpha, NULL));
-  PetscCall(PetscOptionsReal("-rift_rock_beta", "Artificial viscosity beta", "", r->beta, &r->beta, NULL));
-  PetscCall(PetscOptionsReal("-rift_rock_artificial_stress", "Artificial stress epsilon (0: off)", "", r->as_eps, &r->as_eps, NULL));
-  PetscCall(PetscOptionsReal("-rift_rock_artificial_stress_exponent", "Artificial stress exponent n", "", r->as_n, &r->as_n, NULL));
-  PetscCall(PetscOptionsEnum("-rift_rock_correction", "Kernel gradient correction: none, of the velocity gradient, or also of the stress divergence (full)", "", RiftRockCorrections, (PetscEnum)r->corr, (PetscEnum *)&r->corr, NULL));
+  PetscCall(PetscOptionsReal("-rift_rock_alpha", "Artificial viscosity alpha", "RIFTPHYSICSROCK", r->alpha, &r->alpha, NULL));
+  PetscCall(PetscOptionsReal("-rift_rock_beta", "Artificial viscosity beta", "RIFTPHYSICSROCK", r->beta, &r->beta, NULL));
+  PetscCall(PetscOptionsReal("-rift_rock_artificial_stress", "Artificial stress epsilon (0: off)", "RIFTPHYSICSROCK", r->as_eps, &r->as_eps, NULL));
+  PetscCall(PetscOptionsReal("-rift_rock_artificial_stress_exponent", "Artificial stress exponent n", "RIFTPHYSICSROCK", r->as_n, &r->as_n, NULL));
+  PetscCall(PetscOptionsEnum("-rift_rock_correction", "Kernel gradient correction: none, of the velocity gradient, or also of the stress divergence (full)", "RIFTPHYSICSROCK", RiftRockCorrections, (PetscEnum)r->corr, (PetscEnum *)&r->corr, NULL));
   PetscCall(PetscOptionsReal("-rift_rock_damping", "Mass-proportional damping c of free rock, a -= c v (1/s; dynamic relaxation)", "RiftRockSetDamping", r->damping, &r->damping, NULL));
-  PetscCall(PetscOptionsBool("-rift_rock_failure", "Mohr-Coulomb failure with tension cut-off (kernel-broken cracking)", "", r->failure, &r->failure, NULL));
-  PetscCall(PetscOptionsBool("-rift_rock_visibility", "No kernel bond between intact particles with broken rock between them (a crack one particle wide; 2D)", "", r->visibility, &r->visibility, &visset));
-  PetscCall(PetscOptionsBool("-rift_rock_visibility_keep", "A bond hidden by broken rock stays broken when the broken particles move away (kernel broken for good; 0: judged afresh at every right-hand side)", "", r->vis_keep, &r->vis_keep, NULL));
-  PetscCall(PetscOptionsBool("-rift_rock_scalar_loop", "The scalar pair loop instead of the vectorised one (the same sums in another order; for comparison)", "", r->scalar, &r->scalar, NULL));
-  PetscCall(PetscOptionsBool("-rift_rock_mixed_precision", "Trial: float pair arithmetic on relative positions in the vectorised loop, double state (docs/performance.md: not adopted)", "", r->mixed, &r->mixed, NULL));
-  PetscCall(PetscOptionsBool("-rift_rock_generic_simd", "The compiler-vectorised pair loop instead of the hand-written AVX2 one (for comparison)", "", r->generic, &r->generic, NULL));
-  if (rift->rock_sleep >= 0) r->sleep = (PetscBool)rift->rock_sleep;
+  PetscCall(PetscOptionsBool("-rift_rock_failure", "Mohr-Coulomb failure with tension cut-off (kernel-broken cracking)", "RIFTPHYSICSROCK", r->failure, &r->failure, NULL));
+  PetscCall(PetscOptionsBool("-rift_rock_visibility", "No kernel bond between intact particles with broken rock between them (a crack one particle wide; 2D)", "RIFTPHYSICSROCK", r->visibility, &r->visibility, &visset));
+  PetscCall(PetscOptionsBool("-rift_rock_visibility_keep", "A bond hidden by broken rock stays broken when the broken particles move away (kernel broken for good; 0: judged afresh at every right-hand side)", "RIFTPHYSICSROCK", r->vis_keep, &r->vis_keep, NULL));
+  PetscCall(PetscOptionsBool("-rift_rock_scalar_loop", "The scalar pair loop instead of the vectorised one (the same sums in another order; for comparison)", "RIFTPHYSICSROCK", r->scalar, &r->scalar, NULL));
+  PetscCall(PetscOptionsBool("-rift_rock_mixed_precision", "Trial: float pair arithmetic on relative positions in the vectorised loop, double state (docs/performance.md: not adopted)", "RIFTPHYSICSROCK", r->mixed, &r->mixed, NULL));
+  PetscCall(PetscOptionsBool("-rift_rock_generic_simd", "The compiler-vectorised pair loop instead of the hand-written AVX2 one (for comparison)", "RIFTPHYSICSROCK", r->generic, &r->generic, NULL));
   PetscCall(PetscOptionsBool("-rift_rock_sleep", "Sleeping far-field rock: intact rock far from water, cracks, free surfaces and moving rock, quiet for a while, is not integrated", "RiftRockSetSleep", r->sleep, &r->sleep, NULL));
   PetscCall(PetscOptionsReal("-rift_rock_sleep_stress", "Quiet below the speed of an elastic wave carrying this fraction of the tensile strength, v < f R_t/(rho0 c)", "RiftRockSetSleep", r->sleep_eps, &r->sleep_eps, NULL));
   PetscCall(PetscOptionsReal("-rift_rock_sleep_distance", "Asleep only beyond this distance from activity (in dp)", "RiftRockSetSleep", r->sleep_dist, &r->sleep_dist, NULL));
@@ -208,8 +297,6 @@ static PetscErrorCode SetFromOptions_Rock(RiftPhysics p, PetscOptionItems *Petsc
   PetscCheck(r->sleep_every >= 1 && r->sleep_nquiet >= 1, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_rock_sleep_interval %" PetscInt_FMT " and -rift_rock_sleep_quiet %" PetscInt_FMT " must be at least 1", r->sleep_every, r->sleep_nquiet);
   PetscCheck(!(visset && r->visibility && rift->dim == 3), PetscObjectComm((PetscObject)rift), PETSC_ERR_SUP, "-rift_rock_visibility tests segments against a crack row: 2D only (3D scenes run without it)");
   if (rift->dim == 3) r->visibility = PETSC_FALSE;
-  rift->rockmat     = *m;
-  rift->rockmat_set = PETSC_TRUE;
   r->K      = m->E / (3.0 * (1.0 - 2.0 * m->nu));
   r->G      = m->E / (2.0 * (1.0 + m->nu));
   if (r->failure)
@@ -294,9 +381,9 @@ static PetscErrorCode Initialize_Rock(RiftPhysics p)
     body[2 * i + 1] = (PetscReal)s->group;
     for (PetscInt c = 0; c < r->ntau; c++) xi[r->off_tau + c] = 0;
     PetscReal P = s->p0;
-    if (rift->sigma0) { /* sigma = -P I + tau, P = -tr(sigma)/3 (with sigma_zz in 2D) */
+    if (r->sigma0) { /* sigma = -P I + tau, P = -tr(sigma)/3 (with sigma_zz in 2D) */
       PetscReal sig[6] = {0, 0, 0, 0, 0, 0};
-      PetscCall((*rift->sigma0)(s->x, sig, rift->sigma0ctx));
+      PetscCall((*r->sigma0)(s->x, sig, r->sigma0ctx));
       P = rift->dim == 2 ? -(sig[0] + sig[1] + sig[3]) / 3.0 : -(sig[0] + sig[1] + sig[2]) / 3.0;
       for (PetscInt c = 0; c < r->ntau; c++) {
         const PetscBool normal = (PetscBool)(rift->dim == 2 ? (c == 0 || c == 1 || c == 3) : c < 3); /* 2D: xx, yy, xy, zz */
@@ -1383,9 +1470,12 @@ static PetscErrorCode View_Rock(RiftPhysics p, PetscViewer viewer)
   PetscFunctionReturn(0);
 }
 
+static const char *const RockMethods[] = {"RiftRockSetMaterial_C", "RiftRockGetMaterial_C", "RiftRockSetFailure_C", "RiftRockSetSleep_C", "RiftRockSetViscosity_C", "RiftRockSetArtificialStress_C", "RiftRockSetDamping_C", "RiftRockSetInitialStress_C"};
+
 static PetscErrorCode Destroy_Rock(RiftPhysics p)
 {
   PetscFunctionBegin;
+  for (const char *name : RockMethods) PetscCall(PetscObjectComposeFunction((PetscObject)p, name, NULL));
   delete (Rock *)p->data;
   PetscFunctionReturn(0);
 }
@@ -1612,7 +1702,16 @@ PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Rock(RiftPhysics p)
   r->sleep_nquiet        = 4;
   r->nasleep             = 0;
   p->data                = r;
-  p->priority            = 50; /* after contact and coupling: the prescribed-motion pass is last */
+  /* last: its prescribed-motion pass overwrites the rates of the platens, after every module added to them */
+  for (RiftPhysicsType before : {RIFTPHYSICSGRAVITY, RIFTPHYSICSWATER, RIFTPHYSICSWALL, RIFTPHYSICSCONTACT, RIFTPHYSICSCOUPLING}) PetscCall(RiftPhysicsSetRunAfter(p, before));
+  PetscCall(PetscObjectComposeFunction((PetscObject)p, "RiftRockSetMaterial_C", RiftRockSetMaterial_Rock));
+  PetscCall(PetscObjectComposeFunction((PetscObject)p, "RiftRockGetMaterial_C", RiftRockGetMaterial_Rock));
+  PetscCall(PetscObjectComposeFunction((PetscObject)p, "RiftRockSetFailure_C", RiftRockSetFailure_Rock));
+  PetscCall(PetscObjectComposeFunction((PetscObject)p, "RiftRockSetSleep_C", RiftRockSetSleep_Rock));
+  PetscCall(PetscObjectComposeFunction((PetscObject)p, "RiftRockSetViscosity_C", RiftRockSetViscosity_Rock));
+  PetscCall(PetscObjectComposeFunction((PetscObject)p, "RiftRockSetArtificialStress_C", RiftRockSetArtificialStress_Rock));
+  PetscCall(PetscObjectComposeFunction((PetscObject)p, "RiftRockSetDamping_C", RiftRockSetDamping_Rock));
+  PetscCall(PetscObjectComposeFunction((PetscObject)p, "RiftRockSetInitialStress_C", RiftRockSetInitialStress_Rock));
   p->ops->setfromoptions = SetFromOptions_Rock;
   p->ops->setup          = SetUp_Rock;
   p->ops->initialize     = Initialize_Rock;

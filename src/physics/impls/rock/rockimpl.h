@@ -21,6 +21,9 @@ typedef enum { RIFT_ROCK_CORRECTION_NONE, RIFT_ROCK_CORRECTION_VELOCITY, RIFT_RO
 
 typedef struct {
   RiftRockMaterial mat;
+  PetscInt         userset;                     /* settings a program made before the scene (RiftSettingFromScene_Private) */
+  PetscErrorCode (*sigma0)(const PetscReal[], PetscReal[], void *); /* RiftRockSetInitialStress() */
+  void            *sigma0ctx;
   PetscReal        K, G, c, Rt, sinphi, cosphi; /* bulk and shear moduli; reduced strengths */
   PetscReal        alpha, beta;                 /* artificial viscosity (PHYSICS.md §2) */
   PetscReal        as_eps, as_n;                /* artificial stress epsilon and exponent */

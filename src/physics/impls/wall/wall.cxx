@@ -23,8 +23,8 @@ static PetscErrorCode SetFromOptions_Wall(RiftPhysics p, PetscOptionItems *Petsc
 
   PetscFunctionBegin;
   PetscOptionsHeadBegin(PetscOptionsObject, "Rift wall options");
-  PetscCall(PetscOptionsEnum("-rift_wall_slip", "Wall condition for the viscous term", "", WallSlips, (PetscEnum)w->slip, (PetscEnum *)&w->slip, NULL));
-  PetscCall(PetscOptionsBool("-rift_wall_clamp", "Clamp the wall pressure at zero (walls never pull water)", "", w->clamp, &w->clamp, NULL));
+  PetscCall(PetscOptionsEnum("-rift_wall_slip", "Wall condition for the viscous term", "RIFTPHYSICSWALL", WallSlips, (PetscEnum)w->slip, (PetscEnum *)&w->slip, NULL));
+  PetscCall(PetscOptionsBool("-rift_wall_clamp", "Clamp the wall pressure at zero (walls never pull water)", "RIFTPHYSICSWALL", w->clamp, &w->clamp, NULL));
   PetscOptionsHeadEnd();
   PetscFunctionReturn(0);
 }
@@ -40,7 +40,7 @@ static PetscErrorCode SetUp_Wall(RiftPhysics p)
   PetscCall(RiftFieldRegister(rift, "wallstate", rift->dim + 1, 0, &w->aux_state)); /* per-step, packed order */
   PetscCall(RiftFieldRegister(rift, "pressure", 1, RIFT_FIELD_WRITTEN, &w->aux_p));
   rift->mobile[RIFT_PHASE_WALL]                   = PETSC_FALSE;
-  rift->phase_rho0[RIFT_PHASE_WALL]               = rift->water_rho0 > 0 ? rift->water_rho0 : 1000.0;
+  PetscCall(RiftWaterGetReference(rift, &rift->phase_rho0[RIFT_PHASE_WALL], NULL)); /* the water's, with its options */
   rift->pairs[RIFT_PHASE_WATER][RIFT_PHASE_WALL]  = PETSC_TRUE;
   rift->pairs[RIFT_PHASE_WALL][RIFT_PHASE_WATER]  = PETSC_TRUE;
   PetscFunctionReturn(0);
@@ -111,7 +111,7 @@ PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Wall(RiftPhysics p)
   w->slip                = WALL_FREESLIP;
   w->clamp               = PETSC_TRUE;
   p->data                = w;
-  p->priority            = 20;
+  for (RiftPhysicsType before : {RIFTPHYSICSGRAVITY, RIFTPHYSICSWATER}) PetscCall(RiftPhysicsSetRunAfter(p, before)); /* the wall pressure from the water's */
   p->ops->setfromoptions = SetFromOptions_Wall;
   p->ops->setup          = SetUp_Wall;
   p->ops->prepare2       = Prepare2_Wall;

@@ -14,6 +14,7 @@ typedef struct {
   PetscInt       aux_p, aux_wall; /* pressure; wall state [rho_w, v_w] (or -1) */
   PetscBool      scalar;          /* the scalar pair loop instead of the vectorised one (-rift_water_scalar_loop) */
   PetscReal      damping;         /* a -= c v, in the relaxation pre-stage only (docs/starts.md) */
+  PetscInt       userset;         /* settings a program made before the scene (RiftSettingFromScene_Private) */
 } Water;
 
 /* Tait EOS and its inverse (PHYSICS.md §4 and §5) */
@@ -28,29 +29,71 @@ static inline PetscReal TaitRho(const Water *w, PetscReal p)
   return w->rho0 * std::pow(PetscMax(base, 1e-3), 1.0 / w->gamma);
 }
 
+/* the water module's type-specific settings, composed on the module */
+static PetscErrorCode RiftWaterSetReference_Water(RiftPhysics p, PetscReal rho0, PetscReal c0)
+{
+  Water *w = (Water *)p->data;
+
+  PetscFunctionBegin;
+  PetscCheck(rho0 > 0, PetscObjectComm((PetscObject)p), PETSC_ERR_ARG_OUTOFRANGE, "Water reference density %g must be positive", (double)rho0);
+  PetscCheck(c0 > 0, PetscObjectComm((PetscObject)p), PETSC_ERR_ARG_OUTOFRANGE, "Water sound speed %g must be positive", (double)c0);
+  if (!RiftSettingFromScene_Private(p->rift, &w->userset, 1)) w->rho0 = rho0, w->c0 = c0;
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode RiftWaterGetReference_Water(RiftPhysics p, PetscReal *rho0, PetscReal *c0)
+{
+  Water *w = (Water *)p->data;
+
+  PetscFunctionBegin;
+  if (rho0) *rho0 = w->rho0;
+  if (c0) *c0 = w->c0;
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode RiftWaterSetViscosity_Water(RiftPhysics p, PetscReal alpha, PetscReal beta)
+{
+  Water *w = (Water *)p->data;
+
+  PetscFunctionBegin;
+  PetscCheck(alpha >= 0 && beta >= 0, PetscObjectComm((PetscObject)p), PETSC_ERR_ARG_OUTOFRANGE, "Artificial viscosity alpha %g and beta %g must be non-negative", (double)alpha, (double)beta);
+  if (!RiftSettingFromScene_Private(p->rift, &w->userset, 2)) w->alpha = alpha, w->beta = beta;
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode RiftWaterSetReference(Rift rift, PetscReal rho0, PetscReal c0)
 {
+  RiftPhysics p;
+
   PetscFunctionBegin;
-  PetscCheck(rho0 > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Water reference density %g must be positive", (double)rho0);
-  PetscCheck(c0 > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Water sound speed %g must be positive", (double)c0);
-  rift->water_rho0 = rho0;
-  rift->water_c0   = c0;
+  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSWATER, "RiftWaterSetReference", &p));
+  PetscUseMethod(p, "RiftWaterSetReference_C", (RiftPhysics, PetscReal, PetscReal), (p, rho0, c0));
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode RiftWaterSetViscosity(Rift rift, PetscReal alpha, PetscReal beta)
 {
+  RiftPhysics p;
+
   PetscFunctionBegin;
-  PetscCheck(alpha >= 0 && beta >= 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Artificial viscosity alpha %g and beta %g must be non-negative", (double)alpha, (double)beta);
-  rift->water_visc[0] = alpha, rift->water_visc[1] = beta;
+  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSWATER, "RiftWaterSetViscosity", &p));
+  PetscUseMethod(p, "RiftWaterSetViscosity_C", (RiftPhysics, PetscReal, PetscReal), (p, alpha, beta));
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode RiftWaterGetReference(Rift rift, PetscReal *rho0, PetscReal *c0)
 {
+  RiftPhysics p;
+
   PetscFunctionBegin;
-  if (rho0) *rho0 = rift->water_rho0;
-  if (c0) *c0 = rift->water_c0;
+  PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
+  PetscCall(RiftGetPhysics(rift, RIFTPHYSICSWATER, &p));
+  if (!p) { /* no water: zeros, so that a program can ask any scene */
+    if (rho0) *rho0 = 0;
+    if (c0) *c0 = 0;
+    PetscFunctionReturn(0);
+  }
+  PetscUseMethod(p, "RiftWaterGetReference_C", (RiftPhysics, PetscReal *, PetscReal *), (p, rho0, c0));
   PetscFunctionReturn(0);
 }
 
@@ -61,28 +104,23 @@ static PetscErrorCode SetFromOptions_Water(RiftPhysics p, PetscOptionItems *Pets
   MPI_Comm comm = PetscObjectComm((PetscObject)rift);
 
   PetscFunctionBegin;
-  w->rho0 = rift->water_rho0 > 0 ? rift->water_rho0 : 1000.0;
-  w->c0   = rift->water_c0 > 0 ? rift->water_c0 : 0;
-  if (rift->water_visc[0] >= 0) w->alpha = rift->water_visc[0], w->beta = rift->water_visc[1];
   PetscOptionsHeadBegin(PetscOptionsObject, "Rift water (delta-WCSPH) options");
   PetscCall(PetscOptionsReal("-rift_water_rho0", "Reference density of water (kg/m^3)", "RiftWaterSetReference", w->rho0, &w->rho0, NULL));
   PetscCheck(w->rho0 > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_water_rho0 %g must be positive: it is the water density in kg/m^3", (double)w->rho0);
   PetscCall(PetscOptionsReal("-rift_water_c0", "Artificial sound speed (m/s); >= 10 x the largest expected speed", "RiftWaterSetReference", w->c0, &w->c0, NULL));
   PetscCheck(w->c0 > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_water_c0 %g must be positive (choose >= 10 x the largest expected speed)", (double)w->c0);
-  PetscCall(PetscOptionsReal("-rift_water_gamma", "Tait exponent", "", w->gamma, &w->gamma, NULL));
+  PetscCall(PetscOptionsReal("-rift_water_gamma", "Tait exponent", "RIFTPHYSICSWATER", w->gamma, &w->gamma, NULL));
   PetscCheck(w->gamma >= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_water_gamma %g must be >= 1", (double)w->gamma);
-  PetscCall(PetscOptionsReal("-rift_water_alpha", "Artificial viscosity alpha (Monaghan 1992)", "", w->alpha, &w->alpha, NULL));
-  PetscCall(PetscOptionsReal("-rift_water_beta", "Artificial viscosity beta", "", w->beta, &w->beta, NULL));
+  PetscCall(PetscOptionsReal("-rift_water_alpha", "Artificial viscosity alpha (Monaghan 1992)", "RIFTPHYSICSWATER", w->alpha, &w->alpha, NULL));
+  PetscCall(PetscOptionsReal("-rift_water_beta", "Artificial viscosity beta", "RIFTPHYSICSWATER", w->beta, &w->beta, NULL));
   PetscCheck(w->alpha >= 0 && w->beta >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "Artificial viscosity alpha %g and beta %g must be non-negative", (double)w->alpha, (double)w->beta);
-  PetscCall(PetscOptionsEnum("-rift_water_diffusion", "Density diffusion term", "", WaterDiffusions, (PetscEnum)w->diffusion, (PetscEnum *)&w->diffusion, NULL));
-  PetscCall(PetscOptionsReal("-rift_water_delta", "Density diffusion coefficient delta", "", w->delta, &w->delta, NULL));
+  PetscCall(PetscOptionsEnum("-rift_water_diffusion", "Density diffusion term", "RIFTPHYSICSWATER", WaterDiffusions, (PetscEnum)w->diffusion, (PetscEnum *)&w->diffusion, NULL));
+  PetscCall(PetscOptionsReal("-rift_water_delta", "Density diffusion coefficient delta", "RIFTPHYSICSWATER", w->delta, &w->delta, NULL));
   PetscCheck(w->delta >= 0 && w->delta <= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_water_delta %g must lie in [0, 1] (0.1 is usual)", (double)w->delta);
-  PetscCall(PetscOptionsReal("-rift_water_xsph", "XSPH coefficient epsilon (0: off)", "", w->xsph, &w->xsph, NULL));
+  PetscCall(PetscOptionsReal("-rift_water_xsph", "XSPH coefficient epsilon (0: off)", "RIFTPHYSICSWATER", w->xsph, &w->xsph, NULL));
   PetscCheck(w->xsph >= 0 && w->xsph <= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_water_xsph %g must lie in [0, 1]", (double)w->xsph);
-  PetscCall(PetscOptionsBool("-rift_water_scalar_loop", "The scalar water pair loop instead of the vectorised one (the same sums in another order; for comparison)", "", w->scalar, &w->scalar, NULL));
+  PetscCall(PetscOptionsBool("-rift_water_scalar_loop", "The scalar water pair loop instead of the vectorised one (the same sums in another order; for comparison)", "RIFTPHYSICSWATER", w->scalar, &w->scalar, NULL));
   PetscOptionsHeadEnd();
-  rift->water_rho0 = w->rho0;
-  rift->water_c0   = w->c0;
   PetscFunctionReturn(0);
 }
 
@@ -381,6 +419,7 @@ static PetscErrorCode View_Water(RiftPhysics p, PetscViewer viewer)
 static PetscErrorCode Destroy_Water(RiftPhysics p)
 {
   PetscFunctionBegin;
+  for (const char *name : {"RiftWaterSetReference_C", "RiftWaterGetReference_C", "RiftWaterSetViscosity_C"}) PetscCall(PetscObjectComposeFunction((PetscObject)p, name, NULL));
   PetscCall(PetscFree(p->data));
   PetscFunctionReturn(0);
 }
@@ -411,7 +450,10 @@ PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Water(RiftPhysics p)
   w->aux_p     = -1;
   w->aux_wall  = -1;
   p->data      = w;
-  p->priority  = 10;
+  PetscCall(RiftPhysicsSetRunAfter(p, RIFTPHYSICSGRAVITY)); /* its accelerations add to gravity's */
+  PetscCall(PetscObjectComposeFunction((PetscObject)p, "RiftWaterSetReference_C", RiftWaterSetReference_Water));
+  PetscCall(PetscObjectComposeFunction((PetscObject)p, "RiftWaterGetReference_C", RiftWaterGetReference_Water));
+  PetscCall(PetscObjectComposeFunction((PetscObject)p, "RiftWaterSetViscosity_C", RiftWaterSetViscosity_Water));
   p->ops->setfromoptions = SetFromOptions_Water;
   p->ops->setup          = SetUp_Water;
   p->ops->initialize     = Initialize_Water;

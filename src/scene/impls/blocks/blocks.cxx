@@ -17,16 +17,16 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Blocks(Rift rift)
 
   PetscFunctionBegin;
   PetscOptionsBegin(comm, ((PetscObject)rift)->prefix, "Rift falling blocks scene", "RiftScene");
-  PetscCall(PetscOptionsReal("-rift_blocks_dp", "Particle spacing (m)", "", dp, &dp, NULL));
-  PetscCall(PetscOptionsInt("-rift_blocks_n", "Particles along a block side", "", nb, &nb, NULL));
-  PetscCall(PetscOptionsInt("-rift_blocks_nx", "Blocks per row", "", nbx, &nbx, NULL));
-  PetscCall(PetscOptionsInt("-rift_blocks_ny", "Rows of blocks", "", nby, &nby, NULL));
-  PetscCall(PetscOptionsInt("-rift_blocks_rubble", "Every this-many-th block is rubble (one body per particle; 0: none)", "", rubble, &rubble, NULL));
-  PetscCall(PetscOptionsReal("-rift_blocks_gap", "Gap between blocks, in units of the block size", "", gap, &gap, NULL));
-  PetscCall(PetscOptionsReal("-rift_blocks_kn", "Contact stiffness k_n in units of E/dp", "", knf, &knf, NULL));
-  PetscCall(PetscOptionsReal("-rift_blocks_friction", "Contact friction angle (degrees)", "", fric, &fric, NULL));
-  PetscCall(PetscOptionsReal("-rift_blocks_g", "Gravity (m/s^2)", "", g, &g, NULL));
-  PetscCall(PetscOptionsReal("-rift_blocks_tmax", "Default final time (s)", "", tmax, &tmax, NULL));
+  PetscCall(PetscOptionsReal("-rift_blocks_dp", "Particle spacing (m)", "RIFTSCENEBLOCKS", dp, &dp, NULL));
+  PetscCall(PetscOptionsInt("-rift_blocks_n", "Particles along a block side", "RIFTSCENEBLOCKS", nb, &nb, NULL));
+  PetscCall(PetscOptionsInt("-rift_blocks_nx", "Blocks per row", "RIFTSCENEBLOCKS", nbx, &nbx, NULL));
+  PetscCall(PetscOptionsInt("-rift_blocks_ny", "Rows of blocks", "RIFTSCENEBLOCKS", nby, &nby, NULL));
+  PetscCall(PetscOptionsInt("-rift_blocks_rubble", "Every this-many-th block is rubble (one body per particle; 0: none)", "RIFTSCENEBLOCKS", rubble, &rubble, NULL));
+  PetscCall(PetscOptionsReal("-rift_blocks_gap", "Gap between blocks, in units of the block size", "RIFTSCENEBLOCKS", gap, &gap, NULL));
+  PetscCall(PetscOptionsReal("-rift_blocks_kn", "Contact stiffness k_n in units of E/dp", "RIFTSCENEBLOCKS", knf, &knf, NULL));
+  PetscCall(PetscOptionsReal("-rift_blocks_friction", "Contact friction angle (degrees)", "RIFTSCENEBLOCKS", fric, &fric, NULL));
+  PetscCall(PetscOptionsReal("-rift_blocks_g", "Gravity (m/s^2)", "RIFTSCENEBLOCKS", g, &g, NULL));
+  PetscCall(PetscOptionsReal("-rift_blocks_tmax", "Default final time (s)", "RIFTSCENEBLOCKS", tmax, &tmax, NULL));
   PetscOptionsEnd();
   PetscCheck(dp > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_blocks_dp %g must be positive", (double)dp);
   PetscCheck(nb >= 1 && nbx >= 1 && nby >= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_blocks_n, -rift_blocks_nx and -rift_blocks_ny must be at least 1");

@@ -15,13 +15,13 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Channel(Rift rift)
 
   PetscFunctionBegin;
   PetscOptionsBegin(comm, ((PetscObject)rift)->prefix, "Rift channel scene (periodic in x)", "RiftScene");
-  PetscCall(PetscOptionsReal("-rift_channel_length", "Channel length L (the period)", "", L, &L, NULL));
-  PetscCall(PetscOptionsReal("-rift_channel_depth", "Water depth H", "", H, &H, NULL));
-  PetscCall(PetscOptionsInt("-rift_channel_nh", "Particles over the depth (H/dp)", "", nh, &nh, NULL));
-  PetscCall(PetscOptionsReal("-rift_channel_g", "Magnitude of gravity", "", gmag, &gmag, NULL));
-  PetscCall(PetscOptionsReal("-rift_channel_u0", "Initial velocity along the channel (m/s)", "", u0, &u0, NULL));
-  PetscCall(PetscOptionsReal("-rift_channel_gx", "Body force along the channel (m/s^2)", "", gx, &gx, NULL));
-  PetscCall(PetscOptionsReal("-rift_channel_tmax", "Default final time", "", tmax, &tmax, NULL));
+  PetscCall(PetscOptionsReal("-rift_channel_length", "Channel length L (the period)", "RIFTSCENECHANNEL", L, &L, NULL));
+  PetscCall(PetscOptionsReal("-rift_channel_depth", "Water depth H", "RIFTSCENECHANNEL", H, &H, NULL));
+  PetscCall(PetscOptionsInt("-rift_channel_nh", "Particles over the depth (H/dp)", "RIFTSCENECHANNEL", nh, &nh, NULL));
+  PetscCall(PetscOptionsReal("-rift_channel_g", "Magnitude of gravity", "RIFTSCENECHANNEL", gmag, &gmag, NULL));
+  PetscCall(PetscOptionsReal("-rift_channel_u0", "Initial velocity along the channel (m/s)", "RIFTSCENECHANNEL", u0, &u0, NULL));
+  PetscCall(PetscOptionsReal("-rift_channel_gx", "Body force along the channel (m/s^2)", "RIFTSCENECHANNEL", gx, &gx, NULL));
+  PetscCall(PetscOptionsReal("-rift_channel_tmax", "Default final time", "RIFTSCENECHANNEL", tmax, &tmax, NULL));
   PetscOptionsEnd();
   PetscCheck(L > 0 && H > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "Channel length %g and depth %g must be positive", (double)L, (double)H);
   PetscCheck(nh >= 2, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_channel_nh %" PetscInt_FMT " must be at least 2", nh);
@@ -32,8 +32,8 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Channel(Rift rift)
   PetscCall(RiftSetSpacing(rift, dp0, 1.5));
   PetscCall(RiftSetGravity(rift, g));
   /* PHYSICS.md §4: c0 >= 10 x the largest speed (gx tmax here) and >= 10 sqrt(g H) */
-  PetscCall(RiftWaterSetReference(rift, 1000.0, 10.0 * PetscMax(std::sqrt(gmag * H), PetscAbsReal(u0) + PetscAbsReal(gx) * tmax)));
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSWATER));
+  PetscCall(RiftWaterSetReference(rift, 1000.0, 10.0 * PetscMax(std::sqrt(gmag * H), PetscAbsReal(u0) + PetscAbsReal(gx) * tmax)));
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSWALL));
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSGRAVITY));
   PetscCall(RiftSetDefaultFinalTime(rift, tmax));

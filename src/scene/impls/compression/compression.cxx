@@ -31,13 +31,13 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Compression(Rift rift)
 
   PetscFunctionBegin;
   PetscOptionsBegin(comm, ((PetscObject)rift)->prefix, "Rift uniaxial compression scene", "RiftScene");
-  PetscCall(PetscOptionsReal("-rift_compression_width", "Sample width W (m)", "", W, &W, NULL));
-  PetscCall(PetscOptionsReal("-rift_compression_height", "Sample height H (m)", "", H, &H, NULL));
-  PetscCall(PetscOptionsInt("-rift_compression_n", "Resolution W/dp", "", n, &n, NULL));
-  PetscCall(PetscOptionsReal("-rift_compression_speed", "Speed of each platen v (m/s)", "", v, &v, NULL));
-  PetscCall(PetscOptionsEList("-rift_compression_ends", "Platen ends: smooth (lateral Poisson velocity, frictionless) or rough (clamped)", "", CompressionEnds, 2, CompressionEnds[ends], &ends, NULL));
-  PetscCall(PetscOptionsInt("-rift_compression_platen_layers", "Particle layers of each platen (>= support/dp)", "", nl, &nl, NULL));
-  PetscCall(PetscOptionsReal("-rift_compression_tmax", "Default final time (s; negative: twice the time to the predicted UCS)", "", tmax, &tmax, NULL));
+  PetscCall(PetscOptionsReal("-rift_compression_width", "Sample width W (m)", "RIFTSCENECOMPRESSION", W, &W, NULL));
+  PetscCall(PetscOptionsReal("-rift_compression_height", "Sample height H (m)", "RIFTSCENECOMPRESSION", H, &H, NULL));
+  PetscCall(PetscOptionsInt("-rift_compression_n", "Resolution W/dp", "RIFTSCENECOMPRESSION", n, &n, NULL));
+  PetscCall(PetscOptionsReal("-rift_compression_speed", "Speed of each platen v (m/s)", "RIFTSCENECOMPRESSION", v, &v, NULL));
+  PetscCall(PetscOptionsEList("-rift_compression_ends", "Platen ends: smooth (lateral Poisson velocity, frictionless) or rough (clamped)", "RIFTSCENECOMPRESSION", CompressionEnds, 2, CompressionEnds[ends], &ends, NULL));
+  PetscCall(PetscOptionsInt("-rift_compression_platen_layers", "Particle layers of each platen (>= support/dp)", "RIFTSCENECOMPRESSION", nl, &nl, NULL));
+  PetscCall(PetscOptionsReal("-rift_compression_tmax", "Default final time (s; negative: twice the time to the predicted UCS)", "RIFTSCENECOMPRESSION", tmax, &tmax, NULL));
   PetscOptionsEnd();
   PetscCheck(W > 0 && H > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "Sample width %g and height %g must be positive (m)", (double)W, (double)H);
   PetscCheck(n >= 4, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_compression_n %" PetscInt_FMT " must be at least 4 (particles across the width)", n);

@@ -13,14 +13,14 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_DamBreak(Rift rift)
 
   PetscFunctionBegin;
   PetscOptionsBegin(comm, ((PetscObject)rift)->prefix, "Rift dam break scene", "RiftScene");
-  PetscCall(PetscOptionsReal("-rift_dambreak_width", "Column width a", "", a, &a, NULL));
-  PetscCall(PetscOptionsReal("-rift_dambreak_height", "Column height H", "", H, &H, NULL));
-  PetscCall(PetscOptionsReal("-rift_dambreak_length", "Tank length L (default 5.366 H)", "", L, &L, NULL));
-  PetscCall(PetscOptionsReal("-rift_dambreak_tank_height", "Height of the tank walls (default 1.5 H)", "", Ht, &Ht, NULL));
-  PetscCall(PetscOptionsInt("-rift_dambreak_nx", "Particles across the column width (a/dp)", "", nx, &nx, NULL));
-  PetscCall(PetscOptionsReal("-rift_dambreak_g", "Magnitude of gravity", "", gmag, &gmag, NULL));
-  PetscCall(PetscOptionsBool("-rift_dambreak_far_wall", "Close the tank with a far (right) wall", "", farwall, &farwall, NULL));
-  PetscCall(PetscOptionsReal("-rift_dambreak_tmax", "Default final time", "", tmax, &tmax, NULL));
+  PetscCall(PetscOptionsReal("-rift_dambreak_width", "Column width a", "RIFTSCENEDAMBREAK", a, &a, NULL));
+  PetscCall(PetscOptionsReal("-rift_dambreak_height", "Column height H", "RIFTSCENEDAMBREAK", H, &H, NULL));
+  PetscCall(PetscOptionsReal("-rift_dambreak_length", "Tank length L (default 5.366 H)", "RIFTSCENEDAMBREAK", L, &L, NULL));
+  PetscCall(PetscOptionsReal("-rift_dambreak_tank_height", "Height of the tank walls (default 1.5 H)", "RIFTSCENEDAMBREAK", Ht, &Ht, NULL));
+  PetscCall(PetscOptionsInt("-rift_dambreak_nx", "Particles across the column width (a/dp)", "RIFTSCENEDAMBREAK", nx, &nx, NULL));
+  PetscCall(PetscOptionsReal("-rift_dambreak_g", "Magnitude of gravity", "RIFTSCENEDAMBREAK", gmag, &gmag, NULL));
+  PetscCall(PetscOptionsBool("-rift_dambreak_far_wall", "Close the tank with a far (right) wall", "RIFTSCENEDAMBREAK", farwall, &farwall, NULL));
+  PetscCall(PetscOptionsReal("-rift_dambreak_tmax", "Default final time", "RIFTSCENEDAMBREAK", tmax, &tmax, NULL));
   PetscOptionsEnd();
   if (L < 0) L = 5.366 * H;
   if (Ht < 0) Ht = 1.5 * H;
@@ -35,8 +35,8 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_DamBreak(Rift rift)
   PetscCall(RiftSetSpacing(rift, a / nx, 1.5));
   PetscCall(RiftSetGravity(rift, g));
   /* PHYSICS.md §4: c0 = 10 x the largest speed, sqrt(2 g H) */
-  PetscCall(RiftWaterSetReference(rift, 1000.0, 10.0 * std::sqrt(2.0 * gmag * H)));
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSWATER));
+  PetscCall(RiftWaterSetReference(rift, 1000.0, 10.0 * std::sqrt(2.0 * gmag * H)));
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSWALL));
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSGRAVITY));
   PetscCall(RiftSetDefaultFinalTime(rift, tmax));

@@ -37,12 +37,12 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Disc(Rift rift)
 
   PetscFunctionBegin;
   PetscOptionsBegin(comm, ((PetscObject)rift)->prefix, "Rift Brazilian disc scene", "RiftScene");
-  PetscCall(PetscOptionsReal("-rift_disc_diameter", "Disc diameter D (m)", "", D, &D, NULL));
-  PetscCall(PetscOptionsInt("-rift_disc_n", "Resolution D/dp", "", n, &n, NULL));
-  PetscCall(PetscOptionsReal("-rift_disc_speed", "Speed of each platen v (m/s)", "", v, &v, NULL));
-  PetscCall(PetscOptionsReal("-rift_disc_flat_angle", "Half-angle alpha of the bonded loading flats (degrees)", "", alpha, &alpha, NULL));
-  PetscCall(PetscOptionsInt("-rift_disc_platen_layers", "Particle layers of each platen (>= support/dp)", "", nl, &nl, NULL));
-  PetscCall(PetscOptionsReal("-rift_disc_tmax", "Default final time (s; negative: from an estimate of the failure displacement)", "", tmax, &tmax, NULL));
+  PetscCall(PetscOptionsReal("-rift_disc_diameter", "Disc diameter D (m)", "RIFTSCENEDISC", D, &D, NULL));
+  PetscCall(PetscOptionsInt("-rift_disc_n", "Resolution D/dp", "RIFTSCENEDISC", n, &n, NULL));
+  PetscCall(PetscOptionsReal("-rift_disc_speed", "Speed of each platen v (m/s)", "RIFTSCENEDISC", v, &v, NULL));
+  PetscCall(PetscOptionsReal("-rift_disc_flat_angle", "Half-angle alpha of the bonded loading flats (degrees)", "RIFTSCENEDISC", alpha, &alpha, NULL));
+  PetscCall(PetscOptionsInt("-rift_disc_platen_layers", "Particle layers of each platen (>= support/dp)", "RIFTSCENEDISC", nl, &nl, NULL));
+  PetscCall(PetscOptionsReal("-rift_disc_tmax", "Default final time (s; negative: from an estimate of the failure displacement)", "RIFTSCENEDISC", tmax, &tmax, NULL));
   PetscOptionsEnd();
   PetscCheck(D > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_disc_diameter %g must be positive (m)", (double)D);
   PetscCheck(n >= 10, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_disc_n %" PetscInt_FMT " must be at least 10 (particles across the diameter)", n);

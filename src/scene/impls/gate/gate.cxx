@@ -35,16 +35,16 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Gate(Rift rift)
 
   PetscFunctionBegin;
   PetscOptionsBegin(comm, ((PetscObject)rift)->prefix, "Rift elastic gate scene (Antoci et al. 2007)", "RiftScene");
-  PetscCall(PetscOptionsReal("-rift_gate_width", "Width a of the water column (between the left wall and the gate)", "", a, &a, NULL));
-  PetscCall(PetscOptionsReal("-rift_gate_height", "Height H of the water column", "", H, &H, NULL));
-  PetscCall(PetscOptionsReal("-rift_gate_length", "Free length l of the gate (below the clamp)", "", l, &l, NULL));
-  PetscCall(PetscOptionsReal("-rift_gate_thickness", "Thickness t of the gate", "", t, &t, NULL));
-  PetscCall(PetscOptionsReal("-rift_gate_gap", "Gap between the floor and the gate's free end", "", gap, &gap, NULL));
-  PetscCall(PetscOptionsReal("-rift_gate_tank_length", "Inner length of the tank (left wall to right wall)", "", Lt, &Lt, NULL));
-  PetscCall(PetscOptionsReal("-rift_gate_tank_height", "Height of the tank walls (and top of the clamp)", "", Ht, &Ht, NULL));
-  PetscCall(PetscOptionsInt("-rift_gate_nt", "Particles through the gate's thickness (t/dp)", "", nt, &nt, NULL));
-  PetscCall(PetscOptionsReal("-rift_gate_g", "Magnitude of gravity", "", gmag, &gmag, NULL));
-  PetscCall(PetscOptionsReal("-rift_gate_tmax", "Default final time", "", tmax, &tmax, NULL));
+  PetscCall(PetscOptionsReal("-rift_gate_width", "Width a of the water column (between the left wall and the gate)", "RIFTSCENEGATE", a, &a, NULL));
+  PetscCall(PetscOptionsReal("-rift_gate_height", "Height H of the water column", "RIFTSCENEGATE", H, &H, NULL));
+  PetscCall(PetscOptionsReal("-rift_gate_length", "Free length l of the gate (below the clamp)", "RIFTSCENEGATE", l, &l, NULL));
+  PetscCall(PetscOptionsReal("-rift_gate_thickness", "Thickness t of the gate", "RIFTSCENEGATE", t, &t, NULL));
+  PetscCall(PetscOptionsReal("-rift_gate_gap", "Gap between the floor and the gate's free end", "RIFTSCENEGATE", gap, &gap, NULL));
+  PetscCall(PetscOptionsReal("-rift_gate_tank_length", "Inner length of the tank (left wall to right wall)", "RIFTSCENEGATE", Lt, &Lt, NULL));
+  PetscCall(PetscOptionsReal("-rift_gate_tank_height", "Height of the tank walls (and top of the clamp)", "RIFTSCENEGATE", Ht, &Ht, NULL));
+  PetscCall(PetscOptionsInt("-rift_gate_nt", "Particles through the gate's thickness (t/dp)", "RIFTSCENEGATE", nt, &nt, NULL));
+  PetscCall(PetscOptionsReal("-rift_gate_g", "Magnitude of gravity", "RIFTSCENEGATE", gmag, &gmag, NULL));
+  PetscCall(PetscOptionsReal("-rift_gate_tmax", "Default final time", "RIFTSCENEGATE", tmax, &tmax, NULL));
   PetscOptionsEnd();
   PetscCheck(a > 0 && H > 0 && l > 0 && t > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "Water column width %g, height %g, gate length %g and thickness %g must be positive (-rift_gate_width, -rift_gate_height, -rift_gate_length, -rift_gate_thickness)", (double)a, (double)H, (double)l, (double)t);
   PetscCheck(nt >= 2, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_gate_nt %" PetscInt_FMT " must be at least 2 (particles through the gate's thickness; 4 or more to resolve its bending)", nt);
@@ -62,8 +62,8 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Gate(Rift rift)
     const PetscReal g[2] = {0, -gmag};
     PetscCall(RiftSetGravity(rift, g));
   }
-  PetscCall(RiftWaterSetReference(rift, 1000.0, 10.0 * std::sqrt(2.0 * gmag * H)));
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSWATER));
+  PetscCall(RiftWaterSetReference(rift, 1000.0, 10.0 * std::sqrt(2.0 * gmag * H)));
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSWALL));
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSROCK));
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSGRAVITY));

@@ -266,25 +266,25 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Hydrofrac(Rift rift)
   PetscFunctionBegin;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   PetscOptionsBegin(comm, ((PetscObject)rift)->prefix, "Rift hydraulic fracturing scene (two water-filled flaws under compression)", "RiftScene");
-  PetscCall(PetscOptionsReal("-rift_hydrofrac_width", "Sample width W (m)", "", W, &W, NULL));
-  PetscCall(PetscOptionsReal("-rift_hydrofrac_height", "Sample height H (m)", "", H, &H, NULL));
-  PetscCall(PetscOptionsReal("-rift_hydrofrac_beta", "Flaw inclination beta from the x axis (degrees)", "", beta, &beta, NULL));
-  PetscCall(PetscOptionsReal("-rift_hydrofrac_alpha", "Bridge angle alpha between the line joining the inner tips and the flaws (degrees)", "", alpha, &alpha, NULL));
-  PetscCall(PetscOptionsReal("-rift_hydrofrac_flaw_length", "Flaw length L (m)", "", L, &L, NULL));
-  PetscCall(PetscOptionsReal("-rift_hydrofrac_bridge", "Bridge length B, inner tip to inner tip (m)", "", B, &B, NULL));
-  PetscCall(PetscOptionsReal("-rift_hydrofrac_aperture", "Flaw aperture in units of dp (lattice sites within aperture/2 of a flaw are water)", "", ap, &ap, NULL));
-  PetscCall(PetscOptionsReal("-rift_hydrofrac_pressure", "Water pressure P in the flaws (Pa)", "", P, &P, NULL));
-  PetscCall(PetscOptionsReal("-rift_hydrofrac_speed", "Speed of each platen v (m/s)", "", v, &v, NULL));
-  PetscCall(PetscOptionsEList("-rift_hydrofrac_ends", "Platen ends: smooth (lateral Poisson velocity) or rough (clamped)", "", HydrofracEnds, 2, HydrofracEnds[ends], &ends, NULL));
-  PetscCall(PetscOptionsInt("-rift_hydrofrac_platen_layers", "Particle layers of each platen (>= support/dp)", "", nl, &nl, NULL));
-  PetscCall(PetscOptionsBool("-rift_hydrofrac_dry", "Empty flaws (no water, no water module): the dry reference", "", dry, &dry, NULL));
-  PetscCall(PetscOptionsEList("-rift_hydrofrac_flaw", "The flaws during the loading: sealed (the water keeps its mass, its pressure follows the flaw's volume) or hold (a pump holds P: the water's density is reset to rho(P) after every step)", "", HydrofracFlaws, 2, HydrofracFlaws[flaw], &flaw, &flawset));
-  PetscCall(PetscOptionsBool("-rift_hydrofrac_hold_pressure", "Synonym of -rift_hydrofrac_flaw hold (1) or sealed (0)", "", hold, &hold, &holdset));
-  PetscCall(PetscOptionsBool("-rift_hydrofrac_prestage", "Pressurise the flaws before the loading (the relaxation pre-stage, -rift_relax_*: platens still, pump on, failure off, damping on, until at rest); 0: the water at P at t = 0 in unstressed rock", "", pre, &pre, &preset));
-  PetscCall(PetscOptionsReal("-rift_hydrofrac_prestage_ramp", "Time over which the pre-stage ramps the flaw pressure from 0 to P (s; 0: P at once)", "", ramp, &ramp, NULL));
-  PetscCall(PetscOptionsReal("-rift_hydrofrac_jitter", "Random displacement of the sample's lattice sites, uniform in [-j dp, j dp] per direction (units of dp; 0: the regular lattice)", "", jit, &jit, NULL));
-  PetscCall(PetscOptionsInt("-rift_hydrofrac_seed", "Seed of the lattice jitter (a hash of the seed and the lattice indices: rank independent)", "", seed, &seed, NULL));
-  PetscCall(PetscOptionsReal("-rift_hydrofrac_tmax", "Default final time (s; negative: twice the time to the intact Mohr-Coulomb UCS)", "", tmax, &tmax, NULL));
+  PetscCall(PetscOptionsReal("-rift_hydrofrac_width", "Sample width W (m)", "RIFTSCENEHYDROFRAC", W, &W, NULL));
+  PetscCall(PetscOptionsReal("-rift_hydrofrac_height", "Sample height H (m)", "RIFTSCENEHYDROFRAC", H, &H, NULL));
+  PetscCall(PetscOptionsReal("-rift_hydrofrac_beta", "Flaw inclination beta from the x axis (degrees)", "RIFTSCENEHYDROFRAC", beta, &beta, NULL));
+  PetscCall(PetscOptionsReal("-rift_hydrofrac_alpha", "Bridge angle alpha between the line joining the inner tips and the flaws (degrees)", "RIFTSCENEHYDROFRAC", alpha, &alpha, NULL));
+  PetscCall(PetscOptionsReal("-rift_hydrofrac_flaw_length", "Flaw length L (m)", "RIFTSCENEHYDROFRAC", L, &L, NULL));
+  PetscCall(PetscOptionsReal("-rift_hydrofrac_bridge", "Bridge length B, inner tip to inner tip (m)", "RIFTSCENEHYDROFRAC", B, &B, NULL));
+  PetscCall(PetscOptionsReal("-rift_hydrofrac_aperture", "Flaw aperture in units of dp (lattice sites within aperture/2 of a flaw are water)", "RIFTSCENEHYDROFRAC", ap, &ap, NULL));
+  PetscCall(PetscOptionsReal("-rift_hydrofrac_pressure", "Water pressure P in the flaws (Pa)", "RIFTSCENEHYDROFRAC", P, &P, NULL));
+  PetscCall(PetscOptionsReal("-rift_hydrofrac_speed", "Speed of each platen v (m/s)", "RIFTSCENEHYDROFRAC", v, &v, NULL));
+  PetscCall(PetscOptionsEList("-rift_hydrofrac_ends", "Platen ends: smooth (lateral Poisson velocity) or rough (clamped)", "RIFTSCENEHYDROFRAC", HydrofracEnds, 2, HydrofracEnds[ends], &ends, NULL));
+  PetscCall(PetscOptionsInt("-rift_hydrofrac_platen_layers", "Particle layers of each platen (>= support/dp)", "RIFTSCENEHYDROFRAC", nl, &nl, NULL));
+  PetscCall(PetscOptionsBool("-rift_hydrofrac_dry", "Empty flaws (no water, no water module): the dry reference", "RIFTSCENEHYDROFRAC", dry, &dry, NULL));
+  PetscCall(PetscOptionsEList("-rift_hydrofrac_flaw", "The flaws during the loading: sealed (the water keeps its mass, its pressure follows the flaw's volume) or hold (a pump holds P: the water's density is reset to rho(P) after every step)", "RIFTSCENEHYDROFRAC", HydrofracFlaws, 2, HydrofracFlaws[flaw], &flaw, &flawset));
+  PetscCall(PetscOptionsBool("-rift_hydrofrac_hold_pressure", "Synonym of -rift_hydrofrac_flaw hold (1) or sealed (0)", "RIFTSCENEHYDROFRAC", hold, &hold, &holdset));
+  PetscCall(PetscOptionsBool("-rift_hydrofrac_prestage", "Pressurise the flaws before the loading (the relaxation pre-stage, -rift_relax_*: platens still, pump on, failure off, damping on, until at rest); 0: the water at P at t = 0 in unstressed rock", "RIFTSCENEHYDROFRAC", pre, &pre, &preset));
+  PetscCall(PetscOptionsReal("-rift_hydrofrac_prestage_ramp", "Time over which the pre-stage ramps the flaw pressure from 0 to P (s; 0: P at once)", "RIFTSCENEHYDROFRAC", ramp, &ramp, NULL));
+  PetscCall(PetscOptionsReal("-rift_hydrofrac_jitter", "Random displacement of the sample's lattice sites, uniform in [-j dp, j dp] per direction (units of dp; 0: the regular lattice)", "RIFTSCENEHYDROFRAC", jit, &jit, NULL));
+  PetscCall(PetscOptionsInt("-rift_hydrofrac_seed", "Seed of the lattice jitter (a hash of the seed and the lattice indices: rank independent)", "RIFTSCENEHYDROFRAC", seed, &seed, NULL));
+  PetscCall(PetscOptionsReal("-rift_hydrofrac_tmax", "Default final time (s; negative: twice the time to the intact Mohr-Coulomb UCS)", "RIFTSCENEHYDROFRAC", tmax, &tmax, NULL));
   PetscOptionsEnd();
   PetscCheck(W > 0 && H > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "Sample width %g and height %g must be positive (m)", (double)W, (double)H);
   PetscCheck(L > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_hydrofrac_flaw_length %g must be positive (m)", (double)L);
@@ -314,12 +314,12 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Hydrofrac(Rift rift)
   PetscCall(RiftSetSpacing(rift, dp0, hfac));
   if (!dry) {
     const PetscReal rho0 = 1000.0, c0 = PetscMax(1500.0, std::sqrt(100.0 * P / rho0));
-    PetscCall(RiftWaterSetReference(rift, rho0, c0));
     PetscCall(RiftAddPhysics(rift, RIFTPHYSICSWATER));
+    PetscCall(RiftWaterSetReference(rift, rho0, c0));
   }
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSROCK));
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSCONTACT)); /* broken particles move by contact (PHYSICS.md §3) */
-  if (rift->rockmat_set) m = rift->rockmat; /* RiftRockSetMaterial() before RiftSetUp() (ex10's calibration) replaces the defaults */
+  /* a material the program set before RiftSetUp() (ex10's calibration, after adding the rock module) beats this one */
   PetscCall(RiftRockSetMaterial(rift, &m));
   PetscCall(RiftRockSetArtificialStress(rift, 0.3)); /* the paper's (Table 1), see the header */
   PetscCall(RiftContactSetParameters(rift, 0.2e9, 35.0));
@@ -327,7 +327,7 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Hydrofrac(Rift rift)
      soft contact, k_n dp = 160 kPa, under tens of MPa): "more than 12 contacts" stopped runs at P = 8 MPa */
   PetscCall(RiftContactSetSlots(rift, 16));
   PetscCall(RiftRockSetViscosity(rift, 2.0, 4.0)); /* Table 1 */
-  PetscCall(RiftCouplingSetRepulsion(rift, 1e4)); /* see the header */
+  if (!dry) PetscCall(RiftCouplingSetRepulsion(rift, 1e4)); /* see the header (no coupling without water) */
   PetscCall(RiftWaterSetViscosity(rift, 0.1, 0.0));
 
   RiftRockMaterial mo; /* with the -rift_rock_* options */

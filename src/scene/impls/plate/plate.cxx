@@ -15,13 +15,13 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Plate(Rift rift)
 
   PetscFunctionBegin;
   PetscOptionsBegin(comm, ((PetscObject)rift)->prefix, "Rift cantilever plate scene", "RiftScene");
-  PetscCall(PetscOptionsReal("-rift_plate_length", "Free length L", "", L, &L, NULL));
-  PetscCall(PetscOptionsReal("-rift_plate_thickness", "Thickness H", "", H, &H, NULL));
-  PetscCall(PetscOptionsReal("-rift_plate_clamp", "Clamped length", "", Lc, &Lc, NULL));
-  PetscCall(PetscOptionsInt("-rift_plate_nh", "Particles through the thickness (H/dp)", "", nh, &nh, NULL));
-  PetscCall(PetscOptionsReal("-rift_plate_vf", "Initial tip speed in units of c0 = sqrt(K/rho)", "", vf, &vf, NULL));
-  PetscCall(PetscOptionsReal("-rift_plate_tmax", "Default final time", "", tmax, &tmax, NULL));
-  PetscCall(PetscOptionsBool("-rift_plate_free", "A free-free plate (no clamp; first free-free mode, kL = 4.730) instead of the cantilever", "", freefree, &freefree, NULL));
+  PetscCall(PetscOptionsReal("-rift_plate_length", "Free length L", "RIFTSCENEPLATE", L, &L, NULL));
+  PetscCall(PetscOptionsReal("-rift_plate_thickness", "Thickness H", "RIFTSCENEPLATE", H, &H, NULL));
+  PetscCall(PetscOptionsReal("-rift_plate_clamp", "Clamped length", "RIFTSCENEPLATE", Lc, &Lc, NULL));
+  PetscCall(PetscOptionsInt("-rift_plate_nh", "Particles through the thickness (H/dp)", "RIFTSCENEPLATE", nh, &nh, NULL));
+  PetscCall(PetscOptionsReal("-rift_plate_vf", "Initial tip speed in units of c0 = sqrt(K/rho)", "RIFTSCENEPLATE", vf, &vf, NULL));
+  PetscCall(PetscOptionsReal("-rift_plate_tmax", "Default final time", "RIFTSCENEPLATE", tmax, &tmax, NULL));
+  PetscCall(PetscOptionsBool("-rift_plate_free", "A free-free plate (no clamp; first free-free mode, kL = 4.730) instead of the cantilever", "RIFTSCENEPLATE", freefree, &freefree, NULL));
   PetscOptionsEnd();
   PetscCheck(L > 0 && H > 0 && Lc > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "Plate length %g, thickness %g and clamp %g must be positive", (double)L, (double)H, (double)Lc);
   PetscCheck(nh >= 3, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_plate_nh %" PetscInt_FMT " must be at least 3", nh);

@@ -13,13 +13,13 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Rings(Rift rift)
 
   PetscFunctionBegin;
   PetscOptionsBegin(comm, ((PetscObject)rift)->prefix, "Rift colliding rings scene", "RiftScene");
-  PetscCall(PetscOptionsReal("-rift_rings_rin", "Inner radius", "", rin, &rin, NULL));
-  PetscCall(PetscOptionsReal("-rift_rings_rout", "Outer radius", "", rout, &rout, NULL));
-  PetscCall(PetscOptionsReal("-rift_rings_offset", "Centres at -/+ offset on the x axis", "", d, &d, NULL));
-  PetscCall(PetscOptionsReal("-rift_rings_vf", "Speed of each ring in units of c0 = sqrt(K/rho)", "", vf, &vf, NULL));
-  PetscCall(PetscOptionsReal("-rift_rings_dp", "Particle spacing (Gray et al.: 5e-4)", "", dp, &dp, NULL));
-  PetscCall(PetscOptionsReal("-rift_rings_kn", "Contact stiffness (Pa/m; 0: 2 E/dp)", "", kn, &kn, NULL));
-  PetscCall(PetscOptionsReal("-rift_rings_tmax", "Default final time (s)", "", tmax, &tmax, NULL));
+  PetscCall(PetscOptionsReal("-rift_rings_rin", "Inner radius", "RIFTSCENERINGS", rin, &rin, NULL));
+  PetscCall(PetscOptionsReal("-rift_rings_rout", "Outer radius", "RIFTSCENERINGS", rout, &rout, NULL));
+  PetscCall(PetscOptionsReal("-rift_rings_offset", "Centres at -/+ offset on the x axis", "RIFTSCENERINGS", d, &d, NULL));
+  PetscCall(PetscOptionsReal("-rift_rings_vf", "Speed of each ring in units of c0 = sqrt(K/rho)", "RIFTSCENERINGS", vf, &vf, NULL));
+  PetscCall(PetscOptionsReal("-rift_rings_dp", "Particle spacing (Gray et al.: 5e-4)", "RIFTSCENERINGS", dp, &dp, NULL));
+  PetscCall(PetscOptionsReal("-rift_rings_kn", "Contact stiffness (Pa/m; 0: 2 E/dp)", "RIFTSCENERINGS", kn, &kn, NULL));
+  PetscCall(PetscOptionsReal("-rift_rings_tmax", "Default final time (s)", "RIFTSCENERINGS", tmax, &tmax, NULL));
   PetscOptionsEnd();
   PetscCheck(rin > 0 && rout > rin, comm, PETSC_ERR_ARG_OUTOFRANGE, "Ring radii must satisfy 0 < r_in %g < r_out %g", (double)rin, (double)rout);
   PetscCheck(d >= rout, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_rings_offset %g must be at least r_out %g: the rings would overlap", (double)d, (double)rout);

@@ -19,12 +19,12 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Slit(Rift rift)
 
   PetscFunctionBegin;
   PetscOptionsBegin(comm, ((PetscObject)rift)->prefix, "Rift pressurised slit scene", "RiftScene");
-  PetscCall(PetscOptionsReal("-rift_slit_half_length", "Half-length a of the slit (m)", "", a, &a, NULL));
-  PetscCall(PetscOptionsReal("-rift_slit_pressure", "Net pressure p on the slit faces (Pa)", "", p, &p, NULL));
-  PetscCall(PetscOptionsReal("-rift_slit_block", "Side of the square block in units of a", "", block, &block, NULL));
-  PetscCall(PetscOptionsInt("-rift_slit_na", "Resolution a/dp", "", na, &na, NULL));
-  PetscCall(PetscOptionsReal("-rift_slit_damping", "Damping c of the relaxation in units of c_s / S (negative: 4 pi, about critical for the lowest modes)", "", damp, &damp, NULL));
-  PetscCall(PetscOptionsReal("-rift_slit_tmax", "Default final time in units of S / c_p (negative: 15)", "", tmax, &tmax, NULL));
+  PetscCall(PetscOptionsReal("-rift_slit_half_length", "Half-length a of the slit (m)", "RIFTSCENESLIT", a, &a, NULL));
+  PetscCall(PetscOptionsReal("-rift_slit_pressure", "Net pressure p on the slit faces (Pa)", "RIFTSCENESLIT", p, &p, NULL));
+  PetscCall(PetscOptionsReal("-rift_slit_block", "Side of the square block in units of a", "RIFTSCENESLIT", block, &block, NULL));
+  PetscCall(PetscOptionsInt("-rift_slit_na", "Resolution a/dp", "RIFTSCENESLIT", na, &na, NULL));
+  PetscCall(PetscOptionsReal("-rift_slit_damping", "Damping c of the relaxation in units of c_s / S (negative: 4 pi, about critical for the lowest modes)", "RIFTSCENESLIT", damp, &damp, NULL));
+  PetscCall(PetscOptionsReal("-rift_slit_tmax", "Default final time in units of S / c_p (negative: 15)", "RIFTSCENESLIT", tmax, &tmax, NULL));
   PetscOptionsEnd();
   PetscCheck(a > 0 && p > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_slit_half_length %g and -rift_slit_pressure %g must be positive", (double)a, (double)p);
   PetscCheck(na >= 2, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_slit_na %" PetscInt_FMT " must be at least 2 (particles along the half-slit)", na);

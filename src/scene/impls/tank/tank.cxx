@@ -11,12 +11,12 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Tank(Rift rift)
 
   PetscFunctionBegin;
   PetscOptionsBegin(comm, ((PetscObject)rift)->prefix, "Rift tank scene (hydrostatic)", "RiftScene");
-  PetscCall(PetscOptionsReal("-rift_tank_length", "Tank width L", "", L, &L, NULL));
-  PetscCall(PetscOptionsReal("-rift_tank_height", "Tank wall height", "", Ht, &Ht, NULL));
-  PetscCall(PetscOptionsReal("-rift_tank_depth", "Water depth H", "", H, &H, NULL));
-  PetscCall(PetscOptionsInt("-rift_tank_nh", "Particles over the water depth (H/dp)", "", nh, &nh, NULL));
-  PetscCall(PetscOptionsReal("-rift_tank_g", "Magnitude of gravity", "", gmag, &gmag, NULL));
-  PetscCall(PetscOptionsReal("-rift_tank_tmax", "Default final time", "", tmax, &tmax, NULL));
+  PetscCall(PetscOptionsReal("-rift_tank_length", "Tank width L", "RIFTSCENETANK", L, &L, NULL));
+  PetscCall(PetscOptionsReal("-rift_tank_height", "Tank wall height", "RIFTSCENETANK", Ht, &Ht, NULL));
+  PetscCall(PetscOptionsReal("-rift_tank_depth", "Water depth H", "RIFTSCENETANK", H, &H, NULL));
+  PetscCall(PetscOptionsInt("-rift_tank_nh", "Particles over the water depth (H/dp)", "RIFTSCENETANK", nh, &nh, NULL));
+  PetscCall(PetscOptionsReal("-rift_tank_g", "Magnitude of gravity", "RIFTSCENETANK", gmag, &gmag, NULL));
+  PetscCall(PetscOptionsReal("-rift_tank_tmax", "Default final time", "RIFTSCENETANK", tmax, &tmax, NULL));
   PetscOptionsEnd();
   PetscCheck(L > 0 && Ht > 0 && H > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "Tank length %g, height %g and water depth %g must be positive", (double)L, (double)Ht, (double)H);
   PetscCheck(H <= Ht, comm, PETSC_ERR_ARG_OUTOFRANGE, "Water depth %g exceeds the tank height %g: the water would not fit; lower -rift_tank_depth or raise -rift_tank_height", (double)H, (double)Ht);
@@ -28,8 +28,8 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Tank(Rift rift)
   PetscCall(RiftSetSpacing(rift, dp0, 1.5));
   PetscCall(RiftSetGravity(rift, g));
   if (c0 <= 0) c0 = 10.0 * std::sqrt(gmag * H); /* PHYSICS.md §4: c0 >= 10 max speed, c0^2 >= 100 max P/rho0 */
-  PetscCall(RiftWaterSetReference(rift, 1000.0, c0));
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSWATER));
+  PetscCall(RiftWaterSetReference(rift, 1000.0, c0));
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSWALL));
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSGRAVITY));
   PetscCall(RiftSetDefaultFinalTime(rift, tmax));

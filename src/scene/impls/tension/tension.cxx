@@ -15,12 +15,12 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Tension(Rift rift)
 
   PetscFunctionBegin;
   PetscOptionsBegin(comm, ((PetscObject)rift)->prefix, "Rift plate-in-tension scene", "RiftScene");
-  PetscCall(PetscOptionsReal("-rift_tension_length", "Free length L between the grips", "", L, &L, NULL));
-  PetscCall(PetscOptionsReal("-rift_tension_height", "Height H", "", H, &H, NULL));
-  PetscCall(PetscOptionsReal("-rift_tension_grip", "Width of each grip (moving end strip)", "", grip, &grip, NULL));
-  PetscCall(PetscOptionsInt("-rift_tension_nh", "Particles through the height (H/dp)", "", nh, &nh, NULL));
-  PetscCall(PetscOptionsReal("-rift_tension_rate", "Nominal strain rate (1/s): the grips move at -/+ rate L/2", "", rate, &rate, NULL));
-  PetscCall(PetscOptionsReal("-rift_tension_tmax", "Default final time (s)", "", tmax, &tmax, NULL));
+  PetscCall(PetscOptionsReal("-rift_tension_length", "Free length L between the grips", "RIFTSCENETENSION", L, &L, NULL));
+  PetscCall(PetscOptionsReal("-rift_tension_height", "Height H", "RIFTSCENETENSION", H, &H, NULL));
+  PetscCall(PetscOptionsReal("-rift_tension_grip", "Width of each grip (moving end strip)", "RIFTSCENETENSION", grip, &grip, NULL));
+  PetscCall(PetscOptionsInt("-rift_tension_nh", "Particles through the height (H/dp)", "RIFTSCENETENSION", nh, &nh, NULL));
+  PetscCall(PetscOptionsReal("-rift_tension_rate", "Nominal strain rate (1/s): the grips move at -/+ rate L/2", "RIFTSCENETENSION", rate, &rate, NULL));
+  PetscCall(PetscOptionsReal("-rift_tension_tmax", "Default final time (s)", "RIFTSCENETENSION", tmax, &tmax, NULL));
   PetscOptionsEnd();
   PetscCheck(L > 0 && H > 0 && grip > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "Length %g, height %g and grip %g must be positive", (double)L, (double)H, (double)grip);
   PetscCheck(nh >= 3, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_tension_nh %" PetscInt_FMT " must be at least 3", nh);

@@ -12,12 +12,43 @@
    strength reduction K (c/K, R_t/K) and a calibration factor S on Table 2's strengths; artificial viscosity 2/4 and artificial stress 0.3 as in
    Table 2.  Every dimension is an option (-rift_tunnel_*). */
 #include <riftimpl.h>
+#include <rifttunnel.h>
 #include <cmath>
 #include <vector>
 
 typedef struct {
   PetscReal rho, g, H, ptop, K0;
 } TunnelStress;
+
+/* the scene's private data (RiftSceneSetContext): the geometry as built and the context of the initial stress */
+typedef struct {
+  RiftTunnelGeometry geo;
+  TunnelStress       stress;
+  PetscBool          geostatic;
+  PetscReal          pcave, c0;
+} TunnelScene;
+
+static PetscErrorCode TunnelSceneDestroy(void **ctx)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscFree(*ctx));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode TunnelSceneView(Rift rift, PetscViewer viewer)
+{
+  TunnelScene              *ts;
+  const RiftTunnelGeometry *g;
+
+  PetscFunctionBegin;
+  PetscCall(RiftSceneGetContext(rift, &ts));
+  g = &ts->geo;
+  PetscCall(PetscViewerASCIIPrintf(viewer, "karst tunnel: section %g x %g m; tunnel floor at %g m, %g m wide, walls %g m, crown radius %g m\n", (double)g->W, (double)g->H, (double)g->yf, (double)(2 * g->rc), (double)g->hw, (double)g->rc));
+  PetscCall(PetscViewerASCIIPrintf(viewer, "cave: radius R %g m, wall D %g m above the crown, filled to %g of its height (surface at %g m), extra pressure %g Pa; water c0 %g m/s\n", (double)g->R, (double)g->D, (double)g->fill, (double)g->yfill, (double)ts->pcave, (double)ts->c0));
+  PetscCall(PetscViewerASCIIPrintf(viewer, "strengths: Table 2's times S %g over K %g; %s\n", (double)g->S, (double)g->K, ts->geostatic ? "geostatic start" : "stress-free start loaded by gravity"));
+  if (ts->geostatic) PetscCall(PetscViewerASCIIPrintf(viewer, "geostatic stress: K0 %g, overburden %g Pa\n", (double)ts->stress.K0, (double)ts->stress.ptop));
+  PetscFunctionReturn(0);
+}
 
 static PetscErrorCode Geostatic(const PetscReal x[], PetscReal sigma[], void *ctx)
 {
@@ -53,27 +84,32 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Tunnel(Rift rift)
   RiftRockMaterial m    = {2500.0, 3e9, 0.3, 25e6, 12.5e6, 35.0, 1.0};
   MPI_Comm         comm = PetscObjectComm((PetscObject)rift);
   TunnelStress    *st;
+  TunnelScene     *scene;
 
   PetscFunctionBegin;
   PetscOptionsBegin(comm, ((PetscObject)rift)->prefix, "Rift karst tunnel scene", "RiftScene");
-  PetscCall(PetscOptionsReal("-rift_tunnel_width", "Width W of the section (m)", "", W, &W, NULL));
-  PetscCall(PetscOptionsReal("-rift_tunnel_height", "Height H of the section (m)", "", H, &H, NULL));
-  PetscCall(PetscOptionsReal("-rift_tunnel_floor", "Height y_f of the tunnel floor above the bottom (m)", "", yf, &yf, NULL));
-  PetscCall(PetscOptionsReal("-rift_tunnel_crown_radius", "Radius r_c of the semicircular crown; the tunnel is 2 r_c wide (m)", "", rc, &rc, NULL));
-  PetscCall(PetscOptionsReal("-rift_tunnel_wall_height", "Height h_w of the straight tunnel walls below the crown (m)", "", hw, &hw, NULL));
-  PetscCall(PetscOptionsReal("-rift_tunnel_cave_radius", "Radius R of the karst cave (m)", "", R, &R, NULL));
-  PetscCall(PetscOptionsReal("-rift_tunnel_thickness", "Thickness D of the water-resistant rock between crown and cave (m)", "", D, &D, NULL));
-  PetscCall(PetscOptionsReal("-rift_tunnel_fill", "Fraction of the cave's height filled with water (default: the paper's 53.5 % of the area; 1: full)", "", fill, &fill, NULL));
-  PetscCall(PetscOptionsReal("-rift_tunnel_cave_pressure", "Extra water pressure in the cave (Pa; the field event had 0.2 MPa)", "", pcave, &pcave, NULL));
-  PetscCall(PetscOptionsReal("-rift_tunnel_overburden", "Vertical stress on the top of the section (Pa)", "", ptop, &ptop, NULL));
-  PetscCall(PetscOptionsReal("-rift_tunnel_strength_reduction", "Strength-reduction factor K (c/K, R_t/K; Table 3)", "", K, &K, NULL));
-  PetscCall(PetscOptionsBool("-rift_tunnel_geostatic", "Start from the geostatic stress (false: stress-free rock loaded by gravity at t = 0)", "", geostatic, &geostatic, NULL));
-  PetscCall(PetscOptionsReal("-rift_tunnel_strength_scale", "Factor S on Table 2's particle strengths c and R_t (calibration of the particle strengths; with K: c S/K, R_t S/K)", "", S, &S, NULL));
-  PetscCall(PetscOptionsReal("-rift_tunnel_K0", "Horizontal-to-vertical ratio of the geostatic stress (negative: nu/(1 - nu))", "", K0, &K0, NULL));
-  PetscCall(PetscOptionsReal("-rift_tunnel_c0", "Sound speed of the water (m/s; 0: 25 times the free-fall speed from the cave top to the tunnel floor)", "", c0, &c0, NULL));
-  PetscCall(PetscOptionsInt("-rift_tunnel_boundary_layers", "Layers of fixed rock around the section (negative: the kernel support)", "", nl, &nl, NULL));
+  PetscCall(PetscOptionsReal("-rift_tunnel_width", "Width W of the section (m)", "RIFTSCENETUNNEL", W, &W, NULL));
+  PetscCall(PetscOptionsReal("-rift_tunnel_height", "Height H of the section (m)", "RIFTSCENETUNNEL", H, &H, NULL));
+  PetscCall(PetscOptionsReal("-rift_tunnel_floor", "Height y_f of the tunnel floor above the bottom (m)", "RIFTSCENETUNNEL", yf, &yf, NULL));
+  PetscCall(PetscOptionsReal("-rift_tunnel_crown_radius", "Radius r_c of the semicircular crown; the tunnel is 2 r_c wide (m)", "RIFTSCENETUNNEL", rc, &rc, NULL));
+  PetscCall(PetscOptionsReal("-rift_tunnel_wall_height", "Height h_w of the straight tunnel walls below the crown (m)", "RIFTSCENETUNNEL", hw, &hw, NULL));
+  PetscCall(PetscOptionsReal("-rift_tunnel_cave_radius", "Radius R of the karst cave (m)", "RIFTSCENETUNNEL", R, &R, NULL));
+  PetscCall(PetscOptionsReal("-rift_tunnel_thickness", "Thickness D of the water-resistant rock between crown and cave (m)", "RIFTSCENETUNNEL", D, &D, NULL));
+  PetscCall(PetscOptionsReal("-rift_tunnel_fill", "Fraction of the cave's height filled with water (default: the paper's 53.5 % of the area; 1: full)", "RIFTSCENETUNNEL", fill, &fill, NULL));
+  PetscCall(PetscOptionsReal("-rift_tunnel_cave_pressure", "Extra water pressure in the cave (Pa; the field event had 0.2 MPa)", "RIFTSCENETUNNEL", pcave, &pcave, NULL));
+  PetscCall(PetscOptionsReal("-rift_tunnel_overburden", "Vertical stress on the top of the section (Pa)", "RIFTSCENETUNNEL", ptop, &ptop, NULL));
+  PetscCall(PetscOptionsReal("-rift_tunnel_strength_reduction", "Strength-reduction factor K (c/K, R_t/K; Table 3)", "RIFTSCENETUNNEL", K, &K, NULL));
+  PetscCall(PetscOptionsBool("-rift_tunnel_geostatic", "Start from the geostatic stress (false: stress-free rock loaded by gravity at t = 0)", "RIFTSCENETUNNEL", geostatic, &geostatic, NULL));
+  PetscCall(PetscOptionsReal("-rift_tunnel_strength_scale", "Factor S on Table 2's particle strengths c and R_t (calibration of the particle strengths; with K: c S/K, R_t S/K)", "RIFTSCENETUNNEL", S, &S, NULL));
+  PetscCall(PetscOptionsReal("-rift_tunnel_K0", "Horizontal-to-vertical ratio of the geostatic stress (negative: nu/(1 - nu))", "RIFTSCENETUNNEL", K0, &K0, NULL));
+  { /* the real default, for -help: from the geometry read so far, as computed below (same operations, same bits) */
+    const PetscReal ycave = yf + hw + rc + D + R;
+    c0                    = 25 * std::sqrt(2 * gmag * (ycave + R - yf));
+  }
+  PetscCall(PetscOptionsReal("-rift_tunnel_c0", "Sound speed of the water (m/s; default 25 times the free-fall speed from the cave top to the tunnel floor; 0: the same)", "RIFTSCENETUNNEL", c0, &c0, NULL));
+  PetscCall(PetscOptionsInt("-rift_tunnel_boundary_layers", "Layers of fixed rock around the section (negative: the kernel support)", "RIFTSCENETUNNEL", nl, &nl, NULL));
   PetscCall(PetscOptionsReal("-rift_tunnel_rock_h_over_dp", "Smoothing length of the rock over dp (the paper's 1.0; the water keeps -rift_h_over_dp)", "RiftSetPhaseSmoothing", hrock, &hrock, NULL));
-  PetscCall(PetscOptionsReal("-rift_tunnel_tmax", "Default final time (s)", "", tmax, &tmax, NULL));
+  PetscCall(PetscOptionsReal("-rift_tunnel_tmax", "Default final time (s)", "RIFTSCENETUNNEL", tmax, &tmax, NULL));
   PetscOptionsEnd();
   PetscCheck(W > 0 && H > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_tunnel_width %g and -rift_tunnel_height %g must be positive (m)", (double)W, (double)H);
   PetscCheck(rc > 0 && hw >= 0 && R > 0 && D > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_tunnel_crown_radius %g, -rift_tunnel_cave_radius %g and -rift_tunnel_thickness %g must be positive, -rift_tunnel_wall_height %g non-negative (m)", (double)rc, (double)R, (double)D, (double)hw);
@@ -125,17 +161,13 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Tunnel(Rift rift)
   PetscCheck(D >= 2 * dp - 1e-9 * dp, comm, PETSC_ERR_ARG_OUTOFRANGE, "The wall between cave and tunnel (-rift_tunnel_thickness %g m) is less than two particle layers at dp = %g m, so water would pass through intact rock: lower -rift_dp to at most %g m or thicken the wall", (double)D, (double)dp, (double)(0.5 * D));
   if (nl < 0) nl = (PetscInt)std::ceil(2 * h / dp - 1e-9);
   PetscCheck(nl * dp >= 2 * h - 1e-9 * dp, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_tunnel_boundary_layers %" PetscInt_FMT " is thinner than the kernel support 2h = %g dp", nl, (double)(2 * h / dp));
-  PetscCall(PetscNew(&st));
+  PetscCall(PetscNew(&scene)); /* the Rift owns it, and with it the context of the initial stress */
+  PetscCall(RiftSceneSetContext(rift, scene, TunnelSceneDestroy));
+  PetscCall(RiftSceneSetView(rift, TunnelSceneView));
+  st      = &scene->stress;
   st->rho = mo.rho0, st->g = gmag, st->H = H, st->ptop = ptop, st->K0 = K0 < 0 ? mo.nu / (1 - mo.nu) : K0;
+  scene->geostatic = geostatic, scene->pcave = pcave, scene->c0 = c0;
   if (geostatic) PetscCall(RiftRockSetInitialStress(rift, Geostatic, st));
-  { /* the Rift owns the context of the initial stress */
-    PetscContainer cont;
-    PetscCall(PetscContainerCreate(comm, &cont));
-    PetscCall(PetscContainerSetPointer(cont, st));
-    PetscCall(PetscContainerSetUserDestroy(cont, PetscContainerUserDestroyDefault));
-    PetscCall(PetscObjectCompose((PetscObject)rift, "RiftTunnelStress", (PetscObject)cont));
-    PetscCall(PetscContainerDestroy(&cont));
-  }
   {
     const PetscReal b = (nl + 2) * dp, lo[2] = {-b, -b}, hi[2] = {W + b, H + b};
     PetscCall(RiftSetDomain(rift, lo, hi));
@@ -143,18 +175,9 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Tunnel(Rift rift)
   /* the lattice: rock outside the openings, water in the filled part of the cave */
   const PetscInt         nx = (PetscInt)std::floor(W / dp + 0.5), ny = (PetscInt)std::floor(H / dp + 0.5);
   const PetscReal        yfill = ycv - R + fill * 2 * R, rhow = 1000.0;
-  RiftTunnelGeometry *geo; /* the geometry as built, for the lattice and the monitors (RiftTunnelGetGeometry) */
-  {
-    PetscContainer cont;
-    PetscCall(PetscNew(&geo));
-    geo->W = W, geo->H = H, geo->yf = yf, geo->rc = rc, geo->hw = hw, geo->R = R, geo->D = D, geo->fill = fill;
-    geo->xc = xc, geo->ycrown = ycr, geo->ycave = ycv, geo->yfill = yfill, geo->K = K, geo->S = S;
-    PetscCall(PetscContainerCreate(comm, &cont));
-    PetscCall(PetscContainerSetPointer(cont, geo));
-    PetscCall(PetscContainerSetUserDestroy(cont, PetscContainerUserDestroyDefault));
-    PetscCall(PetscObjectCompose((PetscObject)rift, "RiftTunnelGeometry", (PetscObject)cont));
-    PetscCall(PetscContainerDestroy(&cont));
-  }
+  RiftTunnelGeometry *geo = &scene->geo; /* the geometry as built, for the lattice and the monitors (RiftTunnelGetGeometry) */
+  geo->W = W, geo->H = H, geo->yf = yf, geo->rc = rc, geo->hw = hw, geo->R = R, geo->D = D, geo->fill = fill;
+  geo->xc = xc, geo->ycrown = ycr, geo->ycave = ycv, geo->yfill = yfill, geo->K = K, geo->S = S;
   std::vector<PetscReal> xr, xb, xw, pw;
   for (PetscInt j = -nl; j < ny + nl; j++)
     for (PetscInt i = -nl; i < nx + nl; i++) {
@@ -185,15 +208,15 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Tunnel(Rift rift)
 @*/
 PetscErrorCode RiftTunnelGetGeometry(Rift rift, RiftTunnelGeometry *geo)
 {
-  PetscContainer cont;
-  void          *ptr;
+  TunnelScene *ts = NULL;
+  PetscBool    is;
 
   PetscFunctionBegin;
-  PetscValidHeader(rift, 1);
+  PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
   PetscValidPointer(geo, 2);
-  PetscCall(PetscObjectQuery((PetscObject)rift, "RiftTunnelGeometry", (PetscObject *)&cont));
-  PetscCheck(cont, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_WRONGSTATE, "RiftTunnelGetGeometry: the Rift has no tunnel scene set up (use -rift_scene tunnel and call RiftSetUp first)");
-  PetscCall(PetscContainerGetPointer(cont, &ptr));
-  *geo = *(const RiftTunnelGeometry *)ptr;
+  PetscCall(PetscStrcmp(rift->scenetype, RIFTSCENETUNNEL, &is));
+  if (is) PetscCall(RiftSceneGetContext(rift, &ts));
+  PetscCheck(is && ts, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_WRONGSTATE, "RiftTunnelGetGeometry: the Rift has no tunnel scene set up (use -rift_scene tunnel and call RiftSetUp first)");
+  *geo = ts->geo;
   PetscFunctionReturn(0);
 }

@@ -37,13 +37,13 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_WaterPlate(Rift rift)
 
   PetscFunctionBegin;
   PetscOptionsBegin(comm, ((PetscObject)rift)->prefix, "Rift plate under water scene", "RiftScene");
-  PetscCall(PetscOptionsReal("-rift_waterplate_span", "Free span L of the plate", "", L, &L, NULL));
-  PetscCall(PetscOptionsReal("-rift_waterplate_thickness", "Plate thickness t", "", t, &t, NULL));
-  PetscCall(PetscOptionsReal("-rift_waterplate_depth", "Water depth H", "", H, &H, NULL));
-  PetscCall(PetscOptionsReal("-rift_waterplate_clamp", "Clamped length beyond each end", "", Lc, &Lc, NULL));
-  PetscCall(PetscOptionsInt("-rift_waterplate_nt", "Particles through the thickness (t/dp)", "", nt, &nt, NULL));
-  PetscCall(PetscOptionsReal("-rift_waterplate_ramp", "Time over which gravity rises from 0 to g", "", ramp, &ramp, NULL));
-  PetscCall(PetscOptionsReal("-rift_waterplate_tmax", "Default final time", "", tmax, &tmax, NULL));
+  PetscCall(PetscOptionsReal("-rift_waterplate_span", "Free span L of the plate", "RIFTSCENEWATERPLATE", L, &L, NULL));
+  PetscCall(PetscOptionsReal("-rift_waterplate_thickness", "Plate thickness t", "RIFTSCENEWATERPLATE", t, &t, NULL));
+  PetscCall(PetscOptionsReal("-rift_waterplate_depth", "Water depth H", "RIFTSCENEWATERPLATE", H, &H, NULL));
+  PetscCall(PetscOptionsReal("-rift_waterplate_clamp", "Clamped length beyond each end", "RIFTSCENEWATERPLATE", Lc, &Lc, NULL));
+  PetscCall(PetscOptionsInt("-rift_waterplate_nt", "Particles through the thickness (t/dp)", "RIFTSCENEWATERPLATE", nt, &nt, NULL));
+  PetscCall(PetscOptionsReal("-rift_waterplate_ramp", "Time over which gravity rises from 0 to g", "RIFTSCENEWATERPLATE", ramp, &ramp, NULL));
+  PetscCall(PetscOptionsReal("-rift_waterplate_tmax", "Default final time", "RIFTSCENEWATERPLATE", tmax, &tmax, NULL));
   PetscOptionsEnd();
   PetscCheck(L > 0 && t > 0 && H >= 0 && Lc > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "Span %g, thickness %g and clamp %g must be positive, the water depth %g non-negative (0: a dry plate under its own weight)", (double)L, (double)t, (double)Lc, (double)H);
   PetscCheck(nt >= 3, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_waterplate_nt %" PetscInt_FMT " must be at least 3", nt);
@@ -53,8 +53,8 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_WaterPlate(Rift rift)
   PetscCall(RiftSetDimension(rift, 2));
   PetscCall(RiftSetSpacing(rift, dp0, hfac));
   if (H > 0) {
-    PetscCall(RiftWaterSetReference(rift, 1000.0, 10.0 * std::sqrt(gmag * H)));
     PetscCall(RiftAddPhysics(rift, RIFTPHYSICSWATER));
+    PetscCall(RiftWaterSetReference(rift, 1000.0, 10.0 * std::sqrt(gmag * H)));
     PetscCall(RiftAddPhysics(rift, RIFTPHYSICSWALL));
   }
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSROCK));
