@@ -122,10 +122,31 @@ std::string DefaultFile(Rift rift)
 }
 } // namespace
 
-/*@C
-  RiftCheckpointWrite - writes a checkpoint of the current state (collective).  file NULL: the
-  -rift_checkpoint_file name, or <output dir or .>/<scene>_checkpoint.h5.
-@*/
+/**
+ * @brief RiftCheckpointWrite - writes a checkpoint of the current state, from which -rift_restart continues the run
+ * bit for bit, on any number of ranks.
+ *
+ * It holds every state component and checkpointed field, the pair stores, the positions at the last list build,
+ * time, step, dt and the integrator's rates.  It is written to a temporary name in the same folder and renamed when
+ * complete, so an interrupted write leaves the previous checkpoint intact.  RiftSolve() calls it every
+ * -rift_checkpoint_interval steps and at the end, and the relaxation pre-stage writes its relaxed state with it.
+ *
+ * @par Collective
+ * on the Rift's communicator: a parallel HDF5 write.
+ *
+ * @param[in] rift the Rift, after RiftSetUp()
+ * @param[in] file the file; NULL or "": -rift_checkpoint_file, else `<output dir or .>/<scene>_checkpoint.h5`
+ *
+ * @par Options Database Keys
+ * - `-rift_checkpoint_interval <0>` - steps between checkpoints (0: never)
+ * - `-rift_checkpoint_file <file>` - the file when none is passed
+ * - `-rift_restart <file>` - restart from a checkpoint (same scene and options)
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftSolve(), RiftSetRelaxation(), RiftWriteOutput()
+ */
 PetscErrorCode RiftCheckpointWrite(Rift rift, const char file[])
 {
   MPI_Comm       comm = PetscObjectComm((PetscObject)rift);

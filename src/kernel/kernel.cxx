@@ -13,6 +13,19 @@ static PetscReal KdW(PetscReal q, PetscInt dim)
   return dim == 2 ? K<2>::dW(q) : K<3>::dW(q);
 }
 
+/**
+ * @def RIFTKERNELCUBIC
+ * @brief RIFTKERNELCUBIC - "cubic": the cubic B-spline kernel (Monaghan & Lattanzio 1985), support 2h; the default
+ * (docs/physics.md §1).
+ *
+ * @par Options Database Keys
+ * - `-rift_kernel cubic` - select it
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftSetKernelType(), RIFTKERNELWENDLAND, RIFTKERNELQUINTIC
+ */
 static PetscErrorCode RiftKernelCreate_Cubic(RiftKernelFunctions *k)
 {
   PetscFunctionBegin;
@@ -21,6 +34,18 @@ static PetscErrorCode RiftKernelCreate_Cubic(RiftKernelFunctions *k)
   k->dW      = KdW<RiftCubic>;
   PetscFunctionReturn(0);
 }
+/**
+ * @def RIFTKERNELWENDLAND
+ * @brief RIFTKERNELWENDLAND - "wendland": the Wendland C2 kernel (Wendland 1995), support 2h (docs/physics.md §1).
+ *
+ * @par Options Database Keys
+ * - `-rift_kernel wendland` - select it
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftSetKernelType(), RIFTKERNELCUBIC, RIFTKERNELQUINTIC
+ */
 static PetscErrorCode RiftKernelCreate_Wendland(RiftKernelFunctions *k)
 {
   PetscFunctionBegin;
@@ -29,6 +54,18 @@ static PetscErrorCode RiftKernelCreate_Wendland(RiftKernelFunctions *k)
   k->dW      = KdW<RiftWendland>;
   PetscFunctionReturn(0);
 }
+/**
+ * @def RIFTKERNELQUINTIC
+ * @brief RIFTKERNELQUINTIC - "quintic": the quintic B-spline kernel, support 3h (docs/physics.md §1).
+ *
+ * @par Options Database Keys
+ * - `-rift_kernel quintic` - select it
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftSetKernelType(), RIFTKERNELCUBIC, RIFTKERNELWENDLAND
+ */
 static PetscErrorCode RiftKernelCreate_Quintic(RiftKernelFunctions *k)
 {
   PetscFunctionBegin;
@@ -38,10 +75,26 @@ static PetscErrorCode RiftKernelCreate_Quintic(RiftKernelFunctions *k)
   PetscFunctionReturn(0);
 }
 
-/*@C
-  RiftKernelRegister - adds a kernel selectable with -rift_kernel.  Built-in kernels get an
-  inlined pair loop; user kernels are called through the function pointers.
-@*/
+/**
+ * @brief RiftKernelRegister - adds a smoothing kernel that -rift_kernel and RiftSetKernelType() can select.
+ *
+ * create fills a RiftKernelFunctions: the support radius in units of h, and W(q), dW/dq for h = 1.  The built-in
+ * kernels get inlined and vectorised pair loops; a user kernel is called through its function pointers, so it is
+ * slower.  A name already registered is replaced.
+ *
+ * @par Not collective
+ *
+ * @param[in] name   the kernel's name
+ * @param[in] create fills the kernel's functions
+ *
+ * @par Options Database Keys
+ * - `-rift_kernel <name>` - selects it
+ *
+ * @par Level
+ * advanced
+ *
+ * @see RiftSetKernelType(), RiftKernelEvaluate(), RiftKernelFunctions
+ */
 PetscErrorCode RiftKernelRegister(const char name[], PetscErrorCode (*create)(RiftKernelFunctions *))
 {
   PetscFunctionBegin;
@@ -83,9 +136,27 @@ PetscErrorCode RiftKernelSetType_Private(Rift rift, const char type[])
   PetscFunctionReturn(0);
 }
 
-/*@
-  RiftKernelEvaluate - W(r) and dW/dr for the run's kernel, h and dimension.
-@*/
+/**
+ * @brief RiftKernelEvaluate - W(r) and dW/dr of the run's kernel at distance r, with the run's h (the largest of the
+ * phases') and dimension.
+ *
+ * For use outside the hot loops (probes, monitors).  Valid after RiftSetSpacing().
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift the Rift
+ * @param[in]  r    the distance (m)
+ * @param[out] W    W(r) (1/m^dim) (or NULL)
+ * @param[out] dWdr dW/dr (1/m^(dim+1)) (or NULL)
+ *
+ * @par Options Database Keys
+ * - `-rift_kernel <cubic>` - the kernel
+ *
+ * @par Level
+ * advanced
+ *
+ * @see RiftSetKernelType(), RiftKernelRegister(), RiftGetSpacing()
+ */
 PetscErrorCode RiftKernelEvaluate(Rift rift, PetscReal r, PetscReal *W, PetscReal *dWdr)
 {
   const PetscReal h = rift->h, q = r / h, hd = std::pow(h, (PetscReal)rift->dim);

@@ -25,9 +25,24 @@ static PetscErrorCode RiftCSVMonitorDestroy(void **ctx)
   PetscFunctionReturn(0);
 }
 
-/*@
-  RiftComputeWaterExtent - the largest coordinate of any water particle in each direction (collective).
-@*/
+/**
+ * @brief RiftComputeWaterExtent - the largest coordinate of any water particle in each direction (m): the water
+ * front; -PETSC_MAX_REAL without water.
+ *
+ * @par Collective
+ * on the Rift's communicator: a reduction.
+ *
+ * @param[in]  rift the Rift, after RiftSetUp()
+ * @param[out] xmax dim entries
+ *
+ * @par Options Database Keys
+ * - `-rift_monitor_front <file>` - a CSV of t, xmax, ymax at every step
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftProbePressure(), RiftMonitorSet()
+ */
 PetscErrorCode RiftComputeWaterExtent(Rift rift, PetscReal xmax[])
 {
   const PetscReal *x;

@@ -9,9 +9,26 @@ PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Rock(RiftPhysics);
 PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Contact(RiftPhysics);
 PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Coupling(RiftPhysics);
 
-/*@C
-  RiftPhysicsRegister - adds a physics module that scenes switch on with RiftAddPhysics().
-@*/
+/**
+ * @brief RiftPhysicsRegister - adds a physics module type that scenes switch on with RiftAddPhysics().
+ *
+ * create fills the module's operations table (set-up, right-hand side, post-step, stable step, ...; see the
+ * implementations in src/physics/impls/ and include/riftimpl.h): a module is written against Rift's private
+ * interface.  A name already registered is replaced.
+ *
+ * @par Not collective
+ *
+ * @param[in] name   the module's type name
+ * @param[in] create fills the module
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * developer
+ *
+ * @see RiftAddPhysics(), RiftPhysicsGetLogEvent(), RiftSceneRegister()
+ */
 PetscErrorCode RiftPhysicsRegister(const char name[], PetscErrorCode (*create)(RiftPhysics))
 {
   PetscFunctionBegin;
@@ -32,10 +49,23 @@ PetscErrorCode RiftPhysicsRegisterAll(void)
   PetscFunctionReturn(0);
 }
 
-/*@C
-  RiftPhysicsGetLogEvent - the log event of a physics module type, named Rift<Type> ("RiftWater");
-  registered on first use, so -log_view shows a row for every module that ran.
-@*/
+/**
+ * @brief RiftPhysicsGetLogEvent - the log event of a physics module type, named Rift<Type> ("RiftWater", "RiftRock"),
+ * registered on first use, so -log_view shows a row for every module that ran.
+ *
+ * @par Not collective
+ *
+ * @param[in]  type  the module's type
+ * @param[out] event its log event
+ *
+ * @par Options Database Keys
+ * - `-log_view` - shows the events
+ *
+ * @par Level
+ * developer
+ *
+ * @see RiftPhysicsRegister()
+ */
 PetscErrorCode RiftPhysicsGetLogEvent(RiftPhysicsType type, PetscLogEvent *event)
 {
   char ename[64];

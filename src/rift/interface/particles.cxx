@@ -4,6 +4,26 @@
 #include <cmath>
 #include <algorithm>
 
+/**
+ * @brief RiftSetDimension - the spatial dimension of the scene, 2 or 3 (default 2).
+ *
+ * Call it in the scene before the spacing, the domain and the particles: every later array has dim entries per
+ * point (2D is plane strain, per unit thickness).
+ *
+ * @par Logically collective
+ * every rank passes the same value.
+ *
+ * @param[in] rift the Rift
+ * @param[in] dim  2 or 3
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftGetDimension(), RiftSetDomain(), RiftSetSpacing()
+ */
 PetscErrorCode RiftSetDimension(Rift rift, PetscInt dim)
 {
   PetscFunctionBegin;
@@ -13,6 +33,28 @@ PetscErrorCode RiftSetDimension(Rift rift, PetscInt dim)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftSetDomain - the box [lo, hi] that holds every particle for the whole run (m).
+ *
+ * RiftSetUp() stops with an error if a particle of the scene lies outside it, and the run stops if one leaves it
+ * (a leaking wall, a too large step).  The cell grid of the neighbour search and the decomposition cover it, so a
+ * box much larger than the particles' reach costs memory.  Call it in the scene after RiftSetDimension().
+ *
+ * @par Logically collective
+ * every rank passes the same box.
+ *
+ * @param[in] rift the Rift
+ * @param[in] lo   lower corner, dim entries
+ * @param[in] hi   upper corner, dim entries, hi[d] > lo[d]
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftGetDomain(), RiftSetPeriodic(), RiftSetDimension()
+ */
 PetscErrorCode RiftSetDomain(Rift rift, const PetscReal lo[], const PetscReal hi[])
 {
   PetscFunctionBegin;
@@ -24,6 +66,23 @@ PetscErrorCode RiftSetDomain(Rift rift, const PetscReal lo[], const PetscReal hi
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftGetDomain - the box [lo, hi] of the scene (m).
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift the Rift
+ * @param[out] lo   lower corner, dim entries (or NULL)
+ * @param[out] hi   upper corner, dim entries (or NULL)
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftSetDomain()
+ */
 PetscErrorCode RiftGetDomain(Rift rift, PetscReal lo[], PetscReal hi[])
 {
   PetscFunctionBegin;
@@ -34,9 +93,32 @@ PetscErrorCode RiftGetDomain(Rift rift, PetscReal lo[], PetscReal hi[])
   PetscFunctionReturn(0);
 }
 
-/*@
-  RiftSetSpacing - the scene's particle spacing dp and h/dp; -rift_dp and -rift_h_over_dp override both.
-@*/
+/**
+ * @brief RiftSetSpacing - the scene's particle spacing dp (m) and smoothing length over spacing h/dp.
+ *
+ * It sets the smoothing length of each phase (h_phase = h/dp of the phase times dp: RiftSetPhaseSmoothing() gives a
+ * phase its own, walls take the water's), h = the largest of them, the support radius and the number of wall layers
+ * (RiftGetNumLayers()).  The options -rift_dp and -rift_h_over_dp, when given, replace the values passed here, so a
+ * scene sizes its geometry from RiftGetSpacing() after this call.  Call it before adding particles; h/dp must lie in
+ * [0.5, 4].
+ *
+ * @par Logically collective
+ * every rank passes the same values.
+ *
+ * @param[in] rift the Rift
+ * @param[in] dp   the particle spacing (m), positive
+ * @param[in] hfac h/dp, in [0.5, 4]
+ *
+ * @par Options Database Keys
+ * - `-rift_dp <dp>` - overrides dp
+ * - `-rift_h_over_dp <h/dp>` - overrides h/dp of every phase
+ * - `-rift_h_over_dp_water <h/dp>`, `-rift_h_over_dp_rock <h/dp>` - override the h/dp of one phase
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftGetSpacing(), RiftSetPhaseSmoothing(), RiftGetNumLayers(), RiftSetKernelType()
+ */
 PetscErrorCode RiftSetSpacing(Rift rift, PetscReal dp, PetscReal hfac)
 {
   MPI_Comm comm = PetscObjectComm((PetscObject)rift);
@@ -64,12 +146,30 @@ PetscErrorCode RiftSetSpacing(Rift rift, PetscReal dp, PetscReal hfac)
   PetscFunctionReturn(0);
 }
 
-/*@
-  RiftSetPhaseSmoothing - the scene's h/dp of one phase (water or rock; walls take the water's), after
-  RiftSetSpacing and before adding particles.  A pair of phases uses the mean h.  The paper's tunnel uses
-  h = dp for rock and 1.5 dp for water.  -rift_h_over_dp_water|rock override it, and -rift_h_over_dp sets
-  all phases alike.  0 restores the spacing's h/dp.
-@*/
+/**
+ * @brief RiftSetPhaseSmoothing - the scene's h/dp of one phase, water or rock (walls take the water's).
+ *
+ * A pair of particles of two phases uses the larger h of the two.  The paper's karst tunnel uses h = dp for the rock
+ * and 1.5 dp for the water.  Call it after RiftSetSpacing() and before adding particles; 0 restores the spacing's h/dp.
+ * -rift_h_over_dp_water|rock override it, and -rift_h_over_dp sets every phase alike.
+ *
+ * @par Logically collective
+ * every rank passes the same values.
+ *
+ * @param[in] rift  the Rift
+ * @param[in] phase RIFT_PHASE_WATER or RIFT_PHASE_ROCK
+ * @param[in] hfac  its h/dp, in [0.5, 4]; 0: the spacing's
+ *
+ * @par Options Database Keys
+ * - `-rift_h_over_dp_water <h/dp>` - the water's (and the walls'), overrides this
+ * - `-rift_h_over_dp_rock <h/dp>` - the rock's, overrides this
+ * - `-rift_h_over_dp <h/dp>` - every phase's, unless its own option is given
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftGetPhaseSmoothing(), RiftSetSpacing()
+ */
 PetscErrorCode RiftSetPhaseSmoothing(Rift rift, RiftPhase phase, PetscReal hfac)
 {
   MPI_Comm comm = PetscObjectComm((PetscObject)rift);
@@ -83,6 +183,25 @@ PetscErrorCode RiftSetPhaseSmoothing(Rift rift, RiftPhase phase, PetscReal hfac)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftGetSpacing - the particle spacing dp and the smoothing length h, the largest of the phases' (m).
+ *
+ * After RiftSetSpacing() these are the values in effect: -rift_dp and -rift_h_over_dp applied.
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift the Rift
+ * @param[out] dp   the spacing (or NULL)
+ * @param[out] h    the largest smoothing length of the phases (or NULL)
+ *
+ * @par Options Database Keys
+ * - `-rift_dp <dp>`, `-rift_h_over_dp <h/dp>` - see RiftSetSpacing()
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftSetSpacing(), RiftGetPhaseSmoothing()
+ */
 PetscErrorCode RiftGetSpacing(Rift rift, PetscReal *dp, PetscReal *h)
 {
   PetscFunctionBegin;
@@ -91,21 +210,25 @@ PetscErrorCode RiftGetSpacing(Rift rift, PetscReal *dp, PetscReal *h)
   PetscFunctionReturn(0);
 }
 
-/*@
-  RiftGetPhaseSmoothing - the smoothing length over the spacing, h/dp, of one phase (after RiftSetSpacing).  Not
-  collective.
-
-  Input Parameters:
-+ rift  - the Rift
-- phase - RIFT_PHASE_WATER, RIFT_PHASE_WALL (the water's) or RIFT_PHASE_ROCK
-
-  Output Parameter:
-. h_over_dp - its h/dp
-
-  Level: intermediate
-
-.seealso: RiftSetPhaseSmoothing(), RiftGetSpacing()
-@*/
+/**
+ * @brief RiftGetPhaseSmoothing - the smoothing length over the spacing, h/dp, of one phase.
+ *
+ * Call it after RiftSetSpacing() (in the scene) or after RiftSetUp().
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift      the Rift
+ * @param[in]  phase     RIFT_PHASE_WATER, RIFT_PHASE_WALL (the water's) or RIFT_PHASE_ROCK
+ * @param[out] h_over_dp its h/dp
+ *
+ * @par Options Database Keys
+ * - `-rift_h_over_dp_water <h/dp>`, `-rift_h_over_dp_rock <h/dp>` - see RiftSetPhaseSmoothing()
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftSetPhaseSmoothing(), RiftGetSpacing()
+ */
 PetscErrorCode RiftGetPhaseSmoothing(Rift rift, RiftPhase phase, PetscReal *h_over_dp)
 {
   PetscFunctionBegin;
@@ -115,6 +238,24 @@ PetscErrorCode RiftGetPhaseSmoothing(Rift rift, RiftPhase phase, PetscReal *h_ov
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftGetNumLayers - the number of wall layers that cover the kernel support, ceil(support radius / dp).
+ *
+ * Valid after RiftSetSpacing(); scenes pass it to RiftAddWallLayers() and size margins with it.
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift the Rift
+ * @param[out] n    the number of layers
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftAddWallLayers(), RiftSetSpacing()
+ */
 PetscErrorCode RiftGetNumLayers(Rift rift, PetscInt *n)
 {
   PetscFunctionBegin;
@@ -122,6 +263,26 @@ PetscErrorCode RiftGetNumLayers(Rift rift, PetscInt *n)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftSetPeriodic - the periodic directions of the domain: a particle leaving one face enters at the other.
+ *
+ * RiftSetUp() checks that each periodic length is at least 2 (r_c + skin dp), r_c the support radius and skin the
+ * largest Verlet skin (a particle must not meet its own image).  Call it in the scene before RiftSetUp() completes.
+ *
+ * @par Logically collective
+ * every rank passes the same flags.
+ *
+ * @param[in] rift the Rift
+ * @param[in] per  per[d] for d < dim: whether direction d is periodic
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftGetPeriodic(), RiftSetDomain()
+ */
 PetscErrorCode RiftSetPeriodic(Rift rift, const PetscBool per[])
 {
   PetscFunctionBegin;
@@ -130,6 +291,22 @@ PetscErrorCode RiftSetPeriodic(Rift rift, const PetscBool per[])
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftGetPeriodic - the periodic directions of the domain.
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift the Rift
+ * @param[out] per  per[d] for d < dim
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftSetPeriodic()
+ */
 PetscErrorCode RiftGetPeriodic(Rift rift, PetscBool per[])
 {
   PetscFunctionBegin;
@@ -137,6 +314,24 @@ PetscErrorCode RiftGetPeriodic(Rift rift, PetscBool per[])
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftGetGhostCount - the ghost particles of this rank and the particles that migrations moved so far (summed
+ * over the ranks).
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift  the Rift
+ * @param[out] ng    ghost particles on this rank (or NULL)
+ * @param[out] moved particles moved between ranks by all migrations so far, all ranks (or NULL)
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * advanced
+ *
+ * @see RiftGetLoadBalance(), RiftView()
+ */
 PetscErrorCode RiftGetGhostCount(Rift rift, PetscInt *ng, PetscInt64 *moved)
 {
   PetscFunctionBegin;
@@ -145,6 +340,28 @@ PetscErrorCode RiftGetGhostCount(Rift rift, PetscInt *ng, PetscInt64 *moved)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftGetLoadBalance - how well the particles are spread over the ranks.
+ *
+ * The imbalance is the largest over the mean work per rank (phase-weighted particles) after the last
+ * redistribution; 1 on one rank.
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift       the Rift
+ * @param[out] imbalance  max/mean work per rank (or NULL)
+ * @param[out] nrebalance the bisections recomputed after the first (or NULL)
+ * @param[out] nmigrate   the migrations so far (or NULL)
+ *
+ * @par Options Database Keys
+ * - `-rift_partition <rcb>` - the decomposition
+ * - `-rift_balance_threshold <1.2>` - the imbalance above which the bisection is recomputed at a list rebuild
+ *
+ * @par Level
+ * advanced
+ *
+ * @see RiftGetGhostCount(), RiftView()
+ */
 PetscErrorCode RiftGetLoadBalance(Rift rift, PetscReal *imbalance, PetscInt *nrebalance, PetscInt *nmigrate)
 {
   PetscFunctionBegin;
@@ -154,6 +371,30 @@ PetscErrorCode RiftGetLoadBalance(Rift rift, PetscReal *imbalance, PetscInt *nre
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftSetBody - the body and the motion group of the particles added from now on.
+ *
+ * Both matter for rock.  Kernel bonds join rock particles of one body only; different bodies interact by contact
+ * (RIFTPHYSICSCONTACT).  Motion group 0 moves freely; a rock particle of a group g > 0 keeps the velocity it was added
+ * with (0: fixed rock; a platen moving at a prescribed speed), still carries stress, never fails, and the force the
+ * rest of the scene exerts on the group is its reaction (RiftRockGetReaction()).  body RIFT_BODY_DEBRIS makes the particles discontinuous from the start
+ * (rubble: no bond, contact only).  The scene's calls end with the scene: RiftSetUp() resets body and group to 0.
+ *
+ * @par Logically collective
+ * every rank passes the same values.
+ *
+ * @param[in] rift  the Rift
+ * @param[in] body  the body, >= 0, or RIFT_BODY_DEBRIS
+ * @param[in] group the motion group, in [0, 8)
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftAddParticles(), RiftRockGetReaction(), RiftRockGetBodies(), RiftContactSetParameters()
+ */
 PetscErrorCode RiftSetBody(Rift rift, PetscInt body, PetscInt group)
 {
   PetscFunctionBegin;
@@ -164,6 +405,27 @@ PetscErrorCode RiftSetBody(Rift rift, PetscInt body, PetscInt group)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftSetGravity - the scene's gravity vector (m/s^2), applied to every mobile particle by the gravity module
+ * (RIFTPHYSICSGRAVITY).
+ *
+ * The gravity module's -rift_gravity, read in RiftSetUp() after the scene, overrides it.  A gravity function
+ * (RiftSetGravityFunction()) replaces it at every right-hand side.
+ *
+ * @par Logically collective
+ * every rank passes the same vector.
+ *
+ * @param[in] rift the Rift
+ * @param[in] g    gravity, dim entries
+ *
+ * @par Options Database Keys
+ * - `-rift_gravity <gx,gy[,gz]>` - overrides it (with the gravity module)
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftGetGravity(), RiftSetGravityFunction(), RiftAddPhysics()
+ */
 PetscErrorCode RiftSetGravity(Rift rift, const PetscReal g[])
 {
   PetscFunctionBegin;
@@ -171,6 +433,29 @@ PetscErrorCode RiftSetGravity(Rift rift, const PetscReal g[])
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftSetGravityFunction - a time-dependent gravity g = fn(t), evaluated at every right-hand side (loading
+ * ramps, tilting; a restart sees the same g(t)).
+ *
+ * fn is called at once with t = 0 to set g.  It overrides -rift_gravity and RiftSetGravity() at every evaluation; NULL
+ * returns to a constant gravity, the last one set.  A previous context is destroyed.
+ *
+ * @par Logically collective
+ * every rank passes the same function.
+ *
+ * @param[in] rift    the Rift
+ * @param[in] fn      fn(t, g, ctx) sets g[0..dim-1] (m/s^2) at the time t (s); or NULL
+ * @param[in] ctx     its context
+ * @param[in] destroy frees ctx in RiftDestroy() or at the next call (or NULL)
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftSetGravity(), RiftGetGravity()
+ */
 PetscErrorCode RiftSetGravityFunction(Rift rift, PetscErrorCode (*fn)(PetscReal, PetscReal[], void *), void *ctx, PetscErrorCode (*destroy)(void **))
 {
   PetscFunctionBegin;
@@ -182,6 +467,23 @@ PetscErrorCode RiftSetGravityFunction(Rift rift, PetscErrorCode (*fn)(PetscReal,
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftGetGravity - the gravity vector (m/s^2): the scene's or -rift_gravity, or with a gravity function its
+ * value at the last right-hand side.
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift the Rift
+ * @param[out] g    gravity, dim entries
+ *
+ * @par Options Database Keys
+ * - `-rift_gravity <gx,gy[,gz]>` - see RiftSetGravity()
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftSetGravity(), RiftSetGravityFunction()
+ */
 PetscErrorCode RiftGetGravity(Rift rift, PetscReal g[])
 {
   PetscFunctionBegin;
@@ -189,6 +491,27 @@ PetscErrorCode RiftGetGravity(Rift rift, PetscReal g[])
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftAddPhysics - switches a physics module on: only the modules a scene adds run and own fields.
+ *
+ * Scenes call it; adding a module twice is harmless.  RiftSetUp() adds the coupling module (RIFTPHYSICSCOUPLING) when
+ * the scene has both water and rock.  At most 16 modules.
+ *
+ * @par Collective
+ * on the Rift's communicator: it creates the module.
+ *
+ * @param[in] rift the Rift, before RiftSetUp() completes
+ * @param[in] type RIFTPHYSICSWATER, RIFTPHYSICSWALL, RIFTPHYSICSGRAVITY, RIFTPHYSICSROCK, RIFTPHYSICSCONTACT,
+ *                 RIFTPHYSICSCOUPLING or a type registered with RiftPhysicsRegister()
+ *
+ * @par Options Database Keys
+ * none (each module reads its own in RiftSetUp())
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftHasPhysics(), RiftGetPhysics(), RiftPhysicsRegister()
+ */
 PetscErrorCode RiftAddPhysics(Rift rift, RiftPhysicsType type)
 {
   RiftPhysics p;
@@ -204,6 +527,23 @@ PetscErrorCode RiftAddPhysics(Rift rift, RiftPhysicsType type)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftHasPhysics - whether the scene switched a physics module on.
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift the Rift
+ * @param[in]  type the module's type
+ * @param[out] has  PETSC_TRUE when it is on
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftAddPhysics(), RiftGetPhysics()
+ */
 PetscErrorCode RiftHasPhysics(Rift rift, RiftPhysicsType type, PetscBool *has)
 {
   PetscFunctionBegin;
@@ -216,6 +556,23 @@ PetscErrorCode RiftHasPhysics(Rift rift, RiftPhysicsType type, PetscBool *has)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftGetPhysics - the physics module of a type, or NULL when it is not on.
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift the Rift
+ * @param[in]  type the module's type
+ * @param[out] p    the module, or NULL
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * advanced
+ *
+ * @see RiftAddPhysics(), RiftHasPhysics()
+ */
 PetscErrorCode RiftGetPhysics(Rift rift, RiftPhysicsType type, RiftPhysics *p)
 {
   PetscFunctionBegin;
@@ -228,11 +585,32 @@ PetscErrorCode RiftGetPhysics(Rift rift, RiftPhysicsType type, RiftPhysics *p)
   PetscFunctionReturn(0);
 }
 
-/*@
-  RiftAddParticles - stages n particles of one phase (collective: every rank passes the same
-  list).  Global ids follow the order of addition, so they do not depend on the number of ranks;
-  each rank keeps a contiguous share until the first migration.
-@*/
+/**
+ * @brief RiftAddParticles - stages n particles of one phase, with the current body and motion group (RiftSetBody()).
+ *
+ * Every rank passes the same list.  Global ids follow the order of addition (the first particle of the scene is 0),
+ * so they do not depend on the number of ranks; each rank keeps a contiguous share until the first migration.  The
+ * particles become the state in RiftSetUp(): masses rho0 dp^dim of their phase (per unit thickness in 2D), initial
+ * density from p0 through the phase's equation of state.  Call it in the scene, after RiftSetSpacing().
+ *
+ * @par Collective
+ * on the Rift's communicator: every rank calls it with the same list.
+ *
+ * @param[in] rift  the Rift, before RiftSetUp() completes
+ * @param[in] phase the phase of the particles
+ * @param[in] n     the number of particles
+ * @param[in] x     their positions, n * dim values (m)
+ * @param[in] v     their velocities, n * dim values (m/s), or NULL for rest; ignored for walls
+ * @param[in] p0    their initial pressures (Pa), or NULL for 0
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftAddLatticeBox(), RiftAddWallLayers(), RiftSetBody(), RiftSceneRegister()
+ */
 PetscErrorCode RiftAddParticles(Rift rift, RiftPhase phase, PetscInt n, const PetscReal x[], const PetscReal v[], const PetscReal p0[])
 {
   PetscMPIInt rank, size;
@@ -270,6 +648,27 @@ static PetscInt LatticeCount(PetscReal lo, PetscReal hi, PetscReal dp)
   return (PetscInt)std::floor((hi - lo) / dp + 1e-9);
 }
 
+/**
+ * @brief RiftAddLatticeBox - adds the particles of a square (cubic) lattice of spacing dp at lo + (i + 1/2) dp inside
+ * the box [lo, hi).
+ *
+ * @par Collective
+ * on the Rift's communicator: every rank passes the same box.
+ *
+ * @param[in]  rift   the Rift, before RiftSetUp() completes, after RiftSetSpacing()
+ * @param[in]  phase  the phase of the particles
+ * @param[in]  lo     lower corner, dim entries (m)
+ * @param[in]  hi     upper corner, dim entries (m)
+ * @param[out] nadded the number of particles added (or NULL)
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftAddParticles(), RiftAddWallLayers()
+ */
 PetscErrorCode RiftAddLatticeBox(Rift rift, RiftPhase phase, const PetscReal lo[], const PetscReal hi[], PetscInt *nadded)
 {
   PetscInt               n[3] = {1, 1, 1};
@@ -292,6 +691,29 @@ PetscErrorCode RiftAddLatticeBox(Rift rift, RiftPhase phase, const PetscReal lo[
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftAddWallLayers - adds nl layers of wall particles (RIFT_PHASE_WALL) outside the box [lo, hi] on the faces
+ * the mask selects, corners included, on the lattice of the box.
+ *
+ * @par Collective
+ * on the Rift's communicator: every rank passes the same values.
+ *
+ * @param[in]  rift   the Rift, before RiftSetUp() completes, after RiftSetSpacing()
+ * @param[in]  lo     lower corner of the box the walls enclose, dim entries (m)
+ * @param[in]  hi     upper corner, dim entries (m)
+ * @param[in]  nl     the number of layers, positive (RiftGetNumLayers() covers the kernel support)
+ * @param[in]  mask   the faces: bit 2d the low face of direction d, bit 2d+1 the high face (1 | 2 | 4: left, right and
+ *                    bottom in 2D)
+ * @param[out] nadded the number of particles added (or NULL)
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftGetNumLayers(), RiftAddLatticeBox(), RiftAddParticles()
+ */
 PetscErrorCode RiftAddWallLayers(Rift rift, const PetscReal lo[], const PetscReal hi[], PetscInt nl, PetscInt mask, PetscInt *nadded)
 {
   PetscInt               n[3] = {1, 1, 1}, a[3] = {0, 0, 0}, b[3] = {1, 1, 1};
@@ -520,6 +942,22 @@ PetscErrorCode RiftSyncStateToSwarm(Rift rift)
 }
 
 /* ---- access */
+/**
+ * @brief RiftGetLocalSize - the number of particles this rank owns (valid between steps).
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift the Rift, after RiftSetUp()
+ * @param[out] n    owned particles
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * beginner
+ *
+ * @see RiftGetGlobalSize(), RiftGetState()
+ */
 PetscErrorCode RiftGetLocalSize(Rift rift, PetscInt *n)
 {
   PetscFunctionBegin;
@@ -527,6 +965,22 @@ PetscErrorCode RiftGetLocalSize(Rift rift, PetscInt *n)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftGetGlobalSize - the number of particles on all ranks.
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift the Rift, after RiftSetUp()
+ * @param[out] n    all particles
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * beginner
+ *
+ * @see RiftGetLocalSize()
+ */
 PetscErrorCode RiftGetGlobalSize(Rift rift, PetscInt *n)
 {
   PetscFunctionBegin;
@@ -534,6 +988,29 @@ PetscErrorCode RiftGetGlobalSize(Rift rift, PetscInt *n)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftGetStateLayout - the layout of the state: a block of bs values per owned particle, with positions,
+ * velocities and density at fixed offsets.
+ *
+ * The state holds the integrated fields of the active modules only (RiftGetFieldInfo() lists them); the layout is
+ * fixed after RiftSetUp().
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift   the Rift, after RiftSetUp()
+ * @param[out] bs     values per particle (or NULL)
+ * @param[out] xoff   offset of the dim position components (or NULL)
+ * @param[out] voff   offset of the dim velocity components (or NULL)
+ * @param[out] rhooff offset of the density, -1 without water and rock (or NULL)
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftGetState(), RiftGetFieldInfo()
+ */
 PetscErrorCode RiftGetStateLayout(Rift rift, PetscInt *bs, PetscInt *xoff, PetscInt *voff, PetscInt *rhooff)
 {
   PetscFunctionBegin;
@@ -544,6 +1021,26 @@ PetscErrorCode RiftGetStateLayout(Rift rift, PetscInt *bs, PetscInt *xoff, Petsc
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftGetState - read access to the state of the owned particles: bs values per particle in local order
+ * (RiftGetStateLayout()).
+ *
+ * The local order and the number of particles change at migrations and reorderings, so the array is valid only
+ * until the next step; pair every call with RiftRestoreState().
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift the Rift, after RiftSetUp()
+ * @param[out] x    the state
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftRestoreState(), RiftGetStateLayout(), RiftGetGlobalIds(), RiftGetField()
+ */
 PetscErrorCode RiftGetState(Rift rift, const PetscReal **x)
 {
   PetscFunctionBegin;
@@ -551,6 +1048,22 @@ PetscErrorCode RiftGetState(Rift rift, const PetscReal **x)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftRestoreState - ends the access RiftGetState() gave.
+ *
+ * @par Not collective
+ *
+ * @param[in]     rift the Rift
+ * @param[in,out] x    the array of RiftGetState()
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftGetState()
+ */
 PetscErrorCode RiftRestoreState(Rift rift, const PetscReal **x)
 {
   PetscFunctionBegin;
@@ -558,6 +1071,22 @@ PetscErrorCode RiftRestoreState(Rift rift, const PetscReal **x)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftGetPhases - the phase (RiftPhase) of each owned particle, in local order; valid until the next step.
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift the Rift, after RiftSetUp()
+ * @param[out] p    nlocal phases (owned by the Rift)
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftGetState(), RiftGetGlobalIds()
+ */
 PetscErrorCode RiftGetPhases(Rift rift, const PetscInt **p)
 {
   PetscFunctionBegin;
@@ -565,6 +1094,25 @@ PetscErrorCode RiftGetPhases(Rift rift, const PetscInt **p)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftGetGlobalIds - the global id of each owned particle (its order of addition in the scene), in local
+ * order; valid until the next step.
+ *
+ * Global ids do not depend on the number of ranks: compare runs particle by particle with them.
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift the Rift, after RiftSetUp()
+ * @param[out] g    nlocal global ids (owned by the Rift)
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftGetState(), RiftAddParticles()
+ */
 PetscErrorCode RiftGetGlobalIds(Rift rift, const PetscInt64 **g)
 {
   PetscFunctionBegin;
@@ -572,6 +1120,23 @@ PetscErrorCode RiftGetGlobalIds(Rift rift, const PetscInt64 **g)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftGetMasses - the mass of each owned particle (kg; per unit thickness in 2D), in local order; valid until
+ * the next step.
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift the Rift, after RiftSetUp()
+ * @param[out] m    nlocal masses (owned by the Rift)
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftGetState()
+ */
 PetscErrorCode RiftGetMasses(Rift rift, const PetscReal **m)
 {
   PetscFunctionBegin;
@@ -579,6 +1144,25 @@ PetscErrorCode RiftGetMasses(Rift rift, const PetscReal **m)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftGetPressures - the pressure field of the water module (Pa), one value per owned particle in local order,
+ * set for the water particles from their equation of state at each right-hand side; valid until the next step.
+ *
+ * An error in a scene without water.
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift the Rift, after RiftSetUp()
+ * @param[out] p    nlocal pressures (owned by the Rift)
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftProbePressure(), RiftGetField()
+ */
 PetscErrorCode RiftGetPressures(Rift rift, const PetscReal **p)
 {
   PetscFunctionBegin;
@@ -587,6 +1171,28 @@ PetscErrorCode RiftGetPressures(Rift rift, const PetscReal **p)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftComputeEnergy - the kinetic energy and the gravitational potential energy, -sum m g.x, of all mobile
+ * particles (J; per unit thickness in 2D).
+ *
+ * Water and rock are mobile, walls are not (rock of a motion group counts, at its prescribed velocity); with rock,
+ * RiftRockComputeEnergy() gives the elastic and the contact energy.
+ *
+ * @par Collective
+ * on the Rift's communicator: a reduction.
+ *
+ * @param[in]  rift the Rift, after RiftSetUp()
+ * @param[out] ekin the kinetic energy (or NULL)
+ * @param[out] epot the potential energy (or NULL)
+ *
+ * @par Options Database Keys
+ * - `-rift_monitor_energy <file>` - a CSV of both (and of the rock's) at every step
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftRockComputeEnergy(), RiftMonitorSet()
+ */
 PetscErrorCode RiftComputeEnergy(Rift rift, PetscReal *ekin, PetscReal *epot)
 {
   const PetscReal *x;
@@ -609,6 +1215,25 @@ PetscErrorCode RiftComputeEnergy(Rift rift, PetscReal *ekin, PetscReal *epot)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftProbePressure - the water pressure at a point: the Shepard-normalised SPH interpolation of the water
+ * particles within the kernel support (Pa); 0 where there is none.
+ *
+ * @par Collective
+ * on the Rift's communicator: a reduction; every rank passes the same point.
+ *
+ * @param[in]  rift the Rift, after RiftSetUp(), with water
+ * @param[in]  xp   the point, dim entries (m)
+ * @param[out] p    the pressure
+ *
+ * @par Options Database Keys
+ * - `-rift_monitor_probe <file>` with `-rift_monitor_probe_points x0,y0,...` - a CSV of the pressure at points
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftGetPressures(), RiftKernelEvaluate()
+ */
 PetscErrorCode RiftProbePressure(Rift rift, const PetscReal xp[], PetscReal *p)
 {
   const PetscReal *x;

@@ -7,40 +7,47 @@
 #include <cmath>
 #include <unistd.h>
 
-/*@
-  RiftSetRelaxation - asks for a relaxation pre-stage before the event (docs/starts.md): failure off and
-  damping a -= c v on the rock and the water until the largest speed is below `speed`, at most `tmax` of
-  simulated time; then failure on, damping off, and the event starts at t = 0 from the relaxed state.
-
-  Logically collective
-
-  Input Parameters:
-+ rift    - the Rift
-. tmax    - longest pre-stage (s); 0 switches it off
-. damping - the damping c (1/s) of the pre-stage; about twice the lowest angular frequency of the
-            structure damps it critically (docs/starts.md gives the tunnel's)
-. speed   - the pre-stage ends once no solid particle moves faster (m/s; the water has its own bound,
-            -rift_relax_speed_water, default 0.01 m/s); if it has not after tmax, RiftSolve() stops with an error
-- file    - the relaxed state: read instead of relaxing if the file exists, else written after the
-            pre-stage ("": neither; NULL: keep the one set before).  It holds the particles, so it fits the same
-            scene, dp and material only (the strengths do not matter while failure is off in the pre-stage)
-
-  Notes:
-  A scene may call it in its set-up to give its own defaults: the -rift_relax_* options are read after the scene
-  (in RiftSetUp()) and override them.
-
-  Options Database Keys:
-+ -rift_relax_time <tmax>     - longest pre-stage (0: none)
-. -rift_relax_damping <c>     - its damping (1/s)
-. -rift_relax_speed <speed>   - its end: the largest speed of the solids (m/s)
-. -rift_relax_speed_water <v> - and of the water (m/s)
-. -rift_relax_file <file>     - the relaxed state to read, or to write
-- -rift_relax_monitor <n>     - print the time and the largest speeds of the pre-stage every n steps (0: never)
-
-  Level: intermediate
-
-.seealso: `RiftGetRelaxation()`, `RiftRockSetDamping()`, `RiftRockSetFailure()`, `RiftSolve()`
-@*/
+/**
+ * @brief RiftSetRelaxation - asks for a relaxation pre-stage before the event (docs/starts.md): the scene brought to
+ * static equilibrium, then the event from that state.
+ *
+ * In the pre-stage failure is off (unless RiftSetRelaxationFailure()) and every module that integrates motion is damped,
+ * a -= c v (dynamic relaxation), until no solid particle moves faster than speed and no water particle faster than the
+ * water's bound (RiftSetRelaxationWater()), at most tmax of simulated time (if the speeds are still above the bounds
+ * then, RiftSolve() stops with an error); then failure comes on, the damping off, the clock is set to t0 = 0, and the
+ * event starts from the relaxed state.  No output and no monitors run in the pre-stage.  A scene may call it in its
+ * set-up to give its own defaults: the -rift_relax_* options are read after the scene (in RiftSetUp()) and override
+ * them.  The relaxed state can be written to a file and read back by every later run of the same scene, dp and
+ * material, so that a study pays the relaxation once.
+ *
+ * @par Logically collective
+ * every rank passes the same values.
+ *
+ * @param[in] rift    the Rift, before RiftSetUp()
+ * @param[in] tmax    longest pre-stage (s); 0 switches it off (the default)
+ * @param[in] damping the damping c (1/s) of the pre-stage, positive; about twice the lowest angular frequency of the
+ *                    structure damps it critically (docs/starts.md gives the tunnel's)
+ * @param[in] speed   the pre-stage ends once no solid particle is faster (m/s), positive
+ * @param[in] file    the relaxed state: read instead of relaxing if the file exists, else written after the pre-stage
+ *                    ("": neither; NULL: keep the one set before).  It holds the particles, so it fits the same scene,
+ *                    dp and material only (the strengths do not matter while failure is off in the pre-stage)
+ *
+ * @par Options Database Keys
+ * - `-rift_relax_time <0>` - longest pre-stage (s; 0: none)
+ * - `-rift_relax_damping <40>` - its damping (1/s)
+ * - `-rift_relax_speed <1e-3>` - its end: the largest speed of the solids (m/s)
+ * - `-rift_relax_speed_water <1e-2>` - and of the water (m/s; RiftSetRelaxationWater())
+ * - `-rift_relax_water <coupled>` - coupled or held water (RiftSetRelaxationWater())
+ * - `-rift_relax_failure <false>` - failure on in the pre-stage (RiftSetRelaxationFailure())
+ * - `-rift_relax_file <file>` - the relaxed state to read, or to write
+ * - `-rift_relax_monitor <0>` - print the time and the largest speeds of the pre-stage every n steps (0: never)
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftGetRelaxation(), RiftSetRelaxationWater(), RiftSetRelaxationFailure(), RiftSetPreStageHook(),
+ * RiftRockSetDamping(), RiftSolve()
+ */
 PetscErrorCode RiftSetRelaxation(Rift rift, PetscReal tmax, PetscReal damping, PetscReal speed, const char file[])
 {
   MPI_Comm comm;
@@ -59,25 +66,27 @@ PetscErrorCode RiftSetRelaxation(Rift rift, PetscReal tmax, PetscReal damping, P
   PetscFunctionReturn(0);
 }
 
-/*@
-  RiftSetRelaxationWater - the water in the relaxation pre-stage.
-
-  Logically collective
-
-  Input Parameters:
-+ rift  - the Rift (before RiftSetUp(), e.g. in the scene)
-. held  - PETSC_TRUE: the water does not move and loads nothing in the pre-stage (its load comes on at t0: sudden FSI
-          activation); PETSC_FALSE: coupled, it loads the rock and settles with it
-- speed - the pre-stage ends only once no water particle is faster (m/s; a free surface keeps a few mm/s)
-
-  Options Database Keys:
-+ -rift_relax_water <coupled,held> - the mode
-- -rift_relax_speed_water <speed>  - the bound
-
-  Level: intermediate
-
-.seealso: `RiftSetRelaxation()`, `RiftGetRelaxationSettings()`
-@*/
+/**
+ * @brief RiftSetRelaxationWater - the water in the relaxation pre-stage: coupled or held, and its end speed.
+ *
+ * @par Logically collective
+ * every rank passes the same values.
+ *
+ * @param[in] rift  the Rift, before RiftSetUp() (e.g. in the scene)
+ * @param[in] held  PETSC_TRUE: the water does not move and loads nothing in the pre-stage (its load comes on at t0:
+ *                  sudden FSI activation); PETSC_FALSE (the default): coupled, it loads the rock and settles with it
+ * @param[in] speed the pre-stage ends only once no water particle is faster (m/s, positive; a free surface keeps a
+ *                  few mm/s)
+ *
+ * @par Options Database Keys
+ * - `-rift_relax_water <coupled>` - coupled or held, overrides held
+ * - `-rift_relax_speed_water <1e-2>` - overrides speed
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftSetRelaxation(), RiftGetRelaxationSettings()
+ */
 PetscErrorCode RiftSetRelaxationWater(Rift rift, PetscBool held, PetscReal speed)
 {
   PetscFunctionBegin;
@@ -88,24 +97,25 @@ PetscErrorCode RiftSetRelaxationWater(Rift rift, PetscBool held, PetscReal speed
   PetscFunctionReturn(0);
 }
 
-/*@
-  RiftSetRelaxationFailure - whether failure stays on in the relaxation pre-stage.
-
-  Logically collective
-
-  Input Parameters:
-+ rift    - the Rift (before RiftSetUp(), e.g. in the scene)
-- failure - PETSC_TRUE: what the pre-stage's load alone breaks is broken when the event starts (a load that keeps
-            breaking the structure cannot come to rest); PETSC_FALSE (the default): elastic, what is overstressed
-            breaks when the event starts
-
-  Options Database Key:
-. -rift_relax_failure <bool> - the same
-
-  Level: intermediate
-
-.seealso: `RiftSetRelaxation()`, `RiftGetRelaxationSettings()`
-@*/
+/**
+ * @brief RiftSetRelaxationFailure - whether failure stays on in the relaxation pre-stage.
+ *
+ * @par Logically collective
+ * every rank passes the same value.
+ *
+ * @param[in] rift    the Rift, before RiftSetUp() (e.g. in the scene)
+ * @param[in] failure PETSC_TRUE: what the pre-stage's load alone breaks is broken when the event starts (a load that
+ *                    keeps breaking the structure cannot come to rest); PETSC_FALSE (the default): elastic, what is
+ *                    overstressed breaks when the event starts
+ *
+ * @par Options Database Keys
+ * - `-rift_relax_failure <false>` - overrides it
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftSetRelaxation(), RiftGetRelaxationSettings()
+ */
 PetscErrorCode RiftSetRelaxationFailure(Rift rift, PetscBool failure)
 {
   PetscFunctionBegin;
@@ -115,27 +125,30 @@ PetscErrorCode RiftSetRelaxationFailure(Rift rift, PetscBool failure)
   PetscFunctionReturn(0);
 }
 
-/*@
-  RiftGetRelaxationSettings - how the relaxation pre-stage is set (after the options are read: in the
-  RIFT_PRESTAGE_SETUP call of the pre-stage hook, or after RiftSetUp()).
-
-  Not collective
-
-  Input Parameter:
-. rift - the Rift
-
-  Output Parameters (each may be NULL):
-+ tmax        - the longest pre-stage (s; 0: none)
-. damping     - its damping (1/s)
-. speed       - the solids' end speed (m/s)
-. speed_water - the water's end speed (m/s)
-. failure     - whether failure stays on in it
-- held        - whether the water is held in it
-
-  Level: intermediate
-
-.seealso: `RiftSetRelaxation()`, `RiftSetRelaxationWater()`, `RiftSetRelaxationFailure()`, `RiftGetRelaxation()`
-@*/
+/**
+ * @brief RiftGetRelaxationSettings - how the relaxation pre-stage is set.
+ *
+ * After the options are read, that is in the RIFT_PRESTAGE_SETUP call of the pre-stage hook or after RiftSetUp(),
+ * these are the values in effect.
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift        the Rift
+ * @param[out] tmax        the longest pre-stage (s; 0: none) (or NULL)
+ * @param[out] damping     its damping (1/s) (or NULL)
+ * @param[out] speed       the solids' end speed (m/s) (or NULL)
+ * @param[out] speed_water the water's end speed (m/s) (or NULL)
+ * @param[out] failure     whether failure stays on in it (or NULL)
+ * @param[out] held        whether the water is held in it (or NULL)
+ *
+ * @par Options Database Keys
+ * - `-rift_relax_*` - see RiftSetRelaxation()
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftSetRelaxation(), RiftSetRelaxationWater(), RiftSetRelaxationFailure(), RiftGetRelaxation()
+ */
 PetscErrorCode RiftGetRelaxationSettings(Rift rift, PetscReal *tmax, PetscReal *damping, PetscReal *speed, PetscReal *speed_water, PetscBool *failure, PetscBool *held)
 {
   PetscFunctionBegin;
@@ -149,26 +162,27 @@ PetscErrorCode RiftGetRelaxationSettings(Rift rift, PetscReal *tmax, PetscReal *
   PetscFunctionReturn(0);
 }
 
-/*@
-  RiftGetRelaxation - what the relaxation pre-stage did.
-
-  Not collective
-
-  Input Parameter:
-. rift - the Rift, after RiftSolve() (or after RiftSetUp() for `loaded`)
-
-  Output Parameters (each may be NULL):
-+ done   - whether a pre-stage ran in this run
-. loaded - whether the relaxed state was read from the file instead
-. t      - the pre-stage's length of simulated time (s)
-. steps  - its steps
-. vmax   - the largest speed of the solids at its end (m/s)
-- held   - whether the water was held in it (-rift_relax_water held)
-
-  Level: intermediate
-
-.seealso: `RiftSetRelaxation()`
-@*/
+/**
+ * @brief RiftGetRelaxation - what the relaxation pre-stage did.
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift   the Rift, after RiftSolve() (or after RiftSetUp() for loaded)
+ * @param[out] done   whether a pre-stage ran in this run (or NULL)
+ * @param[out] loaded whether the relaxed state was read from the file instead (or NULL)
+ * @param[out] t      the pre-stage's length of simulated time (s) (or NULL)
+ * @param[out] steps  its steps (or NULL)
+ * @param[out] vmax   the largest speed of the solids at its end (m/s) (or NULL)
+ * @param[out] held   whether the water was held in it (-rift_relax_water held) (or NULL)
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftSetRelaxation(), RiftGetRelaxationSettings()
+ */
 PetscErrorCode RiftGetRelaxation(Rift rift, PetscBool *done, PetscBool *loaded, PetscReal *t, PetscInt *steps, PetscReal *vmax, PetscBool *held)
 {
   PetscFunctionBegin;
@@ -182,29 +196,46 @@ PetscErrorCode RiftGetRelaxation(Rift rift, PetscBool *done, PetscBool *loaded, 
   PetscFunctionReturn(0);
 }
 
-/*@
-  RiftSetPreStageHook - the scene's part of the relaxation pre-stage: what it means for the scene's boundary
-  conditions (e.g. platens held still, then set moving when the event begins; a pump that holds a pressure).
+/* the values of RiftPreStagePoint (include/rift.h) */
+/** @var RIFT_PRESTAGE_BEGIN
+ *  the pre-stage begins (in RiftSetUp(), before the first rates) */
+/** @var RIFT_PRESTAGE_STEP
+ *  after each step of the pre-stage; setting *wait keeps it going (e.g. while a load ramps up) */
+/** @var RIFT_PRESTAGE_END
+ *  the event begins (before its first rates) */
+/** @var RIFT_PRESTAGE_SETUP
+ *  once in RiftSetUp(), after the -rift_relax_* options were read, whether or not a pre-stage will run: the scene
+ *  checks the settings it needs (RiftGetRelaxationSettings()) */
 
-  Logically collective
-
-  Input Parameters:
-+ rift    - the Rift (before RiftSetUp(), e.g. in the scene)
-. hook    - called with RIFT_PRESTAGE_BEGIN when the pre-stage begins (in RiftSetUp(), after the modules' prestage
-            operation and before the first rates), RIFT_PRESTAGE_STEP after each of its steps (setting *wait to
-            PETSC_TRUE there keeps the pre-stage going whatever the speeds, e.g. while a load ramps up; the hook
-            must say the same on every rank), RIFT_PRESTAGE_SETUP once in RiftSetUp() after the -rift_relax_* options
-            were read (to check the settings the scene needs; also without a pre-stage), RIFT_PRESTAGE_END when
-            the event begins (after the modules' prestage operation, before the event's first rates are computed);
-            it may change the state (TSGetSolution() of RiftGetTS()).  Not called when the relaxed state is read from
-            -rift_relax_file (that file is written after the END call) nor without a pre-stage
-. ctx     - its context
-- destroy - frees ctx in RiftDestroy() (or NULL)
-
-  Level: developer
-
-.seealso: `RiftSetRelaxation()`, `RiftMonitorSet()`
-@*/
+/**
+ * @brief RiftSetPreStageHook - the scene's part of the relaxation pre-stage: what it means for the scene's boundary
+ * conditions (e.g. platens held still, then set moving when the event begins; a pump that holds a pressure).
+ *
+ * The hook is called with RIFT_PRESTAGE_SETUP once in RiftSetUp() after the -rift_relax_* options were read (to check
+ * the settings the scene needs; also without a pre-stage); with RIFT_PRESTAGE_BEGIN when the pre-stage begins (in
+ * RiftSetUp(), after the modules' prestage operation and before the first rates); with RIFT_PRESTAGE_STEP after each
+ * of its steps (setting *wait to PETSC_TRUE keeps the pre-stage going whatever the speeds, e.g. while a load ramps up;
+ * the hook must say the same on every rank); with RIFT_PRESTAGE_END when the event begins (after the modules' prestage
+ * operation, before the event's first rates).  It may change the state (TSGetSolution() of RiftGetTS()).  It is not
+ * called, but for RIFT_PRESTAGE_SETUP, when the relaxed state is read from -rift_relax_file (that file is written
+ * after the END call) nor without a pre-stage.  A previous context is destroyed.
+ *
+ * @par Logically collective
+ * every rank passes the same hook, and the hook runs on every rank.
+ *
+ * @param[in] rift    the Rift, before RiftSetUp() finishes (in the scene)
+ * @param[in] hook    the hook: (rift, point, wait, ctx)
+ * @param[in] ctx     its context
+ * @param[in] destroy frees ctx in RiftDestroy() or at the next call (or NULL)
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * developer
+ *
+ * @see RiftSetRelaxation(), RiftGetRelaxationSettings(), RiftMonitorSet()
+ */
 PetscErrorCode RiftSetPreStageHook(Rift rift, PetscErrorCode (*hook)(Rift, RiftPreStagePoint, PetscBool *, void *), void *ctx, PetscErrorCode (*destroy)(void **))
 {
   PetscFunctionBegin;

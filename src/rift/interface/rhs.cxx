@@ -102,11 +102,33 @@ PetscErrorCode RiftRHSFunction(TS ts, PetscReal t, Vec X, Vec F, void *ctx)
   PetscFunctionReturn(0);
 }
 
-/*@
-  RiftComputeStableTimeStep - min of the CFL limit cfl h/max(c + |v|), the force limit
-  cforce sqrt(h/max|a|), the viscous limit cvisc h^2/nu and each module's own limit, from the
-  rates of the last right-hand side evaluation (PHYSICS.md §6).  Collective.
-@*/
+/**
+ * @brief RiftComputeStableTimeStep - the largest stable time step of the current state (docs/physics.md §6).
+ *
+ * The minimum over the phases of the CFL limit cfl h_p / max(c + |v|) (the rock with its own CFL number,
+ * RiftSetRockCFL()) and of the viscous limit cvisc h_p^2 / nu, of the force limit cforce sqrt(h / max|a|) with the
+ * smaller h of water and rock, and of each module's own limit (contact: cdt sqrt(m / (k_n A))), from the rates of the
+ * last right-hand side.  TSADAPTRIFT takes it as the next step; with another TSAdapt a larger step is clipped to it
+ * (with a warning), and with -ts_adapt_type none a fixed -ts_dt above it is an error.
+ *
+ * @par Collective
+ * on the Rift's communicator: a reduction.
+ *
+ * @param[in]  rift the Rift, after RiftSetUp()
+ * @param[out] dt   the stable step (s)
+ *
+ * @par Options Database Keys
+ * - `-rift_cfl <0.25>` - CFL number of the water and the walls
+ * - `-rift_cfl_rock <0.35>` - CFL number of the rock
+ * - `-rift_cforce <0.25>` - force number
+ * - `-rift_cvisc <0.125>` - viscous number
+ * - `-rift_contact_cdt <0.2>` - contact number (RIFTPHYSICSCONTACT)
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftSetRockCFL(), RiftSetFromOptions(), TSADAPTRIFT
+ */
 PetscErrorCode RiftComputeStableTimeStep(Rift rift, PetscReal *dt)
 {
   PetscReal l = PETSC_MAX_REAL, g;
@@ -143,10 +165,30 @@ PetscErrorCode RiftOutputSetUp(Rift rift)
   PetscFunctionReturn(0);
 }
 
-/*@
-  RiftWriteOutput - writes the current particles (every state component, the phase, global id
-  and the modules' output fields) to the next HDF5 file of the series and updates the XDMF index.
-@*/
+/**
+ * @brief RiftWriteOutput - writes the owned particles of every rank to the next HDF5 file of the series and updates
+ * the XDMF index (for ParaView).
+ *
+ * The file holds the coordinates, the global id, the phase and every field flagged RIFT_FIELD_WRITTEN (the state
+ * components and the modules' output fields, RiftGetFieldInfo()), and the time and step; it is written to a temporary name and renamed when complete, and a
+ * non-finite value is refused with an error naming the field and the particle.  RiftSolve() calls it at the output
+ * times of -rift_output_interval; call it from a monitor for more.  An error without -rift_output_dir.
+ *
+ * @par Collective
+ * on the Rift's communicator: a parallel HDF5 write.
+ *
+ * @param[in] rift the Rift, after RiftSetUp() with -rift_output_dir
+ *
+ * @par Options Database Keys
+ * - `-rift_output_dir <dir>` - the folder of the series (default none: no output); files `<dir>/<scene>_NNNNN.h5` and
+ *   `<dir>/<scene>.xmf`
+ * - `-rift_output_interval <0>` - physical time between outputs (0: the initial and the final state only)
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftCheckpointWrite(), RiftMonitorSet(), RiftGetFieldInfo()
+ */
 PetscErrorCode RiftWriteOutput(Rift rift)
 {
   const PetscReal       *x;
@@ -182,10 +224,29 @@ PetscErrorCode RiftWriteOutput(Rift rift)
   PetscFunctionReturn(0);
 }
 
-/*@C
-  RiftCSVOpen - opens a CSV file on rank 0 (NULL elsewhere) and writes its header; monitors
-  flush after every line so a crash leaves every completed line on disk.
-@*/
+/**
+ * @brief RiftCSVOpen - opens a CSV file for a monitor on rank 0 of comm and writes its header line.
+ *
+ * The other ranks get NULL, so a monitor writes `if (fp) fprintf(fp, ...)`; flush after every line (the built-in
+ * monitors do) and a crash leaves every completed line on disk.  Close the file with fclose() on rank 0, e.g. in the
+ * monitor's destroy function.  A file that cannot be opened is an error on rank 0.
+ *
+ * @par Not collective
+ * every rank of comm may call it; only rank 0 opens the file.
+ *
+ * @param[in]  comm   the communicator whose rank 0 writes
+ * @param[in]  file   the file name (its folder must exist)
+ * @param[in]  header the header line, without the newline
+ * @param[out] fp     the file on rank 0, NULL on the other ranks
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * beginner
+ *
+ * @see RiftMonitorSet()
+ */
 PetscErrorCode RiftCSVOpen(MPI_Comm comm, const char file[], const char header[], FILE **fp)
 {
   PetscMPIInt rank;

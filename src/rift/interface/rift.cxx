@@ -8,10 +8,29 @@ PetscLogEvent RIFT_SetUp, RIFT_Solve, RIFT_RHS, RIFT_Neighbors, RIFT_Ghosts, RIF
 const char *const RiftPartitionTypes[] = {"rcb", "dmda", "RiftPartitionType", "RIFT_PARTITION_", NULL};
 PetscFunctionList RiftSceneList = NULL, RiftKernelList = NULL, RiftPhysicsList = NULL;
 const char *const RiftPhases[] = {"water", "wall", "rock", "RiftPhase", "RIFT_PHASE_", NULL};
+/** @cond PRIVATE  (Doxygen skips it: a static member of a class of riftimpl.h, which it does not read) */
 thread_local const RiftKernelFunctions *RiftUserKernelRef::f = NULL;
+/** @endcond */
 
 static PetscBool RiftPackageInitialized = PETSC_FALSE;
 
+/**
+ * @brief RiftFinalizePackage - frees the registries of scenes, kernels and physics modules and marks the Rift package
+ * as not initialized.
+ *
+ * RiftInitializePackage() registers it with PetscRegisterFinalize(), so PetscFinalize() calls it; a user program
+ * does not need to.
+ *
+ * @par Not collective
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * developer
+ *
+ * @see RiftInitializePackage()
+ */
 PetscErrorCode RiftFinalizePackage(void)
 {
   PetscFunctionBegin;
@@ -22,10 +41,23 @@ PetscErrorCode RiftFinalizePackage(void)
   PetscFunctionReturn(0);
 }
 
-/*@C
-  RiftInitializePackage - registers the Rift classes, log events, scenes, kernels, physics
-  modules and the TS/TSAdapt types.  Called by RiftCreate; safe to call more than once.
-@*/
+/**
+ * @brief RiftInitializePackage - registers the Rift classes, log events, scenes, kernels, physics modules and the
+ * TS and TSAdapt types (TSRIFTKDK, TSADAPTRIFT).
+ *
+ * RiftCreate() and the Register functions call it, and calling it again does nothing, so a user program only needs
+ * it to use TSRIFTKDK or TSADAPTRIFT without a Rift.  Call it after PetscInitialize().
+ *
+ * @par Not collective
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * developer
+ *
+ * @see RiftFinalizePackage(), RiftCreate(), RiftSceneRegister()
+ */
 PetscErrorCode RiftInitializePackage(void)
 {
   PetscFunctionBegin;
@@ -55,10 +87,27 @@ PetscErrorCode RiftInitializePackage(void)
   PetscFunctionReturn(0);
 }
 
-/*@C
-  RiftSceneRegister - adds a scene.  The function declares dimension, domain, spacing, physics
-  modules and materials, and adds the particles (see RiftAddParticles()); it runs in RiftSetUp().
-@*/
+/**
+ * @brief RiftSceneRegister - adds a scene that -rift_scene and RiftSetSceneType() can select.
+ *
+ * The function runs in RiftSetUp() and builds the scene: it declares dimension, spacing, domain, physics modules and
+ * materials (RiftSetDimension(), RiftSetSpacing(), RiftSetDomain(), RiftAddPhysics(), ...) and adds the particles
+ * (RiftAddParticles(), RiftAddLatticeBox(), RiftAddWallLayers()); it may read options of its own.  A name already
+ * registered is replaced.  tutorials/ex3_embed.cxx registers one.
+ *
+ * @par Not collective
+ *
+ * @param[in] name  the name of the scene
+ * @param[in] setup the function that builds it
+ *
+ * @par Options Database Keys
+ * - `-rift_scene <name>` - selects it
+ *
+ * @par Level
+ * advanced
+ *
+ * @see RiftSetSceneType(), RiftSetUp(), RiftKernelRegister(), RiftPhysicsRegister()
+ */
 PetscErrorCode RiftSceneRegister(const char name[], PetscErrorCode (*setup)(Rift))
 {
   PetscFunctionBegin;
@@ -67,6 +116,26 @@ PetscErrorCode RiftSceneRegister(const char name[], PetscErrorCode (*setup)(Rift
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftCreate - creates a Rift, a particle simulation, with the defaults: scene dambreak, cubic kernel, 2D.
+ *
+ * Then choose the scene (RiftSetSceneType() or -rift_scene), read the options (RiftSetFromOptions()) and run
+ * (RiftSolve(), which calls RiftSetUp()).  The first call registers the Rift package (RiftInitializePackage()).
+ *
+ * @par Collective
+ * on comm: it creates a PETSc object.
+ *
+ * @param[in]  comm the communicator of the simulation
+ * @param[out] out  the new Rift
+ *
+ * @par Options Database Keys
+ * none (RiftSetFromOptions() reads them)
+ *
+ * @par Level
+ * beginner
+ *
+ * @see RiftSetSceneType(), RiftSetFromOptions(), RiftSetUp(), RiftSolve(), RiftDestroy()
+ */
 PetscErrorCode RiftCreate(MPI_Comm comm, Rift *out)
 {
   Rift rift;
@@ -119,6 +188,26 @@ PetscErrorCode RiftCreate(MPI_Comm comm, Rift *out)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftSetSceneType - chooses the scene (geometry, phases, materials) that RiftSetUp() builds.
+ *
+ * Call it before RiftSetUp().  The type is a registered name: the RIFTSCENE* scenes of Rift (RIFTSCENETANK, ...,
+ * RIFTSCENETUNNEL) or one added with RiftSceneRegister(); an unknown name is an error that says so.
+ *
+ * @par Logically collective
+ * every rank passes the same type.
+ *
+ * @param[in] rift the Rift
+ * @param[in] type the scene
+ *
+ * @par Options Database Keys
+ * - `-rift_scene <dambreak>` - overrides it in RiftSetFromOptions()
+ *
+ * @par Level
+ * beginner
+ *
+ * @see RiftGetSceneType(), RiftSceneRegister(), RiftSetFromOptions()
+ */
 PetscErrorCode RiftSetSceneType(Rift rift, RiftSceneType type)
 {
   PetscErrorCode (*fn)(Rift);
@@ -136,6 +225,22 @@ PetscErrorCode RiftSetSceneType(Rift rift, RiftSceneType type)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftGetSceneType - the name of the Rift's scene.
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift the Rift
+ * @param[out] type the scene's name (owned by the Rift)
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * beginner
+ *
+ * @see RiftSetSceneType()
+ */
 PetscErrorCode RiftGetSceneType(Rift rift, RiftSceneType *type)
 {
   PetscFunctionBegin;
@@ -143,22 +248,29 @@ PetscErrorCode RiftGetSceneType(Rift rift, RiftSceneType *type)
   PetscFunctionReturn(0);
 }
 
-/*@
-  RiftSetRockCFL - the CFL number of the rock, dt <= cfl h_rock / (c_rock + |v|) (PHYSICS.md §6), apart from the
-  water's (-rift_cfl): the elastic rock and the weakly compressible water are different systems with different
-  stable steps.  A scene sets it for its material; -rift_cfl_rock overrides.  Logically collective.
-
-  Input Parameters:
-+ rift - the Rift
-- cfl  - the CFL number, in (0, 1]; non-positive: the water's
-
-  Options Database Key:
-. -rift_cfl_rock <cfl> - overrides the scene's value
-
-  Level: intermediate
-
-.seealso: RiftComputeStableTimeStep()
-@*/
+/**
+ * @brief RiftSetRockCFL - the CFL number of the rock, dt <= cfl h_rock / (c_rock + |v|) (docs/physics.md §6), apart
+ * from the water's (-rift_cfl).
+ *
+ * The elastic rock and the weakly compressible water are different systems with different stable steps.  A scene
+ * sets it for its material (the karst tunnel 0.45); -rift_cfl_rock, when given, wins over it.  Without a call the
+ * rock's CFL number is 0.35 (docs/performance.md: every rock check holds to 0.5 but the slit scrambles at 0.45).
+ *
+ * @par Logically collective
+ * every rank passes the same value.
+ *
+ * @param[in] rift the Rift
+ * @param[in] cfl  the CFL number, in (0, 1]; non-positive: the water's
+ *
+ * @par Options Database Keys
+ * - `-rift_cfl_rock <0.35>` - overrides the scene's value
+ * - `-rift_cfl <0.25>` - the CFL number of the water and the walls
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftComputeStableTimeStep(), RiftSetFromOptions()
+ */
 PetscErrorCode RiftSetRockCFL(Rift rift, PetscReal cfl)
 {
   PetscFunctionBegin;
@@ -168,6 +280,28 @@ PetscErrorCode RiftSetRockCFL(Rift rift, PetscReal cfl)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftSetKernelType - chooses the smoothing kernel (docs/physics.md §1).
+ *
+ * The built-in kernels are RIFTKERNELCUBIC (the default), RIFTKERNELWENDLAND and RIFTKERNELQUINTIC; others can be
+ * added with RiftKernelRegister().  Choose it before the scene adds particles (before RiftSetUp(), or in the scene
+ * before RiftAddParticles()); when the spacing is already set the support radius and the number of wall layers are
+ * recomputed.
+ *
+ * @par Logically collective
+ * every rank passes the same type.
+ *
+ * @param[in] rift the Rift
+ * @param[in] type the kernel
+ *
+ * @par Options Database Keys
+ * - `-rift_kernel <cubic>` - overrides it in RiftSetFromOptions()
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftKernelRegister(), RiftKernelEvaluate(), RiftSetSpacing()
+ */
 PetscErrorCode RiftSetKernelType(Rift rift, RiftKernelType type)
 {
   PetscFunctionBegin;
@@ -175,6 +309,47 @@ PetscErrorCode RiftSetKernelType(Rift rift, RiftKernelType type)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftSetFromOptions - reads the Rift's own options from the options database.
+ *
+ * Call it after RiftCreate() (and RiftSetSceneType()) and before RiftSetUp().  The options of the scene
+ * (`-rift_<scene>_*`), of the relaxation pre-stage (-rift_relax_*), of the physics modules (-rift_water_*, -rift_wall_*,
+ * -rift_gravity, -rift_rock_*, -rift_contact_*, -rift_coupling_*), of the monitors (-rift_monitor_*) and of the TS
+ * (-ts_*) are read in RiftSetUp(), after the scene, whether or not this is called.  Values out of range stop with an
+ * error that names the option.
+ *
+ * @par Collective
+ * on the Rift's communicator.
+ *
+ * @param[in] rift the Rift
+ *
+ * @par Options Database Keys
+ * - `-rift_scene <dambreak>` - the scene (RiftSetSceneType())
+ * - `-rift_kernel <cubic>` - the smoothing kernel: cubic, wendland, quintic or a registered one (RiftSetKernelType())
+ * - `-rift_dp <dp>` - particle spacing (m), overrides the scene's (RiftSetSpacing())
+ * - `-rift_h_over_dp <h/dp>` - smoothing length over spacing of every phase, overrides the scene's (RiftSetSpacing())
+ * - `-rift_h_over_dp_water <h/dp>`, `-rift_h_over_dp_rock <h/dp>` - the same for one phase (RiftSetPhaseSmoothing())
+ * - `-rift_cfl <0.25>` - CFL number of the water and the walls, dt <= cfl h/(c + |v|), in (0, 1]
+ * - `-rift_cfl_rock <0.35>` - CFL number of the rock, in (0, 1] (RiftSetRockCFL())
+ * - `-rift_cforce <0.25>` - force number, dt <= cforce sqrt(h/|a|), in (0, 1]
+ * - `-rift_cvisc <0.125>` - viscous number, dt <= cvisc h^2/nu, in (0, 1]
+ * - `-rift_skin <0.3>` - Verlet skin of the neighbour lists in units of dp, of every phase without its own option
+ * - `-rift_skin_water <0.8>`, `-rift_skin_wall <0.3>`, `-rift_skin_rock <0.3>` - the skin of one phase
+ * - `-rift_output_dir <dir>` - folder of the HDF5 output and its XDMF index (default none: no output; RiftWriteOutput())
+ * - `-rift_output_interval <0>` - physical time between outputs (0: the initial and the final state only)
+ * - `-rift_view` - print what the run does after the set-up, and how it went at the end (RiftView())
+ * - `-rift_partition <rcb>` - decomposition over the ranks: rcb (recursive coordinate bisection) or dmda (slabs of the cell DMDA)
+ * - `-rift_balance_threshold <1.2>` - recompute the bisection at a list rebuild when the work imbalance exceeds this (>= 1)
+ * - `-rift_checkpoint_interval <0>` - write a checkpoint every this many steps (0: never; RiftCheckpointWrite())
+ * - `-rift_checkpoint_file <file>` - the checkpoint's name (default `<output dir or .>/<scene>_checkpoint.h5`)
+ * - `-rift_restart <file>` - restart from this checkpoint (same scene and options, any number of ranks)
+ * - `-rift_test_lose_particle <gid>` - testing only: drop this global id at the first migration
+ *
+ * @par Level
+ * beginner
+ *
+ * @see RiftCreate(), RiftSetUp(), RiftSolve(), RiftView()
+ */
 PetscErrorCode RiftSetFromOptions(Rift rift)
 {
   char      buf[256];
@@ -320,10 +495,39 @@ static PetscErrorCode RiftTSPostStep(TS ts)
   PetscFunctionReturn(0);
 }
 
-/*@
-  RiftSetUp - builds the scene: runs the scene function, sets up only the physics modules it
-  asked for (and only their swarm fields), creates the particles, neighbour lists and the TS.
-@*/
+/**
+ * @brief RiftSetUp - builds the scene: runs the scene function, sets up only the physics modules it asked for (and
+ * only their fields), creates the particles, the decomposition, the neighbour lists and the TS.
+ *
+ * RiftSolve() calls it; call it yourself to look at the particles before the run (RiftGetState(), RiftView()) or to
+ * change the TS (RiftGetTS()).  A second call does nothing.  In order: the scene runs (it reads its `-rift_<scene>_*`
+ * options), then the -rift_relax_* options are read (they override what the scene set with RiftSetRelaxation()) and
+ * the pre-stage hook is called with RIFT_PRESTAGE_SETUP; the coupling module is added when the scene has water and
+ * rock; the modules read their options and are set up in the order of their priorities; the particles get their
+ * initial values (or those of -rift_restart, or of an existing relaxed-state file); the TS is created as TSRIFTKDK with
+ * TSADAPTRIFT, the scene's final time (RiftSetDefaultFinalTime()) and then TSSetFromOptions(); with -rift_view the
+ * Rift is viewed.  Errors name what is wrong: no spacing, no particles, an empty domain, particles outside it, a
+ * periodic length below twice the support plus skin, or a TSAdapt that cannot follow migrations on several ranks.
+ *
+ * @par Collective
+ * on the Rift's communicator.
+ *
+ * @param[in] rift the Rift
+ *
+ * @par Options Database Keys
+ * - `-rift_<scene>_*` - the scene's options (see its type, e.g. RIFTSCENETANK)
+ * - `-rift_relax_*` - the relaxation pre-stage (RiftSetRelaxation())
+ * - `-rift_water_*`, `-rift_wall_*`, `-rift_gravity`, `-rift_rock_*`, `-rift_contact_*`, `-rift_coupling_*` - the
+ *   physics modules (RIFTPHYSICSWATER, ...)
+ * - `-rift_monitor_energy|front|probe|cracks|reaction <file>`, `-rift_monitor_every <1>` - the CSV monitors
+ * - `-ts_max_time <the scene's>`, `-ts_type <riftkdk>`, `-ts_adapt_type <rift>`, `-ts_dt <dt>` - the TS
+ * - `-rift_view` - view the Rift after the set-up
+ *
+ * @par Level
+ * beginner
+ *
+ * @see RiftSolve(), RiftSetFromOptions(), RiftSceneRegister(), RiftSetRelaxation(), RiftView()
+ */
 PetscErrorCode RiftSetUp(Rift rift)
 {
   MPI_Comm  comm;
@@ -470,6 +674,30 @@ PetscErrorCode RiftSetUp(Rift rift)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftSolve - runs the simulation to the final time: the set-up if not done, the relaxation pre-stage if one
+ * is asked for, then the event.
+ *
+ * The TS steps with the stable time step of each state (TSADAPTRIFT); after every step the state is checked (a
+ * non-finite value or a particle outside the domain stops the run with its global id), the modules' post-step work
+ * runs (failure, contact bookkeeping), monitors and output follow.  The run also ends after the step in which a
+ * monitor called RiftStop().  With -rift_checkpoint_interval > 0 the final state is checkpointed too.
+ *
+ * @par Collective
+ * on the Rift's communicator.
+ *
+ * @param[in] rift the Rift
+ *
+ * @par Options Database Keys
+ * - `-ts_max_time <the scene's>` - the final time (RiftSetDefaultFinalTime())
+ * - `-rift_checkpoint_interval <0>` - checkpoints every so many steps and at the end
+ * - `-rift_view` - print the decomposition, balance and list rebuilds at the end
+ *
+ * @par Level
+ * beginner
+ *
+ * @see RiftSetUp(), RiftSetRelaxation(), RiftMonitorSet(), RiftStop(), RiftCheckpointWrite()
+ */
 PetscErrorCode RiftSolve(Rift rift)
 {
   PetscFunctionBegin;
@@ -496,6 +724,27 @@ PetscErrorCode RiftSolve(Rift rift)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftView - prints what the run is: scene, kernel, spacing, domain and, after RiftSetUp(), the particles per
+ * phase, the decomposition, the physics modules, the fields, the memory per particle, the stable step, the
+ * pre-stage, the output and the TS.
+ *
+ * Only ASCII viewers print anything.
+ *
+ * @par Collective
+ * on the Rift's communicator.
+ *
+ * @param[in] rift   the Rift
+ * @param[in] viewer an ASCII viewer, or NULL for PETSC_VIEWER_STDOUT_ of the Rift's communicator
+ *
+ * @par Options Database Keys
+ * - `-rift_view` - RiftSetUp() views the Rift on stdout
+ *
+ * @par Level
+ * beginner
+ *
+ * @see RiftSetUp(), RiftSetFromOptions()
+ */
 PetscErrorCode RiftView(Rift rift, PetscViewer viewer)
 {
   PetscBool iascii;
@@ -577,6 +826,23 @@ PetscErrorCode RiftView(Rift rift, PetscViewer viewer)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftDestroy - destroys a Rift: its TS, swarm, physics modules, and the contexts of its monitors, pre-stage
+ * hook and gravity function (their destroy functions are called).
+ *
+ * @par Collective
+ * on the Rift's communicator.
+ *
+ * @param[in,out] rift the Rift; NULL on return
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * beginner
+ *
+ * @see RiftCreate()
+ */
 PetscErrorCode RiftDestroy(Rift *rift)
 {
   PetscFunctionBegin;
@@ -602,6 +868,24 @@ PetscErrorCode RiftDestroy(Rift *rift)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftGetTS - the TS that integrates the particles (TSRIFTKDK unless -ts_type changes it).
+ *
+ * It exists after RiftSetUp().  The Rift owns it: do not destroy it.
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift the Rift, after RiftSetUp()
+ * @param[out] ts   the TS
+ *
+ * @par Options Database Keys
+ * - `-ts_type <riftkdk>`, `-ts_adapt_type <rift>` - read by TSSetFromOptions() in RiftSetUp()
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftSetUp(), TSRiftKDKSetBlockLayout(), RiftGetState()
+ */
 PetscErrorCode RiftGetTS(Rift rift, TS *ts)
 {
   PetscFunctionBegin;
@@ -610,6 +894,26 @@ PetscErrorCode RiftGetTS(Rift rift, TS *ts)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftGetSwarm - the DMSwarm of the particles, brought up to date with the state first.
+ *
+ * The state lives in the Rift's vector (RiftGetState()); this copies the positions (DMSwarmPIC_coor), the integrated
+ * and the migrated fields, the global ids (DMSwarmField_pid), the phases ("phase") and the masses ("mass") into the
+ * swarm, so the swarm is a snapshot valid until the next step.  It exists after RiftSetUp(); the Rift owns it.
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift the Rift, after RiftSetUp()
+ * @param[out] sw   the DMSwarm
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftGetState(), RiftGetNumFields(), RiftGetGlobalIds()
+ */
 PetscErrorCode RiftGetSwarm(Rift rift, DM *sw)
 {
   PetscFunctionBegin;
@@ -619,6 +923,22 @@ PetscErrorCode RiftGetSwarm(Rift rift, DM *sw)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftGetDimension - the spatial dimension, 2 or 3 (the scene's, RiftSetDimension(); 2 before).
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift the Rift
+ * @param[out] dim  the dimension
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * beginner
+ *
+ * @see RiftSetDimension()
+ */
 PetscErrorCode RiftGetDimension(Rift rift, PetscInt *dim)
 {
   PetscFunctionBegin;
@@ -626,6 +946,24 @@ PetscErrorCode RiftGetDimension(Rift rift, PetscInt *dim)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftGetTime - the simulated time of the current state (s); 0 before RiftSetUp().
+ *
+ * In the relaxation pre-stage it is the pre-stage's time; the event starts again at t = 0.
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift the Rift
+ * @param[out] t    the time
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * beginner
+ *
+ * @see RiftGetStepNumber(), RiftSolve()
+ */
 PetscErrorCode RiftGetTime(Rift rift, PetscReal *t)
 {
   PetscFunctionBegin;
@@ -634,6 +972,22 @@ PetscErrorCode RiftGetTime(Rift rift, PetscReal *t)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftGetStepNumber - the number of the current step; 0 before RiftSetUp().
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift the Rift
+ * @param[out] s    the step number
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * beginner
+ *
+ * @see RiftGetTime()
+ */
 PetscErrorCode RiftGetStepNumber(Rift rift, PetscInt *s)
 {
   PetscFunctionBegin;
@@ -642,10 +996,24 @@ PetscErrorCode RiftGetStepNumber(Rift rift, PetscInt *s)
   PetscFunctionReturn(0);
 }
 
-/*@
-  RiftStop - ends RiftSolve() after the next completed step (monitors run between steps); a call
-  on one rank stops every rank (the flag is reduced after each step).
-@*/
+/**
+ * @brief RiftStop - ends RiftSolve() after the next completed step (a monitor's "the test is over").
+ *
+ * The flag is reduced over the ranks after each step, so a call on one rank stops every rank; a monitor runs
+ * before the next step, which is then the last.  RiftSolve() clears the flag when it starts.
+ *
+ * @par Not collective
+ *
+ * @param[in] rift the Rift
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftMonitorSet(), RiftSolve()
+ */
 PetscErrorCode RiftStop(Rift rift)
 {
   PetscFunctionBegin;
@@ -653,6 +1021,28 @@ PetscErrorCode RiftStop(Rift rift)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftMonitorSet - adds a function called after every accepted step of the event and at its initial state.
+ *
+ * Monitors are not called in the relaxation pre-stage.  They run after the output of the step, in the order they were
+ * added, at most 16 of them.  fn receives the Rift, the step number, the time and ctx.
+ *
+ * @par Logically collective
+ * every rank adds the same monitors; fn is called on every rank.
+ *
+ * @param[in] rift    the Rift
+ * @param[in] fn      the monitor
+ * @param[in] ctx     its context
+ * @param[in] destroy frees ctx in RiftDestroy() (or NULL)
+ *
+ * @par Options Database Keys
+ * - `-rift_monitor_energy|front|probe|cracks|reaction <file>` - the built-in CSV monitors (RiftCSVOpen())
+ *
+ * @par Level
+ * beginner
+ *
+ * @see RiftStop(), RiftCSVOpen(), RiftSetPreStageHook()
+ */
 PetscErrorCode RiftMonitorSet(Rift rift, PetscErrorCode (*fn)(Rift, PetscInt, PetscReal, void *), void *ctx, PetscErrorCode (*destroy)(void **))
 {
   PetscFunctionBegin;

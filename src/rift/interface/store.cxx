@@ -341,19 +341,25 @@ size_t RiftStoreBytes(Rift rift, size_t *integrated)
   return b / nl;
 }
 
-/*@C
-  RiftGetNumFields - the number of per-particle fields of the particle store.  Not collective.
-
-  Input Parameter:
-. rift - the Rift, after RiftSetUp()
-
-  Output Parameter:
-. n - the number of fields (integrated ones included)
-
-  Level: intermediate
-
-.seealso: RiftGetFieldInfo(), RiftGetField(), RiftGetState()
-@*/
+/**
+ * @brief RiftGetNumFields - the number of per-particle fields of the particle store (docs/particles.md).
+ *
+ * The scene's modules decide which fields exist: the integrated ones (position, velocity, density, stress, ...) and
+ * the others (pressure, damage, body, ...).
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift the Rift, after RiftSetUp()
+ * @param[out] n    the number of fields, integrated ones included
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftGetFieldInfo(), RiftGetField(), RiftGetState()
+ */
 PetscErrorCode RiftGetNumFields(Rift rift, PetscInt *n)
 {
   PetscFunctionBegin;
@@ -362,23 +368,26 @@ PetscErrorCode RiftGetNumFields(Rift rift, PetscInt *n)
   PetscFunctionReturn(0);
 }
 
-/*@C
-  RiftGetFieldInfo - what field k of the particle store is.  Not collective.
-
-  Input Parameters:
-+ rift - the Rift, after RiftSetUp()
-- k    - the field, 0 <= k < RiftGetNumFields()
-
-  Output Parameters (each may be NULL):
-+ name  - its name
-. bs    - values per particle
-. flags - RiftFieldFlag bits
-- off   - for an integrated field its offset in each block of the state (RiftGetState()), else -1
-
-  Level: intermediate
-
-.seealso: RiftGetNumFields(), RiftGetField()
-@*/
+/**
+ * @brief RiftGetFieldInfo - what field k of the particle store is.
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift  the Rift, after RiftSetUp()
+ * @param[in]  k     the field, 0 <= k < RiftGetNumFields()
+ * @param[out] name  its name (or NULL)
+ * @param[out] bs    values per particle (or NULL)
+ * @param[out] flags its RiftFieldFlag bits (or NULL)
+ * @param[out] off   for an integrated field its offset in each block of the state (RiftGetState()), else -1 (or NULL)
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftGetNumFields(), RiftGetField(), RiftFieldFlag
+ */
 PetscErrorCode RiftGetFieldInfo(Rift rift, PetscInt k, const char **name, PetscInt *bs, PetscInt *flags, PetscInt *off)
 {
   PetscFunctionBegin;
@@ -391,22 +400,28 @@ PetscErrorCode RiftGetFieldInfo(Rift rift, PetscInt k, const char **name, PetscI
   PetscFunctionReturn(0);
 }
 
-/*@C
-  RiftGetField - the values of a field that is not integrated: bs per owned particle, in local order (the order
-  of RiftGetGlobalIds()).  Valid until the next step.  Not collective.
-
-  Input Parameters:
-+ rift - the Rift, after RiftSetUp()
-- name - the field's name (RiftGetFieldInfo(); e.g. "damage", "body", "pressure")
-
-  Output Parameters:
-+ bs     - values per particle (may be NULL)
-- values - the array
-
-  Level: intermediate
-
-.seealso: RiftGetFieldInfo(), RiftGetState()
-@*/
+/**
+ * @brief RiftGetField - the values of a field that is not integrated: bs per owned particle, in local order (the
+ * order of RiftGetGlobalIds()); valid until the next step.
+ *
+ * Integrated fields are read from RiftGetState() at the offset RiftGetFieldInfo() gives; asking for one here, or for a
+ * field the scene's modules do not have, is an error that says so.
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift   the Rift, after RiftSetUp()
+ * @param[in]  name   the field's name (RiftGetFieldInfo(); e.g. "damage", "body", "pressure")
+ * @param[out] bs     values per particle (or NULL)
+ * @param[out] values the array, nlocal * bs values (owned by the Rift)
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftGetFieldInfo(), RiftGetState()
+ */
 PetscErrorCode RiftGetField(Rift rift, const char name[], PetscInt *bs, const PetscReal **values)
 {
   PetscInt id;
@@ -421,13 +436,23 @@ PetscErrorCode RiftGetField(Rift rift, const char name[], PetscInt *bs, const Pe
   PetscFunctionReturn(0);
 }
 
-/*@C
-  RiftGetNumPairStores - the number of sparse per-pair stores (1 with contact: "contact"). Not collective.
-
-  Level: intermediate
-
-.seealso: RiftGetPairStore()
-@*/
+/**
+ * @brief RiftGetNumPairStores - the number of sparse per-pair stores: history kept on pairs of particles (with
+ * contact "contact", the tangential springs; with rock visibility "rock_hidden", the bonds a crack broke).
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift the Rift, after RiftSetUp()
+ * @param[out] n    the number of pair stores
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * advanced
+ *
+ * @see RiftGetPairStore()
+ */
 PetscErrorCode RiftGetNumPairStores(Rift rift, PetscInt *n)
 {
   PetscFunctionBegin;
@@ -436,17 +461,30 @@ PetscErrorCode RiftGetNumPairStores(Rift rift, PetscInt *n)
   PetscFunctionReturn(0);
 }
 
-/*@C
-  RiftGetPairStore - the entries of pair store k: owned particle i has the entries [start[i], start[i+1]), each
-  with the partner's global id and nv values (contact: the tangential spring F_s and its rate).  Valid until the
-  next step.  Not collective.
-
-  Output Parameters (each may be NULL): name, nv, start (nlocal + 1), partner, values (nv per entry)
-
-  Level: intermediate
-
-.seealso: RiftGetNumPairStores()
-@*/
+/**
+ * @brief RiftGetPairStore - the entries of pair store k: owned particle i has the entries [start[i], start[i+1]),
+ * each with the partner's global id and nv values; valid until the next step.
+ *
+ * Contact's store "contact" holds the tangential spring F_s and its rate per entry.
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift    the Rift, after RiftSetUp()
+ * @param[in]  k       the store, 0 <= k < RiftGetNumPairStores()
+ * @param[out] name    its name (or NULL)
+ * @param[out] nv      values per entry (or NULL)
+ * @param[out] start   nlocal + 1 offsets (or NULL)
+ * @param[out] partner the partner's global id of each entry (or NULL)
+ * @param[out] values  nv values per entry (or NULL)
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * advanced
+ *
+ * @see RiftGetNumPairStores(), RiftGetGlobalIds()
+ */
 PetscErrorCode RiftGetPairStore(Rift rift, PetscInt k, const char **name, PetscInt *nv, const PetscInt **start, const PetscInt64 **partner, const PetscReal **values)
 {
   PetscFunctionBegin;

@@ -38,9 +38,26 @@ PetscErrorCode RiftSceneRegisterAll(void)
   PetscFunctionReturn(0);
 }
 
-/*@
-  RiftSetDefaultFinalTime - the scene's final time, used unless -ts_max_time is given.
-@*/
+/**
+ * @brief RiftSetDefaultFinalTime - the scene's final time (s), used unless -ts_max_time is given.
+ *
+ * Without a call the final time is 1 s.  Every built-in scene sets one, with an option of its own
+ * (`-rift_<scene>_tmax`).
+ *
+ * @par Logically collective
+ * every rank passes the same value.
+ *
+ * @param[in] rift the Rift, in the scene (before RiftSetUp() creates the TS)
+ * @param[in] t    the final time, positive
+ *
+ * @par Options Database Keys
+ * - `-ts_max_time <t>` - overrides it
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftSetUp(), RiftSolve()
+ */
 PetscErrorCode RiftSetDefaultFinalTime(Rift rift, PetscReal t)
 {
   PetscFunctionBegin;

@@ -38,6 +38,34 @@ typedef struct {
   PetscInt              cand_builds, cand_broken;
 } Contact;
 
+/**
+ * @brief RiftContactSetParameters - the scene's contact stiffness and friction (docs/physics.md §3): between broken
+ * particles, and between different bodies.
+ *
+ * The normal force is k_n U_n A, U_n the overlap and A the contact length dp (area dp^2 in 3D), with a tangential
+ * spring capped by Coulomb friction mu = tan(friction).  Without a call the contact module uses 0.2 GPa/m and 35
+ * degrees.  The options override both.
+ *
+ * @par Logically collective
+ * every rank passes the same values.
+ *
+ * @param[in] rift the Rift, in the scene
+ * @param[in] kn   normal stiffness k_n (Pa/m), positive
+ * @param[in] fric friction angle of the contact (degrees), in [0, 90)
+ *
+ * @par Options Database Keys
+ * - `-rift_contact_kn <the scene's, else 2e8>` - overrides kn
+ * - `-rift_contact_friction <the scene's, else 35>` - overrides fric
+ * - `-rift_contact_ks <0>` - tangential stiffness (Pa/m; 0: k_n)
+ * - `-rift_contact_damping <0.05>` - normal damping ratio zeta, in [0, 1]
+ * - `-rift_contact_distance <1>` - contact distance 2R in units of dp, in (0, 2]
+ * - `-rift_contact_cdt <0.2>` - contact time-step number, dt <= cdt sqrt(m/(k_n A))
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftContactSetSlots(), RiftSetBody(), RIFTPHYSICSCONTACT
+ */
 PetscErrorCode RiftContactSetParameters(Rift rift, PetscReal kn, PetscReal fric)
 {
   PetscFunctionBegin;
@@ -48,6 +76,26 @@ PetscErrorCode RiftContactSetParameters(Rift rift, PetscReal kn, PetscReal fric)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftContactSetSlots - the scene's bound on the contacts one particle can have (the springs are stored
+ * sparsely; more contacts mean particles overlap badly, and the run stops).
+ *
+ * Without a call the bound is 12; a crushed zone under high load may need more (the hydrofrac scene uses 16).
+ *
+ * @par Logically collective
+ * every rank passes the same value.
+ *
+ * @param[in] rift  the Rift, in the scene
+ * @param[in] nslot the bound, in [1, 64]
+ *
+ * @par Options Database Keys
+ * - `-rift_contact_slots <the scene's, else 12>` - overrides it
+ *
+ * @par Level
+ * advanced
+ *
+ * @see RiftContactSetParameters(), RIFTPHYSICSCONTACT
+ */
 PetscErrorCode RiftContactSetSlots(Rift rift, PetscInt nslot)
 {
   PetscFunctionBegin;
@@ -311,6 +359,30 @@ static PetscErrorCode Destroy_Contact(RiftPhysics p)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @def RIFTPHYSICSCONTACT
+ * @brief RIFTPHYSICSCONTACT - "contact": contact between broken rock particles, and between different bodies
+ * (docs/physics.md §3).
+ *
+ * A normal penalty F_n = k_n U_n A n with damping, and an incremental tangential spring capped by Coulomb friction,
+ * dF_s/dt = -k_s A v_t, |F_s| <= mu |F_n|, between rock particles that are not kernel-bonded and closer than the
+ * contact distance.  The springs are history on the pair: they live in the sparse pair store "contact"
+ * (RiftGetPairStore()), so they migrate, reorder and restart with the particles.  Its stable step is cdt sqrt(m/(k_n A)).
+ *
+ * @par Options Database Keys
+ * - `-rift_contact_kn <the scene's, else 2e8>` - normal stiffness k_n (Pa/m; RiftContactSetParameters())
+ * - `-rift_contact_ks <0>` - tangential stiffness k_s (Pa/m; 0: k_n)
+ * - `-rift_contact_friction <the scene's, else 35>` - friction angle (degrees), mu = tan
+ * - `-rift_contact_damping <0.05>` - normal damping ratio zeta, in [0, 1]
+ * - `-rift_contact_distance <1>` - contact distance 2R in units of dp, in (0, 2]
+ * - `-rift_contact_slots <the scene's, else 12>` - most contacts of one particle (RiftContactSetSlots())
+ * - `-rift_contact_cdt <0.2>` - contact time-step number, in (0, 1]
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftContactSetParameters(), RiftContactSetSlots(), RiftSetBody(), RiftRockComputeEnergy()
+ */
 PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Contact(RiftPhysics p)
 {
   Contact *c = new Contact();

@@ -33,6 +33,29 @@ typedef struct {
   PetscBool   held;                  /* the pre-stage holds the water (-rift_relax_water held): no coupling */
 } Coupling;
 
+/**
+ * @brief RiftCouplingSetRepulsion - the scene's strength chi of the repulsion between water and broken rock
+ * particles (DP; Monaghan 1994; docs/physics.md §5).
+ *
+ * The force per unit water mass is chi [(r0/r)^q1 - (r0/r)^q2] x/r^2 for r < r0: water entering a crack pushes the
+ * pieces apart.  Without a call chi = 0, which means the water's c0^2.  The options override it.
+ *
+ * @par Logically collective
+ * every rank passes the same value.
+ *
+ * @param[in] rift the Rift, in the scene
+ * @param[in] chi  the strength (m^2/s^2), non-negative; 0: c0^2
+ *
+ * @par Options Database Keys
+ * - `-rift_coupling_chi <the scene's, else 0>` - overrides chi
+ * - `-rift_coupling_r0 <1>` - the range r0 in units of dp
+ * - `-rift_coupling_q1 <12>`, `-rift_coupling_q2 <4>` - the exponents, q1 > q2 > 0
+ *
+ * @par Level
+ * advanced
+ *
+ * @see RiftCouplingSetBrokenAsWall(), RIFTPHYSICSCOUPLING
+ */
 PetscErrorCode RiftCouplingSetRepulsion(Rift rift, PetscReal chi)
 {
   PetscFunctionBegin;
@@ -41,13 +64,28 @@ PetscErrorCode RiftCouplingSetRepulsion(Rift rift, PetscReal chi)
   PetscFunctionReturn(0);
 }
 
-/*@
-  RiftCouplingSetBrokenAsWall - whether broken particles (DP) meet the water as moving Adami walls, like intact
-  rock, instead of by Monaghan's repulsion (PHYSICS.md §5).  The repulsion switches on the step a particle
-  breaks, and water that the wall law let sit at 0.3 dp of it is then thrown off at thousands of m/s (the
-  karst tunnel blew up so); with the wall law nothing changes for the water when the rock breaks.  Default
-  false; -rift_coupling_broken_wall overrides.
-@*/
+/**
+ * @brief RiftCouplingSetBrokenAsWall - whether broken particles (DP) meet the water as moving Adami walls, like
+ * intact rock, instead of by Monaghan's repulsion (docs/physics.md §5).
+ *
+ * The repulsion switches on the step a particle breaks, and water that the wall law let sit at 0.3 dp of it is then
+ * thrown off at thousands of m/s (the karst tunnel blew up so); with the wall law nothing changes for the water when
+ * the rock breaks.  Default false (the tunnel scene sets true).
+ *
+ * @par Logically collective
+ * every rank passes the same value.
+ *
+ * @param[in] rift the Rift, in the scene
+ * @param[in] on   PETSC_TRUE: broken particles are walls for the water
+ *
+ * @par Options Database Keys
+ * - `-rift_coupling_broken_wall <the scene's, else false>` - overrides it
+ *
+ * @par Level
+ * advanced
+ *
+ * @see RiftCouplingSetRepulsion(), RIFTPHYSICSCOUPLING
+ */
 PetscErrorCode RiftCouplingSetBrokenAsWall(Rift rift, PetscBool on)
 {
   PetscFunctionBegin;
@@ -238,6 +276,31 @@ static PetscErrorCode Destroy_Coupling(RiftPhysics p)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @def RIFTPHYSICSCOUPLING
+ * @brief RIFTPHYSICSCOUPLING - "coupling": fluid-solid coupling of water and rock in one SPH framework
+ * (docs/physics.md §5), added by RiftSetUp() when a scene has both.
+ *
+ * Intact rock next to water is a moving, deformable Adami wall: each rock particle takes the pressure extrapolated from
+ * its water neighbours (with g - a, a the rock's acceleration of the previous step) and the water's equation of state
+ * gives it a fluid density and mass; the water's continuity equation sees the rock's velocity.  Water and broken
+ * particles (DP) meet by Monaghan's repulsion (RiftCouplingSetRepulsion()), or as walls like intact rock
+ * (RiftCouplingSetBrokenAsWall()).  It adds the field "fluidpressure".  In a pre-stage with held water it couples
+ * nothing.
+ *
+ * @par Options Database Keys
+ * - `-rift_coupling_chi <the scene's, else 0>` - water-DP repulsion strength (m^2/s^2; 0: c0^2)
+ * - `-rift_coupling_r0 <1>` - its range r0 in units of dp
+ * - `-rift_coupling_q1 <12>`, `-rift_coupling_q2 <4>` - its exponents, q1 > q2 > 0
+ * - `-rift_coupling_wall_acceleration <true>` - extrapolate the wall pressure with g - a (false: g)
+ * - `-rift_coupling_broken_wall <the scene's, else false>` - broken particles are walls for the water
+ * - `-rift_coupling_clamp <true>` - clamp the pressures of the water-rock pair force at zero
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftCouplingSetRepulsion(), RiftCouplingSetBrokenAsWall(), RIFTPHYSICSWATER, RIFTPHYSICSROCK
+ */
 PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Coupling(RiftPhysics p)
 {
   Coupling *c = new Coupling();

@@ -42,6 +42,22 @@ static PetscErrorCode View_Gravity(RiftPhysics p, PetscViewer viewer)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @def RIFTPHYSICSGRAVITY
+ * @brief RIFTPHYSICSGRAVITY - "gravity": the gravity vector on every mobile particle, water and rock (rock of a motion
+ * group g > 0 keeps its prescribed velocity).
+ *
+ * The scene sets the vector (RiftSetGravity()) or a function of time (RiftSetGravityFunction()); -rift_gravity
+ * overrides a constant one.
+ *
+ * @par Options Database Keys
+ * - `-rift_gravity <gx,gy[,gz]>` - the gravity vector (m/s^2), one value per dimension
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftSetGravity(), RiftSetGravityFunction(), RiftComputeEnergy()
+ */
 PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Gravity(RiftPhysics p)
 {
   PetscFunctionBegin;

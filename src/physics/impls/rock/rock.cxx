@@ -32,9 +32,49 @@ static PetscErrorCode RockMaterialCheck(MPI_Comm comm, const RiftRockMaterial *m
   PetscFunctionReturn(0);
 }
 
-/*@
-  RiftRockSetMaterial - the scene's rock material (PHYSICS.md §2); -rift_rock_* options override it.
-@*/
+/* the fields of RiftRockMaterial (include/rift.h) */
+/** @var RiftRockMaterial::rho0
+ *  density (kg/m^3; -rift_rock_rho0) */
+/** @var RiftRockMaterial::E
+ *  Young's modulus (Pa; -rift_rock_E) */
+/** @var RiftRockMaterial::nu
+ *  Poisson's ratio (-rift_rock_nu) */
+/** @var RiftRockMaterial::cohesion
+ *  cohesion c of the Mohr-Coulomb criterion (Pa; -rift_rock_cohesion) */
+/** @var RiftRockMaterial::tensile
+ *  tensile strength R_t of the tension cut-off (Pa; -rift_rock_tensile) */
+/** @var RiftRockMaterial::friction
+ *  internal friction angle phi (degrees; -rift_rock_friction) */
+
+/**
+ * @brief RiftRockSetMaterial - the scene's rock material (docs/physics.md §2): density, elasticity and the strengths of
+ * the Mohr-Coulomb criterion with tension cut-off.
+ *
+ * The -rift_rock_* options, read by the rock module in RiftSetUp(), override each field; without a call the module
+ * uses rho0 2650 kg/m^3, E 6 GPa, nu 0.2, c 10 MPa, R_t 3 MPa, phi 35 degrees, K 1.  The values are checked here:
+ * rho0, E, K positive, nu in (-1, 0.5), c and R_t non-negative, phi in [0, 90); with failure on (RiftRockSetFailure())
+ * c and R_t must be positive.
+ *
+ * @par Logically collective
+ * every rank passes the same material.
+ *
+ * @param[in] rift the Rift, in the scene
+ * @param[in] m    the material (copied)
+ *
+ * @par Options Database Keys
+ * - `-rift_rock_rho0 <the scene's, else 2650>` - density (kg/m^3)
+ * - `-rift_rock_E <the scene's, else 6e9>` - Young's modulus (Pa)
+ * - `-rift_rock_nu <the scene's, else 0.2>` - Poisson's ratio
+ * - `-rift_rock_cohesion <the scene's, else 1e7>` - cohesion c (Pa)
+ * - `-rift_rock_tensile <the scene's, else 3e6>` - tensile strength R_t (Pa)
+ * - `-rift_rock_friction <the scene's, else 35>` - internal friction angle phi (degrees)
+ * - `-rift_rock_strength_reduction <the scene's, else 1>` - strength-reduction factor K (c/K, R_t/K)
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftRockGetMaterial(), RiftRockSetFailure(), RiftRockMaterial, RIFTPHYSICSROCK
+ */
 PetscErrorCode RiftRockSetMaterial(Rift rift, const RiftRockMaterial *m)
 {
   PetscFunctionBegin;
@@ -44,6 +84,29 @@ PetscErrorCode RiftRockSetMaterial(Rift rift, const RiftRockMaterial *m)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftRockSetFailure - failure and cracking of the rock on (the default) or off (elastic rock).
+ *
+ * With failure on, an intact free rock particle whose stress reaches the tension cut-off sigma1 >= R_t/K, or else the
+ * Mohr-Coulomb criterion with c/K, breaks after the step (in tension or in shear): it drops its deviatoric stress and
+ * every kernel bond, and moves by contact from then on (docs/physics.md §2).  Particles of a motion group g > 0 never
+ * fail.
+ *
+ * @par Logically collective
+ * every rank passes the same value.
+ *
+ * @param[in] rift the Rift, in the scene
+ * @param[in] on   PETSC_TRUE: failure on
+ *
+ * @par Options Database Keys
+ * - `-rift_rock_failure <the scene's, else true>` - overrides it
+ * - `-rift_relax_failure <false>` - failure in the relaxation pre-stage (RiftSetRelaxationFailure())
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftRockSetMaterial(), RiftRockGetCrackCounts(), RiftRockGetDamage(), RiftRockGetFailureIndex()
+ */
 PetscErrorCode RiftRockSetFailure(Rift rift, PetscBool on)
 {
   PetscFunctionBegin;
@@ -51,26 +114,30 @@ PetscErrorCode RiftRockSetFailure(Rift rift, PetscBool on)
   PetscFunctionReturn(0);
 }
 
-/*@
-  RiftRockSetSleep - whether far-field rock may sleep (docs/performance.md): intact rock far from water, cracks,
-  free surfaces and moving rock, and quiet for a while, is not integrated (it keeps its stress and is a fixed
-  neighbour) and wakes as soon as activity comes near.  Logically collective.
-
-  Input Parameters:
-+ rift - the Rift
-- on   - PETSC_TRUE to let rock sleep
-
-  Options Database Keys:
-+ -rift_rock_sleep <bool>           - overrides on
-. -rift_rock_sleep_stress <0.01>    - quiet below v = f R_t/(rho0 c)
-. -rift_rock_sleep_distance <12>    - distance to activity, in dp
-. -rift_rock_sleep_interval <5>     - steps between decisions
-- -rift_rock_sleep_quiet <4>        - quiet decisions before sleeping
-
-  Level: intermediate
-
-.seealso: RiftRockSetMaterial()
-@*/
+/**
+ * @brief RiftRockSetSleep - whether far-field rock may sleep (docs/performance.md).
+ *
+ * Intact rock far from water, cracks, free surfaces and moving rock, and quiet for a while, is not integrated (it
+ * keeps its stress and is a fixed neighbour) and wakes as soon as activity comes near.  Off by default.
+ *
+ * @par Logically collective
+ * every rank passes the same value.
+ *
+ * @param[in] rift the Rift
+ * @param[in] on   PETSC_TRUE to let rock sleep
+ *
+ * @par Options Database Keys
+ * - `-rift_rock_sleep <the scene's, else false>` - overrides on
+ * - `-rift_rock_sleep_stress <0.01>` - quiet below v = f R_t/(rho0 c), f in (0, 1)
+ * - `-rift_rock_sleep_distance <12>` - asleep only beyond this distance from activity, in dp (at least 4)
+ * - `-rift_rock_sleep_interval <5>` - steps between decisions
+ * - `-rift_rock_sleep_quiet <4>` - quiet decisions in a row before sleeping
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftRockGetSleepCount(), RiftRockSetMaterial()
+ */
 PetscErrorCode RiftRockSetSleep(Rift rift, PetscBool on)
 {
   PetscFunctionBegin;
@@ -78,6 +145,27 @@ PetscErrorCode RiftRockSetSleep(Rift rift, PetscBool on)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftRockSetViscosity - the scene's artificial viscosity of the rock (Monaghan: alpha, beta).
+ *
+ * Without a call the rock module uses alpha = beta = 1.  The options override it.
+ *
+ * @par Logically collective
+ * every rank passes the same values.
+ *
+ * @param[in] rift  the Rift, in the scene
+ * @param[in] alpha the linear coefficient, non-negative
+ * @param[in] beta  the quadratic coefficient, non-negative
+ *
+ * @par Options Database Keys
+ * - `-rift_rock_alpha <the scene's, else 1>` - overrides alpha
+ * - `-rift_rock_beta <the scene's, else 1>` - overrides beta
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftRockSetArtificialStress(), RiftRockSetDamping()
+ */
 PetscErrorCode RiftRockSetViscosity(Rift rift, PetscReal alpha, PetscReal beta)
 {
   PetscFunctionBegin;
@@ -86,6 +174,28 @@ PetscErrorCode RiftRockSetViscosity(Rift rift, PetscReal alpha, PetscReal beta)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftRockSetArtificialStress - the scene's epsilon of the artificial stress (Monaghan 2000; Gray, Monaghan &
+ * Swift 2001) against the tensile instability of SPH solids (docs/physics.md §2).
+ *
+ * Without a call epsilon is 0.3; 0 switches it off (the validation scenes that measure a stress field do, as it
+ * biases loaded stress fields).
+ *
+ * @par Logically collective
+ * every rank passes the same value.
+ *
+ * @param[in] rift the Rift, in the scene
+ * @param[in] eps  epsilon, in [0, 1)
+ *
+ * @par Options Database Keys
+ * - `-rift_rock_artificial_stress <the scene's, else 0.3>` - overrides eps
+ * - `-rift_rock_artificial_stress_exponent <4>` - the exponent n, positive
+ *
+ * @par Level
+ * advanced
+ *
+ * @see RiftRockSetViscosity()
+ */
 PetscErrorCode RiftRockSetArtificialStress(Rift rift, PetscReal eps)
 {
   PetscFunctionBegin;
@@ -94,10 +204,30 @@ PetscErrorCode RiftRockSetArtificialStress(Rift rift, PetscReal eps)
   PetscFunctionReturn(0);
 }
 
-/*@
-  RiftRockAddCut - a pre-existing crack of zero aperture from x0 to x1 (2D): no kernel bond crosses
-  it, and with pressure > 0 its faces carry that pressure (see include/rift.h).
-@*/
+/**
+ * @brief RiftRockAddCut - a pre-existing crack of zero aperture from x0 to x1 (2D: a flaw, a slit): no kernel bond
+ * crosses it, contact acts across it instead.
+ *
+ * With pressure p > 0 its faces carry a uniform pressure, as of a fluid at p filling it: each free rock particle
+ * within dp of the segment (the first row on each side) is pushed away from it by p dp (per unit thickness).  Call it
+ * in the scene, any number of times, before RiftSetUp() completes.
+ *
+ * @par Logically collective
+ * every rank adds the same cuts.
+ *
+ * @param[in] rift     the Rift, in the scene (2D)
+ * @param[in] x0       one end, 2 entries (m)
+ * @param[in] x1       the other end, distinct from x0 (m)
+ * @param[in] pressure the pressure on the faces (Pa), non-negative
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftRockGetCuts(), RIFTSCENESLIT
+ */
 PetscErrorCode RiftRockAddCut(Rift rift, const PetscReal x0[], const PetscReal x1[], PetscReal pressure)
 {
   MPI_Comm comm = PetscObjectComm((PetscObject)rift);
@@ -111,6 +241,23 @@ PetscErrorCode RiftRockAddCut(Rift rift, const PetscReal x0[], const PetscReal x
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftRockGetCuts - the pre-cuts of the scene (RiftRockAddCut()).
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift the Rift
+ * @param[out] n    the number of cuts (or NULL)
+ * @param[out] cuts 5 values per cut: x0, y0, x1, y1, pressure (owned by the Rift) (or NULL)
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftRockAddCut()
+ */
 PetscErrorCode RiftRockGetCuts(Rift rift, PetscInt *n, const PetscReal **cuts)
 {
   PetscFunctionBegin;
@@ -119,6 +266,26 @@ PetscErrorCode RiftRockGetCuts(Rift rift, PetscInt *n, const PetscReal **cuts)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftRockSetDamping - the scene's mass-proportional damping of free rock, a -= c v: dynamic relaxation to a
+ * static state (the slit scene).
+ *
+ * Without a call c = 0.  The relaxation pre-stage applies its own damping while it runs (RiftSetRelaxation()).
+ *
+ * @par Logically collective
+ * every rank passes the same value.
+ *
+ * @param[in] rift the Rift, in the scene
+ * @param[in] c    the damping (1/s), non-negative
+ *
+ * @par Options Database Keys
+ * - `-rift_rock_damping <the scene's, else 0>` - overrides c
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftSetRelaxation(), RiftRockSetViscosity()
+ */
 PetscErrorCode RiftRockSetDamping(Rift rift, PetscReal c)
 {
   PetscFunctionBegin;
@@ -127,6 +294,30 @@ PetscErrorCode RiftRockSetDamping(Rift rift, PetscReal c)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftRockSetInitialStress - the initial stress of the rock particles as a function of position, e.g.
+ * geostatic (the tunnel scene).
+ *
+ * RiftSetUp() calls fn for every rock particle: the pressure P = -tr(sigma)/3 (with sigma_zz in 2D) sets its density,
+ * rho0 (1 + P/K), and sigma + P I its deviatoric stress.  Without it the rock starts from the staged pressure p0
+ * (RiftAddParticles()) and no deviatoric stress.  The Rift does not free ctx.
+ *
+ * @par Logically collective
+ * every rank passes the same function.
+ *
+ * @param[in] rift the Rift, before RiftSetUp() completes (in the scene)
+ * @param[in] fn   fn(x, sigma, ctx) sets sigma (Pa, tension positive; 2D xx, yy, xy, zz; 3D xx, yy, zz, xy, xz, yz)
+ *                 at the position x
+ * @param[in] ctx  its context
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * advanced
+ *
+ * @see RiftRockGetStress(), RIFTSCENETUNNEL
+ */
 PetscErrorCode RiftRockSetInitialStress(Rift rift, PetscErrorCode (*fn)(const PetscReal[], PetscReal[], void *), void *ctx)
 {
   PetscFunctionBegin;
@@ -136,11 +327,27 @@ PetscErrorCode RiftRockSetInitialStress(Rift rift, PetscErrorCode (*fn)(const Pe
   PetscFunctionReturn(0);
 }
 
-/*@
-  RiftRockGetMaterial - the rock material the run uses.  Before RiftSetUp() completes (in a scene
-  that sizes its loading from it) that is the scene's material with the -rift_rock_* options applied,
-  as the rock module will apply them.
-@*/
+/**
+ * @brief RiftRockGetMaterial - the rock material the run uses.
+ *
+ * After RiftSetUp() that is the material in effect.  Before it completes (in a scene that sizes its loading from the
+ * material) it is the scene's material (RiftRockSetMaterial(); zeros before any call) with the -rift_rock_* options
+ * applied, as the rock module will apply them.
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift the Rift
+ * @param[out] m    the material
+ *
+ * @par Options Database Keys
+ * - `-rift_rock_rho0`, `-rift_rock_E`, `-rift_rock_nu`, `-rift_rock_cohesion`, `-rift_rock_tensile`,
+ *   `-rift_rock_friction`, `-rift_rock_strength_reduction` - see RiftRockSetMaterial()
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftRockSetMaterial()
+ */
 PetscErrorCode RiftRockGetMaterial(Rift rift, RiftRockMaterial *m)
 {
   const char *pre = ((PetscObject)rift)->prefix;
@@ -1415,6 +1622,27 @@ PetscErrorCode RiftRockGetReactions_Private(Rift rift, PetscReal f[])
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftRockGetReaction - the force the rest of the scene exerts on the particles of motion group g (RiftSetBody()),
+ * from the last right-hand side: the sum of m (a - g) over the group (N; per unit thickness in 2D, N/m).
+ *
+ * An error without rock.
+ *
+ * @par Collective
+ * on the Rift's communicator: a reduction.
+ *
+ * @param[in]  rift the Rift, after RiftSetUp()
+ * @param[in]  g    the motion group, in [1, 8)
+ * @param[out] f    the force, dim entries
+ *
+ * @par Options Database Keys
+ * - `-rift_monitor_reaction <file>` - a CSV of the force on every motion group at every step
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftSetBody(), RIFTSCENECOMPRESSION
+ */
 PetscErrorCode RiftRockGetReaction(Rift rift, PetscInt g, PetscReal f[])
 {
   PetscReal all[RIFT_MAX_GROUPS * RIFT_MAX_DIM];
@@ -1426,20 +1654,25 @@ PetscErrorCode RiftRockGetReaction(Rift rift, PetscInt g, PetscReal f[])
   PetscFunctionReturn(0);
 }
 
-/*@
-  RiftRockGetSleepCount - the number of sleeping rock particles (all ranks) after the last sleep decision
-  (RiftRockSetSleep()); 0 when rock does not sleep.  Not collective.
-
-  Input Parameter:
-. rift - the Rift
-
-  Output Parameter:
-. n - sleeping particles
-
-  Level: intermediate
-
-.seealso: RiftRockSetSleep()
-@*/
+/**
+ * @brief RiftRockGetSleepCount - the number of sleeping rock particles (all ranks) after the last sleep decision; 0
+ * when rock does not sleep.
+ *
+ * An error without rock.
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift the Rift, after RiftSetUp()
+ * @param[out] n    sleeping particles
+ *
+ * @par Options Database Keys
+ * - `-rift_rock_sleep` - see RiftRockSetSleep()
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftRockSetSleep()
+ */
 PetscErrorCode RiftRockGetSleepCount(Rift rift, PetscInt64 *n)
 {
   Rock *r = NULL;
@@ -1450,6 +1683,27 @@ PetscErrorCode RiftRockGetSleepCount(Rift rift, PetscInt64 *n)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftRockGetCrackCounts - the rock particles broken in tension and in shear so far, over all ranks (broken
+ * particles stay broken; debris does not count).
+ *
+ * An error without rock.
+ *
+ * @par Collective
+ * on the Rift's communicator: a reduction.
+ *
+ * @param[in]  rift the Rift, after RiftSetUp()
+ * @param[out] nt   particles broken in tension (or NULL)
+ * @param[out] ns   particles broken in shear (or NULL)
+ *
+ * @par Options Database Keys
+ * - `-rift_monitor_cracks <file>` - a CSV of both at every step
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftRockGetDamage(), RiftRockSetFailure()
+ */
 PetscErrorCode RiftRockGetCrackCounts(Rift rift, PetscInt64 *nt, PetscInt64 *ns)
 {
   Rock      *r;
@@ -1470,7 +1724,27 @@ PetscErrorCode RiftRockGetCrackCounts(Rift rift, PetscInt64 *nt, PetscInt64 *ns)
 }
 
 
-/* elastic energy V (P^2/(2K) + tau:tau/(4G)) of intact rock, plus the contact springs' */
+/**
+ * @brief RiftRockComputeEnergy - the elastic strain energy of the intact rock, sum V (P^2/(2K) + tau:tau/(4G)), and
+ * the energy stored in the contact springs (J; per unit thickness in 2D), over all ranks.
+ *
+ * An error without rock; the contact energy is 0 without contact.
+ *
+ * @par Collective
+ * on the Rift's communicator: reductions.
+ *
+ * @param[in]  rift the Rift, after RiftSetUp()
+ * @param[out] eel  the elastic energy (or NULL)
+ * @param[out] ec   the contact energy (or NULL)
+ *
+ * @par Options Database Keys
+ * - `-rift_monitor_energy <file>` - a CSV of the energies at every step
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftComputeEnergy()
+ */
 PetscErrorCode RiftRockComputeEnergy(Rift rift, PetscReal *eel, PetscReal *ec)
 {
   Rock            *r;
@@ -1500,6 +1774,25 @@ PetscErrorCode RiftRockComputeEnergy(Rift rift, PetscReal *eel, PetscReal *ec)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftRockGetStress - the Cauchy stress (tension positive, Pa) of each owned particle, in local order: sigma =
+ * tau - P I from the deviatoric stress and the pressure of the state; zero for particles that are not intact rock.
+ *
+ * An error without rock.
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift the Rift, after RiftSetUp()
+ * @param[out] sig  nlocal blocks of 2D xx, yy, xy, zz or 3D xx, yy, zz, xy, xz, yz (caller's array, nlocal * 4 or 6)
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftRockGetFailureIndex(), RiftRockSetInitialStress(), RiftGetLocalSize()
+ */
 PetscErrorCode RiftRockGetStress(Rift rift, PetscReal sig[])
 {
   Rock            *r;
@@ -1523,12 +1816,27 @@ PetscErrorCode RiftRockGetStress(Rift rift, PetscReal sig[])
   PetscFunctionReturn(0);
 }
 
-/*@C
-  RiftRockGetFailureIndex - how close each intact rock particle is to failure (PHYSICS.md §2): the larger of
-  sigma1/R_t (tension cut-off) and the Mohr-Coulomb ratio ((sigma1 - sigma3)/2)/(c cos phi - (sigma1 + sigma3)/2 sin phi),
-  with the reduced strengths c/K, R_t/K; 1 is the failure surface.  0 for water and broken particles;
-  PETSC_MAX_REAL where the Mohr-Coulomb strength is not positive (tension beyond the apex).
-@*/
+/**
+ * @brief RiftRockGetFailureIndex - how close each owned intact rock particle is to failure (docs/physics.md §2).
+ *
+ * The index is the larger of sigma1/R_t (tension cut-off) and the Mohr-Coulomb ratio ((sigma1 - sigma3)/2)/(c cos phi -
+ * (sigma1 + sigma3)/2 sin phi), with the reduced strengths c/K, R_t/K: 1 is the failure surface.  It is 0 for particles
+ * that are not intact rock, and PETSC_MAX_REAL where the Mohr-Coulomb strength is not positive (tension beyond the
+ * apex).  An error without rock.
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift the Rift, after RiftSetUp()
+ * @param[out] fi   nlocal values (caller's array)
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftRockGetStress(), RiftRockSetFailure()
+ */
 PetscErrorCode RiftRockGetFailureIndex(Rift rift, PetscReal fi[])
 {
   Rock            *r;
@@ -1551,6 +1859,26 @@ PetscErrorCode RiftRockGetFailureIndex(Rift rift, PetscReal fi[])
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftRockGetBodies - the body and the motion group (RiftSetBody()) of each owned particle, in local order; -1
+ * for particles that are not rock.
+ *
+ * An error without rock.
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift  the Rift, after RiftSetUp()
+ * @param[out] body  nlocal bodies (caller's array, or NULL)
+ * @param[out] group nlocal motion groups (caller's array, or NULL)
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftSetBody(), RiftRockGetDamage()
+ */
 PetscErrorCode RiftRockGetBodies(Rift rift, PetscInt body[], PetscInt group[])
 {
   Rock *r;
@@ -1566,6 +1894,25 @@ PetscErrorCode RiftRockGetBodies(Rift rift, PetscInt body[], PetscInt group[])
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftRockGetDamage - the damage of each owned particle, in local order: 0 not rock, 1 intact, 2 broken in
+ * tension, 3 broken in shear, 4 debris (broken from the start, RIFT_BODY_DEBRIS).
+ *
+ * An error without rock.
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift the Rift, after RiftSetUp()
+ * @param[out] dmg  nlocal values (caller's array)
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftRockGetCrackCounts(), RiftRockGetFailureIndex()
+ */
 PetscErrorCode RiftRockGetDamage(Rift rift, PetscInt dmg[])
 {
   Rock *r;
@@ -1590,6 +1937,40 @@ static PetscErrorCode PreStage_Rock(RiftPhysics p, PetscBool on, PetscReal c)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @def RIFTPHYSICSROCK
+ * @brief RIFTPHYSICSROCK - "rock": elastic-brittle SPH rock (docs/physics.md §2).
+ *
+ * The equation of state P = K (rho/rho0 - 1), the Jaumann rate of the deviatoric stress (the out-of-plane component
+ * kept in 2D), Monaghan's artificial viscosity, the artificial stress of Monaghan (2000) / Gray, Monaghan & Swift
+ * (2001), a kernel gradient correction, and Mohr-Coulomb failure with a tension cut-off that breaks every kernel bond
+ * of the failed particle ("kernel broken").  Kernel bonds join intact particles of one body, not across a pre-cut
+ * (RiftRockAddCut()) nor, in 2D, across broken rock between them (visibility).  Broken particles keep no stress and
+ * move by contact (RIFTPHYSICSCONTACT); particles of a motion group g > 0 keep their velocity, carry stress, never fail,
+ * and the force on them is the group's reaction (RiftRockGetReaction()).  It adds the state components "density" and
+ * "stress" and the fields "damage" and "body" (and more for the correction and the coupling).
+ *
+ * @par Options Database Keys
+ * - `-rift_rock_rho0`, `-rift_rock_E`, `-rift_rock_nu`, `-rift_rock_cohesion`, `-rift_rock_tensile`, `-rift_rock_friction`,
+ *   `-rift_rock_strength_reduction` - the material (RiftRockSetMaterial(): the scene's, else 2650 kg/m^3, 6 GPa, 0.2,
+ *   10 MPa, 3 MPa, 35 degrees, 1)
+ * - `-rift_rock_alpha <the scene's, else 1>`, `-rift_rock_beta <the scene's, else 1>` - artificial viscosity
+ * - `-rift_rock_artificial_stress <the scene's, else 0.3>` - artificial stress epsilon (0: off)
+ * - `-rift_rock_artificial_stress_exponent <4>` - its exponent n
+ * - `-rift_rock_correction <full>` - kernel gradient correction: none, velocity (of the velocity gradient) or full (also of the stress divergence)
+ * - `-rift_rock_damping <the scene's, else 0>` - mass-proportional damping of free rock (1/s; RiftRockSetDamping())
+ * - `-rift_rock_failure <the scene's, else true>` - failure (RiftRockSetFailure())
+ * - `-rift_rock_visibility <true>` - no kernel bond between intact particles with broken rock between them (2D)
+ * - `-rift_rock_visibility_keep <true>` - a bond hidden by broken rock stays broken when the broken particles move away
+ * - `-rift_rock_sleep <the scene's, else false>` and `-rift_rock_sleep_*` - sleeping far-field rock (RiftRockSetSleep())
+ * - `-rift_rock_scalar_loop <false>`, `-rift_rock_generic_simd <false>` - the scalar, or the compiler-vectorised, pair loop instead of the hand-written AVX2 one (for comparison)
+ * - `-rift_rock_mixed_precision <false>` - trial: float pair arithmetic in the vectorised loop (docs/performance.md: not adopted)
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftRockSetMaterial(), RiftRockSetFailure(), RiftSetBody(), RIFTPHYSICSCONTACT, RIFTPHYSICSCOUPLING
+ */
 PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Rock(RiftPhysics p)
 {
   Rock *r = new Rock();

@@ -102,6 +102,25 @@ static PetscErrorCode Destroy_Wall(RiftPhysics p)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @def RIFTPHYSICSWALL
+ * @brief RIFTPHYSICSWALL - "wall": fixed wall particles for the water, the generalised wall of Adami, Hu & Adams 2012
+ * (docs/physics.md §4).
+ *
+ * Each wall particle takes the pressure extrapolated from its water neighbours, P_w = [sum_a P_a W_wa + (g - a_w) .
+ * sum_a rho_a x_wa W_wa] / sum_a W_wa, its density from the inverse equation of state of the water, and with no-slip
+ * the velocity 2 v_w - sum_a v_a W_wa / sum_a W_wa in the viscous term.  Scenes add the wall particles with
+ * RiftAddWallLayers().
+ *
+ * @par Options Database Keys
+ * - `-rift_wall_slip <freeslip>` - the wall condition of the viscous term: freeslip or noslip
+ * - `-rift_wall_clamp <true>` - clamp the wall pressure at zero (walls never pull water)
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftAddWallLayers(), RIFTPHYSICSWATER
+ */
 PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Wall(RiftPhysics p)
 {
   Wall *w;

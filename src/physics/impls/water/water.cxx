@@ -28,6 +28,31 @@ static inline PetscReal TaitRho(const Water *w, PetscReal p)
   return w->rho0 * std::pow(PetscMax(base, 1e-3), 1.0 / w->gamma);
 }
 
+/**
+ * @brief RiftWaterSetReference - the scene's reference density rho0 and artificial sound speed c0 of the water
+ * (delta-WCSPH, docs/physics.md §4).
+ *
+ * c0 sets the water's compressibility: choose c0 >= 10 times the largest expected speed and c0^2 >= 100 P/rho0 for
+ * the largest pressure P, so the density varies by about 1 %.  Without a call the water module takes rho0 = 1000 kg/m^3
+ * and needs -rift_water_c0.  The options, read in RiftSetUp() after the scene, override both.
+ *
+ * @par Logically collective
+ * every rank passes the same values.
+ *
+ * @param[in] rift the Rift, in the scene
+ * @param[in] rho0 reference density (kg/m^3), positive
+ * @param[in] c0   artificial sound speed (m/s), positive
+ *
+ * @par Options Database Keys
+ * - `-rift_water_rho0 <the scene's, else 1000>` - overrides rho0
+ * - `-rift_water_c0 <the scene's>` - overrides c0
+ * - `-rift_water_gamma <7>` - the exponent of the Tait equation of state
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftWaterGetReference(), RiftWaterSetViscosity(), RIFTPHYSICSWATER
+ */
 PetscErrorCode RiftWaterSetReference(Rift rift, PetscReal rho0, PetscReal c0)
 {
   PetscFunctionBegin;
@@ -38,6 +63,27 @@ PetscErrorCode RiftWaterSetReference(Rift rift, PetscReal rho0, PetscReal c0)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftWaterSetViscosity - the scene's artificial viscosity of the water (Monaghan 1992: alpha, beta).
+ *
+ * Without a call the water module uses alpha = 0.02, beta = 0.  The options override it.
+ *
+ * @par Logically collective
+ * every rank passes the same values.
+ *
+ * @param[in] rift  the Rift, in the scene
+ * @param[in] alpha the linear coefficient, non-negative
+ * @param[in] beta  the quadratic coefficient, non-negative
+ *
+ * @par Options Database Keys
+ * - `-rift_water_alpha <0.02>` - overrides alpha
+ * - `-rift_water_beta <0>` - overrides beta
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftWaterSetReference(), RIFTPHYSICSWATER
+ */
 PetscErrorCode RiftWaterSetViscosity(Rift rift, PetscReal alpha, PetscReal beta)
 {
   PetscFunctionBegin;
@@ -46,6 +92,24 @@ PetscErrorCode RiftWaterSetViscosity(Rift rift, PetscReal alpha, PetscReal beta)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @brief RiftWaterGetReference - the water's reference density and sound speed: the scene's before RiftSetUp(),
+ * those in effect (options applied) after it.
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift the Rift
+ * @param[out] rho0 reference density (kg/m^3) (or NULL)
+ * @param[out] c0   artificial sound speed (m/s) (or NULL)
+ *
+ * @par Options Database Keys
+ * - `-rift_water_rho0`, `-rift_water_c0` - see RiftWaterSetReference()
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftWaterSetReference()
+ */
 PetscErrorCode RiftWaterGetReference(Rift rift, PetscReal *rho0, PetscReal *c0)
 {
   PetscFunctionBegin;
@@ -393,6 +457,34 @@ PETSC_INTERN PetscErrorCode RiftWaterDensityFromPressure(RiftPhysics p, PetscRea
   PetscFunctionReturn(0);
 }
 
+/**
+ * @def RIFTPHYSICSWATER
+ * @brief RIFTPHYSICSWATER - "water": weakly compressible water, delta-WCSPH (docs/physics.md §4).
+ *
+ * The Tait equation of state P = c0^2 rho0/gamma ((rho/rho0)^gamma - 1), the continuity equation with density
+ * diffusion (Fourtakas et al. 2019 by default, or Molteni & Colagrossi 2009), momentum with Monaghan's artificial
+ * viscosity, optional XSPH; water-wall pairs use the wall pressure of the wall module (RIFTPHYSICSWALL).  It adds the
+ * state component "density" and the field "pressure" (RiftGetPressures()), and stops the run when a water density
+ * leaves [0.5, 2] rho0 (the flow is too fast for c0).  In the relaxation pre-stage the water is damped too (or held,
+ * RiftSetRelaxationWater()).  A scene sets rho0, c0 (RiftWaterSetReference()) and the viscosity
+ * (RiftWaterSetViscosity()); the options override them.
+ *
+ * @par Options Database Keys
+ * - `-rift_water_rho0 <the scene's, else 1000>` - reference density (kg/m^3)
+ * - `-rift_water_c0 <the scene's>` - artificial sound speed (m/s), >= 10 times the largest speed
+ * - `-rift_water_gamma <7>` - Tait exponent, >= 1
+ * - `-rift_water_alpha <the scene's, else 0.02>` - artificial viscosity alpha
+ * - `-rift_water_beta <the scene's, else 0>` - artificial viscosity beta
+ * - `-rift_water_diffusion <fourtakas>` - density diffusion: none, molteni or fourtakas
+ * - `-rift_water_delta <0.1>` - density diffusion coefficient delta, in [0, 1]
+ * - `-rift_water_xsph <0>` - XSPH coefficient epsilon, in [0, 1] (0: off)
+ * - `-rift_water_scalar_loop <false>` - the scalar pair loop instead of the vectorised one (the same sums in another order)
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftWaterSetReference(), RiftWaterSetViscosity(), RIFTPHYSICSWALL, RIFTPHYSICSCOUPLING, RiftAddPhysics()
+ */
 PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Water(RiftPhysics p)
 {
   Water *w;

@@ -8,6 +8,37 @@
 #include <riftimpl.h>
 #include <cmath>
 
+/**
+ * @def RIFTSCENEBLOCKS
+ * @brief RIFTSCENEBLOCKS - "blocks": a pile of blocks falling onto a fixed floor and settling, the stability case of
+ * contact.
+ *
+ * nx x ny square blocks of n x n particles, each its own body (kernel-bonded inside, contact between blocks), stacked
+ * with gaps and staggered so they topple; every rubble-th block is rubble instead (each particle its own body, moved by
+ * contact and gravity only, as a broken particle).  The floor and two side walls are one fixed body (motion group 1).
+ * h/dp 1.3; rho 2000 kg/m^3, E 1 MPa, nu 0.3, no failure; the default contact stiffness (in units of E/dp) makes the
+ * contact limit of the time step bind.  Modules: rock, contact, gravity.
+ *
+ * @par Options Database Keys
+ * - `-rift_blocks_dp <0.01>` - particle spacing (m)
+ * - `-rift_blocks_n <6>` - particles along a block side
+ * - `-rift_blocks_nx <3>` - blocks per row
+ * - `-rift_blocks_ny <3>` - rows of blocks
+ * - `-rift_blocks_rubble <3>` - every this-many-th block is rubble (0: none)
+ * - `-rift_blocks_gap <0.5>` - gap between blocks in units of the block size (at least 0.1)
+ * - `-rift_blocks_kn <5>` - contact stiffness k_n in units of E/dp
+ * - `-rift_blocks_friction <30>` - contact friction angle (degrees)
+ * - `-rift_blocks_g <9.81>` - gravity (m/s^2)
+ * - `-rift_blocks_tmax <1.5>` - default final time (s)
+ *
+ * @par Level
+ * advanced
+ *
+ * @par Tutorial
+ * none: the tests stability_blocks, ranks_blocks_contact_1to3 and restart_blocks_1_to_3_ranks
+ *
+ * @see RIFTPHYSICSCONTACT, RiftSetBody(), RIFTSCENERINGS
+ */
 PETSC_INTERN PetscErrorCode RiftSceneCreate_Blocks(Rift rift)
 {
   PetscReal        dp = 0.01, hfac = 1.3, knf = 5.0, gap = 0.5, g = 9.81, tmax = 1.5, fric = 30;

@@ -7,6 +7,34 @@
 #include <riftimpl.h>
 #include <cmath>
 
+/**
+ * @def RIFTSCENECHANNEL
+ * @brief RIFTSCENECHANNEL - "channel": a water layer of depth H on a floor of wall particles, periodic in x, flowing
+ * along the channel at u0.
+ *
+ * On a free-slip floor the layer translates unchanged (Galilean invariance: uniform velocity, hydrostatic pressure),
+ * which holds next to the periodic faces only if the periodic images are right; the MPI and periodic tests use it.
+ * The period is a whole number of lattice columns (dp = H/nh, h/dp 1.5).  A body force gx along the channel is an
+ * option (use -rift_water_diffusion molteni with it: the Fourtakas diffusion and the Adami wall then see a tangential
+ * hydrostatic part that is not there).  Modules: water (c0 = 10 max(sqrt(g H), |u0| + |gx| tmax)), wall, gravity.
+ *
+ * @par Options Database Keys
+ * - `-rift_channel_length <1>` - channel length L, the period (m)
+ * - `-rift_channel_depth <0.5>` - water depth H (m)
+ * - `-rift_channel_nh <20>` - particles over the depth, H/dp (at least 2)
+ * - `-rift_channel_g <9.81>` - magnitude of gravity (m/s^2)
+ * - `-rift_channel_u0 <0.5>` - initial velocity along the channel (m/s)
+ * - `-rift_channel_gx <0>` - body force along the channel (m/s^2)
+ * - `-rift_channel_tmax <1>` - default final time (s)
+ *
+ * @par Level
+ * intermediate
+ *
+ * @par Tutorial
+ * tutorials/ex4_channel.cxx
+ *
+ * @see RiftSetPeriodic(), RIFTSCENETANK
+ */
 PETSC_INTERN PetscErrorCode RiftSceneCreate_Channel(Rift rift)
 {
   PetscReal L = 1.0, H = 0.5, gmag = 9.81, gx = 0.0, u0 = 0.5, tmax = 1.0;

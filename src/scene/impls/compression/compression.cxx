@@ -22,6 +22,36 @@
 
 static const char *const CompressionEnds[] = {"smooth", "rough", "RiftCompressionEnds", "RIFT_COMPRESSION_", NULL};
 
+/**
+ * @def RIFTSCENECOMPRESSION
+ * @brief RIFTSCENECOMPRESSION - "compression": uniaxial compression of an intact rectangular sample W x H (plane
+ * strain) between two rigid platens.
+ *
+ * The platens are nl lattice rows above and below the sample, as wide as it and bonded to it (one body): motion group 1
+ * (top) moves down and group 2 (bottom) up at v.  With smooth ends (the default) the platens carry the lateral velocity
+ * of free Poisson expansion, so the elastic state is homogeneous uniaxial stress and the apparent modulus is E/(1 -
+ * nu^2); rough ends clamp it.  The sample starts with the homogeneous velocity field of the loading.  Failure is
+ * Mohr-Coulomb with tension cut-off: the predicted UCS is 2 c cos(phi)/(1 - sin(phi)).  dp = W/n, h/dp 1.3; the rock
+ * module's default material, no artificial stress.  Modules: rock, contact (for the broken particles).  The file's
+ * comment gives the derivations.
+ *
+ * @par Options Database Keys
+ * - `-rift_compression_width <0.025>` - sample width W (m)
+ * - `-rift_compression_height <0.05>` - sample height H (m)
+ * - `-rift_compression_n <20>` - resolution W/dp (at least 4)
+ * - `-rift_compression_speed <0.1>` - speed of each platen v (m/s)
+ * - `-rift_compression_ends <smooth>` - platen ends: smooth or rough
+ * - `-rift_compression_platen_layers <3>` - particle layers of each platen (covering the kernel support)
+ * - `-rift_compression_tmax <-1>` - default final time (s; negative: twice the time to the predicted UCS)
+ *
+ * @par Level
+ * intermediate
+ *
+ * @par Tutorial
+ * tutorials/ex8_compression.cxx
+ *
+ * @see RIFTSCENEDISC, RIFTSCENEHYDROFRAC, RiftRockGetReaction(), RiftRockSetMaterial()
+ */
 PETSC_INTERN PetscErrorCode RiftSceneCreate_Compression(Rift rift)
 {
   PetscReal W = 0.025, H = 0.05, v = 0.1, hfac = 1.3, tmax = -1;

@@ -4,6 +4,33 @@
 #include <riftimpl.h>
 #include <cmath>
 
+/**
+ * @def RIFTSCENEDAMBREAK
+ * @brief RIFTSCENEDAMBREAK - "dambreak", the default scene: the 2D dam break (Martin & Moyce 1952; Koshizuka & Oka
+ * 1996), a water column of width a and height H released at t = 0 at the left wall of a tank of length L.
+ *
+ * The column (dp = a/nx, h/dp 1.5) starts hydrostatic, so no pressure wave is released with it; walls on the bottom,
+ * the left and (by default) the right of the tank.  Modules: water (rho0 1000 kg/m^3, c0 = 10 sqrt(2 g H)), wall,
+ * gravity.  The defaults give the Martin-Moyce n^2 = 2 column.
+ *
+ * @par Options Database Keys
+ * - `-rift_dambreak_width <0.5>` - column width a (m)
+ * - `-rift_dambreak_height <1>` - column height H (m)
+ * - `-rift_dambreak_length <5.366 H>` - tank length L (m)
+ * - `-rift_dambreak_tank_height <1.5 H>` - height of the tank walls (m)
+ * - `-rift_dambreak_nx <50>` - particles across the column, a/dp (at least 2)
+ * - `-rift_dambreak_g <9.81>` - magnitude of gravity (m/s^2)
+ * - `-rift_dambreak_far_wall <true>` - close the tank with a right wall
+ * - `-rift_dambreak_tmax <1.5>` - default final time (s)
+ *
+ * @par Level
+ * beginner
+ *
+ * @par Tutorial
+ * tutorials/ex2_dambreak.cxx
+ *
+ * @see RIFTSCENETANK, RIFTSCENEGATE, RIFTPHYSICSWATER
+ */
 PETSC_INTERN PetscErrorCode RiftSceneCreate_DamBreak(Rift rift)
 {
   PetscReal a = 0.5, H = 1.0, L = -1, Ht = -1, gmag = 9.81, tmax = 1.5;

@@ -28,6 +28,34 @@
 #include <cmath>
 #include <vector>
 
+/**
+ * @def RIFTSCENEDISC
+ * @brief RIFTSCENEDISC - "disc": the Brazilian disc, a disc of diameter D (plane strain) loaded across its vertical
+ * diameter by two flat rigid platens.
+ *
+ * The particles sit on a square lattice inside the circle (a particle row on each diameter).  The platens (motion
+ * groups 1 top, moving down, and 2 bottom, moving up, at v) are bonded to the disc over flat loading faces of half-width
+ * R sin(alpha) (a flattened Brazilian disc): contact would be far softer than the rock.  The rock starts with the
+ * homogeneous velocity field v_y = -v y / y_flat.  dp = D/n, h/dp 1.3; the rock module's default material, no
+ * artificial stress (with it the stress on the diameters develops a particle-scale checkerboard).  Modules: rock,
+ * contact.  The file's comment gives the reasoning.
+ *
+ * @par Options Database Keys
+ * - `-rift_disc_diameter <0.05>` - disc diameter D (m)
+ * - `-rift_disc_n <40>` - resolution D/dp (at least 10)
+ * - `-rift_disc_speed <0.04>` - speed of each platen v (m/s)
+ * - `-rift_disc_flat_angle <8>` - half-angle alpha of the bonded loading flats (degrees), in (0, 30]
+ * - `-rift_disc_platen_layers <3>` - particle layers of each platen (covering the kernel support)
+ * - `-rift_disc_tmax <-1>` - default final time (s; negative: from an estimate of the failure displacement)
+ *
+ * @par Level
+ * intermediate
+ *
+ * @par Tutorial
+ * tutorials/ex6_disc.cxx
+ *
+ * @see RIFTSCENECOMPRESSION, RiftRockGetReaction()
+ */
 PETSC_INTERN PetscErrorCode RiftSceneCreate_Disc(Rift rift)
 {
   PetscReal D = 0.05, v = 0.04, alpha = 8.0, hfac = 1.3, tmax = -1;

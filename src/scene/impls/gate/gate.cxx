@@ -26,6 +26,39 @@
 #include <cmath>
 #include <vector>
 
+/**
+ * @def RIFTSCENEGATE
+ * @brief RIFTSCENEGATE - "gate": dam break through an elastic rubber gate (Antoci, Gallati & Sibilla 2007), the
+ * fluid-structure benchmark of docs/physics.md §5.
+ *
+ * A hydrostatic water column a wide and H high stands at the left wall of a tank (Adami walls left, bottom and right)
+ * and is held on its right by a vertical rubber gate of thickness t whose lower part, of free length l, is free;
+ * above it the same body continues to the top of the tank walls as fixed rock (motion group 1, the clamp).  The gate's
+ * free end is at the floor plus a gap; rock does not interact with the walls, so it slides over the floor without
+ * friction.  Gravity acts from t = 0 and releases the gate.  dp = t/nt, h/dp 1.3; rubber rho 1100 kg/m^3, E 10 MPa,
+ * nu 0.4, elastic, artificial stress 0.3; water c0 = 10 sqrt(2 g H).  Modules: water, wall, rock, gravity, and so
+ * coupling.
+ *
+ * @par Options Database Keys
+ * - `-rift_gate_width <0.1>` - width a of the water column (m)
+ * - `-rift_gate_height <0.14>` - height H of the water column (m)
+ * - `-rift_gate_length <0.079>` - free length l of the gate (m)
+ * - `-rift_gate_thickness <0.005>` - thickness t of the gate (m)
+ * - `-rift_gate_gap <0>` - gap between the floor and the gate's free end (m)
+ * - `-rift_gate_tank_length <0.5>` - inner length of the tank (m)
+ * - `-rift_gate_tank_height <0.2>` - height of the tank walls and top of the clamp (m)
+ * - `-rift_gate_nt <4>` - particles through the gate's thickness, t/dp (at least 2)
+ * - `-rift_gate_g <9.81>` - magnitude of gravity (m/s^2)
+ * - `-rift_gate_tmax <0.4>` - default final time (s)
+ *
+ * @par Level
+ * intermediate
+ *
+ * @par Tutorial
+ * tutorials/ex11_gate.cxx
+ *
+ * @see RIFTSCENEDAMBREAK, RIFTSCENEWATERPLATE, RIFTPHYSICSCOUPLING
+ */
 PETSC_INTERN PetscErrorCode RiftSceneCreate_Gate(Rift rift)
 {
   PetscReal        a = 0.1, H = 0.14, l = 0.079, t = 0.005, gap = 0, Lt = 0.5, Ht = 0.2, gmag = 9.81, tmax = 0.4, hfac = 1.3, eps = 0.3;

@@ -253,6 +253,52 @@ static PetscReal SegSegDist(const PetscReal a[2], const PetscReal b[2], const Pe
   return PetscMin(PetscMin(SegDist(a, c, d), SegDist(b, c, d)), PetscMin(SegDist(c, a, b), SegDist(d, a, b)));
 }
 
+/**
+ * @def RIFTSCENEHYDROFRAC
+ * @brief RIFTSCENEHYDROFRAC - "hydrofrac": hydraulic fracturing of a rock sample with two pre-existing water-filled
+ * flaws under uniaxial compression (the paper's §3 case, docs/physics.md §8.1; docs/flaws.md).
+ *
+ * A sample W x H between two bonded platens (as RIFTSCENECOMPRESSION) holds two parallel flaws of length L,
+ * inclination beta and bridge B at the bridge angle alpha; the lattice sites within aperture/2 of a flaw are water at
+ * the pressure P, and sites are turned into water until no kernel bond of intact rock crosses a flaw.  By default the
+ * flaws are pressurised before the loading in the relaxation pre-stage (platens still, the pump ramping P, failure on,
+ * damping 2e4 1/s, at most 5 ms, end speeds 1e-2 m/s: RiftSetRelaxation() and RiftSetPreStageHook(); the -rift_relax_*
+ * options override), then sealed (or held at P by the pump) while the platens load the sample.  dp 0.8 mm, h/dp 0.875;
+ * rock rho 2650 kg/m^3, E 6.31 GPa, nu 0.2, c 25.3 MPa, R_t 18.975 MPa, phi 35 degrees (E, c and R_t calibrated; a
+ * material set with RiftRockSetMaterial() before RiftSetUp() replaces it), rock viscosity 2/4, artificial stress 0.3,
+ * contact 0.2 GPa/m and 35 degrees with 16 slots; water c0 = max(1500 m/s, sqrt(100 P/rho0)), viscosity 0.1, water-DP
+ * repulsion chi 1e4 m^2/s^2.  Modules: water (unless dry), rock, contact, and so coupling.  The file's comment gives the
+ * calibration and the measurements behind these values.
+ *
+ * @par Options Database Keys
+ * - `-rift_hydrofrac_width <0.0762>` - sample width W (m)
+ * - `-rift_hydrofrac_height <0.1524>` - sample height H (m)
+ * - `-rift_hydrofrac_beta <45>` - flaw inclination beta from the x axis (degrees)
+ * - `-rift_hydrofrac_alpha <45>` - bridge angle alpha (degrees)
+ * - `-rift_hydrofrac_flaw_length <0.02>` - flaw length L (m)
+ * - `-rift_hydrofrac_bridge <0.02>` - bridge length B, inner tip to inner tip (m)
+ * - `-rift_hydrofrac_aperture <1>` - flaw aperture in units of dp
+ * - `-rift_hydrofrac_pressure <4e6>` - water pressure P in the flaws (Pa)
+ * - `-rift_hydrofrac_speed <0.5>` - speed of each platen v (m/s)
+ * - `-rift_hydrofrac_ends <smooth>` - platen ends: smooth or rough
+ * - `-rift_hydrofrac_platen_layers <3>` - particle layers of each platen
+ * - `-rift_hydrofrac_dry <false>` - empty flaws, no water module: the dry reference
+ * - `-rift_hydrofrac_flaw <sealed>` - the flaws during the loading: sealed, or hold (a pump holds P)
+ * - `-rift_hydrofrac_hold_pressure <false>` - synonym of -rift_hydrofrac_flaw hold (true) or sealed (false)
+ * - `-rift_hydrofrac_prestage <true>` - pressurise the flaws before the loading (false: the water at P at t = 0 in unstressed rock)
+ * - `-rift_hydrofrac_prestage_ramp <2e-4>` - time over which the pre-stage ramps the flaw pressure from 0 to P (s)
+ * - `-rift_hydrofrac_jitter <0>` - random displacement of the sample's lattice sites in units of dp, in [0, 0.25)
+ * - `-rift_hydrofrac_seed <1>` - seed of the jitter (rank independent)
+ * - `-rift_hydrofrac_tmax <-1>` - default final time (s; negative: twice the time to the intact Mohr-Coulomb UCS)
+ *
+ * @par Level
+ * advanced
+ *
+ * @par Tutorial
+ * tutorials/ex10_hydrofrac.cxx
+ *
+ * @see RIFTSCENECOMPRESSION, RiftSetRelaxation(), RiftSetPreStageHook(), RIFTPHYSICSCOUPLING
+ */
 PETSC_INTERN PetscErrorCode RiftSceneCreate_Hydrofrac(Rift rift)
 {
   PetscReal        W = 0.0762, H = 0.1524, beta = 45, alpha = 45, L = 0.02, B = 0.02, ap = 1, P = 4e6, v = 0.5, tmax = -1, dp0 = 0.8e-3, hfac = 0.875;

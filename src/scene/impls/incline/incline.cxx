@@ -41,6 +41,41 @@ static PetscErrorCode InclineDestroy(void **ctx)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @def RIFTSCENEINCLINE
+ * @brief RIFTSCENEINCLINE - "incline": an elastic block on an incline, the check of Coulomb contact friction.
+ *
+ * The block (body 1, free) rests on a flat floor (body 0, motion group 1: fixed) with contact friction mu; the floor
+ * stays flat and gravity is tilted by theta, g = g (sin theta, -cos theta), so the floor is a smooth row of particles
+ * and not a lattice staircase (its spacing may be finer than the block's).  Gravity first grows smoothly from 0 to g
+ * normal to the floor over the settling time, then the tilt ramps smoothly to theta, then stays
+ * (RiftSetGravityFunction()).  A block released from rest slides iff tan theta > mu, with a = g (sin theta - mu cos
+ * theta).  dp = H/nh, h/dp 1.3; rho 1000 kg/m^3, E 0.5 MPa, nu 0.45 (SPHinXsys' test_2d_sliding), no failure; k_n =
+ * 0.1 E/dp.  Modules: rock, contact, gravity.
+ *
+ * @par Options Database Keys
+ * - `-rift_incline_theta <30>` - incline angle theta (degrees), in [0, 90)
+ * - `-rift_incline_mu <0.2>` - contact friction coefficient (-rift_contact_friction, in degrees, overrides)
+ * - `-rift_incline_g <9.81>` - magnitude of gravity (m/s^2)
+ * - `-rift_incline_length <0.2>` - block length L along the floor (m)
+ * - `-rift_incline_height <0.1>` - block height H (m)
+ * - `-rift_incline_nh <10>` - particles through the block height, H/dp (at least 2)
+ * - `-rift_incline_floor_length <1>` - floor length (m), more than L
+ * - `-rift_incline_floor_spacing <0.3>` - floor particle spacing in units of dp, in (0.1, 1]
+ * - `-rift_incline_floor_layers <2>` - rows of floor particles
+ * - `-rift_incline_kn <0>` - contact normal stiffness (Pa/m; 0: 0.1 E/dp; -rift_contact_kn overrides)
+ * - `-rift_incline_settle <0.1>` - time with gravity normal to the floor before the tilt (s)
+ * - `-rift_incline_ramp <0.1>` - duration of the tilt ramp (s)
+ * - `-rift_incline_tmax <0.5>` - default final time (s)
+ *
+ * @par Level
+ * intermediate
+ *
+ * @par Tutorial
+ * tutorials/ex7_incline.cxx
+ *
+ * @see RIFTPHYSICSCONTACT, RiftSetGravityFunction(), RiftContactSetParameters()
+ */
 PETSC_INTERN PetscErrorCode RiftSceneCreate_Incline(Rift rift)
 {
   PetscReal        theta = 30, mu = 0.2, g = 9.81, L = 0.2, H = 0.1, hfac = 1.3, fs = 0.3, kn = 0, tsettle = 0.1, tramp = 0.1, tmax = 0.5, flen = 1.0;

@@ -5,6 +5,33 @@
 #include <riftimpl.h>
 #include <cmath>
 
+/**
+ * @def RIFTSCENEPLATE
+ * @brief RIFTSCENEPLATE - "plate": the oscillating cantilever plate (Gray, Monaghan & Swift 2001), a plate L long and H
+ * thick clamped over its first `clamp` length, started in its first bending mode.
+ *
+ * The clamp is fixed rock (motion group 1) bonded to the plate; the plate starts with v_y = vf c0 f(x)/f(L) of the
+ * first clamped-free mode (kL = 1.875), c0 = sqrt(K/rho), or with -rift_plate_free of the first free-free mode (kL =
+ * 4.730) without a clamp.  dp = H/nh, h/dp 1.3; rubber-like material rho 1000 kg/m^3, E 2 MPa, nu 0.3975, no failure,
+ * no gravity.  Module: rock.
+ *
+ * @par Options Database Keys
+ * - `-rift_plate_length <0.2>` - free length L (m)
+ * - `-rift_plate_thickness <0.02>` - thickness H (m)
+ * - `-rift_plate_clamp <0.06>` - clamped length (m)
+ * - `-rift_plate_nh <10>` - particles through the thickness, H/dp (at least 3)
+ * - `-rift_plate_vf <0.01>` - initial tip speed in units of c0, in [0, 0.2)
+ * - `-rift_plate_free <false>` - a free-free plate instead of the cantilever
+ * - `-rift_plate_tmax <0.6>` - default final time (s)
+ *
+ * @par Level
+ * intermediate
+ *
+ * @par Tutorial
+ * tutorials/ex5_plate.cxx
+ *
+ * @see RIFTSCENEWATERPLATE, RiftSetBody(), RIFTPHYSICSROCK
+ */
 PETSC_INTERN PetscErrorCode RiftSceneCreate_Plate(Rift rift)
 {
   PetscReal L = 0.2, H = 0.02, Lc = 0.06, vf = 0.01, hfac = 1.3, tmax = 0.6;

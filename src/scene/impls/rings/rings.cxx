@@ -5,6 +5,32 @@
 #include <riftimpl.h>
 #include <cmath>
 
+/**
+ * @def RIFTSCENERINGS
+ * @brief RIFTSCENERINGS - "rings": two colliding rubber rings (Gray, Monaghan & Swift 2001).
+ *
+ * Two elastic rings of inner radius r_in and outer radius r_out, centres at (-/+ offset, 0), move towards each other at
+ * -/+ vf c0, c0 = sqrt(K/rho).  Each ring is its own body, so they meet by frictionless contact; no failure, no gravity.
+ * The particles lie on concentric circles of spacing dp, at spacing dp along each circle; h/dp 1.5; rho 1 kg/m^3, E 10
+ * MPa, nu 0.3975 (the paper's scaled units).  Modules: rock, contact.
+ *
+ * @par Options Database Keys
+ * - `-rift_rings_rin <0.03>` - inner radius (m)
+ * - `-rift_rings_rout <0.04>` - outer radius (m)
+ * - `-rift_rings_offset <0.041>` - the centres at -/+ offset on the x axis (m), at least r_out
+ * - `-rift_rings_vf <0.059>` - speed of each ring in units of c0, in [0, 0.5)
+ * - `-rift_rings_dp <1e-3>` - particle spacing (m; Gray et al.: 5e-4)
+ * - `-rift_rings_kn <0>` - contact stiffness (Pa/m; 0: 2 E/dp)
+ * - `-rift_rings_tmax <3e-4>` - default final time (s)
+ *
+ * @par Level
+ * advanced
+ *
+ * @par Tutorial
+ * none: the test stability_rings (tests/test_rock_stability.cxx)
+ *
+ * @see RIFTSCENEBLOCKS, RIFTSCENETENSION, RIFTPHYSICSCONTACT
+ */
 PETSC_INTERN PetscErrorCode RiftSceneCreate_Rings(Rift rift)
 {
   PetscReal        rin = 0.03, rout = 0.04, d = 0.041, vf = 0.059, dp = 1e-3, hfac = 1.5, kn = 0, tmax = 3e-4;

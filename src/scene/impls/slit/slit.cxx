@@ -10,6 +10,34 @@
 #include <riftimpl.h>
 #include <cmath>
 
+/**
+ * @def RIFTSCENESLIT
+ * @brief RIFTSCENESLIT - "slit": a pressurised pre-cut slit in an elastic block, the check of Sneddon's crack opening
+ * (the KGD profile).
+ *
+ * A straight crack of half-length a along y = 0 (RiftRockAddCut(): zero aperture, no bond across it) whose faces carry
+ * the net pressure p, in the middle of a square block of side S = block a with free edges (plane strain).  Failure is
+ * off and the rock is damped (RiftRockSetDamping(), dynamic relaxation), so the block settles to the static opening
+ * w(x) = (4 p/E') sqrt(a^2 - x^2), E' = E/(1 - nu^2).  The lattice puts the cut between two rows and its tips between
+ * two columns.  dp = a/na, h/dp 1.3; rho 2700 kg/m^3, E 30 GPa, nu 0.25 (the toughness-dominated KGD reference at t =
+ * 10 s), no artificial stress, rock viscosity 0.1/0.1.  Module: rock.
+ *
+ * @par Options Database Keys
+ * - `-rift_slit_half_length <4.335>` - half-length a of the slit (m)
+ * - `-rift_slit_pressure <2.71e5>` - net pressure p on the faces (Pa)
+ * - `-rift_slit_block <10>` - side of the square block in units of a (at least 3)
+ * - `-rift_slit_na <10>` - resolution a/dp (at least 2)
+ * - `-rift_slit_damping <-1>` - damping in units of c_s/S (negative: 4 pi, about critical for the lowest modes)
+ * - `-rift_slit_tmax <-1>` - default final time in units of S/c_p (negative: 15)
+ *
+ * @par Level
+ * intermediate
+ *
+ * @par Tutorial
+ * tutorials/ex12_slit.cxx
+ *
+ * @see RiftRockAddCut(), RiftRockSetDamping(), RIFTSCENEHYDROFRAC
+ */
 PETSC_INTERN PetscErrorCode RiftSceneCreate_Slit(Rift rift)
 {
   PetscReal        a = 4.335, p = 2.71e5, block = 10, hfac = 1.3, damp = -1, tmax = -1;

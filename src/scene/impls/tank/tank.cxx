@@ -3,6 +3,31 @@
 #include <riftimpl.h>
 #include <cmath>
 
+/**
+ * @def RIFTSCENETANK
+ * @brief RIFTSCENETANK - "tank": the hydrostatic tank (Adami, Hu & Adams 2012), water of depth H at rest in a tank of
+ * width L.
+ *
+ * It builds water on a lattice of spacing dp = H/nh (h/dp 1.5) with the hydrostatic start p0 = rho0 g (H - y), and
+ * wall particles of RiftGetNumLayers() layers on the bottom and both sides up to the wall height.  Modules: water
+ * (rho0 1000 kg/m^3, c0 = 10 sqrt(g H)), wall, gravity.  The water must stay at rest and hydrostatic.
+ *
+ * @par Options Database Keys
+ * - `-rift_tank_length <2>` - tank width L (m)
+ * - `-rift_tank_height <1>` - wall height (m), at least H
+ * - `-rift_tank_depth <0.9>` - water depth H (m)
+ * - `-rift_tank_nh <40>` - particles over the depth, H/dp (at least 2)
+ * - `-rift_tank_g <9.81>` - magnitude of gravity (m/s^2)
+ * - `-rift_tank_tmax <1>` - default final time (s)
+ *
+ * @par Level
+ * beginner
+ *
+ * @par Tutorial
+ * tutorials/ex1_tank.cxx
+ *
+ * @see RIFTSCENEDAMBREAK, RIFTPHYSICSWATER, RIFTPHYSICSWALL, RiftSetSceneType()
+ */
 PETSC_INTERN PetscErrorCode RiftSceneCreate_Tank(Rift rift)
 {
   PetscReal L = 2.0, Ht = 1.0, H = 0.9, gmag = 9.81, c0 = 0, tmax = 1.0;

@@ -6,6 +6,31 @@
 #include <riftimpl.h>
 #include <cmath>
 
+/**
+ * @def RIFTSCENETENSION
+ * @brief RIFTSCENETENSION - "tension": a plate pulled in tension, the stability case of the tensile instability.
+ *
+ * A plate L x H whose end strips (grips, motion groups 1 and 2, bonded to the plate) move apart at -/+ rate L/2; the
+ * plate starts with the matching linear velocity field v_x = rate x, so there is no shock at the grips.  dp = H/nh,
+ * h/dp 1.3; rho 1000 kg/m^3, E 10 MPa, nu 0.3; elastic (no failure), no gravity; the artificial stress as
+ * -rift_rock_artificial_stress sets it (without it the plate clumps).  Module: rock.
+ *
+ * @par Options Database Keys
+ * - `-rift_tension_length <0.2>` - free length L between the grips (m)
+ * - `-rift_tension_height <0.04>` - height H (m)
+ * - `-rift_tension_grip <0.02>` - width of each grip (m)
+ * - `-rift_tension_nh <20>` - particles through the height, H/dp (at least 3)
+ * - `-rift_tension_rate <2>` - nominal strain rate (1/s)
+ * - `-rift_tension_tmax <0.025>` - default final time (s)
+ *
+ * @par Level
+ * advanced
+ *
+ * @par Tutorial
+ * none: the tests stability_tension* (tests/test_rock_stability.cxx)
+ *
+ * @see RiftRockSetArtificialStress(), RIFTSCENERINGS, RIFTSCENEBLOCKS
+ */
 PETSC_INTERN PetscErrorCode RiftSceneCreate_Tension(Rift rift)
 {
   PetscReal        L = 0.2, H = 0.04, grip = 0.02, rate = 2.0, hfac = 1.3, tmax = 0.025;

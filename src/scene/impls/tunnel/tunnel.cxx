@@ -45,6 +45,49 @@ static PetscReal PaperFill(void)
   return 0.5 * (lo + hi);
 }
 
+/**
+ * @def RIFTSCENETUNNEL
+ * @brief RIFTSCENETUNNEL - "tunnel": water inrush into the Jigongling karst tunnel (docs/physics.md §8.2; the paper's
+ * §4), the main job.
+ *
+ * A 2D rock section W x H with fixed outer boundaries (nl layers of fixed rock, motion group 1, bonded to the section)
+ * holds a horseshoe tunnel face (a semicircular crown of radius r_c on a rectangle 2 r_c wide and h_w high, floor at
+ * y_f) and above its crown a circular karst cave of radius R whose lowest point is D (the water-resistant wall) above
+ * the crown, filled with water to the fraction fill of its height, hydrostatic plus the cave pressure.  The rock starts
+ * geostatic (RiftRockSetInitialStress(): sigma_yy = -(rho g (H - y) + p_top), sigma_xx = sigma_zz = K0 sigma_yy)
+ * unless -rift_tunnel_geostatic false.  Material of the paper's Table 2: rho 2500 kg/m^3, E 3 GPa, nu 0.3, phi 35
+ * degrees, c 25 MPa and R_t 12.5 MPa times the calibration factor S and divided by K, rock viscosity 2/4, artificial
+ * stress 0.3, contact 9.6 MPa/m and 30 degrees, broken rock meets the water as a wall (RiftCouplingSetBrokenAsWall()),
+ * rock CFL 0.45; dp 0.2 m, h/dp 1.3 for the water and 1.0 for the rock; g 9.8 m/s^2.  Modules: rock, contact, gravity,
+ * water, and so coupling.  RiftTunnelGetGeometry() returns the geometry as built.
+ *
+ * @par Options Database Keys
+ * - `-rift_tunnel_width <70>`, `-rift_tunnel_height <70>` - the section W x H (m)
+ * - `-rift_tunnel_floor <20>` - height y_f of the tunnel floor (m)
+ * - `-rift_tunnel_crown_radius <5>` - crown radius r_c (m)
+ * - `-rift_tunnel_wall_height <4>` - height h_w of the straight tunnel walls (m)
+ * - `-rift_tunnel_cave_radius <6>` - cave radius R (m)
+ * - `-rift_tunnel_thickness <1>` - thickness D of the rock between crown and cave (m; at least 2 dp)
+ * - `-rift_tunnel_fill <0.527>` - fraction of the cave's height filled with water (the paper's 53.5 % of the area)
+ * - `-rift_tunnel_cave_pressure <0>` - extra water pressure in the cave (Pa)
+ * - `-rift_tunnel_overburden <0>` - vertical stress on the top of the section (Pa)
+ * - `-rift_tunnel_strength_reduction <1>` - strength-reduction factor K
+ * - `-rift_tunnel_strength_scale <1/15>` - factor S on Table 2's strengths c and R_t
+ * - `-rift_tunnel_geostatic <true>` - start from the geostatic stress
+ * - `-rift_tunnel_K0 <-1>` - horizontal-to-vertical stress ratio (negative: nu/(1 - nu))
+ * - `-rift_tunnel_c0 <0>` - sound speed of the water (m/s; 0: 25 times the free-fall speed from the cave top to the tunnel floor)
+ * - `-rift_tunnel_boundary_layers <-1>` - layers of fixed rock around the section (negative: the kernel support)
+ * - `-rift_tunnel_rock_h_over_dp <1>` - h/dp of the rock (RiftSetPhaseSmoothing())
+ * - `-rift_tunnel_tmax <2>` - default final time (s)
+ *
+ * @par Level
+ * intermediate
+ *
+ * @par Tutorial
+ * tutorials/ex13_tunnel.cxx (the main job of the README)
+ *
+ * @see RiftTunnelGetGeometry(), RiftTunnelInOpening(), RiftTunnelInCave(), RiftSetRelaxation(), RIFTPHYSICSCOUPLING
+ */
 PETSC_INTERN PetscErrorCode RiftSceneCreate_Tunnel(Rift rift)
 {
   PetscReal        W = 70, H = 70, yf = 20, rc = 5, hw = 4, R = 6, D = 1, fill = PaperFill(), pcave = 0, ptop = 0, K = 1, S = 1.0 / 15, K0 = -1, dp0 = 0.2, hfac = 1.3, hrock = 1.0, c0 = 0, tmax = 2, gmag = 9.8;
@@ -179,10 +222,55 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Tunnel(Rift rift)
   PetscFunctionReturn(0);
 }
 
-/*@C
-  RiftTunnelGetGeometry - the geometry of the tunnel scene as built (after RiftSetUp): the same numbers
-  the scene placed its particles with, so monitors need not re-read the -rift_tunnel_* options.
-@*/
+/* the fields of RiftTunnelGeometry (include/rift.h) */
+/** @var RiftTunnelGeometry::W
+ *  width of the section (-rift_tunnel_width) */
+/** @var RiftTunnelGeometry::H
+ *  height of the section (-rift_tunnel_height) */
+/** @var RiftTunnelGeometry::yf
+ *  height y_f of the tunnel floor above the bottom of the section (-rift_tunnel_floor) */
+/** @var RiftTunnelGeometry::rc
+ *  radius r_c of the tunnel's semicircular crown; the tunnel is 2 r_c wide (-rift_tunnel_crown_radius) */
+/** @var RiftTunnelGeometry::hw
+ *  height h_w of the straight tunnel walls below the crown (-rift_tunnel_wall_height) */
+/** @var RiftTunnelGeometry::R
+ *  radius of the karst cave (-rift_tunnel_cave_radius) */
+/** @var RiftTunnelGeometry::D
+ *  thickness of the water-resistant rock between the crown and the cave (-rift_tunnel_thickness) */
+/** @var RiftTunnelGeometry::fill
+ *  fraction of the cave's height filled with water (-rift_tunnel_fill) */
+/** @var RiftTunnelGeometry::xc
+ *  x of the tunnel axis and the cave centre, W/2 */
+/** @var RiftTunnelGeometry::ycrown
+ *  y of the crown top, y_f + h_w + r_c */
+/** @var RiftTunnelGeometry::ycave
+ *  y of the cave centre, y_crown + D + R */
+/** @var RiftTunnelGeometry::yfill
+ *  y of the initial water surface in the cave */
+/** @var RiftTunnelGeometry::K
+ *  strength-reduction factor (-rift_tunnel_strength_reduction) */
+/** @var RiftTunnelGeometry::S
+ *  factor on the particle strengths c and R_t (-rift_tunnel_strength_scale) */
+
+/**
+ * @brief RiftTunnelGetGeometry - the geometry of the tunnel scene as built: the same numbers the scene placed its
+ * particles with, so monitors need not re-read the -rift_tunnel_* options.
+ *
+ * An error unless the Rift's scene is RIFTSCENETUNNEL and RiftSetUp() has run it.
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift the Rift, after RiftSetUp() with the tunnel scene
+ * @param[out] geo  the geometry
+ *
+ * @par Options Database Keys
+ * - `-rift_tunnel_*` - the scene's options (RIFTSCENETUNNEL)
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RIFTSCENETUNNEL, RiftTunnelInOpening(), RiftTunnelInCave()
+ */
 PetscErrorCode RiftTunnelGetGeometry(Rift rift, RiftTunnelGeometry *geo)
 {
   PetscContainer cont;

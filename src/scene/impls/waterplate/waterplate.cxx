@@ -27,6 +27,35 @@ static PetscErrorCode WPDestroy(void **ctx)
   PetscFunctionReturn(0);
 }
 
+/**
+ * @def RIFTSCENEWATERPLATE
+ * @brief RIFTSCENEWATERPLATE - "waterplate": an elastic plate clamped at both ends under a still water column, the
+ * coupling check of docs/physics.md §5.
+ *
+ * A rock plate of span L and thickness t, continued over `clamp` beyond each end by fixed rock of the same body (motion
+ * group 1), carries a water column of depth H held between Adami walls that stand on the clamps.  Gravity rises
+ * smoothly from 0 to 9.81 m/s^2 over `ramp` seconds (RiftSetGravityFunction()), so the plate settles quasi-statically
+ * to the midspan deflection w = q L^4/(384 D), q = rho_w g H + rho_s g t, D = E t^3/(12 (1 - nu^2)) (plane strain).
+ * dp = t/nt, h/dp 1.3; rock rho 2000 kg/m^3, E 100 MPa, nu 0.3, no failure, no artificial stress; water c0 =
+ * 10 sqrt(g H).  Modules: water and wall (with H > 0), rock, gravity, and so coupling.
+ *
+ * @par Options Database Keys
+ * - `-rift_waterplate_span <1>` - free span L (m)
+ * - `-rift_waterplate_thickness <0.1>` - plate thickness t (m)
+ * - `-rift_waterplate_depth <1>` - water depth H (m; 0: a dry plate under its own weight)
+ * - `-rift_waterplate_clamp <0.2>` - clamped length beyond each end (m)
+ * - `-rift_waterplate_nt <5>` - particles through the thickness, t/dp (at least 3)
+ * - `-rift_waterplate_ramp <0.3>` - time over which gravity rises from 0 to g (s), below tmax
+ * - `-rift_waterplate_tmax <0.6>` - default final time (s)
+ *
+ * @par Level
+ * intermediate
+ *
+ * @par Tutorial
+ * tutorials/ex9_waterplate.cxx
+ *
+ * @see RIFTSCENEPLATE, RIFTPHYSICSCOUPLING
+ */
 PETSC_INTERN PetscErrorCode RiftSceneCreate_WaterPlate(Rift rift)
 {
   PetscReal        L = 1.0, t = 0.1, H = 1.0, Lc = 0.2, gmag = 9.81, ramp = 0.3, tmax = 0.6, hfac = 1.3;

@@ -32,10 +32,30 @@ static PetscErrorCode TSRiftKDKSetBlockLayout_RiftKDK(TS ts, PetscInt bs, PetscI
   PetscFunctionReturn(0);
 }
 
-/*@
-  TSRiftKDKSetBlockLayout - tells the kick-drift-kick integrator which entries of each block of
-  the solution are positions and velocities.  Other TS types ignore it.
-@*/
+/**
+ * @brief TSRiftKDKSetBlockLayout - tells the kick-drift-kick integrator (TSRIFTKDK) which entries of each block of the
+ * solution are positions and velocities.
+ *
+ * RiftSetUp() calls it for the Rift's TS; it matters only for a TSRIFTKDK used without a Rift.  Other TS types ignore
+ * it.  The layout must fit in the block: 0 <= xoff, xoff + dim <= bs, and the same for voff.
+ *
+ * @par Logically collective
+ * on the TS: every rank passes the same layout.
+ *
+ * @param[in] ts   the TS
+ * @param[in] bs   entries per block (per particle)
+ * @param[in] dim  the number of position (and velocity) components
+ * @param[in] xoff offset of the positions in a block
+ * @param[in] voff offset of the velocities in a block
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * developer
+ *
+ * @see TSRIFTKDK, RiftGetStateLayout(), RiftGetTS()
+ */
 PetscErrorCode TSRiftKDKSetBlockLayout(TS ts, PetscInt bs, PetscInt dim, PetscInt xoff, PetscInt voff)
 {
   PetscFunctionBegin;
@@ -221,6 +241,25 @@ static PetscErrorCode TSRollBack_RiftKDK(TS ts)
   SETERRQ(PetscObjectComm((PetscObject)ts), PETSC_ERR_SUP, "TSRIFTKDK cannot roll back a step");
 }
 
+/**
+ * @def TSRIFTKDK
+ * @brief TSRIFTKDK - "riftkdk": kick-drift-kick leapfrog for SPH with one right-hand side per step
+ * (docs/physics.md §6), the TS of every Rift.
+ *
+ * With F^n = f(X^n) kept from the end of the previous step (first same as last): kick w^{n+1/2} = w^n + dt/2 F_w^n for
+ * every entry but the positions; drift x^{n+1} = x^n + dt (v^{n+1/2} + F_x^n - v^*) (the XSPH part of F_x kept); F^{n+1}
+ * = f(x^{n+1}, w^{n+1/2} + dt/2 F_w^n); kick w^{n+1} = w^{n+1/2} + dt/2 F_w^{n+1}.  Second order, symplectic for forces
+ * that depend on positions only.  It needs the block layout (TSRiftKDKSetBlockLayout()), cannot roll back a step, and
+ * takes TSADAPTRIFT as its default adaptor.  Other TS types (-ts_type rk, ssp, euler) drive the same right-hand side.
+ *
+ * @par Options Database Keys
+ * - `-ts_type <riftkdk>` - select it (the Rift's default)
+ *
+ * @par Level
+ * advanced
+ *
+ * @see TSRiftKDKSetBlockLayout(), TSADAPTRIFT, RiftGetTS()
+ */
 PETSC_INTERN PetscErrorCode TSCreate_RiftKDK(TS ts)
 {
   TS_RiftKDK *k;

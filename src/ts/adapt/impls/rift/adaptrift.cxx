@@ -19,6 +19,23 @@ static PetscErrorCode TSAdaptChoose_Rift(TSAdapt adapt, TS ts, PetscReal h, Pets
   PetscFunctionReturn(0);
 }
 
+/**
+ * @def TSADAPTRIFT
+ * @brief TSADAPTRIFT - "rift": the TSAdapt that takes as next step the stable SPH step of the current state
+ * (RiftComputeStableTimeStep(): CFL, force, viscous and module limits), clipped to [dt_min, dt_max].
+ *
+ * Every step is accepted; clipping to the final time is TSAdaptChoose()'s.  It needs a TS created by RiftSetUp().  On
+ * more than one rank only this adaptor and none can follow the particle migrations in PETSc 3.18.
+ *
+ * @par Options Database Keys
+ * - `-ts_adapt_type <rift>` - select it (the default of TSRIFTKDK)
+ * - `-ts_adapt_dt_max <dt>`, `-ts_adapt_dt_min <dt>` - bounds of the step
+ *
+ * @par Level
+ * advanced
+ *
+ * @see RiftComputeStableTimeStep(), TSRIFTKDK
+ */
 PETSC_INTERN PetscErrorCode TSAdaptCreate_Rift(TSAdapt adapt)
 {
   PetscFunctionBegin;
