@@ -106,6 +106,9 @@ install(EXPORT RiftTargets NAMESPACE Rift:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/
 install(FILES ${PROJECT_BINARY_DIR}/RiftConfig.cmake ${PROJECT_BINARY_DIR}/RiftConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Rift)
 
+# ---- reference documentation: the doc-block check of every build, the docs target (cmake/RiftDocs.cmake)
+include(cmake/RiftDocs.cmake)
+
 # ---- tutorials, tests, studies
 enable_testing()
 add_subdirectory(tutorials)

@@ -2,6 +2,19 @@
 # or checks that bad input stops with a clear PETSc error.
 set(RIFT_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
+# ---- reference documentation (cmake/RiftDocs.cmake): every public function and type has a doc block, and the
+#      checker itself fails on a fixture that lacks them (--selftest: exactly the expected reports; and the plain
+#      run on the fixture must fail)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME docs_check_blocks COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_docblocks.py --root ${PROJECT_SOURCE_DIR} --types)
+  add_test(NAME docs_check_blocks_selftest COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_docblocks.py --selftest)
+  set_tests_properties(docs_check_blocks_selftest PROPERTIES PASS_REGULAR_EXPRESSION "check_docblocks selftest: PASS")
+  add_test(NAME docs_check_blocks_fixture_fails COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_docblocks.py
+    --include ${CMAKE_CURRENT_SOURCE_DIR}/docblocks_fixture/include --src ${CMAKE_CURRENT_SOURCE_DIR}/docblocks_fixture/src)
+  set_tests_properties(docs_check_blocks_fixture_fails PROPERTIES WILL_FAIL TRUE)
+  set_tests_properties(docs_check_blocks docs_check_blocks_selftest docs_check_blocks_fixture_fails PROPERTIES LABELS docs)
+endif()
+
 # ---- unit tests
 add_executable(test_modules test_modules.cxx)
 target_link_libraries(test_modules PRIVATE rift)

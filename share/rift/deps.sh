@@ -5,6 +5,10 @@
 # `apt-get update` once and installs only the missing ones, without recommends.  Run as root
 # (e.g. in CI or a container: no sudo needed), or as a user with sudo.  On a system without
 # dpkg/apt it lists the packages and exits 0, leaving it to CMake to report what is missing.
+#
+#   deps.sh           install the packages to build, test and plot (what CI installs)
+#   deps.sh --docs    also doxygen, for the reference documentation (cmake --build build --target docs)
+#   deps.sh --list    print the package names (add --docs to include doxygen)
 set -euo pipefail
 
 packages=(
@@ -19,8 +23,20 @@ packages=(
 
 say() { echo "deps.sh: $*"; }
 
+list=0
+for arg in "$@"; do
+  case $arg in
+    --list) list=1 ;;
+    --docs) packages+=(doxygen) ;; # optional: not in the default list, so CI does not install it
+    *)
+      say "unknown argument '$arg' (use --docs and/or --list)" >&2
+      exit 2
+      ;;
+  esac
+done
+
 # --list: print the package names (one source of truth for .ci/run)
-if [[ ${1:-} == --list ]]; then
+if ((list)); then
   echo "${packages[*]}"
   exit 0
 fi

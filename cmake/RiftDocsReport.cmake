@@ -1,0 +1,16 @@
+# cmake -DLOG=<doxygen-warnings.log> -DHTML=<index.html> -P RiftDocsReport.cmake: after Doxygen (the docs target),
+# prints its warnings and their count, and where the HTML is.
+if(NOT EXISTS "${HTML}")
+  message(FATAL_ERROR "docs: Doxygen wrote no ${HTML}")
+endif()
+set(_n 0)
+if(EXISTS "${LOG}")
+  file(STRINGS "${LOG}" _lines)
+  foreach(_l IN LISTS _lines)
+    if(_l MATCHES "warning:|error:")
+      math(EXPR _n "${_n} + 1")
+      message("${_l}")
+    endif()
+  endforeach()
+endif()
+message("docs: ${HTML} (Doxygen: ${_n} warning(s), in ${LOG})")
