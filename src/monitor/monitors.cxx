@@ -83,6 +83,24 @@ static PetscErrorCode RiftCSVMonitorViewer(Rift rift, const char opt[], const ch
 /*@
   RiftComputeWaterExtent - the largest coordinate of any water particle in each direction (collective).
 @*/
+/**
+ * @brief RiftComputeWaterExtent - the largest coordinate of any water particle in each direction (m): the water
+ * front; -PETSC_MAX_REAL without water.
+ *
+ * @par Collective
+ * on the Rift's communicator: a reduction.
+ *
+ * @param[in]  rift the Rift, after RiftSetUp()
+ * @param[out] xmax dim entries
+ *
+ * @par Options Database Keys
+ * - `-rift_monitor_front <file>` - a CSV of t, xmax, ymax at every step
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftProbePressure(), RiftMonitorSet()
+ */
 PetscErrorCode RiftComputeWaterExtent(Rift rift, PetscReal xmax[])
 {
   const PetscReal *x;
