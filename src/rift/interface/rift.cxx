@@ -414,7 +414,7 @@ PetscErrorCode RiftSetFromOptions(Rift rift)
 
 /**
   @brief RiftSetOptionsPrefix - sets the prefix of all options of this Rift: its own, its scene's, its physics
-  modules' and its TS's (-<prefix>rift_dp, -<prefix>ts_max_time, ...), so that two Rift objects in one program can be
+  modules' and its TS's (`-PREFIXrift_dp`, `-PREFIXts_max_time`, ...), so that two Rift objects in one program can be
   configured apart.
 
   Call it before RiftSetFromOptions() and RiftSetUp(); the prefix must not start with a hyphen.  Options a tutorial
