@@ -89,8 +89,8 @@ endif()
 # The karst-tunnel study of Table 3 (12 cases, PHYSICS.md §8.2): share/rift/tunnel_study.py runs ex13_tunnel per case
 # and tabulates the hazard summaries (tunnel_study.md / .csv), checks the paper's trends (tunnel_trends.md) and draws
 # per-scenario plots.  The paper's dp = 0.2 m takes hours per case: set RIFT_TUNNEL_STUDY_DP (0.5: about 5 minutes
-# per case on one rank).  RIFT_TUNNEL_STUDY_SCALE is the factor S on Table 2's particle strengths (README, Karst tunnel:
-# with S = 1 no case cracks).
+# per case on one rank).  RIFT_TUNNEL_STUDY_SCALE is the factor S on Table 2's particle strengths (docs/tunnel.md,
+# Particle strengths: with S = 1 no case cracks).
 set(RIFT_TUNNEL_STUDY_DP 0.2 CACHE STRING "Particle spacing (m) of the tunnel_study target")
 set(RIFT_TUNNEL_STUDY_NP 1 CACHE STRING "MPI ranks per case of the tunnel_study target")
 set(RIFT_TUNNEL_STUDY_JOBS 2 CACHE STRING "Cases the tunnel_study target runs at once")

@@ -1,4 +1,4 @@
-static const char help[] = "No kernel bond across a crack one particle wide (rock visibility, README Rock): two intact blocks of one\n"
+static const char help[] = "No kernel bond across a crack one particle wide (rock visibility, docs/rock.md): two intact blocks of one\n"
                            "body on an n x n lattice, separated by a row of broken particles (debris, RiftSetBody(rift, RIFT_BODY_DEBRIS, 0)),\n"
                            "straight (-crack straight: the middle row) or at 45 degrees (-crack diagonal: the main diagonal, an 8-connected\n"
                            "chain).  No gravity, no contact, failure off, no stress: block A slides along the crack at -v0, block B is at\n"

@@ -1,7 +1,7 @@
 # ex11: dam break through an elastic rubber gate (Antoci et al. 2007; coupling; free-end displacement)
 # The tests run 2 particles through the gate (dp = 2.5 mm, the SPHinXsys water spacing) to t = 0.16 s,
 # past the largest deflection (t = 0.13 s), in about 35 s on one core; the scene's default, 4
-# particles (dp = 1.25 mm) to t = 0.4 s, takes about 11 minutes (README, "Water meets rock").
+# particles (dp = 1.25 mm) to t = 0.4 s, takes about 11 minutes (docs/validation.md, "Dam break through an elastic gate").
 add_executable(ex11_gate ex11_gate.cxx)
 target_link_libraries(ex11_gate PRIVATE rift)
 rift_tutorial(ex11_gate ex11_gate 1 "-rift_gate_nt 2 -ts_max_time 0.16 -gate_csv ex11_gate_tip.csv")

@@ -6,7 +6,7 @@ prints,
     RESULT error=<e> particles=<N> steps=<S> wall=<seconds>
 and writes to --outdir
     accuracy.csv  case,resolution,particles,steps,wall_s,error,particle_steps_per_s
-    accuracy.md   the same as a markdown table (for the README), with the error definitions
+    accuracy.md   the same as a markdown table (for docs/performance.md), with the error definitions
     accuracy.png  error against wall time, log-log, one line per case, points labelled by resolution
 Each run works in its own folder outdir/runs/<case>_<resolution>/ (its CSV files and output.log).
 

@@ -104,7 +104,7 @@ static inline bool RiftRockCutBetween(const PetscReal *cuts, PetscInt ncut, cons
   return false;
 }
 
-/* Is the kernel bond of the intact pair (x_a, x_b) hidden by broken rock between them (visibility, 2D; README, Rock)?
+/* Is the kernel bond of the intact pair (x_a, x_b) hidden by broken rock between them (visibility, 2D; docs/rock.md)?
    The candidates are the broken rock particles k within the support of both, |ak| < rc and |bk| < rc at the current
    positions.  sight[0..n) holds those within the support of a (RiftRockSight, from the broken rock in a's neighbour
    list): the Verlet lists hold every such k, and b's list holds every k near b, so both owners of the pair find the

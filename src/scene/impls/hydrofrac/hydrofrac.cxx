@@ -24,15 +24,15 @@
    Material (Table 1 where given): rho 2650, nu 0.2, phi 35 deg; E, c and R_t are not in the paper
    (calibrated, see below; -rift_rock_E, -rift_rock_cohesion, -rift_rock_tensile override); contact k_n 0.2 GPa/m and
    friction 35 deg (RiftContactSetParameters); rock artificial viscosity alpha 2, beta 4 (Table 1;
-   RiftRockSetViscosity, -rift_rock_alpha/-rift_rock_beta override); artificial stress 0.3, exponent 4 (the paper's; the README explains that it
+   RiftRockSetViscosity, -rift_rock_alpha/-rift_rock_beta override); artificial stress 0.3, exponent 4 (the paper's; docs/rock.md explains that it
    biases loaded stress fields, which the validation scenes avoid by switching it off: here it is on
    because this is the paper's case; -rift_rock_artificial_stress 0 switches it off).
    E = 6.31 GPa, c = 25.3 MPa, R_t = 18.975 MPa: calibrated with TAO (ex10 -hf_calibrate -hf_calibrate_tie
    -hf_calibrate_E at dp = 0.8 mm, P = 4 MPa, from E 6 GPa, c 24 MPa, R_t 18 MPa, R_t/c = 0.75 kept) against the
    paper's apparent E 6.12 GPa and UCS 17.6 MPa: the best of 17 evaluations, E_app -1.2 %, UCS +3.3 %.  The UCS
    at this resolution is bimodal (about 15 or 17-20 MPa, switched by changes of the material down to 0.01 %:
-   these rounded values give 15.0 MPa at P = 4 MPa), so it is matched only to that scatter (README, "Water
-   meets rock").  The flawed sample fails far below the
+   these rounded values give 15.0 MPa at P = 4 MPa), so it is matched only to that scatter (docs/hydrofrac.md,
+   "Calibration with TAO").  The flawed sample fails far below the
    intact Mohr-Coulomb UCS 2c cos phi/(1 - sin phi) because the one-particle slit concentrates the tension
    at its tips, so c and R_t are well above a gypsum's.  A material set with RiftRockSetMaterial() before
    RiftSetUp() replaces these defaults (the calibration does that for each evaluation).

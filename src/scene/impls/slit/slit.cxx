@@ -35,7 +35,7 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Slit(Rift rift)
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSROCK));
   PetscCall(RiftRockSetMaterial(rift, &m));
   PetscCall(RiftRockSetFailure(rift, PETSC_FALSE));
-  PetscCall(RiftRockSetArtificialStress(rift, 0.0)); /* a stress measurement (see the README) */
+  PetscCall(RiftRockSetArtificialStress(rift, 0.0)); /* a stress measurement (docs/rock.md, Artificial stress) */
   PetscCall(RiftRockSetViscosity(rift, 0.1, 0.1));  /* the mass damping relaxes; alpha = 1 overdamps particle-scale modes near the tips */
   RiftRockMaterial mo;
   PetscCall(RiftRockGetMaterial(rift, &mo));

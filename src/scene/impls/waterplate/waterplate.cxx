@@ -61,7 +61,7 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_WaterPlate(Rift rift)
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSGRAVITY));
   PetscCall(RiftRockSetMaterial(rift, &m));
   PetscCall(RiftRockSetFailure(rift, PETSC_FALSE));
-  PetscCall(RiftRockSetArtificialStress(rift, 0.0)); /* a stress measurement (see the README) */
+  PetscCall(RiftRockSetArtificialStress(rift, 0.0)); /* a stress measurement (docs/rock.md, Artificial stress) */
   PetscCall(RiftSetDefaultFinalTime(rift, tmax));
   PetscCall(PetscNew(&ctx));
   ctx->g = gmag, ctx->ramp = ramp;
