@@ -107,5 +107,8 @@ endforeach()
 # the linearised rock operator in thin plates (docs/bending.md): the linear correction is soft in bending, weights
 # exact for quadratic fields are not, and the Timoshenko reference
 add_test(NAME bending_operator_check COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/share/rift/bending_operator.py check)
+# the tables of the tutorials' reference outputs in docs/validation.md are what share/rift/validation_tables.py makes of
+# tutorials/output/*.out (run it after changing an output)
+add_test(NAME validation_tables_up_to_date COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/share/rift/validation_tables.py --check)
 # the hydrofrac scene's jittered lattice and pressurised start (pre-stage hook, pump) on 1 and 2 ranks: the same bits
 rift_ranks_test(ranks_hydrofrac_jitter_prestage_1to2 2 -rift_scene hydrofrac -rift_dp 3.2e-3 -rift_hydrofrac_jitter 0.01 -rift_hydrofrac_seed 3 -ts_max_time 1e-4 -sizes 1,2)
