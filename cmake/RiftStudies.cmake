@@ -86,7 +86,7 @@ if(TARGET ex10_hydrofrac)
     COMMENT "Rift hydraulic-fracturing sensitivity (dp x h/dp at P = 4 MPa) -> ${CMAKE_BINARY_DIR}/accuracy/hydrofrac_sensitivity.*")
 endif()
 
-# The karst-tunnel study of Table 3 (12 cases, PHYSICS.md §8.2): share/rift/tunnel_study.py runs ex13_tunnel per case
+# The karst-tunnel study of Table 3 (12 cases, docs/physics.md §8.2): share/rift/tunnel_study.py runs ex13_tunnel per case
 # and tabulates the hazard summaries (tunnel_study.md / .csv), checks the paper's trends (tunnel_trends.md) and draws
 # per-scenario plots.  The paper's dp = 0.2 m takes hours per case: set RIFT_TUNNEL_STUDY_DP (0.5: about 5 minutes
 # per case on one rank).  RIFT_TUNNEL_STUDY_SCALE is the factor S on Table 2's particle strengths (docs/tunnel.md,

@@ -206,7 +206,7 @@ PETSC_EXTERN PetscErrorCode RiftRockSetSleep(Rift rift, PetscBool on);
 PETSC_EXTERN PetscErrorCode RiftRockGetSleepCount(Rift rift, PetscInt64 *n);
 /* Body and motion group (RiftSetBody) of each owned particle; -1 for particles that are not rock. */
 PETSC_EXTERN PetscErrorCode RiftRockGetBodies(Rift rift, PetscInt body[], PetscInt group[]);
-/* Contact between broken particles and between bodies (PHYSICS.md §3): normal stiffness k_n (Pa/m),
+/* Contact between broken particles and between bodies (docs/physics.md §3): normal stiffness k_n (Pa/m),
    Coulomb friction angle of the contact (degrees); options -rift_contact_* override. */
 PETSC_EXTERN PetscErrorCode RiftContactSetParameters(Rift rift, PetscReal kn, PetscReal fric);
 /* The scene's number of contact-history slots per particle (most contacts one particle can have;

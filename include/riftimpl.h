@@ -94,7 +94,7 @@ typedef struct {
   PetscInt off;   /* integrated: offset in the state block; else -1 (the values live in RiftStore::field[id]) */
 } RiftField;
 
-/* Sparse per-pair history (PHYSICS.md §3, the contact springs): entries keyed by their owner (an owned particle)
+/* Sparse per-pair history (docs/physics.md §3, the contact springs): entries keyed by their owner (an owned particle)
    and the partner's global id, nv reals each, in CSR by owner local index: particle i has the entries
    [start[i], start[i+1]).  Only particles that have entries cost more than one index.  Entries migrate,
    reorder and checkpoint with their owners; they are never ghosted. */
@@ -282,7 +282,7 @@ struct _p_Rift {
   PetscReal maxsignal[RIFT_NUM_PHASES]; /* per phase: max_i (c_i + |v_i|) */
   PetscReal maxacc;                     /* max_i |a_i| */
   PetscReal maxvisc[RIFT_NUM_PHASES];   /* per phase: max kinematic viscosity equivalent (m^2/s) */
-  PetscReal cfl, cfl_rock, cforce, cvisc; /* CFL numbers of the water (and walls) and of the rock (PHYSICS.md §6; rock <= 0: the water's) */
+  PetscReal cfl, cfl_rock, cforce, cvisc; /* CFL numbers of the water (and walls) and of the rock (docs/physics.md §6; rock <= 0: the water's) */
   PetscReal user_cfl_rock;                /* -rift_cfl_rock (<= 0: none; it beats RiftSetRockCFL of a scene) */
   PetscReal dtstable;
   PetscBool warned_clip;
@@ -476,7 +476,7 @@ static inline PetscInt RiftCellIndex(const RiftCellGrid *g, const PetscReal *x)
   return c;
 }
 
-/* ---- kernels for the hot loops (PHYSICS.md §1).  q = r/h; W, dW/dq normalised for h = 1. */
+/* ---- kernels for the hot loops (docs/physics.md §1).  q = r/h; W, dW/dq normalised for h = 1. */
 /* Each kernel also gives W and dW/dq together without branches (WdW, written with max() so that a loop over
    pairs vectorises: docs/performance.md); simd says whether it does. */
 template <int D>
@@ -576,7 +576,7 @@ struct RiftUserKernel {
 };
 
 /* The generalised wall of Adami, Hu & Adams (2012), shared by the fixed walls and by rock next to
-   water (PHYSICS.md §4, §5): over the water neighbours a of the packed particle i,
+   water (docs/physics.md §4, §5): over the water neighbours a of the packed particle i,
    sw = sum W_ia, sp = sum (P_a + rho_a (g - a_i).x_ia) W_ia and, if sv, sv = sum v_a W_ia; the wall
    pressure is sp/sw.  a_i is the wall's own acceleration (NULL: a fixed wall).  The hot array holds
    P/rho^2 of the water. */

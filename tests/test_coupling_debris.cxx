@@ -1,4 +1,4 @@
-static const char help[] = "Water on a bed of debris (discontinuous particles, PHYSICS.md §5): a water layer rests on a bed of\n"
+static const char help[] = "Water on a bed of debris (discontinuous particles, docs/physics.md §5): a water layer rests on a bed of\n"
                            "broken particles (RiftSetBody(rift, RIFT_BODY_DEBRIS, 0)) in a box of fixed rock.  The water presses on\n"
                            "the debris only through the water-DP repulsion and the debris on the box only through contact, so at rest\n"
                            "the box must carry the weight of both (the pair forces are equal and opposite), the water must stay above\n"

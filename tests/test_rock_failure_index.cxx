@@ -1,4 +1,4 @@
-static const char help[] = "RiftRockGetFailureIndex against its closed form (PHYSICS.md §2): a block of rock at a uniform prescribed\n"
+static const char help[] = "RiftRockGetFailureIndex against its closed form (docs/physics.md §2): a block of rock at a uniform prescribed\n"
                            "stress, read at t = 0.  Three stress states (uniaxial tension, uniaxial compression, pure shear) with\n"
                            "c = 20 MPa, R_t = 10 MPa, phi = 30 deg and strength reduction K = 2: the index is max(sigma1 K/R_t,\n"
                            "tau/(c/K cos phi - sigma_m sin phi)).  A fourth state beyond the failure surface must break every particle\n"

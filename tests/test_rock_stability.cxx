@@ -1,4 +1,4 @@
-static const char help[] = "Rock stability cases (VALIDATION.md): -case rings | blocks | tension.\n"
+static const char help[] = "Rock stability cases (docs/validation.md): -case rings | blocks | tension.\n"
                            "  rings:   colliding rubber rings bounce and separate, no particle leaves its ring, energy never grows\n"
                            "  blocks:  broken blocks fall on a fixed floor: contact time-step limit binding, energy never grows,\n"
                            "           overlap bounded, everything settles\n"
@@ -240,7 +240,7 @@ int main(int argc, char **argv)
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "  largest rise above the running minimum %.2e E0 (the SPH elastic energy is no exact discrete invariant; bound %.0e): %s; end %.3f E0\n", (double)(m.rise / m.E0), (double)(5 * etol), check((PetscBool)(m.rise <= 5 * etol * m.E0)), (double)(m.Emin / m.E0)));
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "RESULT case=rings ratio=%.6e overlap=%.6e rise=%.6e rmin=%.6e rmax=%.6e nnmax=%.6e pairmin=%.6e particles=%" PetscInt_FMT " steps=%" PetscInt_FMT " wall=%.3f\n", vr0 / vi, (double)(m.overlap / dp), (double)(m.rise / m.E0), (double)PetscMin(m.rmin[0], m.rmin[1]), (double)PetscMax(m.rmax[0], m.rmax[1]), (double)(m.nnmax / dp), (double)(m.pairmin / dp), N, steps, (double)(w1 - w0)));
   } else if (kase == 1) {
-    /* the two time-step limits (PHYSICS.md §6), from the scene's defaults and the options */
+    /* the two time-step limits (docs/physics.md §6), from the scene's defaults and the options */
     RiftRockMaterial mat;
     PetscReal        knf = 5.0, kn = 0, cdt = 0.2, cfl = 0.25;
     PetscCall(RiftRockGetMaterial(rift, &mat));

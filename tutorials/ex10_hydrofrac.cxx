@@ -1,5 +1,5 @@
 static const char help[] = "Hydraulic fracturing of a rock sample with two water-filled flaws under uniaxial compression (scene hydrofrac,\n"
-                           "the paper's §3 case, PHYSICS.md §8.1).  Prints the particle counts, the apparent modulus (fit of the\n"
+                           "the paper's §3 case, docs/physics.md §8.1).  Prints the particle counts, the apparent modulus (fit of the\n"
                            "stress-strain curve between 10 and 50 percent of the peak), the UCS at the flaw pressure P, the tensile and shear\n"
                            "crack counts, and checks what must hold: finite state, water mass conserved, no water inside intact rock,\n"
                            "the sample failed (peak reached and passed).\n"
@@ -623,7 +623,7 @@ static PetscErrorCode Calibrate(const char csv[], const char ccsv[])
   for (const Eval &e : cal.evals) nbad += e.ok ? 0 : 1;
   const PetscBool met = (PetscBool)(PetscAbsReal(b.r[0]) <= 0.02 && PetscAbsReal(b.r[1]) <= 0.02);
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "calibrated (best evaluation): c %.4g MPa, R_t %.4g MPa, E %.4g GPa; E_app %.4g GPa (error %+.2f %%), UCS %.4g MPa (error %+.2f %%)\n", (double)(mb.cohesion / 1e6), (double)(mb.tensile / 1e6), (double)(mb.E / 1e9), (double)(b.Eapp / 1e9), (double)(100 * b.r[0]), (double)(b.ucs / 1e6), (double)(100 * b.r[1])));
-  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "check: E_app and UCS within 2 %% of the targets (VALIDATION.md): %s\n", met ? "PASS" : "FAIL"));
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "check: E_app and UCS within 2 %% of the targets (docs/validation.md): %s\n", met ? "PASS" : "FAIL"));
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "check: every evaluation passed the run's checks (finite state, water count and mass, no water in intact rock, sample failed): %s\n", nbad ? "FAIL" : "PASS"));
   if (hastruth) {
     const PetscReal ec = mb.cohesion / truthm.cohesion - 1, et = mb.tensile / truthm.tensile - 1, eE = mb.E / truthm.E - 1;

@@ -1,5 +1,5 @@
 static const char help[] = "Dam break through an elastic rubber gate (Antoci, Gallati & Sibilla 2007; scene gate, fluid-solid coupling,\n"
-                           "PHYSICS.md §5): a water column held by a rubber gate clamped at its top, released at t = 0.  Follows the\n"
+                           "docs/physics.md §5): a water column held by a rubber gate clamped at its top, released at t = 0.  Follows the\n"
                            "gate's free end (the mean of its lowest row of particles, picked at the start and followed by global id)\n"
                            "and writes t, its horizontal and vertical displacement and the clamp's horizontal reaction to a CSV.\n"
                            "Asserted: no non-finite state value; the water mass (and particle count) is conserved; no water particle\n"

@@ -1,4 +1,4 @@
-static const char help[] = "A pressurised pre-cut slit in an elastic block (scene slit; VALIDATION.md \"Pressurised slit / KGD\"):\n"
+static const char help[] = "A pressurised pre-cut slit in an elastic block (scene slit; docs/validation.md \"Pressurised slit / KGD\"):\n"
                            "the static opening against Sneddon's profile w(x) = (4p/E') sqrt(a^2 - x^2), E' = E/(1 - nu^2).\n"
                            "The default slit is the state of the toughness-dominated KGD reference at t = 10 s\n"
                            "(share/rift/data/hydrofrac_kgd_toughness_dominated.csv: half-length, net pressure, E, nu).\n"

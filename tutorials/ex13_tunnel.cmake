@@ -1,4 +1,4 @@
-# ex13: water inrush into the Jigongling karst tunnel (paper §4, PHYSICS.md §8.2): monitors, hazard summary, stages
+# ex13: water inrush into the Jigongling karst tunnel (paper §4, docs/physics.md §8.2): monitors, hazard summary, stages
 add_executable(ex13_tunnel ex13_tunnel.cxx)
 target_link_libraries(ex13_tunnel PRIVATE rift)
 # Coarse runs (dp = 1 m, 5,700 particles; each well under a minute on one core).  The scene refuses a wall of fewer

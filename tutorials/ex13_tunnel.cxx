@@ -1,4 +1,4 @@
-static const char help[] = "Water inrush into the Jigongling karst tunnel (scene tunnel, PHYSICS.md §7 and §8.2; the paper's §4): a\n"
+static const char help[] = "Water inrush into the Jigongling karst tunnel (scene tunnel, docs/physics.md §7 and §8.2; the paper's §4): a\n"
                            "water-filled cave of radius R at thickness D above the crown of a horseshoe tunnel in rock of strength c/K, R_t/K.\n"
                            "Monitors (TS monitors every -tunnel_monitor_interval steps, all reduced over ranks) go to P_monitor.csv:\n"
                            "  t, water_level_m (mean height of the top layer, within dp of the highest, of the water still inside the cave\n"
@@ -163,7 +163,7 @@ static PetscErrorCode TunnelMonitor(Rift rift, PetscInt step, PetscReal t, void 
   PetscFunctionReturn(0);
 }
 
-/* The stages (PHYSICS.md §7, paper §4.3) from the sampled curves; times < 0: not reached.
+/* The stages (docs/physics.md §7, paper §4.3) from the sampled curves; times < 0: not reached.
    I   equilibrium: from 0 to the first crack.
    II  hydraulic fracturing: from the first crack to the start of III.
    III local inrush: from the first sample after the first crack at which the max water speed exceeds fast*v_ff or
@@ -252,7 +252,7 @@ int main(int argc, char **argv)
   PetscCall(PetscOptionsGetReal(NULL, NULL, "-tunnel_speed_bound", &vbound, NULL));
   PetscCall(PetscOptionsGetRealArray(NULL, NULL, "-tunnel_snapshot_times", snaps, &nsnap, &hassnap));
   PetscCheck(c.every > 0, PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "-tunnel_monitor_interval %" PetscInt_FMT " must be positive (steps)", c.every);
-  PetscCheck(c.Hc >= 1.5 && c.Hc <= 6, PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "-tunnel_channel_width %g must lie in [1.5, 6] m (PHYSICS.md §7, Eq. 18)", (double)c.Hc);
+  PetscCheck(c.Hc >= 1.5 && c.Hc <= 6, PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "-tunnel_channel_width %g must lie in [1.5, 6] m (docs/physics.md §7, Eq. 18)", (double)c.Hc);
   PetscCheck(plimit > 0 && finrush > 0 && finrush < 1, PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "-tunnel_pt_limit %g must be positive (kPa) and -tunnel_inrush_fraction %g in (0, 1)", (double)plimit, (double)finrush);
   PetscCheck(vbound > 0, PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "-tunnel_speed_bound %g must be positive (in v_ff)", (double)vbound);
   PetscCheck(c.drop > 0, PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "-tunnel_stage_drop %g must be positive (in dp)", (double)c.drop);

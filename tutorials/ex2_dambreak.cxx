@@ -127,11 +127,11 @@ int main(int argc, char **argv)
     nsets++;
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "front vs %s: mean lead %+.1f %% over %" PetscInt_FMT " points\n", names[k], (double)(100 * lead), n));
   }
-  /* VALIDATION.md aims at a mean lead <= 10 %; published particle methods run 10-21 % ahead
+  /* docs/validation.md aims at a mean lead <= 10 %; published particle methods run 10-21 % ahead
      (the experiment's gate takes time to lift), so the check is the envelope [0, tol] and the
      10 % aim is reported beside it.  No physical constant is tuned to close the gap. */
   const PetscReal lead = leadsum / nsets;
-  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "mean lead over the experiments %+.1f %% (VALIDATION.md aim 10 %%: %s)\n", (double)(100 * lead), PetscAbsReal(lead) <= 0.10 ? "met" : "not met"));
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "mean lead over the experiments %+.1f %% (docs/validation.md aim 10 %%: %s)\n", (double)(100 * lead), PetscAbsReal(lead) <= 0.10 ? "met" : "not met"));
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "lead within the envelope of SPH codes, 0 to %.0f %%: %s\n", (double)(100 * tol), lead >= 0 && lead <= tol ? "PASS" : "FAIL"));
   {
     PetscReal pmax = 0, tpk = 0;

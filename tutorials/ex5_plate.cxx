@@ -1,6 +1,6 @@
 static const char help[] = "Oscillating cantilever plate (Gray, Monaghan & Swift 2001): the period of the first bending\n"
                            "mode against linear beam theory, omega^2 = E H^2 k^4 / (12 rho (1 - nu^2)), kL = 1.875\n"
-                           "(T = 0.2541 s for the defaults), and the tip against SPHinXsys (VALIDATION.md).\n"
+                           "(T = 0.2541 s for the defaults), and the tip against SPHinXsys (docs/validation.md).\n"
                            "With -rift_plate_vf 0.05 it also compares period and amplitude with SPHinXsys at dp = H/10.\n"
                            "With -rift_plate_free a free-free plate (no clamp; kL = 4.730).\n"
                            "Options: -rift_plate_nh (H/dp), -rift_plate_vf, -rift_plate_free, -plate_tol (relative period error, default 0.10).\n";
@@ -23,7 +23,7 @@ static void PeriodOf(const std::vector<PetscReal> &t, const std::vector<PetscRea
   *T = c.size() >= 3 ? 2 * (c.back() - c.front()) / (c.size() - 1) : 0;
 }
 
-/* the SPHinXsys tip record (VALIDATION.md), read from its CSV */
+/* the SPHinXsys tip record (docs/validation.md), read from its CSV */
 static PetscErrorCode ReadSPHinXsys(PetscReal *T, PetscReal *amp)
 {
   char                   file[PETSC_MAX_PATH_LEN], line[512];
@@ -147,7 +147,7 @@ int main(int argc, char **argv)
       const PetscReal kr2 = k * k * H * H / 12, dT = 0.5 * kr2 * (1 + 2 / ((5.0 / 6.0) * (1 - nu))), TT = Tth * (1 + dT);
       PetscCall(PetscPrintf(PETSC_COMM_WORLD, "vs Timoshenko (estimate, +%.1f %% on beam theory): error %+.1f %% (information, docs/bending.md)\n", (double)(100 * dT), (double)(100 * (T - TT) / TT)));
     }
-    if (nh == 10 && !freefree) PetscCall(PetscPrintf(PETSC_COMM_WORLD, "VALIDATION.md aim, within %.0f %% of beam theory at H/dp = 10: %s\n", (double)(100 * aim), PetscAbsReal(err) <= aim ? "met" : "not met"));
+    if (nh == 10 && !freefree) PetscCall(PetscPrintf(PETSC_COMM_WORLD, "docs/validation.md aim, within %.0f %% of beam theory at H/dp = 10: %s\n", (double)(100 * aim), PetscAbsReal(err) <= aim ? "met" : "not met"));
     if (PetscAbsReal(vf - 0.05) < 1e-12) { /* the SPHinXsys run: same start, dp = H/10 */
       const PetscReal eT = (T - Tref) / Tref, ea = (amp - aref) / aref;
       PetscCall(PetscPrintf(PETSC_COMM_WORLD, "vs SPHinXsys (dp = H/10): period %.4f s vs %.4f s (%+.1f %%), tip amplitude %.4f m vs %.4f m (%+.1f %%) (tolerance 3 %%): %s\n", (double)T, (double)Tref, (double)(100 * eT), (double)amp, (double)aref, (double)(100 * ea), PetscAbsReal(eT) <= 0.03 && PetscAbsReal(ea) <= 0.03 ? "PASS" : "FAIL"));

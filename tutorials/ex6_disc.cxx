@@ -1,4 +1,4 @@
-static const char help[] = "Brazilian disc (VALIDATION.md): a disc between two bonded flat platens (scene disc).\n"
+static const char help[] = "Brazilian disc (docs/validation.md): a disc between two bonded flat platens (scene disc).\n"
                            "(a) below failure, the stress along both diameters against the point-load solution\n"
                            "    (brazilian_disc_analytic_profiles.csv), normalised by sigma0 = 2P/(pi D), P the measured load, r/R <= r_max;\n"
                            "(b) the peak load with failure on against P_f = R_t pi D / 2;\n"

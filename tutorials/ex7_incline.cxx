@@ -1,4 +1,4 @@
-static const char help[] = "Block on an incline (VALIDATION.md): an elastic block on a fixed floor, gravity tilted by theta,\n"
+static const char help[] = "Block on an incline (docs/validation.md): an elastic block on a fixed floor, gravity tilted by theta,\n"
                            "Coulomb contact friction mu.  Sticks for mu >= tan theta; otherwise slides with\n"
                            "a = g (sin theta - mu cos theta).  The acceleration is fitted to the block's centre of mass,\n"
                            "s(t) = s0 + v0 t + a t^2/2, after the tilt ramp, and compared with\n"

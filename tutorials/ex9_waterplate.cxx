@@ -1,5 +1,5 @@
 static const char help[] = "Elastic plate clamped at both ends under a still water column (fluid-solid coupling,\n"
-                           "PHYSICS.md §5): the midspan deflection against clamped-beam theory w = q L^4 / (384 D), with\n"
+                           "docs/physics.md §5): the midspan deflection against clamped-beam theory w = q L^4 / (384 D), with\n"
                            "q = rho_w g H + rho_s g t (the water and the plate's own weight) and D = E t^3 / (12 (1 - nu^2)).\n"
                            "Also the water pressure on the plate against rho_w g H.\n"
                            "Options: -rift_waterplate_nt (t/dp), -rift_waterplate_*,\n"

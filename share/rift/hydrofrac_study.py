@@ -1,12 +1,12 @@
 #!/usr/bin/env python3
-"""Hydraulic-fracturing studies with tutorial ex10_hydrofrac (the paper's double-flawed sample, PHYSICS.md §8.1).
+"""Hydraulic-fracturing studies with tutorial ex10_hydrofrac (the paper's double-flawed sample, docs/physics.md §8.1).
 
 Subcommands:
   pressures    run ex10 at the flaw pressures P = 0, 4, 8 MPa (--pressures) at one resolution (--dp, --h-over-dp)
                and write to --outdir (default hydrofrac/):
                  hydrofrac.csv, hydrofrac.md   P, UCS, apparent E, cracks, flaw pressure at the peak, wall time,
                                                checks; the UCS drop from the lowest to the highest P against the
-                                               paper's 6.5 MPa (VALIDATION.md: within 20 %)
+                                               paper's 6.5 MPa (docs/validation.md: within 20 %)
                  stress_strain.png             the stress-strain curves of all pressures
                  cracks_P<p>.png, cracks.png   final crack pattern of each run and all side by side: intact rock
                                                grey (platens darker), tensile cracks red, shear cracks blue, water
@@ -310,14 +310,14 @@ def cmd_pressures(a):
     lines.append("")
     ref = [r for r in rows if abs(r["P_MPa"] - 4) < 1e-9]
     if ref:
-        lines.append("At P = 4 MPa: UCS error %+.1f %% against the paper's 17.6 MPa, E error %+.1f %% against 6.12 GPa (VALIDATION.md aim: 2 %%)."
+        lines.append("At P = 4 MPa: UCS error %+.1f %% against the paper's 17.6 MPa, E error %+.1f %% against 6.12 GPa (docs/validation.md aim: 2 %%)."
                      % (100 * (ref[0]["ucs_MPa"] / 17.6 - 1), 100 * (ref[0]["E_GPa"] / 6.12 - 1)))
     if len(rows) >= 2:
         lo, hi = min(rows, key=lambda r: r["P_MPa"]), max(rows, key=lambda r: r["P_MPa"])
         drop = lo["ucs_MPa"] - hi["ucs_MPa"]
         line = "UCS drop from P = %g to %g MPa: %.2f MPa" % (lo["P_MPa"], hi["P_MPa"], drop)
         if abs(lo["P_MPa"]) < 1e-9 and abs(hi["P_MPa"] - 8) < 1e-9:
-            line += " (paper 6.5 MPa, error %+.0f %%; VALIDATION.md aim: within 20 %%: %s)" % (
+            line += " (paper 6.5 MPa, error %+.0f %%; docs/validation.md aim: within 20 %%: %s)" % (
                 100 * (drop / 6.5 - 1), "met" if abs(drop / 6.5 - 1) <= 0.2 else "not met")
         lines.append(line + ".")
     with open(os.path.join(out, "hydrofrac.md"), "w") as fp:

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The karst-tunnel study of the paper's Table 3 (PHYSICS.md §8.2): 12 distinct cases of (D, K, R), each one run of
+"""The karst-tunnel study of the paper's Table 3 (docs/physics.md §8.2): 12 distinct cases of (D, K, R), each one run of
 tutorial ex13_tunnel, then a table (markdown + CSV) of the hazard-summary figures and per-scenario plots
 (max water speed, water level and crack counts vs time, one curve per case).
 
@@ -10,7 +10,7 @@ tutorial ex13_tunnel, then a table (markdown + CSV) of the hazard-summary figure
 --strength-scale S multiplies Table 2's particle strengths c and R_t (-rift_tunnel_strength_scale): with Table 2's
 values no case cracks in Rift (the largest failure index of the wall at K = 1 is about 0.07), so the study runs with
 a calibrated S as well; --jobs N runs N cases at once (each on --np ranks).
-The table has one row per case (with the wall time), and tunnel_trends.md checks the paper's trends (PHYSICS.md
+The table has one row per case (with the wall time), and tunnel_trends.md checks the paper's trends (docs/physics.md
 §8.2) one by one: reproduced or not.
 
 Scenario I: D = 1, K = 1.4, R = 2, 4, 6, 8; II: D = 1, 1.5, 2, 2.5, K = 1.4, R = 6; III: D = 1, R = 6,
@@ -121,7 +121,7 @@ def nondecreasing(v):
 
 
 def trends(outdir, rows):
-    """The paper's trends (PHYSICS.md §8.2), each checked on the rows: reproduced / not reproduced / not testable"""
+    """The paper's trends (docs/physics.md §8.2), each checked on the rows: reproduced / not reproduced / not testable"""
     by = {(r["D_m"], r["K"], r["R_m"]): r for r in rows}
     out = []
 
@@ -177,7 +177,7 @@ def trends(outdir, rows):
         say("once inrush occurs P_t exceeds 100 kPa and peaks within 1 s (of the start of the inrush)", ok,
             "; ".join("D %s K %s R %s: %s kPa at %s s (inrush from %s)" % (r["D_m"], r["K"], r["R_m"], r["peak_Pt_kPa"], r["peak_Pt_time_s"], r["inrush_starts"]) for r in wet))
     with open(os.path.join(outdir, "tunnel_trends.md"), "w") as f:
-        f.write("| paper's trend (PHYSICS.md §8.2) | Rift | figures |\n|---|---|---|\n" + "\n".join(out) + "\n")
+        f.write("| paper's trend (docs/physics.md §8.2) | Rift | figures |\n|---|---|---|\n" + "\n".join(out) + "\n")
 
 
 def main():

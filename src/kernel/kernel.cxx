@@ -1,4 +1,4 @@
-/* Smoothing kernels (PHYSICS.md §1): registry and evaluation outside the hot loops. */
+/* Smoothing kernels (docs/physics.md §1): registry and evaluation outside the hot loops. */
 #include <riftimpl.h>
 #include <cmath>
 

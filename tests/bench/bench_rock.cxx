@@ -1,4 +1,4 @@
-static const char help[] = "Rock throughput benchmark: an intact elastic rock block (tunnel rock of PHYSICS.md §8.2:\n"
+static const char help[] = "Rock throughput benchmark: an intact elastic rock block (tunnel rock of docs/physics.md §8.2:\n"
                            "E 3 GPa, nu 0.3, rho 2500, dp 0.2 m) of NX x NY particles under gravity on three layers of\n"
                            "fixed rock, failure checks on.  Times -bench_steps steps after -bench_warmup and prints\n"
                            "particle-steps per second per core.  -bench_contact adds the contact module (and its state).\n"

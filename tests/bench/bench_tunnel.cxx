@@ -1,4 +1,4 @@
-static const char help[] = "Karst-tunnel benchmark (issue 6): the tunnel scene (PHYSICS.md §8.2; -rift_tunnel_*, default\n"
+static const char help[] = "Karst-tunnel benchmark (issue 6): the tunnel scene (docs/physics.md §8.2; -rift_tunnel_*, default\n"
                            "R = 6, D = 1, K = 1 at the paper's dp = 0.2 m) timed over -bench_steps steps after -bench_warmup.\n"
                            "Prints particle-steps per second per core and the wall time the full -bench_tmax (2 s) would take\n"
                            "at the measured cost per step and the current stable dt (the dt falls a little once water\n"

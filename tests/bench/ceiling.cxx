@@ -29,7 +29,7 @@ struct Args {
   double      hdp = -1, skin = 0.3;
 };
 
-/* cubic spline (PHYSICS.md §1), h = 1: W(q) and dW/dq */
+/* cubic spline (docs/physics.md §1), h = 1: W(q) and dW/dq */
 inline double Wc(double q) { return q < 1 ? 1 - 1.5 * q * q + 0.75 * q * q * q : (q < 2 ? 0.25 * (2 - q) * (2 - q) * (2 - q) : 0.0); }
 inline double dWc(double q) { return q < 1 ? -3 * q + 2.25 * q * q : (q < 2 ? -0.75 * (2 - q) * (2 - q) : 0.0); }
 

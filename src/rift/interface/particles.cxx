@@ -524,7 +524,7 @@ PetscErrorCode RiftAddPhysics(Rift rift, RiftPhysicsType type)
   PetscCheck(rift->nphys < RIFT_MAX_PHYSICS, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "At most %d physics modules", RIFT_MAX_PHYSICS);
   PetscCall(RiftPhysicsCreate_Private(rift, type, &p));
   rift->phys[rift->nphys++] = p;
-  { /* water and rock together: the fluid-solid coupling (PHYSICS.md §5), and only then; added with the second of
+  { /* water and rock together: the fluid-solid coupling (docs/physics.md §5), and only then; added with the second of
        the two, so that the scene can set it up (RiftCouplingSetRepulsion() &c.) */
     PetscBool w, r, c;
     PetscCall(RiftHasPhysics(rift, RIFTPHYSICSWATER, &w));

@@ -1,5 +1,5 @@
 /* The TS right-hand side: kinematics plus the rates of every active physics module;
-   the stable time step (PHYSICS.md §6); output. */
+   the stable time step (docs/physics.md §6); output. */
 #include <riftimpl.h>
 #include <cmath>
 #include <cstdio>

@@ -567,7 +567,7 @@ static PetscErrorCode RiftTSPreStep(TS ts)
   PetscCall(RiftNeighborsCheck(rift, x, dt, &rebuild));
   PetscCall(VecRestoreArrayRead(ts->vec_sol, &x));
   if (rebuild) PetscCall(RiftRedistribute(rift, PETSC_FALSE));
-  /* a fixed time step must respect the stable limit of the current state (PHYSICS.md §6) */
+  /* a fixed time step must respect the stable limit of the current state (docs/physics.md §6) */
   PetscCall(TSGetAdapt(ts, &adapt));
   PetscCall(PetscObjectTypeCompare((PetscObject)adapt, TSADAPTRIFT, &isrift));
   if (!isrift) { /* TSADAPTRIFT already chose the stable step */
@@ -575,7 +575,7 @@ static PetscErrorCode RiftTSPreStep(TS ts)
     PetscCall(PetscObjectTypeCompare((PetscObject)adapt, TSADAPTNONE, &isnone));
     if (dt > rift->dtstable * (1.0 + 1e-10)) {
       PetscCheck(!isnone, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE,
-                 "Fixed time step %g exceeds the stable limit %g at step %" PetscInt_FMT " (t = %g; CFL %g, force %g, viscous limits of PHYSICS.md §6): lower -ts_dt or drop -ts_adapt_type none to let Rift choose dt", (double)dt,
+                 "Fixed time step %g exceeds the stable limit %g at step %" PetscInt_FMT " (t = %g; CFL %g, force %g, viscous limits of docs/physics.md §6): lower -ts_dt or drop -ts_adapt_type none to let Rift choose dt", (double)dt,
                  (double)rift->dtstable, ts->steps, (double)ts->ptime, (double)rift->cfl, (double)rift->cforce);
       if (!rift->warned_clip) PetscCall(PetscPrintf(PetscObjectComm((PetscObject)rift), "Rift warning: time step %g above the stable limit %g; clipping (further clips are silent)\n", (double)dt, (double)rift->dtstable));
       rift->warned_clip = PETSC_TRUE;

@@ -1,4 +1,4 @@
-/* Contact between broken rock particles (DP), and between different bodies (PHYSICS.md §3):
+/* Contact between broken rock particles (DP), and between different bodies (docs/physics.md §3):
    normal penalty F_n = k_n U_n A n with optional damping -eta_n (v_ab.n) n,
    eta_n = 2 zeta sqrt(m_eff k_n A), and an incremental tangential spring capped by Coulomb,
      dF_s/dt = -k_s A v_t,   |F_s| <= mu |F_n|.
@@ -172,7 +172,7 @@ static PetscErrorCode SetUp_Contact(RiftPhysics p)
   PetscFunctionReturn(0);
 }
 
-/* The spring fs turned into the tangent plane of n, keeping its length (PHYSICS.md §3), then capped
+/* The spring fs turned into the tangent plane of n, keeping its length (docs/physics.md §3), then capped
    by Coulomb at fmax; out may be fs.  Returns |out|^2. */
 template <int D>
 static inline PetscReal TurnAndCap(const PetscReal *fs, const PetscReal *n, PetscReal fmax, PetscReal *out)
@@ -340,7 +340,7 @@ static PetscErrorCode PostStep_Contact(RiftPhysics p)
   PetscFunctionReturn(0);
 }
 
-/* contact limit cdt sqrt(m_min/(max(k_n, k_s) A)) (PHYSICS.md §6); masses never change */
+/* contact limit cdt sqrt(m_min/(max(k_n, k_s) A)) (docs/physics.md §6); masses never change */
 static PetscErrorCode StableDt_Contact(RiftPhysics p, PetscReal *dt)
 {
   Contact *c    = (Contact *)p->data;

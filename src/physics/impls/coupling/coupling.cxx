@@ -1,4 +1,4 @@
-/* Fluid-solid coupling (PHYSICS.md §5), one SPH framework, no second solver: each particle's
+/* Fluid-solid coupling (docs/physics.md §5), one SPH framework, no second solver: each particle's
    neighbour set is split by phase and each pair type has its own law.
    - Water <-> intact rock: the rock particles near water are a moving, deformable wall
      (Adami et al. 2012): each takes the pressure extrapolated from its water neighbours,

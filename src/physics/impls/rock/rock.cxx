@@ -1,4 +1,4 @@
-/* Elastic-brittle SPH rock (PHYSICS.md §2): EOS P = K (rho/rho0 - 1), Jaumann rate of the
+/* Elastic-brittle SPH rock (docs/physics.md §2): EOS P = K (rho/rho0 - 1), Jaumann rate of the
    deviatoric stress with the out-of-plane component kept, Monaghan artificial viscosity, the
    artificial stress of Monaghan (2000) / Gray, Monaghan & Swift (2001), and Mohr-Coulomb failure
    with a tension cut-off that breaks every kernel bond of the failed particle ("kernel broken").
@@ -551,7 +551,7 @@ static PetscErrorCode SetUp_Rock(RiftPhysics p)
     PetscBool water;
     PetscCall(RiftHasPhysics(rift, RIFTPHYSICSWATER, &water));
     r->fid_acc = -1;
-    if (water) /* the coupling's moving wall feels the rock's acceleration (PHYSICS.md §5): kept from the last step */
+    if (water) /* the coupling's moving wall feels the rock's acceleration (docs/physics.md §5): kept from the last step */
       PetscCall(RiftFieldRegister(rift, "acceleration", rift->dim, RIFT_FIELD_KEPT, &r->fid_acc));
   }
   r->fid_quiet = r->fid_asleep = -1;
@@ -623,7 +623,7 @@ static inline void SymToMat(const PetscReal *s, PetscReal M[D][D])
 }
 
 /* Artificial stress of one particle from its (in-plane) stress sig (packed): in the principal frame
-   R'_a = -eps sig'_a / rho^2 for each tensile principal stress, rotated back (PHYSICS.md §2). */
+   R'_a = -eps sig'_a / rho^2 for each tensile principal stress, rotated back (docs/physics.md §2). */
 template <int D>
 static inline void ArtificialStress(const PetscReal *sig, PetscReal irho2, PetscReal eps, PetscReal *R)
 {
@@ -650,7 +650,7 @@ static inline void ArtificialStress(const PetscReal *sig, PetscReal irho2, Petsc
   }
 }
 
-/* The rock's pressure from its density (PHYSICS.md §2, linear EOS with the bulk modulus K) */
+/* The rock's pressure from its density (docs/physics.md §2, linear EOS with the bulk modulus K) */
 static inline PetscReal RockPressure(const Rock *r, PetscReal rho)
 {
   return r->K * (rho / r->mat.rho0 - 1.0);
@@ -793,7 +793,7 @@ static inline void RockSleeper(Rift rift, const Rock *r, PetscInt i, PetscReal c
   *sigmax = PetscMax(*sigmax, c);
 }
 
-/* Jaumann rate of the deviatoric stress tau from the velocity gradient L, added to ft (PHYSICS.md §2; plane
+/* Jaumann rate of the deviatoric stress tau from the velocity gradient L, added to ft (docs/physics.md §2; plane
    strain keeps tau_zz, with eps_dot_zz = 0) */
 template <int D>
 static inline PetscErrorCode JaumannRate(const PetscReal *tau, const PetscReal L[D][D], PetscReal G2, PetscReal *ft)
@@ -823,7 +823,7 @@ static inline PetscErrorCode JaumannRate(const PetscReal *tau, const PetscReal L
   PetscFunctionReturn(0);
 }
 
-/* One gather loop per owned intact rock particle a over its bonded neighbours b (PHYSICS.md §2):
+/* One gather loop per owned intact rock particle a over its bonded neighbours b (docs/physics.md §2):
      drho_a/dt = sum_b m_b v_ab . grad W_ab
      dv_a/dt  += sum_b m_b (S_a + S_b - Pi_ab I + (R_a + R_b) f_ab^n) . grad W_ab,   S = sigma/rho^2
      L_a       = sum_b (m_b/rho_b) (v_b - v_a) (x) grad W_ab
@@ -1440,7 +1440,7 @@ static void Principal(PetscInt D, const PetscReal *tau, PetscReal P, PetscReal s
   order(s[0], s[1]), order(s[1], s[2]), order(s[0], s[1]);
 }
 
-/* PHYSICS.md §2, the failure criteria of an intact particle: its principal stresses s, and the two sides of
+/* docs/physics.md §2, the failure criteria of an intact particle: its principal stresses s, and the two sides of
    Mohr-Coulomb, tau = (s1 - s3)/2 against the strength c cos phi - (s1 + s3)/2 sin phi (the tension cut-off
    compares s[0] with R_t).  One place for the failure check and for RiftRockGetFailureIndex. */
 static inline void FailureState(const Rock *r, PetscInt D, const PetscReal *xi, PetscReal rho, PetscReal s[3], PetscReal *tau, PetscReal *strength)
@@ -1596,7 +1596,7 @@ static PetscErrorCode RockKeepHidden(Rift rift, Rock *r)
   PetscFunctionReturn(0);
 }
 
-/* PHYSICS.md §2, failure: tension cut-off sigma1 >= R_t, else Mohr-Coulomb
+/* docs/physics.md §2, failure: tension cut-off sigma1 >= R_t, else Mohr-Coulomb
    (sigma1 - sigma3)/2 >= c cos phi - (sigma1 + sigma3)/2 sin phi.  A failed particle drops its
    deviatoric stress and any tension (brittle) and loses every bond. */
 static PetscErrorCode PostStep_Rock(RiftPhysics p)

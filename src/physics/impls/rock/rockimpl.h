@@ -25,7 +25,7 @@ typedef struct {
   PetscErrorCode (*sigma0)(const PetscReal[], PetscReal[], void *); /* RiftRockSetInitialStress() */
   void            *sigma0ctx;
   PetscReal        K, G, c, Rt, sinphi, cosphi; /* bulk and shear moduli; reduced strengths */
-  PetscReal        alpha, beta;                 /* artificial viscosity (PHYSICS.md §2) */
+  PetscReal        alpha, beta;                 /* artificial viscosity (docs/physics.md §2) */
   PetscReal        as_eps, as_n;                /* artificial stress epsilon and exponent */
   PetscBool        failure;                     /* Mohr-Coulomb / tension cut-off on */
   PetscBool        scalar;                      /* the scalar pair loop instead of the vectorised one (-rift_rock_scalar_loop) */
@@ -74,7 +74,7 @@ typedef struct {
   PetscInt               vsight_of, nsight;
   PetscReal              vis_rc, vis_dp; /* the rock's support radius, the spacing */
   std::vector<PetscReal> vmask, vones; /* the vectorised loops' bond mask of one particle (1: bonded), and all ones */
-  /* a kernel broken by a crack stays broken (PHYSICS.md §2: the bond is lost, it does not heal): every pair found
+  /* a kernel broken by a crack stays broken (docs/physics.md §2: the bond is lost, it does not heal): every pair found
      hidden once is kept in the pair store "rock_hidden" (owner, partner's global id; migrated and checkpointed with
      the owner, both owners of a pair keep it at the same step), so that the bond does not form again when the broken
      particles between move away (two faces pushed together by a crack's debris met at 0.46 dp and bonded there) */
@@ -188,7 +188,7 @@ static inline void RiftRockSight(Rock *r, const PetscReal *hot, PetscInt HS, Pet
 /* why two rock particles are bonded or not (RiftRockBond) */
 typedef enum { RIFT_ROCK_BONDED, RIFT_ROCK_UNBONDED, RIFT_ROCK_CUT, RIFT_ROCK_KEPT, RIFT_ROCK_HIDDEN } RiftRockBondState;
 
-/* psi_ab, the one kernel-bond predicate (PHYSICS.md §2) of two rock particles a, b (packed indices; a owned) within
+/* psi_ab, the one kernel-bond predicate (docs/physics.md §2) of two rock particles a, b (packed indices; a owned) within
    the support: both intact, of one body, not across a pre-cut, not hidden before (Rock::hid) and not hidden now by
    broken rock between them (RiftRockHidden).  Every loop over bonded pairs asks it: the rock's pair loops (and with
    them the kernel correction M), the sleeping rock's surface test, contact's "not bonded".  The loops may skip it

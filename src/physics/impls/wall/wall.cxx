@@ -1,4 +1,4 @@
-/* Fixed wall particles for water: the generalised wall of Adami, Hu & Adams (2012), PHYSICS.md §4.
+/* Fixed wall particles for water: the generalised wall of Adami, Hu & Adams (2012), docs/physics.md §4.
    Each wall particle takes the pressure extrapolated from its water neighbours,
      P_w = [sum_a P_a W_wa + (g - a_w) . sum_a rho_a x_wa W_wa] / sum_a W_wa,
    its density from the inverse EOS, and (no-slip) the velocity 2 v_w - sum_a v_a W_wa / sum_a W_wa. */

@@ -1,4 +1,4 @@
-/* delta-WCSPH water (PHYSICS.md §4): Tait EOS, continuity with density diffusion
+/* delta-WCSPH water (docs/physics.md §4): Tait EOS, continuity with density diffusion
    (Molteni & Colagrossi 2009, or Fourtakas et al. 2019), momentum with Monaghan artificial
    viscosity, optional XSPH; the water-wall pairs use the wall pressure of the wall module. */
 #include <riftsimd.h>
@@ -17,7 +17,7 @@ typedef struct {
   PetscInt       userset;         /* settings a program made before the scene (RiftSettingFromScene_Private) */
 } Water;
 
-/* Tait EOS and its inverse (PHYSICS.md §4 and §5) */
+/* Tait EOS and its inverse (docs/physics.md §4 and §5) */
 static inline PetscReal TaitP(const Water *w, PetscReal rho)
 {
   const PetscReal r = rho / w->rho0;
@@ -204,7 +204,7 @@ static PetscErrorCode SetUp_Water(RiftPhysics p)
   PetscFunctionReturn(0);
 }
 
-/* density from the staged initial pressure through the inverse EOS (PHYSICS.md §5) */
+/* density from the staged initial pressure through the inverse EOS (docs/physics.md §5) */
 static PetscErrorCode Initialize_Water(RiftPhysics p)
 {
   Water     *w    = (Water *)p->data;
@@ -294,7 +294,7 @@ static inline void WaterPairsAVX2(const PetscReal *hot, const PetscInt *nbr, Pet
 }
 #endif
 
-/* One gather loop per owned water particle a over its water and wall neighbours b (PHYSICS.md §4):
+/* One gather loop per owned water particle a over its water and wall neighbours b (docs/physics.md §4):
      drho_a/dt = sum_b m_b v_ab.grad W_ab + 2 delta h c0 sum_b (m_b/rho_b) psi_ab (x_ab.grad W_ab)/(r^2 + 0.01 h^2)
      dv_a/dt   = -sum_b m_b (P_a/rho_a^2 + P_b/rho_b^2 + Pi_ab) grad W_ab
    psi_ab = rho_a - rho_b (Molteni-Colagrossi) minus its hydrostatic part (Fourtakas).  AVX: the water-water
@@ -439,7 +439,7 @@ static PetscErrorCode RHS_Water(RiftPhysics p)
   PetscFunctionReturn(0);
 }
 
-/* PHYSICS.md §6: a water density outside [0.5, 2] rho0 stops the run */
+/* docs/physics.md §6: a water density outside [0.5, 2] rho0 stops the run */
 static PetscErrorCode PostStep_Water(RiftPhysics p)
 {
   Water           *w    = (Water *)p->data;

@@ -59,7 +59,7 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Channel(Rift rift)
   PetscCall(RiftSetDimension(rift, 2));
   PetscCall(RiftSetSpacing(rift, dp0, 1.5));
   PetscCall(RiftSetGravity(rift, g));
-  /* PHYSICS.md §4: c0 >= 10 x the largest speed (gx tmax here) and >= 10 sqrt(g H) */
+  /* docs/physics.md §4: c0 >= 10 x the largest speed (gx tmax here) and >= 10 sqrt(g H) */
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSWATER));
   PetscCall(RiftWaterSetReference(rift, 1000.0, 10.0 * PetscMax(std::sqrt(gmag * H), PetscAbsReal(u0) + PetscAbsReal(gx) * tmax)));
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSWALL));

@@ -11,7 +11,7 @@
    E/(1 - nu^2) exactly in the limit.  -rift_compression_ends rough keeps v_x = 0 (fully rough
    ends).  The sample starts with the homogeneous velocity field of the loading (no start-up shock).
 
-   Failure: Mohr-Coulomb with tension cut-off (PHYSICS.md §2).  Under uniaxial compression in
+   Failure: Mohr-Coulomb with tension cut-off (docs/physics.md §2).  Under uniaxial compression in
    plane strain sigma1 = sigma_xx = 0, sigma3 = sigma_yy (sigma_zz = nu sigma_yy lies between), so
    the predicted UCS is 2 c cos(phi) / (1 - sin(phi)).  Platen particles (groups > 0) never fail.
    Material: the rock module's defaults (-rift_rock_* override).  Artificial stress is off by
@@ -77,7 +77,7 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Compression(Rift rift)
   PetscCall(RiftSetDimension(rift, 2));
   PetscCall(RiftSetSpacing(rift, W / n, hfac));
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSROCK));
-  PetscCall(RiftAddPhysics(rift, RIFTPHYSICSCONTACT)); /* broken particles (DP) move by contact (PHYSICS.md §3) */
+  PetscCall(RiftAddPhysics(rift, RIFTPHYSICSCONTACT)); /* broken particles (DP) move by contact (docs/physics.md §3) */
   PetscCall(RiftRockSetMaterial(rift, &m));
   PetscCall(RiftRockSetArtificialStress(rift, 0.0)); /* this scene's default -rift_rock_artificial_stress (see the disc scene) */
   RiftRockMaterial mo; /* with the -rift_rock_* options */

@@ -1,4 +1,4 @@
-/* 2D dam break (Martin & Moyce 1952; Koshizuka & Oka 1996; VALIDATION.md): a water column of
+/* 2D dam break (Martin & Moyce 1952; Koshizuka & Oka 1996; docs/validation.md): a water column of
    width a and height H at the left wall of a tank of length L; the column is released at t = 0.
    Defaults: a = 0.5, H = 2a (Martin-Moyce n^2 = 2), L = 5.366 H, probe height 0.2 H. */
 #include <riftimpl.h>
@@ -61,7 +61,7 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_DamBreak(Rift rift)
   PetscCall(RiftSetDimension(rift, 2));
   PetscCall(RiftSetSpacing(rift, a / nx, 1.5));
   PetscCall(RiftSetGravity(rift, g));
-  /* PHYSICS.md §4: c0 = 10 x the largest speed, sqrt(2 g H) */
+  /* docs/physics.md §4: c0 = 10 x the largest speed, sqrt(2 g H) */
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSWATER));
   PetscCall(RiftWaterSetReference(rift, 1000.0, 10.0 * std::sqrt(2.0 * gmag * H)));
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSWALL));

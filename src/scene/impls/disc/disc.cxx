@@ -1,4 +1,4 @@
-/* Brazilian disc (VALIDATION.md): a disc of diameter D (plane strain, per unit thickness) loaded
+/* Brazilian disc (docs/validation.md): a disc of diameter D (plane strain, per unit thickness) loaded
    across its vertical diameter by two flat rigid platens, motion groups 1 (top, moving down at
    speed v) and 2 (bottom, moving up at v).
 
@@ -7,7 +7,7 @@
    body, kernel interaction: no slip, no separation) over flat loading faces of half-width
    b = R sin(alpha) at |y| = R cos(alpha): lattice rows above the flat and |x| <= b belong to the
    platen, rock below it (a "flattened Brazilian disc", Wang et al. 2004).  Bonding was chosen over
-   contact because the penalty contact of PHYSICS.md §3 (k_n = 0.2 GPa/m, force k_n U_n dp) is
+   contact because the penalty contact of docs/physics.md §3 (k_n = 0.2 GPa/m, force k_n U_n dp) is
    some 10^4 times softer than the rock: a contact platen would carry the load through
    overlaps of the order of the disc itself.  A flat of small alpha spreads the load over an arc,
    which lowers the centre tension by the factor (sin 2alpha - alpha)/alpha of Hondros (1959)
@@ -15,11 +15,11 @@
    particles (groups > 0) never fail (rock.cxx).
 
    Loading is quasi-static: the tutorial prints the loading time in units of the wave transit
-   D/c (c = sqrt((K + 4G/3)/rho), PHYSICS.md §2); the rock starts with the homogeneous velocity
+   D/c (c = sqrt((K + 4G/3)/rho), docs/physics.md §2); the rock starts with the homogeneous velocity
    v_y = -v y / y_flat, which meets the platens' velocity and avoids the start-up shock.
    Material: the rock module's defaults (RiftRockSetMaterial below; -rift_rock_* override).
 
-   Artificial stress (PHYSICS.md §2) is OFF by default in this scene (-rift_rock_artificial_stress
+   Artificial stress (docs/physics.md §2) is OFF by default in this scene (-rift_rock_artificial_stress
    0.3 turns it back on): with epsilon = 0.3 the stress on the diameters develops a particle-scale
    checkerboard of several sigma0 under the biaxial tension-compression of the disc (measured: the
    sxx profile off by 240-290 %), while without it the field is within ~1 % of elasticity and the
@@ -81,7 +81,7 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Disc(Rift rift)
   PetscCall(RiftSetDimension(rift, 2));
   PetscCall(RiftSetSpacing(rift, D / n, hfac));
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSROCK));
-  PetscCall(RiftAddPhysics(rift, RIFTPHYSICSCONTACT)); /* broken particles (DP) move by contact (PHYSICS.md §3) */
+  PetscCall(RiftAddPhysics(rift, RIFTPHYSICSCONTACT)); /* broken particles (DP) move by contact (docs/physics.md §3) */
   PetscCall(RiftRockSetMaterial(rift, &m));
   PetscCall(RiftRockSetArtificialStress(rift, 0.0)); /* the default -rift_rock_artificial_stress of this scene (see above) */
   PetscReal dp, h;

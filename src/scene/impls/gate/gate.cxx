@@ -1,5 +1,5 @@
 /* Dam break through an elastic rubber gate (Antoci, Gallati & Sibilla 2007, Computers & Structures
-   85, 879-890; the fluid-structure benchmark of PHYSICS.md §5).
+   85, 879-890; the fluid-structure benchmark of docs/physics.md §5).
 
    A water column a wide and H high (default 0.1 x 0.14 m) stands at the left wall of a tank of
    length L_t and wall height H_t (default 0.5 x 0.2 m; Adami walls on the left, the floor and the

@@ -1,5 +1,5 @@
 /* Hydraulic fracturing of a rock sample with two pre-existing water-filled flaws under uniaxial
-   compression (the paper's §3 case, PHYSICS.md §8.1; issue 5, item 3).
+   compression (the paper's §3 case, docs/physics.md §8.1; issue 5, item 3).
 
    Sample W x H (default 76.2 x 152.4 mm) on the lattice of spacing dp, centred at the origin,
    between two bonded platens of nl rows (motion groups 1: top, moving down at v; 2: bottom, moving
@@ -43,7 +43,7 @@
    suddenly loaded flaws; the module's default is 0.02).
    Spacing: dp 0.8 mm, h/dp 0.875 (the paper's h = 0.7 mm); the kernel support 2h = 1.75 dp reaches
    the nearest neighbour and contains the contact distance dp (both checked by the modules).
-   Water: rho0 1000, c0 = max(1500 m/s, sqrt(100 P/rho0)) (PHYSICS.md §4: c0^2 >= 100 P/rho0 for the
+   Water: rho0 1000, c0 = max(1500 m/s, sqrt(100 P/rho0)) (docs/physics.md §4: c0^2 >= 100 P/rho0 for the
    flaw pressure, and >> 10 x the platen speed; 1500 m/s, just below the rock's 1586 m/s so the step is
    not cut; the first runs at dp = 0.8 mm, with 1000 m/s and the default chi, stopped with water outside
    [0.5, 2] rho0); -rift_water_c0 overrides.  The sample and the water
@@ -364,7 +364,7 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Hydrofrac(Rift rift)
     PetscCall(RiftWaterSetReference(rift, rho0, c0));
   }
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSROCK));
-  PetscCall(RiftAddPhysics(rift, RIFTPHYSICSCONTACT)); /* broken particles move by contact (PHYSICS.md §3) */
+  PetscCall(RiftAddPhysics(rift, RIFTPHYSICSCONTACT)); /* broken particles move by contact (docs/physics.md §3) */
   /* a material the program set before RiftSetUp() (ex10's calibration, after adding the rock module) beats this one */
   PetscCall(RiftRockSetMaterial(rift, &m));
   PetscCall(RiftRockSetArtificialStress(rift, 0.3)); /* the paper's (Table 1), see the header */

@@ -1,4 +1,4 @@
-/* Block on an incline (VALIDATION.md): an elastic block (body 1, free) resting on a flat floor
+/* Block on an incline (docs/validation.md): an elastic block (body 1, free) resting on a flat floor
    (body 0, motion group 1 = fixed) with Coulomb contact friction mu = tan(-rift_contact_friction).
    The floor stays flat and gravity is tilted by theta, g = g (sin theta, -cos theta), so the floor
    is a smooth row of particles and not a lattice staircase.  The floor particles may be denser than

@@ -1,4 +1,4 @@
-/* Oscillating cantilever plate (Gray, Monaghan & Swift 2001; VALIDATION.md): a plate L long and H
+/* Oscillating cantilever plate (Gray, Monaghan & Swift 2001; docs/validation.md): a plate L long and H
    thick clamped over its first `clamp` length (fixed rock particles, motion group 1, bonded to the
    plate), started with the first bending mode v_y = Vf c0 f(x)/f(L), kL = 1.875, c0 = sqrt(K/rho).
    No gravity, no failure. */

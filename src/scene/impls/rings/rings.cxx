@@ -1,4 +1,4 @@
-/* Colliding rubber rings (Gray, Monaghan & Swift 2001; VALIDATION.md): two elastic rings, inner
+/* Colliding rubber rings (Gray, Monaghan & Swift 2001; docs/validation.md): two elastic rings, inner
    radius r_in, outer r_out, centres at (-/+ d, 0), moving towards each other at -/+ vf c0 with
    c0 = sqrt(K/rho).  Each ring is its own body, so they meet by contact; no failure, no gravity.
    Particles on concentric circles of spacing dp (ring lattice), spacing dp along each circle. */

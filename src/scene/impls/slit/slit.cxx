@@ -1,4 +1,4 @@
-/* A pressurised pre-cut slit in an elastic block (issue 5; VALIDATION.md "Pressurised slit / KGD"):
+/* A pressurised pre-cut slit in an elastic block (issue 5; docs/validation.md "Pressurised slit / KGD"):
    a straight crack of half-length a along y = 0 (RiftRockAddCut, zero aperture, no bond across it)
    whose faces carry the net pressure p, in the middle of a square block of side S = block * a with
    free edges (plane strain).  Failure is off and the rock is damped (mass-proportional, dynamic

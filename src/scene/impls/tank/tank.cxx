@@ -1,4 +1,4 @@
-/* Hydrostatic tank (Adami, Hu & Adams 2012; VALIDATION.md): water of depth H at rest in a tank
+/* Hydrostatic tank (Adami, Hu & Adams 2012; docs/validation.md): water of depth H at rest in a tank
    L wide, walls of several layers on the bottom and sides, initial pressure rho0 g (H - y). */
 #include <riftimpl.h>
 #include <cmath>
@@ -52,7 +52,7 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Tank(Rift rift)
   PetscCall(RiftSetDimension(rift, 2));
   PetscCall(RiftSetSpacing(rift, dp0, 1.5));
   PetscCall(RiftSetGravity(rift, g));
-  if (c0 <= 0) c0 = 10.0 * std::sqrt(gmag * H); /* PHYSICS.md §4: c0 >= 10 max speed, c0^2 >= 100 max P/rho0 */
+  if (c0 <= 0) c0 = 10.0 * std::sqrt(gmag * H); /* docs/physics.md §4: c0 >= 10 max speed, c0^2 >= 100 max P/rho0 */
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSWATER));
   PetscCall(RiftWaterSetReference(rift, 1000.0, c0));
   PetscCall(RiftAddPhysics(rift, RIFTPHYSICSWALL));

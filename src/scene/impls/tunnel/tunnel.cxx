@@ -1,4 +1,4 @@
-/* The Jigongling karst tunnel (PHYSICS.md §8.2; the paper's §4): a 2D section W x H of rock with
+/* The Jigongling karst tunnel (docs/physics.md §8.2; the paper's §4): a 2D section W x H of rock with
    fixed outer boundaries, a horseshoe tunnel face (a semicircular crown of radius r_c on a
    rectangle 2 r_c wide and h_w high) whose floor is at y_f, and above its crown a circular karst
    cave of radius R whose lowest point is D (the water-resistant wall) above the crown, filled with
@@ -181,7 +181,7 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Tunnel(Rift rift)
      (docs/performance.md, the time-step table): 0.45 keeps a fifth of margin */
   PetscCall(RiftSetRockCFL(rift, 0.45));
   PetscCall(RiftContactSetParameters(rift, 9.6e6, 30.0));
-  /* c0 >= 10 max|v| (PHYSICS.md §4): the jets through the cracks reach 2.5-3.2 times the free fall from the cave top
+  /* c0 >= 10 max|v| (docs/physics.md §4): the jets through the cracks reach 2.5-3.2 times the free fall from the cave top
      to the tunnel floor (53-66 m/s at dp 0.2 m), and with c0 = 10 v_top a dp 0.2 m run stopped at 1.48 s on a water
      density outside [0.5, 2] rho0; 25 v_top ran through (docs/performance.md).  The rock's step binds up to
      c0 + |v| ~ 900 m/s, so the water's larger c0 costs no step */

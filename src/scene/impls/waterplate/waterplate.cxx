@@ -1,5 +1,5 @@
 /* An elastic plate clamped at both ends under a still water column (issue 5; the coupling check of
-   PHYSICS.md §5): a rock plate of span L and thickness t, continued over `clamp` beyond each end by
+   docs/physics.md §5): a rock plate of span L and thickness t, continued over `clamp` beyond each end by
    fixed rock of the same body (motion group 1), carries a water column of depth H held between
    Adami walls that stand on the clamps.  Gravity rises smoothly from 0 over `ramp` seconds, so the
    plate settles quasi-statically; the midspan deflection is then w = q L^4 / (384 D) with

@@ -1,4 +1,4 @@
-/* TSRIFTKDK: kick-drift-kick leapfrog for SPH with one right-hand side per step (PHYSICS.md §6).
+/* TSRIFTKDK: kick-drift-kick leapfrog for SPH with one right-hand side per step (docs/physics.md §6).
 
    The state is a block per particle; the TS is told which block entries are positions x and
    velocities v.  With F^n = f(X^n) kept from the end of the previous step (first same as last):

@@ -1,4 +1,4 @@
-/* TSADAPTRIFT: the next step is the stable SPH step of the current state (PHYSICS.md §6):
+/* TSADAPTRIFT: the next step is the stable SPH step of the current state (docs/physics.md §6):
    min(CFL, force, viscous and module limits), capped by -ts_adapt_dt_max; clipping to the final
    time is done by TSAdaptChoose(). */
 #include <riftimpl.h>
