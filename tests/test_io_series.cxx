@@ -11,7 +11,7 @@
        -L/usr/lib/petscdir/petsc3.18/x86_64-linux-gnu-real/lib -lpetsc_real \
        -L/usr/lib/x86_64-linux-gnu/hdf5/openmpi -lhdf5 -o test_io_series
    Run: mpiexec -n 3 ./test_io_series [-dir DIR]   (DIR is created; default a fresh /tmp folder) */
-#include "riftio.h"
+#include <rift/private/riftio.h>
 
 #include <hdf5.h>
 

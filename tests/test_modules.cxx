@@ -4,7 +4,7 @@ static const char help[] = "Only what the scene calls for: a water scene registe
 /* Asserts, for the dam break (water + wall + gravity) and a wall-less user scene (water + gravity):
    the exact set of swarm fields, that fields of other physics (stress, damage, wallstate) do not
    exist, and that every Rift physics event of an inactive module has a zero count in its log stage. */
-#include <riftimpl.h>
+#include <rift/private/riftimpl.h>
 #include <set>
 #include <string>
 

@@ -5,7 +5,7 @@ static const char help[] = "Module settings live in the modules (composed method
    2. RiftWaterSetReference() on a Rift without a water module fails with PETSC_ERR_ORDER.
    3. A user scene that adds rock, contact, water and gravity in that order runs gravity, water, contact, coupling,
       rock: every module's declared predecessors (RiftPhysicsSetRunAfter) come first, whatever the order of addition. */
-#include <riftimpl.h>
+#include <rift/private/riftimpl.h>
 #include <string>
 
 static PetscErrorCode SceneReversed(Rift rift)

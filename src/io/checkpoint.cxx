@@ -6,7 +6,7 @@
    the statistics the next step limit needs.  With the positions at build the restart rebuilds the
    very lists of the interrupted run, so N steps + restart + N steps is 2N steps bit for bit, on
    any number of ranks.  The file is written to a temporary name and renamed when complete. */
-#include <riftimpl.h>
+#include <rift/private/riftimpl.h>
 #include "h5impl.h"
 #include <cerrno>
 #include <cstdio>

@@ -4,7 +4,7 @@
    dir/basename_NNNNN.h5 by rank 0 once it is closed, so a file under its final name is always
    complete.  The index dir/basename.xmf is rewritten (tmp + rename) after each file and refers
    to the data files by their bare names, so the output folder can be moved as a whole. */
-#include "riftio.h"
+#include <rift/private/riftio.h>
 #include "h5impl.h"
 
 #include <hdf5.h>

@@ -1,5 +1,5 @@
 /* Smoothing kernels (docs/physics.md §1): registry and evaluation outside the hot loops. */
-#include <riftimpl.h>
+#include <rift/private/riftimpl.h>
 #include <cmath>
 
 template <template <int> class K>

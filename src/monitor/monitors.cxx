@@ -7,7 +7,7 @@
      -rift_monitor_reaction FILE t, force on each motion group g > 0 (rock; platens)
    With rock, the energy monitor adds the elastic and contact energies to the total.
    -rift_monitor_every N writes every N-th step (default 1). */
-#include <riftimpl.h>
+#include <rift/private/riftimpl.h>
 #include <cstdio>
 
 typedef struct {
@@ -117,107 +117,166 @@ PetscErrorCode RiftComputeWaterExtent(Rift rift, PetscReal xmax[])
   PetscFunctionReturn(0);
 }
 
+/* One function per built-in monitor: the CSV line of one step (rank 0 writes). */
+static PetscErrorCode MonitorEnergy(Rift rift, PetscInt step, PetscReal t, RiftCSVMonitor *m)
+{
+  PetscViewer v = m->vf->viewer;
+  PetscReal   ek, ep, dt = 0, ee = 0, ec = 0;
+  PetscBool   rock;
+
+  PetscFunctionBegin;
+  PetscCall(RiftComputeEnergy(rift, &ek, &ep));
+  PetscCall(RiftHasPhysics(rift, RIFTPHYSICSROCK, &rock));
+  if (rift->ts) PetscCall(TSGetTimeStep(rift->ts, &dt));
+  if (rock) {
+    PetscCall(RiftRockComputeEnergy(rift, &ee, &ec));
+    PetscCall(PetscViewerASCIIPrintf(v, "%" PetscInt_FMT ",%.10e,%.6e,%.10e,%.10e,%.10e,%.10e,%.10e\n", step, (double)t, (double)dt, (double)ek, (double)ep, (double)ee, (double)ec, (double)(ek + ep + ee + ec)));
+  } else PetscCall(PetscViewerASCIIPrintf(v, "%" PetscInt_FMT ",%.10e,%.6e,%.10e,%.10e,%.10e\n", step, (double)t, (double)dt, (double)ek, (double)ep, (double)(ek + ep)));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode MonitorFront(Rift rift, PetscInt step, PetscReal t, RiftCSVMonitor *m)
+{
+  PetscReal e[RIFT_MAX_DIM];
+
+  PetscFunctionBegin;
+  PetscCall(RiftComputeWaterExtent(rift, e));
+  PetscCall(PetscViewerASCIIPrintf(m->vf->viewer, "%.10e,%.10e,%.10e\n", (double)t, (double)e[0], (double)e[1]));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode MonitorProbe(Rift rift, PetscInt step, PetscReal t, RiftCSVMonitor *m)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscViewerASCIIPrintf(m->vf->viewer, "%.10e", (double)t));
+  for (PetscInt k = 0; k < m->npts; k++) {
+    PetscReal p;
+    PetscCall(RiftProbePressure(rift, m->pts + k * rift->dim, &p));
+    PetscCall(PetscViewerASCIIPrintf(m->vf->viewer, ",%.10e", (double)p));
+  }
+  PetscCall(PetscViewerASCIIPrintf(m->vf->viewer, "\n"));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode MonitorCracks(Rift rift, PetscInt step, PetscReal t, RiftCSVMonitor *m)
+{
+  PetscInt64 nt, ns;
+
+  PetscFunctionBegin;
+  PetscCall(RiftRockGetCrackCounts(rift, &nt, &ns));
+  PetscCall(PetscViewerASCIIPrintf(m->vf->viewer, "%.10e,%" PetscInt64_FMT ",%" PetscInt64_FMT "\n", (double)t, nt, ns));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode MonitorReaction(Rift rift, PetscInt step, PetscReal t, RiftCSVMonitor *m)
+{
+  PetscReal f[RIFT_MAX_GROUPS * RIFT_MAX_DIM];
+
+  PetscFunctionBegin;
+  PetscCall(PetscViewerASCIIPrintf(m->vf->viewer, "%.10e", (double)t));
+  PetscCall(RiftRockGetReactions_Private(rift, f));
+  for (PetscInt g = 1; g < RIFT_MAX_GROUPS; g++)
+    for (PetscInt d = 0; d < rift->dim; d++) PetscCall(PetscViewerASCIIPrintf(m->vf->viewer, ",%.10e", (double)f[g * rift->dim + d]));
+  PetscCall(PetscViewerASCIIPrintf(m->vf->viewer, "\n"));
+  PetscFunctionReturn(0);
+}
+
+/* the table of the built-in monitors: option, help, what it needs, its time column (for a restart), its line */
+typedef struct {
+  const char *name, *help;
+  PetscBool   rock, water;
+  PetscInt    tcol;
+  PetscErrorCode (*line)(Rift, PetscInt, PetscReal, RiftCSVMonitor *);
+} RiftCSVMonitorType;
+static const RiftCSVMonitorType RiftCSVMonitorTypes[] = {
+  {"-rift_monitor_energy", "CSV of kinetic, potential (elastic, contact) and total energy", PETSC_FALSE, PETSC_FALSE, 1, MonitorEnergy},
+  {"-rift_monitor_front", "CSV of the water front (largest x, y)", PETSC_FALSE, PETSC_FALSE, 0, MonitorFront},
+  {"-rift_monitor_probe", "CSV of the water pressure at -rift_monitor_probe_points", PETSC_FALSE, PETSC_TRUE, 0, MonitorProbe},
+  {"-rift_monitor_cracks", "CSV of the cumulative tensile and shear crack counts", PETSC_TRUE, PETSC_FALSE, 0, MonitorCracks},
+  {"-rift_monitor_reaction", "CSV of the reaction force on each motion group (platens)", PETSC_TRUE, PETSC_FALSE, 0, MonitorReaction},
+};
+
 static PetscErrorCode RiftCSVMonitorRun(Rift rift, PetscInt step, PetscReal t, void *ctx)
 {
   RiftCSVMonitor *m = (RiftCSVMonitor *)ctx;
-  PetscViewer     v = m->vf->viewer;
 
   PetscFunctionBegin;
   if (step % m->every) PetscFunctionReturn(0);
-  if (m->kind == 0) {
-    PetscReal ek, ep, dt = 0, ee = 0, ec = 0;
-    PetscBool rock;
-    PetscCall(RiftComputeEnergy(rift, &ek, &ep));
-    PetscCall(RiftHasPhysics(rift, RIFTPHYSICSROCK, &rock));
-    if (rift->ts) PetscCall(TSGetTimeStep(rift->ts, &dt));
-    if (rock) {
-      PetscCall(RiftRockComputeEnergy(rift, &ee, &ec));
-      PetscCall(PetscViewerASCIIPrintf(v, "%" PetscInt_FMT ",%.10e,%.6e,%.10e,%.10e,%.10e,%.10e,%.10e\n", step, (double)t, (double)dt, (double)ek, (double)ep, (double)ee, (double)ec, (double)(ek + ep + ee + ec)));
-    } else PetscCall(PetscViewerASCIIPrintf(v, "%" PetscInt_FMT ",%.10e,%.6e,%.10e,%.10e,%.10e\n", step, (double)t, (double)dt, (double)ek, (double)ep, (double)(ek + ep)));
-  } else if (m->kind == 3) {
-    PetscInt64 nt, ns;
-    PetscCall(RiftRockGetCrackCounts(rift, &nt, &ns));
-    PetscCall(PetscViewerASCIIPrintf(v, "%.10e,%" PetscInt64_FMT ",%" PetscInt64_FMT "\n", (double)t, nt, ns));
-  } else if (m->kind == 4) {
-    PetscCall(PetscViewerASCIIPrintf(v, "%.10e", (double)t));
-    PetscReal f[RIFT_MAX_GROUPS * RIFT_MAX_DIM];
-    PetscCall(RiftRockGetReactions_Private(rift, f));
-    for (PetscInt g = 1; g < RIFT_MAX_GROUPS; g++)
-      for (PetscInt d = 0; d < rift->dim; d++)
-        PetscCall(PetscViewerASCIIPrintf(v, ",%.10e", (double)f[g * rift->dim + d]));
-    PetscCall(PetscViewerASCIIPrintf(v, "\n"));
-  } else if (m->kind == 1) {
-    PetscReal e[RIFT_MAX_DIM];
-    PetscCall(RiftComputeWaterExtent(rift, e));
-    PetscCall(PetscViewerASCIIPrintf(v, "%.10e,%.10e,%.10e\n", (double)t, (double)e[0], (double)e[1]));
-  } else {
-    PetscCall(PetscViewerASCIIPrintf(v, "%.10e", (double)t));
-    for (PetscInt k = 0; k < m->npts; k++) {
-      PetscReal p;
-      PetscCall(RiftProbePressure(rift, m->pts + k * rift->dim, &p));
-      PetscCall(PetscViewerASCIIPrintf(v, ",%.10e", (double)p));
-    }
-    PetscCall(PetscViewerASCIIPrintf(v, "\n"));
+  PetscCall((*RiftCSVMonitorTypes[m->kind].line)(rift, step, t, m));
+  PetscCall(PetscViewerFlush(m->vf->viewer)); /* a crash leaves every completed line on disk */
+  PetscFunctionReturn(0);
+}
+
+/* the CSV header of a monitor */
+static PetscErrorCode RiftCSVMonitorHeader(Rift rift, PetscInt kind, PetscInt npts, char header[], size_t len)
+{
+  PetscBool rock;
+
+  PetscFunctionBegin;
+  PetscCall(RiftHasPhysics(rift, RIFTPHYSICSROCK, &rock));
+  switch (kind) {
+  case 0:
+    PetscCall(PetscStrncpy(header, rock ? "step,t,dt,kinetic,potential,elastic,contact,total" : "step,t,dt,kinetic,potential,total", len));
+    break;
+  case 1:
+    PetscCall(PetscStrncpy(header, "t,xmax,ymax", len));
+    break;
+  case 3:
+    PetscCall(PetscStrncpy(header, "t,tensile,shear", len));
+    break;
+  default: /* probe: p0, p1, ...; reaction: fx_1, fy_1, ... */
+    PetscCall(PetscStrncpy(header, "t", len));
+    if (kind == 2)
+      for (PetscInt j = 0; j < npts; j++) {
+        char col[64];
+        PetscCall(PetscSNPrintf(col, sizeof(col), ",p%" PetscInt_FMT, j));
+        PetscCall(PetscStrlcat(header, col, len));
+      }
+    else
+      for (PetscInt g = 1; g < RIFT_MAX_GROUPS; g++)
+        for (PetscInt d = 0; d < rift->dim; d++) {
+          char col[64];
+          PetscCall(PetscSNPrintf(col, sizeof(col), ",f%c_%" PetscInt_FMT, (char)('x' + d), g));
+          PetscCall(PetscStrlcat(header, col, len));
+        }
   }
-  PetscCall(PetscViewerFlush(v));
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode RiftMonitorSetFromOptions(Rift rift)
 {
   char      file[PETSC_MAX_PATH_LEN];
-  PetscBool flg;
-  PetscInt  every = 1;
+  PetscBool flg, rock, water, hasp;
+  PetscInt  every = 1, npts = 3 * 16;
+  PetscReal pts[3 * 16];
   MPI_Comm  comm  = PetscObjectComm((PetscObject)rift);
 
   PetscFunctionBegin;
+  PetscCall(RiftHasPhysics(rift, RIFTPHYSICSROCK, &rock));
+  PetscCall(RiftHasPhysics(rift, RIFTPHYSICSWATER, &water));
   PetscOptionsBegin(comm, ((PetscObject)rift)->prefix, "Rift monitors", "RiftMonitorSet");
   PetscCall(PetscOptionsInt("-rift_monitor_every", "Write monitors every N steps", "RiftMonitorSet", every, &every, NULL));
   PetscCheck(every >= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_monitor_every %" PetscInt_FMT " must be at least 1", every);
-  const char *names[5] = {"-rift_monitor_energy", "-rift_monitor_front", "-rift_monitor_probe", "-rift_monitor_cracks", "-rift_monitor_reaction"};
-  const char *help[5]  = {"CSV of kinetic, potential (elastic, contact) and total energy", "CSV of the water front (largest x, y)", "CSV of the water pressure at -rift_monitor_probe_points", "CSV of the cumulative tensile and shear crack counts", "CSV of the reaction force on each motion group (platens)"};
-  PetscBool   rock;
-  PetscCall(RiftHasPhysics(rift, RIFTPHYSICSROCK, &rock));
-  PetscReal   pts[3 * 16];
-  PetscInt    npts = 3 * 16;
-  PetscBool   hasp;
   PetscCall(PetscOptionsRealArray("-rift_monitor_probe_points", "Probe points x0,y0,x1,y1,... for -rift_monitor_probe", "RiftProbePressure", pts, &npts, &hasp));
-  for (PetscInt k = 0; k < 5; k++) {
-    char h[256];
-    PetscCall(PetscSNPrintf(h, sizeof(h), "%s: a viewer, ascii:FILE[:ascii_csv] (or just FILE; ascii: the terminal)", help[k]));
-    PetscCall(PetscOptionsString(names[k], h, "RiftMonitorSet", "", file, sizeof(file), &flg));
+  for (PetscInt k = 0; k < (PetscInt)(sizeof(RiftCSVMonitorTypes) / sizeof(RiftCSVMonitorTypes[0])); k++) {
+    const RiftCSVMonitorType *type = &RiftCSVMonitorTypes[k];
+    char                      h[256], header[1024];
+    PetscCall(PetscSNPrintf(h, sizeof(h), "%s: a viewer, ascii:FILE[:ascii_csv] (or just FILE; ascii: the terminal)", type->help));
+    PetscCall(PetscOptionsString(type->name, h, "RiftMonitorSet", "", file, sizeof(file), &flg));
     if (!flg) continue;
+    PetscCheck(!type->rock || rock, comm, PETSC_ERR_ARG_WRONG, "%s needs rock in the scene", type->name);
+    PetscCheck(!type->water || (water && rift->aux_pressure >= 0), comm, PETSC_ERR_ARG_WRONG, "%s needs water in the scene", type->name);
     RiftCSVMonitor *m;
     PetscCall(PetscNew(&m));
     m->kind  = k;
     m->every = every;
-    if (k >= 3) PetscCheck(rock, comm, PETSC_ERR_ARG_WRONG, "%s needs rock in the scene", names[k]);
-    if (k == 0) PetscCall(RiftCSVMonitorViewer(rift, names[k], file, rock ? "step,t,dt,kinetic,potential,elastic,contact,total" : "step,t,dt,kinetic,potential,total", 1, &m->vf));
-    if (k == 3) PetscCall(RiftCSVMonitorViewer(rift, names[k], file, "t,tensile,shear", 0, &m->vf));
-    if (k == 4) {
-      char header[1024] = "t";
-      for (PetscInt g = 1; g < RIFT_MAX_GROUPS; g++)
-        for (PetscInt d = 0; d < rift->dim; d++) {
-          char col[64];
-          PetscCall(PetscSNPrintf(col, sizeof(col), ",f%c_%" PetscInt_FMT, (char)('x' + d), g));
-          PetscCall(PetscStrlcat(header, col, sizeof(header)));
-        }
-      PetscCall(RiftCSVMonitorViewer(rift, names[k], file, header, 0, &m->vf));
-    }
-    if (k == 1) PetscCall(RiftCSVMonitorViewer(rift, names[k], file, "t,xmax,ymax", 0, &m->vf));
     if (k == 2) {
-      char header[1024] = "t";
       PetscCheck(hasp && npts > 0 && npts % rift->dim == 0, comm, PETSC_ERR_ARG_WRONG, "-rift_monitor_probe needs -rift_monitor_probe_points with %" PetscInt_FMT " coordinates per point", rift->dim);
-      PetscCheck(rift->aux_pressure >= 0, comm, PETSC_ERR_ARG_WRONG, "-rift_monitor_probe needs water in the scene");
       m->npts = npts / rift->dim;
       for (PetscInt j = 0; j < npts; j++) m->pts[j] = pts[j];
-      for (PetscInt j = 0; j < m->npts; j++) {
-        char col[64];
-        PetscCall(PetscSNPrintf(col, sizeof(col), ",p%" PetscInt_FMT, j));
-        PetscCall(PetscStrlcat(header, col, sizeof(header)));
-      }
-      PetscCall(RiftCSVMonitorViewer(rift, names[k], file, header, 0, &m->vf));
     }
+    PetscCall(RiftCSVMonitorHeader(rift, k, m->npts, header, sizeof(header)));
+    PetscCall(RiftCSVMonitorViewer(rift, type->name, file, header, type->tcol, &m->vf));
     PetscCall(RiftMonitorSet(rift, RiftCSVMonitorRun, m, RiftCSVMonitorDestroy));
   }
   PetscOptionsEnd();

@@ -1,6 +1,6 @@
 /* RiftPhysics: the registry of physics modules and their life cycle.  An implementation
    (src/physics/impls/<type>) only fills the ops table. */
-#include <riftimpl.h>
+#include <rift/private/riftimpl.h>
 
 /* the built-in modules: one line each in modules.def */
 #define RIFT_PHYSICS(name, create) PETSC_INTERN PetscErrorCode create(RiftPhysics);
@@ -11,7 +11,7 @@
  * @brief RiftPhysicsRegister - adds a physics module type that scenes switch on with RiftAddPhysics().
  *
  * create fills the module's operations table (set-up, right-hand side, post-step, stable step, ...; see the
- * implementations in src/physics/impls/ and include/riftimpl.h): a module is written against Rift's private
+ * implementations in src/physics/impls/ and include/rift/private/riftimpl.h): a module is written against Rift's private
  * interface.  A name already registered is replaced.
  *
  * @par Not collective
@@ -167,5 +167,107 @@ PetscErrorCode RiftPhysicsDestroy_Private(RiftPhysics *p)
   if (!*p) PetscFunctionReturn(0);
   if ((*p)->ops->destroy) PetscCall((*(*p)->ops->destroy)(*p));
   PetscCall(PetscHeaderDestroy(p));
+  PetscFunctionReturn(0);
+}
+
+/**
+ * @brief RiftAddPhysics - switches a physics module on: only the modules a scene adds run and own fields.
+ *
+ * Scenes call it; adding a module twice is harmless.  RiftSetUp() adds the coupling module (RIFTPHYSICSCOUPLING) when
+ * the scene has both water and rock.  At most 16 modules.
+ *
+ * @par Collective
+ * on the Rift's communicator: it creates the module.
+ *
+ * @param[in] rift the Rift, before RiftSetUp() completes
+ * @param[in] type RIFTPHYSICSWATER, RIFTPHYSICSWALL, RIFTPHYSICSGRAVITY, RIFTPHYSICSROCK, RIFTPHYSICSCONTACT,
+ *                 RIFTPHYSICSCOUPLING or a type registered with RiftPhysicsRegister()
+ *
+ * @par Options Database Keys
+ * none (each module reads its own in RiftSetUp())
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftHasPhysics(), RiftGetPhysics(), RiftPhysicsRegister()
+ */
+PetscErrorCode RiftAddPhysics(Rift rift, RiftPhysicsType type)
+{
+  RiftPhysics p;
+  PetscBool   has;
+
+  PetscFunctionBegin;
+  PetscCheck(!rift->setupcalled, PetscObjectComm((PetscObject)rift), PETSC_ERR_ORDER, "Physics modules are chosen before RiftSetUp() completes");
+  PetscCall(RiftHasPhysics(rift, type, &has));
+  if (has) PetscFunctionReturn(0);
+  PetscCheck(rift->nphys < RIFT_MAX_PHYSICS, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "At most %d physics modules", RIFT_MAX_PHYSICS);
+  PetscCall(RiftPhysicsCreate_Private(rift, type, &p));
+  rift->phys[rift->nphys++] = p;
+  { /* water and rock together: the fluid-solid coupling (docs/physics.md §5), and only then; added with the second of
+       the two, so that the scene can set it up (RiftCouplingSetRepulsion() &c.) */
+    PetscBool w, r, c;
+    PetscCall(RiftHasPhysics(rift, RIFTPHYSICSWATER, &w));
+    PetscCall(RiftHasPhysics(rift, RIFTPHYSICSROCK, &r));
+    PetscCall(RiftHasPhysics(rift, RIFTPHYSICSCOUPLING, &c));
+    if (w && r && !c) PetscCall(RiftAddPhysics(rift, RIFTPHYSICSCOUPLING));
+  }
+  PetscFunctionReturn(0);
+}
+
+/**
+ * @brief RiftHasPhysics - whether the scene switched a physics module on.
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift the Rift
+ * @param[in]  type the module's type
+ * @param[out] has  PETSC_TRUE when it is on
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftAddPhysics(), RiftGetPhysics()
+ */
+PetscErrorCode RiftHasPhysics(Rift rift, RiftPhysicsType type, PetscBool *has)
+{
+  PetscFunctionBegin;
+  *has = PETSC_FALSE;
+  for (PetscInt k = 0; k < rift->nphys; k++) {
+    PetscBool same;
+    PetscCall(PetscObjectTypeCompare((PetscObject)rift->phys[k], type, &same));
+    if (same) *has = PETSC_TRUE;
+  }
+  PetscFunctionReturn(0);
+}
+
+/**
+ * @brief RiftGetPhysics - the physics module of a type, or NULL when it is not on.
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift the Rift
+ * @param[in]  type the module's type
+ * @param[out] p    the module, or NULL
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * advanced
+ *
+ * @see RiftAddPhysics(), RiftHasPhysics()
+ */
+PetscErrorCode RiftGetPhysics(Rift rift, RiftPhysicsType type, RiftPhysics *p)
+{
+  PetscFunctionBegin;
+  *p = NULL;
+  for (PetscInt k = 0; k < rift->nphys; k++) {
+    PetscBool same;
+    PetscCall(PetscObjectTypeCompare((PetscObject)rift->phys[k], type, &same));
+    if (same) *p = rift->phys[k];
+  }
   PetscFunctionReturn(0);
 }

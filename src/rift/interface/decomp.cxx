@@ -8,7 +8,7 @@
    another rank's box (or of a periodic image); a PetscSF from export lists sends them out and is
    reused until the next rebuild.  The pair loops are gathers over lists in (cell, global id)
    order, so the result on any number of ranks is the result on one, bit for bit. */
-#include <riftimpl.h>
+#include <rift/private/riftimpl.h>
 #include <petsc/private/dmswarmimpl.h>
 #include <petscsf.h>
 #include <cmath>

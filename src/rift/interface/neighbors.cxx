@@ -3,7 +3,7 @@
    Lists hold every pair closer than support + skin, grouped by the neighbour's phase; inside a
    group the order is (cell scan order, global id).  Both depend only on positions and ids, not
    on the rank layout, so sums over neighbours are the same bit for bit on any number of ranks. */
-#include <riftimpl.h>
+#include <rift/private/riftimpl.h>
 #include <cmath>
 #include <algorithm>
 #include <numeric>

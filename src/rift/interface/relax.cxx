@@ -3,7 +3,7 @@
    relaxation), then failure comes on and the damping off, the clock is set to t0 = 0, and the event runs.
    The relaxed state can be written to a checkpoint and read back by every later run of the same
    geometry and material, so that a study pays the relaxation once. */
-#include <riftimpl.h>
+#include <rift/private/riftimpl.h>
 #include <cmath>
 #include <unistd.h>
 

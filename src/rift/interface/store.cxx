@@ -10,7 +10,7 @@
      rates) for the moment of DMSwarmMigrate only; the pair entries travel beside it
      (RiftStoreMigratePairs);
    - in output and checkpoints: the written and checkpointed fields, read from the arrays above. */
-#include <riftimpl.h>
+#include <rift/private/riftimpl.h>
 #include <petscsf.h>
 #include <algorithm>
 #include <numeric>

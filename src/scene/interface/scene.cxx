@@ -1,5 +1,5 @@
 /* Scene registry: built-in scenes register here; users add theirs with RiftSceneRegister(). */
-#include <riftimpl.h>
+#include <rift/private/riftimpl.h>
 
 /* the built-in scenes: one line each in scenes.def */
 #define RIFT_SCENE(name, create) PETSC_INTERN PetscErrorCode create(Rift);

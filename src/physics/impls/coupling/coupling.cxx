@@ -18,8 +18,7 @@
 #include "../rock/rockimpl.h"
 #include <cmath>
 
-PETSC_INTERN PetscErrorCode RiftWaterDensityFromPressure(RiftPhysics, PetscReal, PetscReal *);
-PETSC_INTERN PetscErrorCode RiftWaterGetParameters_Private(RiftPhysics, PetscReal *, PetscReal *, PetscReal *, PetscReal *);
+#include "../water/waterimpl.h"
 
 typedef struct {
   PetscReal   chi, r0fac, q1, q2;

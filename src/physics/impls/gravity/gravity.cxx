@@ -1,5 +1,5 @@
 /* Gravity on every mobile particle; -rift_gravity overrides the scene's vector. */
-#include <riftimpl.h>
+#include <rift/private/riftimpl.h>
 
 static PetscErrorCode SetFromOptions_Gravity(RiftPhysics p, PetscOptionItems *PetscOptionsObject)
 {

@@ -16,7 +16,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <type_traits>
-#include <riftsimd.h>
+#include <rift/private/riftsimd.h>
 
 const char *const RiftRockCorrections[] = {"none", "velocity", "full", "RiftRockCorrection", "RIFT_ROCK_CORRECTION_", NULL};
 

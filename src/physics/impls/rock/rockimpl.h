@@ -1,7 +1,7 @@
 /* Private: what the rock module shares with the contact module (and the monitors). */
 #ifndef RIFT_ROCKIMPL_H
 #define RIFT_ROCKIMPL_H
-#include <riftimpl.h>
+#include <rift/private/riftimpl.h>
 #include <vector>
 #include <utility>
 

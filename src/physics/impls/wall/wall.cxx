@@ -2,10 +2,10 @@
    Each wall particle takes the pressure extrapolated from its water neighbours,
      P_w = [sum_a P_a W_wa + (g - a_w) . sum_a rho_a x_wa W_wa] / sum_a W_wa,
    its density from the inverse EOS, and (no-slip) the velocity 2 v_w - sum_a v_a W_wa / sum_a W_wa. */
-#include <riftimpl.h>
+#include <rift/private/riftimpl.h>
 #include <cmath>
 
-PETSC_INTERN PetscErrorCode RiftWaterDensityFromPressure(RiftPhysics, PetscReal, PetscReal *);
+#include "../water/waterimpl.h"
 
 typedef enum { WALL_FREESLIP, WALL_NOSLIP } WallSlip;
 static const char *const WallSlips[] = {"freeslip", "noslip", "WallSlip", "WALL_", NULL};

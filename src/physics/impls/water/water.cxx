@@ -1,7 +1,8 @@
 /* delta-WCSPH water (docs/physics.md §4): Tait EOS, continuity with density diffusion
    (Molteni & Colagrossi 2009, or Fourtakas et al. 2019), momentum with Monaghan artificial
    viscosity, optional XSPH; the water-wall pairs use the wall pressure of the wall module. */
-#include <riftsimd.h>
+#include <rift/private/riftsimd.h>
+#include "waterimpl.h"
 #include <cmath>
 
 typedef enum { WATER_DIFF_NONE, WATER_DIFF_MOLTENI, WATER_DIFF_FOURTAKAS } WaterDiffusion;

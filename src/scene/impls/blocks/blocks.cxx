@@ -5,7 +5,7 @@
    broken DP particle).  The floor is a fixed body (motion group 1) between two fixed side walls.
    The default contact stiffness (-rift_blocks_kn, in units of E/dp) makes the contact limit
    cdt sqrt(m/(k_n A)) the binding time-step limit. */
-#include <riftimpl.h>
+#include <rift/private/riftimpl.h>
 #include <cmath>
 
 /**

@@ -4,7 +4,7 @@
    only if the periodic images are right.  A body force gx along the channel is an option (the
    Fourtakas diffusion and the Adami wall then see a tangential hydrostatic part that is not there:
    use -rift_water_diffusion molteni with it).  Used by the MPI and periodic tests. */
-#include <riftimpl.h>
+#include <rift/private/riftimpl.h>
 #include <cmath>
 
 /**

@@ -16,7 +16,7 @@
    the predicted UCS is 2 c cos(phi) / (1 - sin(phi)).  Platen particles (groups > 0) never fail.
    Material: the rock module's defaults (-rift_rock_* override).  Artificial stress is off by
    default here for the reason given in the disc scene (-rift_rock_artificial_stress overrides). */
-#include <riftimpl.h>
+#include <rift/private/riftimpl.h>
 #include <cmath>
 #include <vector>
 

@@ -1,7 +1,7 @@
 /* 2D dam break (Martin & Moyce 1952; Koshizuka & Oka 1996; docs/validation.md): a water column of
    width a and height H at the left wall of a tank of length L; the column is released at t = 0.
    Defaults: a = 0.5, H = 2a (Martin-Moyce n^2 = 2), L = 5.366 H, probe height 0.2 H. */
-#include <riftimpl.h>
+#include <rift/private/riftimpl.h>
 #include <cmath>
 
 /**

@@ -24,7 +24,7 @@
    checkerboard of several sigma0 under the biaxial tension-compression of the disc (measured: the
    sxx profile off by 240-290 %), while without it the field is within ~1 % of elasticity and the
    tensile strains before failure (R_t/E ~ 5e-4) are far too small for the tensile instability. */
-#include <riftimpl.h>
+#include <rift/private/riftimpl.h>
 #include <cmath>
 #include <vector>
 

@@ -22,7 +22,7 @@
    Rubber (options -rift_rock_rho0|E|nu override): rho 1100 kg/m^3, E 10 MPa, nu 0.4, elastic
    (failure off).  Water: rho0 1000, c0 = 10 sqrt(2 g H) (as the dam break; the rubber's
    c = sqrt((K + 4G/3)/rho) = 139 m/s sets the step anyway). */
-#include <riftimpl.h>
+#include <rift/private/riftimpl.h>
 #include <cmath>
 #include <vector>
 

@@ -89,7 +89,7 @@
    the seed and the site's lattice indices (the same on any number of ranks, and the same sites are water for
    every seed: the flaws are found on the regular lattice).  An ensemble of seeds measures the scatter of the
    UCS (share/rift/hydrofrac_ensemble.py). */
-#include <riftimpl.h>
+#include <rift/private/riftimpl.h>
 #include <cmath>
 #include <vector>
 
@@ -326,7 +326,7 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Hydrofrac(Rift rift)
   PetscCall(PetscOptionsBool("-rift_hydrofrac_dry", "Empty flaws (no water, no water module): the dry reference", "RIFTSCENEHYDROFRAC", dry, &dry, NULL));
   PetscCall(PetscOptionsEList("-rift_hydrofrac_flaw", "The flaws during the loading: sealed (the water keeps its mass, its pressure follows the flaw's volume) or hold (a pump holds P: the water's density is reset to rho(P) after every step)", "RIFTSCENEHYDROFRAC", HydrofracFlaws, 2, HydrofracFlaws[flaw], &flaw, &flawset));
   PetscCall(PetscOptionsBool("-rift_hydrofrac_hold_pressure", "Synonym of -rift_hydrofrac_flaw hold (1) or sealed (0)", "RIFTSCENEHYDROFRAC", hold, &hold, &holdset));
-  PetscCall(PetscOptionsBool("-rift_hydrofrac_prestage", "Pressurise the flaws before the loading (the relaxation pre-stage, -rift_relax_*: platens still, pump on, failure off, damping on, until at rest); 0: the water at P at t = 0 in unstressed rock", "RIFTSCENEHYDROFRAC", pre, &pre, &preset));
+  PetscCall(PetscOptionsBool("-rift_hydrofrac_prestage", "Pressurise the flaws before the loading (the relaxation pre-stage, -rift_relax_*: platens still, pump on, failure on (-rift_relax_failure), damping on, until at rest); 0: the water at P at t = 0 in unstressed rock", "RIFTSCENEHYDROFRAC", pre, &pre, &preset));
   PetscCall(PetscOptionsReal("-rift_hydrofrac_prestage_ramp", "Time over which the pre-stage ramps the flaw pressure from 0 to P (s; 0: P at once)", "RIFTSCENEHYDROFRAC", ramp, &ramp, NULL));
   PetscCall(PetscOptionsReal("-rift_hydrofrac_jitter", "Random displacement of the sample's lattice sites, uniform in [-j dp, j dp] per direction (units of dp; 0: the regular lattice)", "RIFTSCENEHYDROFRAC", jit, &jit, NULL));
   PetscCall(PetscOptionsInt("-rift_hydrofrac_seed", "Seed of the lattice jitter (a hash of the seed and the lattice indices: rank independent)", "RIFTSCENEHYDROFRAC", seed, &seed, NULL));

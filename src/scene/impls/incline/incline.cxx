@@ -9,7 +9,7 @@
    block settles on its contacts without a drop), then the tilt ramps smoothly to theta over -rift_incline_ramp s (so the
    tangential springs load quasi-statically), then stays at theta.  The analytic case is a block
    released from rest: sliding iff tan theta > mu, a = g (sin theta - mu cos theta). */
-#include <riftimpl.h>
+#include <rift/private/riftimpl.h>
 #include <cmath>
 
 typedef struct {

@@ -2,7 +2,7 @@
    thick clamped over its first `clamp` length (fixed rock particles, motion group 1, bonded to the
    plate), started with the first bending mode v_y = Vf c0 f(x)/f(L), kL = 1.875, c0 = sqrt(K/rho).
    No gravity, no failure. */
-#include <riftimpl.h>
+#include <rift/private/riftimpl.h>
 #include <cmath>
 
 /**

@@ -2,7 +2,7 @@
    radius r_in, outer r_out, centres at (-/+ d, 0), moving towards each other at -/+ vf c0 with
    c0 = sqrt(K/rho).  Each ring is its own body, so they meet by contact; no failure, no gravity.
    Particles on concentric circles of spacing dp (ring lattice), spacing dp along each circle. */
-#include <riftimpl.h>
+#include <rift/private/riftimpl.h>
 #include <cmath>
 
 /**

@@ -7,7 +7,7 @@
    The defaults are the state of the toughness-dominated KGD reference at t = 10 s
    (hydrofrac_kgd_toughness_dominated.csv: l = 4.335 m, p = 2.71e5 Pa, E = 30 GPa, nu = 0.25).
    The lattice puts the cut between two rows and its tips between two columns. */
-#include <riftimpl.h>
+#include <rift/private/riftimpl.h>
 #include <cmath>
 
 /**

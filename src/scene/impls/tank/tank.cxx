@@ -1,6 +1,6 @@
 /* Hydrostatic tank (Adami, Hu & Adams 2012; docs/validation.md): water of depth H at rest in a tank
    L wide, walls of several layers on the bottom and sides, initial pressure rho0 g (H - y). */
-#include <riftimpl.h>
+#include <rift/private/riftimpl.h>
 #include <cmath>
 
 /**

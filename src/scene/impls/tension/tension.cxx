@@ -3,7 +3,7 @@
    -/+ v_end, with v_end = rate L/2; the plate starts with the matching linear velocity field
    v_x = rate x (no shock at the grips).  Elastic (no failure), no gravity; artificial stress as the
    rock module's option -rift_rock_artificial_stress sets it. */
-#include <riftimpl.h>
+#include <rift/private/riftimpl.h>
 #include <cmath>
 
 /**

@@ -11,7 +11,7 @@
    nu 0.3, rho 2500, phi 35 deg, c 25 MPa, R_t 12.5 MPa, k_n 9.6 MPa/m, contact friction 30 deg),
    strength reduction K (c/K, R_t/K) and a calibration factor S on Table 2's strengths; artificial viscosity 2/4 and artificial stress 0.3 as in
    Table 2.  Every dimension is an option (-rift_tunnel_*). */
-#include <riftimpl.h>
+#include <rift/private/riftimpl.h>
 #include <rifttunnel.h>
 #include <cmath>
 #include <vector>

@@ -4,7 +4,7 @@
    Adami walls that stand on the clamps.  Gravity rises smoothly from 0 over `ramp` seconds, so the
    plate settles quasi-statically; the midspan deflection is then w = q L^4 / (384 D) with
    q = rho_w g H + rho_s g t and D = E t^3 / (12 (1 - nu^2)) (plane strain). */
-#include <riftimpl.h>
+#include <rift/private/riftimpl.h>
 #include <cmath>
 
 typedef struct {

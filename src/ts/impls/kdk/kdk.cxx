@@ -8,7 +8,7 @@
      F^{n+1} = f(x^{n+1}, w^{n+1/2} + dt/2 F_w^n)      (rates at the predicted end state)
      kick   w^{n+1}   = w^{n+1/2} + dt/2 F_w^{n+1}
    Second order, symplectic for forces that depend on positions only. */
-#include <riftimpl.h>
+#include <rift/private/riftimpl.h>
 #include <petsc/private/tsimpl.h>
 
 typedef struct {

@@ -1,7 +1,7 @@
 /* TSADAPTRIFT: the next step is the stable SPH step of the current state (docs/physics.md §6):
    min(CFL, force, viscous and module limits), capped by -ts_adapt_dt_max; clipping to the final
    time is done by TSAdaptChoose(). */
-#include <riftimpl.h>
+#include <rift/private/riftimpl.h>
 #include <petsc/private/tsimpl.h>
 
 static PetscErrorCode TSAdaptChoose_Rift(TSAdapt adapt, TS ts, PetscReal h, PetscInt *next_sc, PetscReal *next_h, PetscBool *accept, PetscReal *wlte, PetscReal *wltea, PetscReal *wlter)

@@ -4,7 +4,7 @@
    compiler-vectorised or scalar forms. */
 #ifndef RIFT_SIMD_H
 #define RIFT_SIMD_H
-#include <riftimpl.h>
+#include <rift/private/riftimpl.h>
 #if defined(__AVX2__) && defined(__FMA__)
   #include <immintrin.h>
   #define RIFT_AVX2 1

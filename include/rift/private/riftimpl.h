@@ -4,7 +4,7 @@
 #define RIFTIMPL_H
 
 #include <rift.h>
-#include <riftio.h>
+#include <rift/private/riftio.h>
 #include <petsc/private/petscimpl.h>
 #include <petscdmda.h>
 #include <vector>
@@ -149,6 +149,7 @@ typedef struct {
 } RiftRCBNode;
 
 typedef enum { RIFT_PARTITION_RCB, RIFT_PARTITION_DMDA } RiftPartitionType;
+PETSC_INTERN const char *const RiftPartitionTypes[]; /* their names, for -rift_partition (riftregis.cxx) */
 
 /* cache-line aligned storage for the pair-loop copy: one particle per 64-byte line in 2D */
 template <class T>
@@ -438,6 +439,10 @@ PETSC_INTERN PetscErrorCode RiftStateCreate(Rift, PetscInt n, Vec *);
 PETSC_INTERN PetscErrorCode RiftParticleError(Rift, PetscInt bad, const PetscReal *x, PetscErrorCode, const char what[], PetscInt step);
 PETSC_INTERN PetscErrorCode RiftMonitorSetFromOptions(Rift);
 PETSC_INTERN PetscErrorCode RiftPassOptionsPrefix_Private(Rift);
+/* the TS hooks RiftSetUp() installs (riftsolve.cxx) */
+PETSC_INTERN PetscErrorCode RiftTSMonitor_Private(TS, PetscInt, PetscReal, Vec, void *);
+PETSC_INTERN PetscErrorCode RiftTSPreStep_Private(TS);
+PETSC_INTERN PetscErrorCode RiftTSPostStep_Private(TS);
 PETSC_INTERN PetscErrorCode RiftRockGetReactions_Private(Rift, PetscReal f[]);
 PETSC_INTERN PetscErrorCode RiftCSVTrimForRestart(Rift, const char file[], PetscInt tcol, PetscBool *append);
 

@@ -1,0 +1,5 @@
+# ex3: Rift embedded in a program with its own scene and monitor (the README's embedding example)
+add_executable(ex3_embed ex3_embed.cxx)
+target_link_libraries(ex3_embed PRIVATE rift)
+target_compile_definitions(ex3_embed PRIVATE RIFT_DATA_DIR="${RIFT_DATA}")
+rift_tutorial(ex3_embed ex3_embed 1 "-ts_max_time 0.2")

@@ -1,0 +1,5 @@
+# ex4: periodic channel: a water layer translating over a free-slip floor (Galilean invariance, hydrostatic profile next to the periodic faces)
+add_executable(ex4_channel ex4_channel.cxx)
+target_link_libraries(ex4_channel PRIVATE rift)
+target_compile_definitions(ex4_channel PRIVATE RIFT_DATA_DIR="${RIFT_DATA}")
+rift_tutorial(ex4_channel ex4_channel 1 "-rift_channel_nh 20")
