@@ -1,7 +1,8 @@
 # The main job (README's first command): water inrush into the Jigongling karst tunnel (tutorial ex13_tunnel,
 # docs/physics.md §8.2) with the paper's reference case R = 6 m, D = 1 m, K = 1 (the scene defaults, strength scale S = 1/15) to t = 2 s at
 # the paper's dp = 0.2 m (124,748 particles, about 28,400 steps) on 2 ranks (docs/performance.md: about 10 minutes here); its monitors (CSV), hazard summary, plots and
-# HDF5/XDMF snapshots go to ${CMAKE_BINARY_DIR}/mainjob.  RIFT_PYTHON comes from RiftStudies.cmake (included first).
+# HDF5/XDMF snapshots go to ${CMAKE_BINARY_DIR}/mainjob; the log goes to run.log, and the terminal shows a progress
+# line every 10 s of wall time (-rift_monitor_progress, on standard error) and then the summary.  RIFT_PYTHON comes from RiftStudies.cmake (included first).
 set(RIFT_MAINJOB_DIR ${CMAKE_BINARY_DIR}/mainjob)
 set(RIFT_MAINJOB_NP 2 CACHE STRING "MPI ranks of the main job")
 set(RIFT_MAINJOB_ARGS "-rift_dp 0.2 -ts_max_time 2 -tunnel_monitor_interval 20 -tunnel_snapshot_times 0.25,0.5,0.75,1,1.25,1.5,1.75 -rift_view" CACHE STRING "Options of the main job (ex13_tunnel; renamed when the main job moved to dp 0.2 m, so that an old build directory does not keep dp 0.5 m)")
@@ -15,7 +16,7 @@ add_custom_target(mainjob
   COMMAND ${CMAKE_COMMAND} -E rm -rf ${RIFT_MAINJOB_DIR}/hdf5
   COMMAND ${CMAKE_COMMAND} -E make_directory ${RIFT_MAINJOB_DIR}/hdf5
   COMMAND ${CMAKE_COMMAND} -E env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-          ${_mj_run} ${_mj_args} -rift_output_dir ${RIFT_MAINJOB_DIR}/hdf5 -tunnel_prefix ${RIFT_MAINJOB_DIR}/tunnel > ${RIFT_MAINJOB_DIR}/run.log
+          ${_mj_run} ${_mj_args} -rift_monitor_progress 10 -rift_output_dir ${RIFT_MAINJOB_DIR}/hdf5 -tunnel_prefix ${RIFT_MAINJOB_DIR}/tunnel > ${RIFT_MAINJOB_DIR}/run.log
   COMMAND ${RIFT_PYTHON} ${PROJECT_SOURCE_DIR}/share/rift/tunnel_plots.py ${RIFT_MAINJOB_DIR}/tunnel_monitor.csv
           --summary ${RIFT_MAINJOB_DIR}/tunnel_summary.md --h5dir ${RIFT_MAINJOB_DIR}/hdf5 --title "R = 6 m, D = 1 m, K = 1" -o ${RIFT_MAINJOB_DIR}
   COMMAND ${CMAKE_COMMAND} -E cat ${RIFT_MAINJOB_DIR}/tunnel_summary.md

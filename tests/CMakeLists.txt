@@ -141,3 +141,8 @@ add_test(NAME bending_operator_check COMMAND /usr/bin/python3 ${PROJECT_SOURCE_D
 add_test(NAME validation_tables_up_to_date COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/share/rift/validation_tables.py --check)
 # the hydrofrac scene's jittered lattice and pressurised start (pre-stage hook, pump) on 1 and 2 ranks: the same bits
 rift_ranks_test(ranks_hydrofrac_jitter_prestage_1to2 2 -rift_scene hydrofrac -rift_dp 3.2e-3 -rift_hydrofrac_jitter 0.01 -rift_hydrofrac_seed 3 -ts_max_time 1e-4 -sizes 1,2)
+
+# -rift_monitor_progress: the last line reports the end of the run on standard error; a bad interval is a clear error
+add_test(NAME monitor_progress_tank COMMAND $<TARGET_FILE:ex1_tank> -rift_tank_nh 10 -ts_max_time 0.1 -rift_monitor_progress 0.001)
+set_tests_properties(monitor_progress_tank PROPERTIES PASS_REGULAR_EXPRESSION "progress: t 0.1 of 0.1 s \\(100.0 %\\), step [0-9]+, dt [0-9.e+-]+ s, [0-9.e+-]+ particle-steps/s, [0-9]+ s elapsed, done")
+add_test(NAME monitor_progress_bad COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ex1_tank> -rift_tank_nh 10 -ts_max_time 0.1 -rift_monitor_progress fast" "-DREGEX=-rift_monitor_progress fast: give the seconds of wall time between lines" -P ${PROJECT_SOURCE_DIR}/tests/check_error.cmake)

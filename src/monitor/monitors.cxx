@@ -257,6 +257,7 @@ PetscErrorCode RiftMonitorSetFromOptions(Rift rift)
   PetscOptionsBegin(comm, ((PetscObject)rift)->prefix, "Rift monitors", "RiftMonitorSet");
   PetscCall(PetscOptionsInt("-rift_monitor_every", "Write monitors every N steps", "RiftMonitorSet", every, &every, NULL));
   PetscCheck(every >= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_monitor_every %" PetscInt_FMT " must be at least 1", every);
+  PetscCall(RiftProgressSetFromOptions_Private(rift, PetscOptionsObject));
   PetscCall(PetscOptionsRealArray("-rift_monitor_probe_points", "Probe points x0,y0,x1,y1,... for -rift_monitor_probe", "RiftProbePressure", pts, &npts, &hasp));
   for (PetscInt k = 0; k < (PetscInt)(sizeof(RiftCSVMonitorTypes) / sizeof(RiftCSVMonitorTypes[0])); k++) {
     const RiftCSVMonitorType *type = &RiftCSVMonitorTypes[k];

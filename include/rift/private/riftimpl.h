@@ -438,6 +438,7 @@ PETSC_INTERN PetscErrorCode RiftSyncStateToSwarm(Rift);
 PETSC_INTERN PetscErrorCode RiftStateCreate(Rift, PetscInt n, Vec *);
 PETSC_INTERN PetscErrorCode RiftParticleError(Rift, PetscInt bad, const PetscReal *x, PetscErrorCode, const char what[], PetscInt step);
 PETSC_INTERN PetscErrorCode RiftMonitorSetFromOptions(Rift);
+PETSC_INTERN PetscErrorCode RiftProgressSetFromOptions_Private(Rift, PetscOptionItems *);
 PETSC_INTERN PetscErrorCode RiftPassOptionsPrefix_Private(Rift);
 /* the TS hooks RiftSetUp() installs (riftsolve.cxx) */
 PETSC_INTERN PetscErrorCode RiftTSMonitor_Private(TS, PetscInt, PetscReal, Vec, void *);
