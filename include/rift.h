@@ -147,6 +147,7 @@ PETSC_EXTERN PetscErrorCode RiftGetPhysics(Rift rift, RiftPhysicsType type, Rift
 /* Adds particles (collective; every rank passes the same list; gid = order of addition); v, p0 may be NULL. */
 PETSC_EXTERN PetscErrorCode RiftAddParticles(Rift rift, RiftPhase phase, PetscInt n, const PetscReal x[], const PetscReal v[], const PetscReal p0[]);
 /* Adds lattice particles with spacing dp at (lo + (i+1/2) dp) inside the box [lo, hi). */
+PETSC_EXTERN PetscErrorCode RiftCheckParticleBudget(Rift rift, PetscReal n, const char what[]);
 PETSC_EXTERN PetscErrorCode RiftAddLatticeBox(Rift rift, RiftPhase phase, const PetscReal lo[], const PetscReal hi[], PetscInt *nadded);
 /* Adds nl layers of wall particles outside the box [lo, hi] on the faces of the mask (bit 2d: low face of d, 2d+1: high). */
 PETSC_EXTERN PetscErrorCode RiftAddWallLayers(Rift rift, const PetscReal lo[], const PetscReal hi[], PetscInt nl, PetscInt mask, PetscInt *nadded);

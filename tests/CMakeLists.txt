@@ -146,3 +146,8 @@ rift_ranks_test(ranks_hydrofrac_jitter_prestage_1to2 2 -rift_scene hydrofrac -ri
 add_test(NAME monitor_progress_tank COMMAND $<TARGET_FILE:ex1_tank> -rift_tank_nh 10 -ts_max_time 0.1 -rift_monitor_progress 0.001)
 set_tests_properties(monitor_progress_tank PROPERTIES PASS_REGULAR_EXPRESSION "progress: t 0.1 of 0.1 s \\(100.0 %\\), step [0-9]+, dt [0-9.e+-]+ s, [0-9.e+-]+ particle-steps/s, [0-9]+ s elapsed, done")
 add_test(NAME monitor_progress_bad COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ex1_tank> -rift_tank_nh 10 -ts_max_time 0.1 -rift_monitor_progress fast" "-DREGEX=-rift_monitor_progress fast: give the seconds of wall time between lines" -P ${PROJECT_SOURCE_DIR}/tests/check_error.cmake)
+
+# A mistyped resolution is refused before anything is allocated, with the particle count and the memory it needs
+add_test(NAME bad_resolution_tank COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ex1_tank> -rift_tank_nh 100000" "-DREGEX=Scene 'tank': its domain holds up to [0-9.e+]+ particles at dp = [0-9.e+-]+ .about [0-9.e+]+ GB at about 1 kB per particle., far more than the [0-9.]+ GB of memory available" -P ${PROJECT_SOURCE_DIR}/tests/check_error.cmake)
+add_test(NAME bad_resolution_dambreak COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ex2_dambreak> -rift_dambreak_nx 30000" "-DREGEX=Scene 'dambreak': its domain holds up to [0-9.e+]+ particles" -P ${PROJECT_SOURCE_DIR}/tests/check_error.cmake)
+add_test(NAME bad_resolution_tunnel COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ex13_tunnel> -rift_dp 1e-7" "-DREGEX=Scene 'tunnel': its domain holds up to [0-9.e+]+ particles at dp = 1e-07" -P ${PROJECT_SOURCE_DIR}/tests/check_error.cmake)

@@ -76,6 +76,12 @@ int main(int argc, char **argv)
     ierr = RiftWaterSetReference(rift, 1000.0, 20.0);
     PetscCall(PetscPopErrorHandler());
     PetscCall(Expect((PetscBool)(ierr == PETSC_ERR_ORDER), "RiftWaterSetReference() without a water module is a PETSC_ERR_ORDER error", &fails));
+    PetscCall(PetscPushErrorHandler(PetscReturnErrorHandler, NULL));
+    ierr = RiftCheckParticleBudget(rift, 1e12, "a test"); /* 1e12 particles: about 1 PB */
+    PetscCall(PetscPopErrorHandler());
+    PetscCall(Expect((PetscBool)(ierr == PETSC_ERR_ARG_OUTOFRANGE), "RiftCheckParticleBudget() refuses 1e12 particles before anything is allocated", &fails));
+    PetscCall(RiftCheckParticleBudget(rift, 1e4, "a test"));
+    PetscCall(Expect(PETSC_TRUE, "RiftCheckParticleBudget() lets 1e4 particles pass", &fails));
     PetscCall(RiftDestroy(&rift));
   }
   {

@@ -42,3 +42,6 @@ foreach(bad "jitter;-rift_hydrofrac_jitter 0.3;-rift_hydrofrac_jitter 0.3 must l
   list(GET bad 2 rx)
   add_test(NAME ex10_hydrofrac_bad_${nm} COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ex10_hydrofrac> -rift_dp 3.2e-3 ${opts}" "-DREGEX=${rx}" -P ${PROJECT_SOURCE_DIR}/tests/check_error.cmake)
 endforeach()
+# Dry flaws (no water, no water module): the sample must still fail under the loading, every check passing
+add_test(NAME tutorial_ex10_hydrofrac_dry COMMAND $<TARGET_FILE:ex10_hydrofrac> -rift_dp 3.2e-3 -rift_hydrofrac_dry -hf_csv none -hf_cracks_csv none)
+set_tests_properties(tutorial_ex10_hydrofrac_dry PROPERTIES LABELS tutorial PASS_REGULAR_EXPRESSION "check: the sample failed \\(peak reached, stress fell below half of it\\): PASS" FAIL_REGULAR_EXPRESSION "FAIL|ERROR")

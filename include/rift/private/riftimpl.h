@@ -233,6 +233,7 @@ struct _p_Rift {
   PetscInt  nlayers; /* wall layers needed for a full support */
   RiftKernel kernel;
 
+  PetscReal        memavail;     /* bytes of memory available (rank 0, read once by RiftCheckParticleBudget; 0: not yet, -1: unknown) */
   PetscBool        inscene;      /* the scene's set-up function is running: its module settings are defaults (RiftSettingFromScene_Private) */
   PetscBool        stop;         /* RiftStop() */
   PetscErrorCode (*gfun)(PetscReal, PetscReal[], void *); /* RiftSetGravityFunction() */

@@ -1,6 +1,7 @@
 /* RiftPhysics: the registry of physics modules and their life cycle.  An implementation
    (src/physics/impls/<type>) only fills the ops table. */
 #include <rift/private/riftimpl.h>
+#include <cstring>
 
 /* the built-in modules: one line each in modules.def */
 #define RIFT_PHYSICS(name, create) PETSC_INTERN PetscErrorCode create(RiftPhysics);
@@ -96,8 +97,8 @@ PetscErrorCode RiftPhysicsCreate_Private(Rift rift, const char type[], RiftPhysi
 
   Modules add to the same rates (accelerations, density rates), so the order they run in fixes every sum; the
   order is declared by each module in its create function, not numbered.  RiftSetUp() sorts the modules so that
-  every declaration holds (a module that is absent is ignored); modules with no order between them keep the order
-  in which they were added.  A cycle is an error.
+  every declaration holds (a module that is absent is ignored); modules that declare nothing run first, and modules
+  with no order between them keep the order in which they were added.  A cycle is an error.
 
   @par Logically collective
 
@@ -122,7 +123,9 @@ PetscErrorCode RiftPhysicsSetRunAfter(RiftPhysics p, RiftPhysicsType type)
 }
 
 /* The declared order (RiftPhysicsSetRunAfter): repeatedly the first module, in the order of addition, whose
-   predecessors have all been placed.  The same on every rank (same scene, same calls). */
+   predecessors have all been placed, those that declare nothing before the others (so a module that declares
+   nothing runs first, as it did with the old default priority 0, and before the rock's prescribed-motion pass).
+   The same on every rank (same scene, same calls). */
 PetscErrorCode RiftPhysicsSort_Private(Rift rift)
 {
   const PetscInt n = rift->nphys;
@@ -132,8 +135,10 @@ PetscErrorCode RiftPhysicsSort_Private(Rift rift)
   PetscFunctionBegin;
   for (PetscInt m = 0; m < n; m++) {
     PetscInt pick = -1;
+    for (PetscInt pass = 0; pass < 2 && pick < 0; pass++) /* first the modules that declare nothing (gravity, and a program's
+                                                              undeclared module, as the old priority 0 ran them), then the rest */
     for (PetscInt k = 0; k < n && pick < 0; k++) {
-      if (placed[k]) continue;
+      if (placed[k] || (pass == 0 && rift->phys[k]->nafter > 0)) continue;
       PetscBool ready = PETSC_TRUE;
       for (PetscInt a = 0; a < rift->phys[k]->nafter && ready; a++)
         for (PetscInt j = 0; j < n; j++) {
@@ -151,13 +156,18 @@ PetscErrorCode RiftPhysicsSort_Private(Rift rift)
   PetscFunctionReturn(0);
 }
 
-/* The module of a type-specific setter (RiftRockSetMaterial &c.): it must have been added. */
+/* The module of a type-specific setter (RiftRockSetMaterial &c.) or getter: it must have been added, and a setter acts
+   before RiftSetUp() completes (afterwards the module's derived values, moduli and reduced strengths, are fixed). */
 PetscErrorCode RiftGetPhysicsOf_Private(Rift rift, RiftPhysicsType type, const char setter[], RiftPhysics *p)
 {
+  PetscBool isset;
+
   PetscFunctionBegin;
   PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
   PetscCall(RiftGetPhysics(rift, type, p));
   PetscCheck(*p, PetscObjectComm((PetscObject)rift), PETSC_ERR_ORDER, "%s() acts on the %s module, which this Rift does not have: call RiftAddPhysics(rift, \"%s\") first (a scene does so in its set-up; a program may too, before RiftSetUp(), to set values the scene must keep)", setter, type, type);
+  PetscCall(PetscStrbeginswith(setter + 4 + strlen(type), "Set", &isset)); /* Rift<Type>Set... */
+  PetscCheck(!isset || !rift->setupcalled, PetscObjectComm((PetscObject)rift), PETSC_ERR_ORDER, "%s() sets up the %s module: call it before RiftSetUp() (in the scene, or in the program before RiftSetUp()), not during the run", setter, type);
   PetscFunctionReturn(0);
 }
 
@@ -173,8 +183,8 @@ PetscErrorCode RiftPhysicsDestroy_Private(RiftPhysics *p)
 /**
  * @brief RiftAddPhysics - switches a physics module on: only the modules a scene adds run and own fields.
  *
- * Scenes call it; adding a module twice is harmless.  RiftSetUp() adds the coupling module (RIFTPHYSICSCOUPLING) when
- * the scene has both water and rock.  At most 16 modules.
+ * Scenes call it; adding a module twice is harmless.  Adding the second of water and rock adds the
+ * coupling module (RIFTPHYSICSCOUPLING) too, so the scene can set it up.  At most 16 modules.
  *
  * @par Collective
  * on the Rift's communicator: it creates the module.

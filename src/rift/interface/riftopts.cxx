@@ -95,7 +95,23 @@ PetscErrorCode RiftSetFromOptions(Rift rift)
   PetscCall(PetscOptionsReal("-rift_output_interval", "Physical time between outputs (0: initial and final only)", "RiftWriteOutput", rift->outinterval, &rift->outinterval, NULL));
   PetscCheck(rift->outinterval >= 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_output_interval %g must be non-negative", (double)rift->outinterval);
   PetscCall(PetscViewerDestroy(&rift->viewer)); /* a second RiftSetFromOptions() reopens it */
-  PetscCall(PetscOptionsViewer("-rift_view", "View the Rift after set-up and at the end of the run (a viewer: stdout, ascii:run.txt)", "RiftView", &rift->viewer, &rift->viewfmt, &rift->view));
+  { /* -rift_view 0 (false, no, off) still switches it off, as when it was a boolean */
+    char      vb[16] = "";
+    PetscBool has, off = PETSC_FALSE;
+    PetscCall(PetscOptionsGetString(((PetscObject)rift)->options, ((PetscObject)rift)->prefix, "-rift_view", vb, sizeof(vb), &has));
+    for (const char *f : {"0", "false", "no", "off"}) {
+      PetscBool eq;
+      PetscCall(PetscStrcasecmp(vb, f, &eq));
+      if (has && eq) off = PETSC_TRUE;
+    }
+    if (off) rift->view = PETSC_FALSE;
+    else PetscCall(PetscOptionsViewer("-rift_view", "View the Rift after set-up and at the end of the run (a viewer: stdout, ascii:run.txt; 0: off)", "RiftView", &rift->viewer, &rift->viewfmt, &rift->view));
+  }
+  if (rift->view) {
+    PetscBool isascii;
+    PetscCall(PetscObjectTypeCompare((PetscObject)rift->viewer, PETSCVIEWERASCII, &isascii));
+    PetscCheck(isascii, PetscObjectComm((PetscObject)rift), PETSC_ERR_SUP, "-rift_view: the Rift views itself as text; give no value (the terminal) or ascii:FILE, not a %s viewer", ((PetscObject)rift->viewer)->type_name);
+  }
   PetscCall(PetscOptionsEnum("-rift_partition", "Domain decomposition over MPI ranks: recursive coordinate bisection of the particles, or the slabs of the cell DMDA", "RiftRedistribute", RiftPartitionTypes, (PetscEnum)rift->parttype, (PetscEnum *)&rift->parttype, NULL));
   PetscCall(PetscOptionsReal("-rift_balance_threshold", "Recompute the bisection at a list rebuild when the work imbalance (max/mean phase-weighted particles per rank) exceeds this", "RiftRedistribute", rift->balance_threshold, &rift->balance_threshold, NULL));
   PetscCheck(rift->balance_threshold >= 1, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "-rift_balance_threshold %g must be >= 1 (it bounds max/mean work per rank)", (double)rift->balance_threshold);

@@ -11,7 +11,7 @@
  * change the TS (RiftGetTS()).  A second call does nothing.  In order: the scene runs (it reads its `-rift_<scene>_*`
  * options), then the -rift_relax_* options are read (they override what the scene set with RiftSetRelaxation()) and
  * the pre-stage hook is called with RIFT_PRESTAGE_SETUP; the coupling module is added when the scene has water and
- * rock; the modules read their options and are set up in the order of their priorities; the particles get their
+ * rock; the modules read their options and are set up in their declared order (RiftPhysicsSetRunAfter); the particles get their
  * initial values (or those of -rift_restart, or of an existing relaxed-state file); the TS is created as TSRIFTKDK with
  * TSADAPTRIFT, the scene's final time (RiftSetDefaultFinalTime()) and then TSSetFromOptions(); with -rift_view the
  * Rift is viewed.  Errors name what is wrong: no spacing, no particles, an empty domain, particles outside it, a

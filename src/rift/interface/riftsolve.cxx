@@ -122,11 +122,13 @@ PetscErrorCode RiftSolve(Rift rift)
   if (rift->view) { /* how the run went: decomposition, balance and list rebuilds at the end */
     PetscViewer v = rift->viewer;
     PetscInt    steps;
+    PetscCall(PetscViewerPushFormat(v, rift->viewfmt));
     PetscCall(TSGetStepNumber(rift->ts, &steps));
     PetscCall(PetscViewerASCIIPrintf(v, "Rift at the end: %" PetscInt_FMT " steps\n", steps));
     PetscCall(PetscViewerASCIIPushTab(v));
     PetscCall(RiftDecompView(rift, v));
     PetscCall(PetscViewerASCIIPopTab(v));
+    PetscCall(PetscViewerPopFormat(v));
   }
   PetscFunctionReturn(0);
 }

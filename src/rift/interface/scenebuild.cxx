@@ -3,6 +3,9 @@
 #include <petsc/private/dmswarmimpl.h>
 #include <cmath>
 #include <algorithm>
+#include <cstdio>
+
+static PetscErrorCode RiftCheckDomainBound(Rift);
 
 /**
  * @brief RiftSetDimension - the spatial dimension of the scene, 2 or 3 (default 2).
@@ -63,6 +66,7 @@ PetscErrorCode RiftSetDomain(Rift rift, const PetscReal lo[], const PetscReal hi
     rift->lo[d] = lo[d];
     rift->hi[d] = hi[d];
   }
+  PetscCall(RiftCheckDomainBound(rift));
   PetscFunctionReturn(0);
 }
 
@@ -143,6 +147,7 @@ PetscErrorCode RiftSetSpacing(Rift rift, PetscReal dp, PetscReal hfac)
   }
   rift->rc      = rift->kernel.f.support * rift->h;
   rift->nlayers = (PetscInt)std::ceil(rift->rc / dp - 1e-9);
+  PetscCall(RiftCheckDomainBound(rift));
   PetscFunctionReturn(0);
 }
 
@@ -469,6 +474,7 @@ PetscErrorCode RiftAddParticles(Rift rift, RiftPhase phase, PetscInt n, const Pe
   PetscCheck(!rift->setupcalled, comm, PETSC_ERR_ORDER, "Particles are added by the scene, before RiftSetUp() completes");
   PetscCheck(phase >= 0 && phase < RIFT_NUM_PHASES, comm, PETSC_ERR_ARG_OUTOFRANGE, "Unknown phase %d", (int)phase);
   PetscCheck(rift->dp > 0, comm, PETSC_ERR_ORDER, "Call RiftSetSpacing() before adding particles");
+  PetscCall(RiftCheckParticleBudget(rift, (PetscReal)n, "RiftAddParticles()"));
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   PetscCallMPI(MPI_Comm_size(comm, &size));
   const PetscInt64 start = (PetscInt64)n * rank / size, end = (PetscInt64)n * (rank + 1) / size;
@@ -492,10 +498,92 @@ PetscErrorCode RiftAddParticles(Rift rift, RiftPhase phase, PetscInt n, const Pe
 }
 
 /* lattice indices covering [lo, hi) with points at lo + (i + 1/2) dp */
+static PetscReal LatticeCountReal(PetscReal lo, PetscReal hi, PetscReal dp)
+{
+  return PetscMax(0, std::floor((hi - lo) / dp + 1e-9));
+}
 static PetscInt LatticeCount(PetscReal lo, PetscReal hi, PetscReal dp)
 {
-  return (PetscInt)std::floor((hi - lo) / dp + 1e-9);
+  return (PetscInt)LatticeCountReal(lo, hi, dp);
 }
+
+/* the memory a new particle needs, at most, from staging to the first step: the tunnel's measured 852 B (-rift_view,
+   docs/particles.md) plus the staged copy */
+#define RIFT_BYTES_PER_PARTICLE 1024.0
+
+/**
+ * @brief RiftCheckParticleBudget - refuses, before anything is allocated, a scene that would make more particles than
+ * the memory available can hold (a mistyped resolution such as -rift_dp 1e-7 or -rift_tank_nh 100000).
+ *
+ * RiftAddParticles(), RiftAddLatticeBox() and RiftAddWallLayers() call it with their exact counts; a scene that
+ * builds its own lattice calls it with the count of its loop before it starts.  The bound is about 1 kB per particle
+ * (the karst tunnel's measured 852 B plus the staged copy) against the memory the system reports available
+ * (MemAvailable of /proc/meminfo on rank 0; without it only the index range is checked).
+ *
+ * @par Collective
+ * on the Rift's communicator: every rank passes the same count.
+ *
+ * @param[in] rift the Rift, in its scene
+ * @param[in] n    the particles about to be added (a real number: it may be far beyond any integer type)
+ * @param[in] what what adds them, for the message (e.g. "the rock lattice")
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * developer
+ *
+ * @see RiftAddParticles(), RiftAddLatticeBox()
+ */
+PetscErrorCode RiftCheckParticleBudget(Rift rift, PetscReal n, const char what[])
+{
+  MPI_Comm        comm  = PetscObjectComm((PetscObject)rift);
+  const PetscReal total = (PetscReal)rift->nstaged_global + n;
+
+  PetscFunctionBegin;
+  PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
+  if (rift->memavail == 0) { /* read once: rank 0's MemAvailable, in bytes (-1: unknown) */
+    PetscMPIInt rank;
+    double      avail = -1;
+    PetscCallMPI(MPI_Comm_rank(comm, &rank));
+    if (rank == 0) {
+      FILE *fp = fopen("/proc/meminfo", "r");
+      char  line[256];
+      while (fp && fgets(line, sizeof(line), fp)) {
+        double kb;
+        if (sscanf(line, "MemAvailable: %lf kB", &kb) == 1) avail = 1024.0 * kb;
+      }
+      if (fp) fclose(fp);
+    }
+    PetscCallMPI(MPI_Bcast(&avail, 1, MPI_DOUBLE, 0, comm));
+    rift->memavail = avail;
+  }
+  PetscCheck(std::isfinite(n) && n >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "Scene '%s': %s would add %g particles: check the geometry and the spacing options", rift->scenetype, what, (double)n);
+  PetscCheck(n < (PetscReal)PETSC_MAX_INT && total < 9.2e18, comm, PETSC_ERR_ARG_OUTOFRANGE, "Scene '%s': %s would add %.4g particles at dp = %g, more than a PetscInt can count (%d): coarsen the resolution (a larger -rift_dp or the scene's particle counts)", rift->scenetype, what, (double)n, (double)rift->dp, (int)PETSC_MAX_INT);
+  PetscCheck(rift->memavail < 0 || total * RIFT_BYTES_PER_PARTICLE <= rift->memavail, comm, PETSC_ERR_ARG_OUTOFRANGE, "Scene '%s' would make %.4g particles (%s adds %.4g at dp = %g), about %.3g GB at about 1 kB per particle, more than the %.3g GB of memory available now: coarsen the resolution (a larger -rift_dp, or smaller particle counts of the scene's options)", rift->scenetype, (double)total, what, (double)n, (double)rift->dp, (double)(total * RIFT_BYTES_PER_PARTICLE / 1e9), (double)(rift->memavail / 1e9));
+  PetscFunctionReturn(0);
+}
+
+/* Once the domain and dp are both known: the domain holds at most prod (hi - lo)/dp particles at spacing dp.  A
+   scene that builds its own lattice loops over about as many sites, so a bound far beyond the memory (eight times:
+   a domain may be mostly empty) is refused here, before any loop runs; the exact counts are checked as the
+   particles are added (RiftCheckParticleBudget). */
+static PetscErrorCode RiftCheckDomainBound(Rift rift)
+{
+  PetscReal bound = 1;
+  PetscBool known = (PetscBool)(rift->dp > 0 && rift->dim > 0);
+
+  PetscFunctionBegin;
+  for (PetscInt d = 0; d < rift->dim && known; d++) {
+    if (!(rift->hi[d] > rift->lo[d])) known = PETSC_FALSE;
+    else bound *= (rift->hi[d] - rift->lo[d]) / rift->dp;
+  }
+  if (!known) PetscFunctionReturn(0);
+  PetscCall(RiftCheckParticleBudget(rift, 0, "the domain")); /* reads the memory available */
+  PetscCheck(bound < 8.0 * (PetscReal)PETSC_MAX_INT && (rift->memavail < 0 || bound * RIFT_BYTES_PER_PARTICLE <= 8 * rift->memavail), PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Scene '%s': its domain holds up to %.4g particles at dp = %g (about %.3g GB at about 1 kB per particle), far more than the %.3g GB of memory available now: coarsen the resolution (a larger -rift_dp, or smaller particle counts of the scene's options)", rift->scenetype, (double)bound, (double)rift->dp, (double)(bound * RIFT_BYTES_PER_PARTICLE / 1e9), (double)(rift->memavail / 1e9));
+  PetscFunctionReturn(0);
+}
+
 
 /**
  * @brief RiftAddLatticeBox - adds the particles of a square (cubic) lattice of spacing dp at lo + (i + 1/2) dp inside
@@ -526,6 +614,11 @@ PetscErrorCode RiftAddLatticeBox(Rift rift, RiftPhase phase, const PetscReal lo[
 
   PetscFunctionBegin;
   PetscCheck(rift->dp > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ORDER, "Call RiftSetSpacing() before adding particles");
+  {
+    PetscReal nn = 1;
+    for (PetscInt d = 0; d < dim; d++) nn *= LatticeCountReal(lo[d], hi[d], rift->dp);
+    PetscCall(RiftCheckParticleBudget(rift, nn, "a lattice box"));
+  }
   for (PetscInt d = 0; d < dim; d++) n[d] = PetscMax(0, LatticeCount(lo[d], hi[d], rift->dp));
   x.reserve((size_t)n[0] * n[1] * n[2] * dim);
   for (PetscInt k = 0; k < n[2]; k++)
@@ -572,6 +665,14 @@ PetscErrorCode RiftAddWallLayers(Rift rift, const PetscReal lo[], const PetscRea
   PetscFunctionBegin;
   PetscCheck(rift->dp > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ORDER, "Call RiftSetSpacing() before adding particles");
   PetscCheck(nl > 0, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Number of wall layers %" PetscInt_FMT " must be positive", nl);
+  { /* the layers: the box with its layers less the box (an upper bound when not every face has walls) */
+    PetscReal outer = 1, inner = 1;
+    for (PetscInt d = 0; d < dim; d++) {
+      const PetscReal c = LatticeCountReal(lo[d], hi[d], rift->dp);
+      outer *= c + 2 * nl, inner *= c;
+    }
+    PetscCall(RiftCheckParticleBudget(rift, outer - inner, "the wall layers"));
+  }
   for (PetscInt d = 0; d < dim; d++) {
     n[d] = LatticeCount(lo[d], hi[d], rift->dp);
     a[d] = (mask & (1 << (2 * d))) ? -nl : 0;

@@ -126,14 +126,15 @@ static PetscErrorCode SetFromOptions_Coupling(RiftPhysics p, PetscOptionItems *P
 
   PetscFunctionBegin;
   PetscOptionsHeadBegin(PetscOptionsObject, "Rift fluid-solid coupling options");
-  if (c->chi == 0) { /* the real default, for -help: the water's c0^2 (its options were read before, it was added first) */
+  char chihelp[160] = "Water-DP repulsion strength chi (m^2/s^2; 0: the water's c0^2)";
+  { /* -help shows what 0 stands for; chi stays 0 until SetUp, so that -rift_water_c0 counts however the modules were added */
     RiftPhysics w;
     PetscReal   rho0, c0, alpha, beta;
     PetscCall(RiftGetPhysics(rift, RIFTPHYSICSWATER, &w));
     if (w) PetscCall(RiftWaterGetParameters_Private(w, &rho0, &c0, &alpha, &beta));
-    if (w) c->chi = c0 * c0;
+    if (w && c->chi == 0) PetscCall(PetscSNPrintf(chihelp, sizeof(chihelp), "Water-DP repulsion strength chi (m^2/s^2; 0: the water's c0^2, %g with its c0 so far)", (double)(c0 * c0)));
   }
-  PetscCall(PetscOptionsReal("-rift_coupling_chi", "Water-DP repulsion strength chi (m^2/s^2; default and 0: the water's c0^2)", "RIFTPHYSICSCOUPLING", c->chi, &c->chi, NULL));
+  PetscCall(PetscOptionsReal("-rift_coupling_chi", chihelp, "RIFTPHYSICSCOUPLING", c->chi, &c->chi, NULL));
   PetscCall(PetscOptionsReal("-rift_coupling_r0", "Water-DP repulsion range r0 in units of dp", "RIFTPHYSICSCOUPLING", c->r0fac, &c->r0fac, NULL));
   PetscCall(PetscOptionsReal("-rift_coupling_q1", "Water-DP repulsion exponent q1", "RIFTPHYSICSCOUPLING", c->q1, &c->q1, NULL));
   PetscCall(PetscOptionsReal("-rift_coupling_q2", "Water-DP repulsion exponent q2 (< q1)", "RIFTPHYSICSCOUPLING", c->q2, &c->q2, NULL));
@@ -311,7 +312,7 @@ static PetscErrorCode Destroy_Coupling(RiftPhysics p)
 /**
  * @def RIFTPHYSICSCOUPLING
  * @brief RIFTPHYSICSCOUPLING - "coupling": fluid-solid coupling of water and rock in one SPH framework
- * (docs/physics.md §5), added by RiftSetUp() when a scene has both.
+ * (docs/physics.md §5), added by RiftAddPhysics() with the second of water and rock.
  *
  * Intact rock next to water is a moving, deformable Adami wall: each rock particle takes the pressure extrapolated from
  * its water neighbours (with g - a, a the rock's acceleration of the previous step) and the water's equation of state

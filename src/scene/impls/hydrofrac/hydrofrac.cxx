@@ -374,7 +374,7 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Hydrofrac(Rift rift)
   PetscCall(RiftContactSetSlots(rift, 16));
   PetscCall(RiftRockSetViscosity(rift, 2.0, 4.0)); /* Table 1 */
   if (!dry) PetscCall(RiftCouplingSetRepulsion(rift, 1e4)); /* see the header (no coupling without water) */
-  PetscCall(RiftWaterSetViscosity(rift, 0.1, 0.0));
+  if (!dry) PetscCall(RiftWaterSetViscosity(rift, 0.1, 0.0)); /* no water module when dry */
 
   RiftRockMaterial mo; /* with the -rift_rock_* options */
   PetscCall(RiftRockGetMaterial(rift, &mo));
@@ -384,6 +384,7 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Hydrofrac(Rift rift)
   PetscCheck(nl * dp >= 2 * h - 1e-12 * dp, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_hydrofrac_platen_layers %" PetscInt_FMT " is thinner than the kernel support 2h = %g dp", nl, (double)(2 * h / dp));
 
   /* the lattice sample */
+  PetscCall(RiftCheckParticleBudget(rift, (std::floor(W / dp + 0.5) + 2) * (std::floor(H / dp + 1e-9) + 2 * nl), "the sample's lattice")); /* before the loops (with platen rows) */
   const PetscInt  nx = (PetscInt)std::floor(W / dp + 0.5), ny = (PetscInt)std::floor(H / dp + 1e-9);
   const PetscReal Ws = nx * dp, Hs = ny * dp;
   PetscCheck(nx >= 8 && ny >= 8, comm, PETSC_ERR_ARG_OUTOFRANGE, "The sample %g x %g m has only %" PetscInt_FMT " x %" PetscInt_FMT " particles at dp = %g: refine -rift_dp", (double)W, (double)H, nx, ny, (double)dp);

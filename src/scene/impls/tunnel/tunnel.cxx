@@ -25,7 +25,7 @@ typedef struct {
   RiftTunnelGeometry geo;
   TunnelStress       stress;
   PetscBool          geostatic;
-  PetscReal          pcave, c0;
+  PetscReal          pcave;
 } TunnelScene;
 
 static PetscErrorCode TunnelSceneDestroy(void **ctx)
@@ -41,10 +41,13 @@ static PetscErrorCode TunnelSceneView(Rift rift, PetscViewer viewer)
   const RiftTunnelGeometry *g;
 
   PetscFunctionBegin;
+  PetscReal                 c0;
+
   PetscCall(RiftSceneGetContext(rift, &ts));
+  PetscCall(RiftWaterGetReference(rift, NULL, &c0)); /* the c0 in effect, -rift_water_c0 included */
   g = &ts->geo;
   PetscCall(PetscViewerASCIIPrintf(viewer, "karst tunnel: section %g x %g m; tunnel floor at %g m, %g m wide, walls %g m, crown radius %g m\n", (double)g->W, (double)g->H, (double)g->yf, (double)(2 * g->rc), (double)g->hw, (double)g->rc));
-  PetscCall(PetscViewerASCIIPrintf(viewer, "cave: radius R %g m, wall D %g m above the crown, filled to %g of its height (surface at %g m), extra pressure %g Pa; water c0 %g m/s\n", (double)g->R, (double)g->D, (double)g->fill, (double)g->yfill, (double)ts->pcave, (double)ts->c0));
+  PetscCall(PetscViewerASCIIPrintf(viewer, "cave: radius R %g m, wall D %g m above the crown, filled to %g of its height (surface at %g m), extra pressure %g Pa; water c0 %g m/s\n", (double)g->R, (double)g->D, (double)g->fill, (double)g->yfill, (double)ts->pcave, (double)c0));
   PetscCall(PetscViewerASCIIPrintf(viewer, "strengths: Table 2's times S %g over K %g; %s\n", (double)g->S, (double)g->K, ts->geostatic ? "geostatic start" : "stress-free start loaded by gravity"));
   if (ts->geostatic) PetscCall(PetscViewerASCIIPrintf(viewer, "geostatic stress: K0 %g, overburden %g Pa\n", (double)ts->stress.K0, (double)ts->stress.ptop));
   PetscFunctionReturn(0);
@@ -209,13 +212,14 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Tunnel(Rift rift)
   PetscCall(RiftSceneSetView(rift, TunnelSceneView));
   st      = &scene->stress;
   st->rho = mo.rho0, st->g = gmag, st->H = H, st->ptop = ptop, st->K0 = K0 < 0 ? mo.nu / (1 - mo.nu) : K0;
-  scene->geostatic = geostatic, scene->pcave = pcave, scene->c0 = c0;
+  scene->geostatic = geostatic, scene->pcave = pcave;
   if (geostatic) PetscCall(RiftRockSetInitialStress(rift, Geostatic, st));
   {
     const PetscReal b = (nl + 2) * dp, lo[2] = {-b, -b}, hi[2] = {W + b, H + b};
     PetscCall(RiftSetDomain(rift, lo, hi));
   }
   /* the lattice: rock outside the openings, water in the filled part of the cave */
+  PetscCall(RiftCheckParticleBudget(rift, (std::floor(W / dp + 0.5) + 2 * nl) * (std::floor(H / dp + 0.5) + 2 * nl), "the section's lattice")); /* before the loop */
   const PetscInt         nx = (PetscInt)std::floor(W / dp + 0.5), ny = (PetscInt)std::floor(H / dp + 0.5);
   const PetscReal        yfill = ycv - R + fill * 2 * R, rhow = 1000.0;
   RiftTunnelGeometry *geo = &scene->geo; /* the geometry as built, for the lattice and the monitors (RiftTunnelGetGeometry) */
