@@ -20,3 +20,20 @@ rift_tutorial(ex13_tunnel_relaxed ex13_tunnel 1 "-rift_dp 0.5 -rift_relax_time 3
 # The same with the water held in the pre-stage ("sudden FSI activation": fixed and without load until t0, then
 # its load comes on at once): no crack in [t0, t0 + 0.05 s], rock and water below 0.01 v_ff = 0.14 m/s.
 rift_tutorial(ex13_tunnel_relaxed_held ex13_tunnel 1 "-rift_dp 0.5 -rift_relax_time 3 -rift_relax_water held -ts_max_time 0.05 -tunnel_expect_stable -tunnel_expect_relaxed -tunnel_quiet_fraction 0.01 -tunnel_prefix ex13_tunnel_relaxed_held")
+# The paper's Table 3 cases as options files (share/rift/cases): each must set up the case it names (one step at
+# dp 0.5 m; -rift_view prints the geometry and strengths as built), and a missing file is a clear error
+file(GLOB RIFT_TUNNEL_CASES ${PROJECT_SOURCE_DIR}/share/rift/cases/tunnel_*.opts)
+foreach(case IN LISTS RIFT_TUNNEL_CASES)
+  get_filename_component(nm ${case} NAME_WLE)
+  string(REGEX MATCH "D([0-9.]+)_K([0-9.]+)_R([0-9.]+)" _m ${nm})
+  set(D ${CMAKE_MATCH_1})
+  set(K ${CMAKE_MATCH_2})
+  set(R ${CMAKE_MATCH_3})
+  string(REPLACE "." "p" tn ${nm})
+  add_test(NAME case_${tn} COMMAND $<TARGET_FILE:ex13_tunnel> -options_file ${case} -rift_dp 0.5 -ts_max_steps 1 -rift_view -tunnel_prefix ${CMAKE_CURRENT_BINARY_DIR}/case_${tn})
+  string(REPLACE "." "\\." Dx ${D})
+  string(REPLACE "." "\\." Kx ${K})
+  string(REPLACE "." "\\." Rx ${R})
+  set_tests_properties(case_${tn} PROPERTIES LABELS tutorial PASS_REGULAR_EXPRESSION "cave: radius R ${Rx}\\.? m, wall D ${Dx}\\.? m above the crown.*over K ${Kx}\\.?;" FAIL_REGULAR_EXPRESSION "ERROR")
+endforeach()
+add_test(NAME case_missing_file COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ex13_tunnel> -options_file ${PROJECT_SOURCE_DIR}/share/rift/cases/tunnel_D9_K9_R9.opts" "-DREGEX=[Uu]nable to open (the )?options file" -P ${PROJECT_SOURCE_DIR}/tests/check_error.cmake)

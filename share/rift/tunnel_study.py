@@ -34,6 +34,17 @@ def tag(c):
     return "D%g_K%g_R%g" % c
 
 
+CASES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "cases")
+
+
+def case_file(c):
+    """The case's options file (share/rift/cases/tunnel_<tag>.opts): the study runs what a user runs by hand."""
+    f = os.path.join(CASES, "tunnel_%s.opts" % tag(c))
+    if not os.path.isfile(f):
+        sys.exit("tunnel_study.py: no case file %s (the Table 3 cases are in %s)" % (f, CASES))
+    return f
+
+
 def cases(only):
     seen, out = set(), []
     for s in only:
@@ -210,8 +221,7 @@ def main():
         d = os.path.join(outdir, tag(c))
         os.makedirs(d, exist_ok=True)
         cmd = ([a.mpiexec, "--oversubscribe", "-n", str(a.np)] if a.np > 1 else []) + [exe,
-               "-rift_dp", str(a.dp), "-ts_max_time", str(a.tmax), "-rift_tunnel_thickness", str(c[0]),
-               "-rift_tunnel_strength_reduction", str(c[1]), "-rift_tunnel_cave_radius", str(c[2]),
+               "-options_file", case_file(c), "-rift_dp", str(a.dp), "-ts_max_time", str(a.tmax),
                "-rift_tunnel_strength_scale", repr(a.strength_scale),
                "-tunnel_monitor_interval", "20", "-tunnel_prefix", os.path.join(d, "tunnel")] + a.extra.split()
         print("tunnel_study.py: case %s: %s" % (tag(c), " ".join(cmd)), flush=True)
