@@ -151,3 +151,7 @@ add_test(NAME monitor_progress_bad COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE
 add_test(NAME bad_resolution_tank COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ex1_tank> -rift_tank_nh 100000" "-DREGEX=Scene 'tank': its domain holds up to [0-9.e+]+ particles at dp = [0-9.e+-]+ .about [0-9.e+]+ GB at about 1 kB per particle., far more than the [0-9.]+ GB of memory available" -P ${PROJECT_SOURCE_DIR}/tests/check_error.cmake)
 add_test(NAME bad_resolution_dambreak COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ex2_dambreak> -rift_dambreak_nx 30000" "-DREGEX=Scene 'dambreak': its domain holds up to [0-9.e+]+ particles" -P ${PROJECT_SOURCE_DIR}/tests/check_error.cmake)
 add_test(NAME bad_resolution_tunnel COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ex13_tunnel> -rift_dp 1e-7" "-DREGEX=Scene 'tunnel': its domain holds up to [0-9.e+]+ particles at dp = 1e-07" -P ${PROJECT_SOURCE_DIR}/tests/check_error.cmake)
+
+# The Table 3 study driver skips complete cases and reruns changed ones (issue 16 item 7)
+add_test(NAME study_resume COMMAND bash ${PROJECT_SOURCE_DIR}/tests/check_study_resume.sh /usr/bin/python3 ${PROJECT_SOURCE_DIR}/share/rift/tunnel_study.py ${CMAKE_CURRENT_BINARY_DIR}/study_resume)
+set_tests_properties(study_resume PROPERTIES PASS_REGULAR_EXPRESSION "study resume: PASS")

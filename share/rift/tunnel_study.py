@@ -19,6 +19,7 @@ The paper's resolution dp = 0.2 m takes hours per case here; --dp 0.5 is about 5
 """
 import argparse
 import csv
+import io
 import os
 import re
 import subprocess
@@ -32,6 +33,14 @@ SCEN = {"I": [(1, 1.4, R) for R in (2, 4, 6, 8)],
 
 def tag(c):
     return "D%g_K%g_R%g" % c
+
+
+def atomic_write(path, text):
+    """write to a temporary name and rename: an interrupted study (Ctrl-C) never leaves a half-written table"""
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        f.write(text)
+    os.replace(tmp, path)
 
 
 CASES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "cases")
@@ -86,13 +95,12 @@ def table(outdir, only):
         sys.exit("tunnel_study.py: no finished case in %s" % outdir)
     trends(outdir, rows)
     keys = list(rows[0].keys())
-    with open(os.path.join(outdir, "tunnel_study.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, keys)
-        w.writeheader(), w.writerows(rows)
-    with open(os.path.join(outdir, "tunnel_study.md"), "w") as f:
-        f.write("| " + " | ".join(keys) + " |\n|" + "---|" * len(keys) + "\n")
-        for r in rows:
-            f.write("| " + " | ".join(str(r[k]) for k in keys) + " |\n")
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, keys, lineterminator="\n")
+    w.writeheader(), w.writerows(rows)
+    atomic_write(os.path.join(outdir, "tunnel_study.csv"), buf.getvalue())
+    atomic_write(os.path.join(outdir, "tunnel_study.md"), "| " + " | ".join(keys) + " |\n|" + "---|" * len(keys) + "\n" +
+                 "".join("| " + " | ".join(str(r[k]) for k in keys) + " |\n" for r in rows))
     try:
         import numpy as np
         import matplotlib
@@ -187,8 +195,7 @@ def trends(outdir, rows):
         ok = all(num(r["peak_Pt_kPa"], 0) > 100 and num(r["peak_Pt_time_s"]) - num(r["inrush_starts"]) <= 1.0 + 1e-9 for r in wet)
         say("once inrush occurs P_t exceeds 100 kPa and peaks within 1 s (of the start of the inrush)", ok,
             "; ".join("D %s K %s R %s: %s kPa at %s s (inrush from %s)" % (r["D_m"], r["K"], r["R_m"], r["peak_Pt_kPa"], r["peak_Pt_time_s"], r["inrush_starts"]) for r in wet))
-    with open(os.path.join(outdir, "tunnel_trends.md"), "w") as f:
-        f.write("| paper's trend (docs/physics.md §8.2) | Rift | figures |\n|---|---|---|\n" + "\n".join(out) + "\n")
+    atomic_write(os.path.join(outdir, "tunnel_trends.md"), "| paper's trend (docs/physics.md §8.2) | Rift | figures |\n|---|---|---|\n" + "\n".join(out) + "\n")
 
 
 def main():
@@ -203,6 +210,7 @@ def main():
     p.add_argument("--jobs", type=int, default=1, help="cases run at once")
     p.add_argument("--strength-scale", type=float, default=1.0, help="factor S on Table 2's c and R_t (-rift_tunnel_strength_scale)")
     p.add_argument("--extra", default="", help="more ex13_tunnel options")
+    p.add_argument("--force", action="store_true", help="rerun cases that are complete (by default a case whose last run had the same command and ended well is skipped)")
     a = p.parse_args()
     only = [s.strip() for s in a.only.split(",") if s.strip()]
     for s in only:
@@ -224,15 +232,26 @@ def main():
                "-options_file", case_file(c), "-rift_dp", str(a.dp), "-ts_max_time", str(a.tmax),
                "-rift_tunnel_strength_scale", repr(a.strength_scale),
                "-tunnel_monitor_interval", "20", "-tunnel_prefix", os.path.join(d, "tunnel")] + a.extra.split()
-        print("tunnel_study.py: case %s: %s" % (tag(c), " ".join(cmd)), flush=True)
+        done, line = os.path.join(d, "case_done.txt"), " ".join(cmd)
+        if not a.force and os.path.isfile(done) and open(done).read().strip() == line:
+            print("tunnel_study.py: case %s complete (same command, %s): skipped; --force reruns it" % (tag(c), done), flush=True)
+            return 0
+        print("tunnel_study.py: case %s: %s" % (tag(c), line), flush=True)
+        if os.path.exists(done):
+            os.remove(done)
         with open(os.path.join(d, "run.log"), "w") as log:
             rc = subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT)
         if rc != 0:
             print("tunnel_study.py: case %s failed (exit %d), see %s/run.log" % (tag(c), rc, d), flush=True)
+        else:
+            atomic_write(done, line + "\n")  # the mark of a complete case: its command
         return rc
 
-    with ThreadPoolExecutor(max_workers=a.jobs) as ex:
-        rcs = list(ex.map(one, cases(only)))
+    try:
+        with ThreadPoolExecutor(max_workers=a.jobs) as ex:
+            rcs = list(ex.map(one, cases(only)))
+    except KeyboardInterrupt:  # the running cases got the signal too; complete ones keep their mark
+        sys.exit("tunnel_study.py: interrupted; complete cases are kept and skipped when the study is run again")
     table(outdir, only)
     if any(rcs):
         sys.exit("tunnel_study.py: %d case(s) failed" % sum(1 for r in rcs if r))
