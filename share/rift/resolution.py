@@ -55,7 +55,7 @@ def fail(msg):
 
 def calibrate(bindir, case, c):
     """particle-steps/s of the coarsest tabulated run of the case, measured now (its RESULT line)"""
-    exe = os.path.join(bindir, "tutorials", c["exe"])
+    exe = os.path.abspath(os.path.join(bindir, "tutorials", c["exe"]))
     if not os.access(exe, os.X_OK):
         sys.exit("resolution.py: --calibrate: no executable %s (build the tutorials first)" % exe)
     r0 = int(c["pts"][0][0])
@@ -125,8 +125,10 @@ def main():
     cn, sn = fit(r, N), fit(r, S)
     particles, steps = cn[0] * need ** cn[1], sn[0] * need ** sn[1]
     psps_table = fit(r, [n * s_ / w for n, s_, w in zip(N, S, W)])
-    if a.calibrate:
-        psps, src = calibrate(a.calibrate, a.case, c)
+    if a.calibrate:  # the throughput measured now at the coarsest resolution, scaled as the table's falls with resolution
+        meas, src = calibrate(a.calibrate, a.case, c)
+        psps = meas * (need / r[0]) ** psps_table[1]
+        src += "; scaled to %s %d as in the table" % (rn, need)
     else:
         psps, src = psps_table[0] * need ** psps_table[1], "the table's throughput at that resolution (%s)" % os.path.basename(table)
     pred = dict(zip(r, E))[need] if how == "tabulated" else C * need ** s
