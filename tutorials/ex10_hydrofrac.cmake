@@ -45,3 +45,9 @@ endforeach()
 # Dry flaws (no water, no water module): the sample must still fail under the loading, every check passing
 add_test(NAME tutorial_ex10_hydrofrac_dry COMMAND $<TARGET_FILE:ex10_hydrofrac> -rift_dp 3.2e-3 -rift_hydrofrac_dry -hf_csv none -hf_cracks_csv none)
 set_tests_properties(tutorial_ex10_hydrofrac_dry PROPERTIES LABELS tutorial PASS_REGULAR_EXPRESSION "check: the sample failed \\(peak reached, stress fell below half of it\\): PASS" FAIL_REGULAR_EXPRESSION "FAIL|ERROR")
+# The paper's flaw pressures as options files (share/rift/cases/hydrofrac_P<P>MPa.opts, read by the hydrofrac study):
+# each sets up its pressure (at dp 3.2 mm for speed)
+foreach(P 0 4)
+  add_test(NAME case_hydrofrac_P${P}MPa COMMAND $<TARGET_FILE:ex10_hydrofrac> -options_file ${PROJECT_SOURCE_DIR}/share/rift/cases/hydrofrac_P${P}MPa.opts -rift_dp 3.2e-3 -hf_csv none -hf_cracks_csv none)
+  set_tests_properties(case_hydrofrac_P${P}MPa PROPERTIES LABELS tutorial PASS_REGULAR_EXPRESSION "flaw pressure P = ${P} MPa")
+endforeach()

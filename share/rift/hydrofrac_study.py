@@ -287,7 +287,10 @@ def cmd_pressures(a):
         rd = os.path.join(out, tag)
         if os.path.isdir(os.path.join(rd, "out")):
             shutil.rmtree(os.path.join(rd, "out"))  # no stale snapshots of an earlier run
-        opts = ["-rift_hydrofrac_pressure", "%.10g" % (p * 1e6)] + resolution_opts(a) + \
+        case = os.path.join(os.path.dirname(os.path.abspath(__file__)), "cases", "hydrofrac_P%gMPa.opts" % p)
+        # the paper's pressures are case files (share/rift/cases), the run a user makes by hand; others by option
+        popts = ["-options_file", case] if os.path.isfile(case) else ["-rift_hydrofrac_pressure", "%.10g" % (p * 1e6)]
+        opts = popts + resolution_opts(a) + \
                ["-hf_csv", os.path.join(rd, "stress_strain.csv"), "-hf_cracks_csv", os.path.join(rd, "cracks.csv"),
                 "-rift_output_dir", os.path.join(rd, "out")]
         r = run_ex10(a, exe, opts, rd, "[%d/%d] P = %g MPa" % (k + 1, len(a.pressures), p))
