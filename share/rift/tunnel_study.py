@@ -231,7 +231,8 @@ def main():
         cmd = ([a.mpiexec, "--oversubscribe", "-n", str(a.np)] if a.np > 1 else []) + [exe,
                "-options_file", case_file(c), "-rift_dp", str(a.dp), "-ts_max_time", str(a.tmax),
                "-rift_tunnel_strength_scale", repr(a.strength_scale),
-               "-tunnel_monitor_interval", "20", "-tunnel_prefix", os.path.join(d, "tunnel")] + a.extra.split()
+               "-tunnel_monitor_interval", "20", "-tunnel_prefix", os.path.join(d, "tunnel"),
+               "-rift_monitor_progress", "30", "-rift_monitor_progress_label", tag(c)] + a.extra.split()
         done, line = os.path.join(d, "case_done.txt"), " ".join(cmd)
         if not a.force and os.path.isfile(done) and open(done).read().strip() == line:
             print("tunnel_study.py: case %s complete (same command, %s): skipped; --force reruns it" % (tag(c), done), flush=True)
@@ -240,7 +241,13 @@ def main():
         if os.path.exists(done):
             os.remove(done)
         with open(os.path.join(d, "run.log"), "w") as log:
-            rc = subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT)
+            # standard output to the log; standard error to the log too, its progress lines also to the terminal
+            proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.PIPE, text=True)
+            for line in proc.stderr:
+                log.write(line), log.flush()
+                if line.startswith("progress"):
+                    print("tunnel_study.py: " + line, end="", flush=True)
+            rc = proc.wait()
         if rc != 0:
             print("tunnel_study.py: case %s failed (exit %d), see %s/run.log" % (tag(c), rc, d), flush=True)
         else:

@@ -11,6 +11,7 @@ typedef struct {
   PetscReal      t0;                /* simulated time at the first call */
   PetscInt       step0;             /* step at the first call */
   PetscBool      started;
+  char           label[64];         /* -rift_monitor_progress_label: which run (a study runs several at once) */
 } RiftProgress;
 
 static PetscErrorCode RiftProgressDestroy(void **ctx)
@@ -59,7 +60,7 @@ static PetscErrorCode RiftProgressRun(Rift rift, PetscInt step, PetscReal t, voi
     FormatDuration(el, e, sizeof(e));
     FormatDuration(done > 0 && tmax > t ? el * (tmax - t) / done : 0, r, sizeof(r));
     if (!last) PetscCall(PetscStrlcat(r, " left", sizeof(r)));
-    PetscCall(PetscFPrintf(PetscObjectComm((PetscObject)rift), PETSC_STDERR, "progress: t %.4g of %.4g s (%.1f %%), step %" PetscInt_FMT ", dt %.3g s, %.3g particle-steps/s, %s elapsed, %s\n", (double)t, (double)tmax, tmax > 0 ? (double)(100 * t / tmax) : 0.0, step, (double)dt, (double)psps, e, last ? "done" : r));
+    PetscCall(PetscFPrintf(PetscObjectComm((PetscObject)rift), PETSC_STDERR, "progress%s%s: t %.4g of %.4g s (%.1f %%), step %" PetscInt_FMT ", dt %.3g s, %.3g particle-steps/s, %s elapsed, %s\n", p->label[0] ? " " : "", p->label, (double)t, (double)tmax, tmax > 0 ? (double)(100 * t / tmax) : 0.0, step, (double)dt, (double)psps, e, last ? "done" : r));
   }
   PetscFunctionReturn(0);
 }
@@ -83,6 +84,7 @@ PetscErrorCode RiftProgressSetFromOptions_Private(Rift rift, PetscOptionItems *P
   RiftProgress *p;
   PetscCall(PetscNew(&p));
   p->interval = s;
+  PetscCall(PetscOptionsString("-rift_monitor_progress_label", "A label at the start of every progress line (which run: a study runs several at once)", "RiftMonitorSet", p->label, p->label, sizeof(p->label), NULL));
   PetscCall(RiftMonitorSet(rift, RiftProgressRun, p, RiftProgressDestroy));
   PetscFunctionReturn(0);
 }
