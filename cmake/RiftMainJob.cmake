@@ -20,6 +20,6 @@ add_custom_target(mainjob
   COMMAND ${RIFT_PYTHON} ${PROJECT_SOURCE_DIR}/share/rift/tunnel_plots.py ${RIFT_MAINJOB_DIR}/tunnel_monitor.csv
           --summary ${RIFT_MAINJOB_DIR}/tunnel_summary.md --h5dir ${RIFT_MAINJOB_DIR}/hdf5 --title "R = 6 m, D = 1 m, K = 1" -o ${RIFT_MAINJOB_DIR}
   COMMAND ${CMAKE_COMMAND} -E cat ${RIFT_MAINJOB_DIR}/tunnel_summary.md
-  COMMAND ${CMAKE_COMMAND} -E echo "main job: hazard summary tunnel_summary.md, monitors tunnel_monitor.csv, plots velocity.png level.png cracks.png pt.png snapshot_*.png, HDF5 + XDMF: open hdf5/tunnel.xmf in ParaView, log run.log, all in ${RIFT_MAINJOB_DIR}"
+  COMMAND ${CMAKE_COMMAND} -E echo "main job: hazard summary tunnel_summary.md, monitors tunnel_monitor.csv, plots velocity.png level.png cracks.png pt.png snapshot_*.png crackmap.png animation.gif, HDF5 + XDMF: open hdf5/tunnel.xmf in ParaView, log run.log, all in ${RIFT_MAINJOB_DIR}"
   DEPENDS ex13_tunnel
   USES_TERMINAL)

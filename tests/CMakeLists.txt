@@ -168,3 +168,7 @@ add_test(NAME resolution_plate_too_far COMMAND ${_res} --case plate --error 0.1%
 set_tests_properties(resolution_plate_too_far PROPERTIES PASS_REGULAR_EXPRESSION "cannot answer: case plate would need H/dp = [0-9]+ .*too far to extrapolate")
 add_test(NAME resolution_unknown_case COMMAND ${_res} --case tunnel --error 5%)
 set_tests_properties(resolution_unknown_case PROPERTIES PASS_REGULAR_EXPRESSION "cannot answer: no case 'tunnel'")
+
+# The karst tunnel's pictures (issue 16 item 4): zoomed snapshots, the crack map by mode and time, the animation
+add_test(NAME tunnel_plots_zoom_crackmap_animation COMMAND bash ${PROJECT_SOURCE_DIR}/tests/check_tunnel_plots.sh $<TARGET_FILE:ex13_tunnel> /usr/bin/python3 ${PROJECT_SOURCE_DIR}/share/rift/tunnel_plots.py ${CMAKE_CURRENT_BINARY_DIR}/tunnel_plots)
+set_tests_properties(tunnel_plots_zoom_crackmap_animation PROPERTIES PASS_REGULAR_EXPRESSION "tunnel plots: PASS" ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

@@ -18,7 +18,7 @@ packages=(
   openmpi-bin          # mpicxx, mpiexec
   g++ make             # compilers and make (mpicxx wraps g++; cmake only recommends them)
   cmake pkg-config
-  python3-numpy python3-h5py python3-matplotlib   # share/rift/*.py post-processing
+  python3-numpy python3-h5py python3-matplotlib python3-pil   # share/rift/*.py post-processing (Pillow: the GIF animation)
 )
 
 say() { echo "deps.sh: $*"; }

@@ -11,7 +11,9 @@ mean_speed_tunnel, n_water_tunnel, tensile, shear, Pt_kPa, ...):
   cracks.png    cumulative tensile and shear crack counts vs time
   pt.png        impact pressure P_t (Eq. 18) vs time with the 100 kPa limit
 From each HDF5 snapshot given with --h5 (or in --h5dir): snapshot_<time>.png, two panels: damage (rock intact grey, broken in
-tension red, in shear blue, water light blue) and the water speed (colour; rock faint grey).
+tension red, in shear blue, water light blue) and the water speed (colour; rock faint grey), zoomed on the region where the
+water goes and the rock breaks (cave, wall, tunnel; --full: the whole section); crackmap.png, the cracks of the last
+snapshot coloured by their time of failure and marked by mode; animation.gif, the snapshots in turn.
 Needs numpy, matplotlib (and h5py for --h5): Debian python3-matplotlib python3-h5py; run with /usr/bin/python3.
 """
 import argparse
@@ -129,7 +131,7 @@ def curves(d, st, out, title):
     fig.tight_layout(), fig.savefig(os.path.join(out, "pt.png"), dpi=120), plt.close(fig)
 
 
-def snapshot(path, out):
+def read_h5(path):
     try:
         import h5py
     except ImportError as e:
@@ -141,33 +143,113 @@ def snapshot(path, out):
         X = np.asarray(f["coordinates"][...])
         ph = np.asarray(f["phase"][...])
         v = np.asarray(f["velocity"][...])
-        dm = np.asarray(f["damage"][...])[:, 0] if "damage" in f else np.zeros(len(ph))
+        dm = np.asarray(f["damage"][...]) if "damage" in f else np.zeros((len(ph), 2))
         t = float(f.attrs.get("time", 0.0))
-    sp = np.sqrt((v[:, :2] ** 2).sum(axis=1))
-    water = ph == 0
-    rock = ~water
-    x, y = X[:, 0], X[:, 1]
-    span = max(x.max() - x.min(), y.max() - y.min())
-    # marker area (points^2) of one particle spacing, but at least 1: below a pixel the light grey rock vanishes (dp 0.2 m)
-    s = max(1.0, (6.0 * 72 / span) ** 2 * 0.25 * (span / np.sqrt(len(x))) ** 2 / 1.0)
-    fig, axs = plt.subplots(1, 2, figsize=(13, 6.2))
+    return {"x": X[:, 0], "y": X[:, 1], "ph": ph, "sp": np.sqrt((v[:, :2] ** 2).sum(axis=1)), "mode": np.rint(dm[:, 0]).astype(int), "tfail": dm[:, 1], "t": t}
+
+
+def region(snaps):
+    """the region of interest: where the water goes and the rock breaks (cave, wall, tunnel), with a margin"""
+    xs, ys = [], []
+    for d in snaps:
+        m = (d["ph"] == 0) | ((d["ph"] != 0) & (d["mode"] > 0))
+        xs += [d["x"][m].min(), d["x"][m].max()] if m.any() else []
+        ys += [d["y"][m].min(), d["y"][m].max()] if m.any() else []
+    if not xs:
+        return None
+    x0, x1, y0, y1 = min(xs), max(xs), min(ys), max(ys)
+    pad = max(3.0, 0.15 * max(x1 - x0, y1 - y0))
+    d = snaps[0]
+    return (max(d["x"].min(), x0 - pad), min(d["x"].max(), x1 + pad), max(d["y"].min(), y0 - pad), min(d["y"].max(), y1 + pad))
+
+
+def marker_size(d, roi, width_in=6.0):
+    """marker area (points^2) of about one particle spacing in the shown region, at least 1 (a pixel)"""
+    x0, x1, y0, y1 = roi
+    inside = (d["x"] >= x0) & (d["x"] <= x1) & (d["y"] >= y0) & (d["y"] <= y1)
+    n = max(1, int(inside.sum()))
+    span = max(x1 - x0, y1 - y0)
+    dp = np.sqrt((x1 - x0) * (y1 - y0) / n)
+    return max(1.0, (width_in * 72 * dp / span) ** 2)
+
+
+def draw(fig, axs, d, roi, vmax=None):
+    """the two panels of a snapshot: damage, and the water speed"""
+    x, y, ph = d["x"], d["y"], d["ph"]
+    water, rock = ph == 0, ph != 0
+    s = marker_size(d, roi)
     ax = axs[0]
-    d = np.rint(dm).astype(int)
     for code, col, lab in ((0, "0.75", "intact"), (1, "red", "tensile"), (2, "blue", "shear"), (4, "orange", "debris")):
-        m = rock & (d == code)
+        m = rock & (d["mode"] == code)
         if m.any():
             ax.scatter(x[m], y[m], s=s, c=col, marker="s", linewidths=0, label=lab)
     ax.scatter(x[water], y[water], s=s, c="#7fc8ff", marker="s", linewidths=0, label="water")
-    ax.set_title("damage, t = %.3f s" % t), ax.set_aspect("equal"), ax.legend(loc="lower left", fontsize=8, markerscale=4)
+    ax.set_title("damage, t = %.3f s" % d["t"]), ax.legend(loc="lower left", fontsize=8, markerscale=2)
     ax = axs[1]
     ax.scatter(x[rock], y[rock], s=s, c="0.85", marker="s", linewidths=0)
-    sc = ax.scatter(x[water], y[water], s=s, c=sp[water], cmap="jet", marker="s", linewidths=0, vmin=0)
-    fig.colorbar(sc, ax=ax, label="water speed (m/s)", shrink=0.8)
-    ax.set_title("water speed, t = %.3f s" % t), ax.set_aspect("equal")
+    sc = ax.scatter(x[water], y[water], s=s, c=d["sp"][water], cmap="jet", marker="s", linewidths=0, vmin=0, vmax=vmax)
+    ax.set_title("water speed, t = %.3f s" % d["t"])
+    for ax in axs:
+        ax.set_xlim(roi[0], roi[1]), ax.set_ylim(roi[2], roi[3]), ax.set_aspect("equal"), ax.set_xlabel("x (m)"), ax.set_ylabel("y (m)")
+    return sc
+
+
+def snapshot(d, roi, out):
+    fig, axs = plt.subplots(1, 2, figsize=(13, 6.2))
+    sc = draw(fig, axs, d, roi)
+    fig.colorbar(sc, ax=axs[1], label="water speed (m/s)", shrink=0.8)
     fig.tight_layout()
-    name = os.path.join(out, "snapshot_%06.3f.png" % t)
+    name = os.path.join(out, "snapshot_%06.3f.png" % d["t"])
     fig.savefig(name, dpi=110), plt.close(fig)
     return name
+
+
+def crackmap(d, roi, out):
+    """the crack pattern of the last snapshot: broken particles coloured by the time they failed, marked by mode"""
+    x, y, rock = d["x"], d["y"], d["ph"] != 0
+    s = marker_size(d, roi)
+    fig, ax = plt.subplots(figsize=(7.5, 6.5))
+    m = rock & (d["mode"] == 0)
+    ax.scatter(x[m], y[m], s=s, c="0.88", marker="s", linewidths=0, label="intact")
+    broken = rock & (d["mode"] > 0)
+    sc = None
+    for code, mk, lab in ((1, "o", "tensile"), (2, "s", "shear"), (4, "D", "debris")):
+        m = broken & (d["mode"] == code)
+        if m.any():
+            sc = ax.scatter(x[m], y[m], s=2.5 * s, c=d["tfail"][m], cmap="viridis", marker=mk, linewidths=0, label=lab,
+                            vmin=0, vmax=max(d["t"], 1e-9))
+    if sc is not None:
+        fig.colorbar(sc, ax=ax, label="time of failure (s)", shrink=0.8)
+    ax.set_xlim(roi[0], roi[1]), ax.set_ylim(roi[2], roi[3]), ax.set_aspect("equal")
+    ax.set_title("cracks at t = %.3f s: mode (marker) and time of failure (colour)" % d["t"], fontsize=10)
+    ax.legend(loc="lower left", fontsize=8, markerscale=2), ax.set_xlabel("x (m)"), ax.set_ylabel("y (m)")
+    fig.tight_layout(), fig.savefig(os.path.join(out, "crackmap.png"), dpi=110), plt.close(fig)
+    return "crackmap.png"
+
+
+def animation(snaps, roi, out):
+    """damage and water speed through the snapshots, as a GIF (matplotlib with Pillow, Debian python3-pil)"""
+    try:
+        from matplotlib.animation import FuncAnimation, PillowWriter
+    except ImportError:
+        return None
+    vmax = max(float(d["sp"][d["ph"] == 0].max()) if (d["ph"] == 0).any() else 0 for d in snaps) or None
+    fig, axs = plt.subplots(1, 2, figsize=(11, 5.2))
+
+    def frame(k):
+        for ax in axs:
+            ax.clear()
+        draw(fig, axs, snaps[k], roi, vmax)
+        fig.tight_layout()
+
+    try:
+        FuncAnimation(fig, frame, frames=len(snaps)).save(os.path.join(out, "animation.gif"), writer=PillowWriter(fps=2), dpi=70)
+    except Exception as e:  # no Pillow: the PNGs stay
+        print("tunnel_plots.py: no animation (%s)" % e)
+        plt.close(fig)
+        return None
+    plt.close(fig)
+    return "animation.gif"
 
 
 def main(argv=None):
@@ -178,6 +260,7 @@ def main(argv=None):
     p.add_argument("--h5dir", help="draw every *.h5 snapshot in this folder as well")
     p.add_argument("--title", default="karst tunnel")
     p.add_argument("-o", "--outdir", default=".", help="folder for the PNGs (default .)")
+    p.add_argument("--full", action="store_true", help="draw the whole section (default: zoomed on where the water goes and the rock breaks)")
     a = p.parse_args(argv)
     os.makedirs(a.outdir, exist_ok=True)
     d = read_csv(a.csv)
@@ -187,8 +270,19 @@ def main(argv=None):
     if a.h5dir:
         import glob
         files += sorted(glob.glob(os.path.join(a.h5dir, "*.h5")))
-    for h in files:
-        made.append(os.path.basename(snapshot(h, a.outdir)))
+    snaps = [read_h5(h) for h in files]
+    if snaps:
+        snaps.sort(key=lambda d: d["t"])
+        full = (snaps[0]["x"].min(), snaps[0]["x"].max(), snaps[0]["y"].min(), snaps[0]["y"].max())
+        roi = full if a.full else (region(snaps) or full)
+        print("tunnel_plots.py: snapshots of x [%.4g, %.4g] m, y [%.4g, %.4g] m of the section's x [%.4g, %.4g], y [%.4g, %.4g]" % (roi + full))
+        for d in snaps:
+            made.append(os.path.basename(snapshot(d, roi, a.outdir)))
+        made.append(crackmap(snaps[-1], roi, a.outdir))
+        if len(snaps) > 1:
+            g = animation(snaps, roi, a.outdir)
+            if g:
+                made.append(g)
     print("tunnel_plots.py: wrote %s in %s" % (", ".join(made), a.outdir))
 
 
