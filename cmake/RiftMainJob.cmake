@@ -19,7 +19,11 @@ add_custom_target(mainjob
           ${_mj_run} ${_mj_args} -rift_monitor_progress 10 -rift_output_dir ${RIFT_MAINJOB_DIR}/hdf5 -tunnel_prefix ${RIFT_MAINJOB_DIR}/tunnel > ${RIFT_MAINJOB_DIR}/run.log
   COMMAND ${RIFT_PYTHON} ${PROJECT_SOURCE_DIR}/share/rift/tunnel_plots.py ${RIFT_MAINJOB_DIR}/tunnel_monitor.csv
           --summary ${RIFT_MAINJOB_DIR}/tunnel_summary.md --h5dir ${RIFT_MAINJOB_DIR}/hdf5 --title "R = 6 m, D = 1 m, K = 1" -o ${RIFT_MAINJOB_DIR}
+  COMMAND ${RIFT_PYTHON} ${PROJECT_SOURCE_DIR}/share/rift/report.py --summary ${RIFT_MAINJOB_DIR}/tunnel_summary.md --log ${RIFT_MAINJOB_DIR}/run.log
+          --images ${RIFT_MAINJOB_DIR}/velocity.png ${RIFT_MAINJOB_DIR}/level.png ${RIFT_MAINJOB_DIR}/cracks.png ${RIFT_MAINJOB_DIR}/pt.png
+          ${RIFT_MAINJOB_DIR}/crackmap.png ${RIFT_MAINJOB_DIR}/animation.gif "${RIFT_MAINJOB_DIR}/snapshot_*.png"
+          --options "${RIFT_MAINJOB_ARGS} -rift_monitor_progress 10" --title "Rift main job: karst tunnel inrush, R = 6 m, D = 1 m, K = 1" -o ${RIFT_MAINJOB_DIR}/report.html
   COMMAND ${CMAKE_COMMAND} -E cat ${RIFT_MAINJOB_DIR}/tunnel_summary.md
-  COMMAND ${CMAKE_COMMAND} -E echo "main job: hazard summary tunnel_summary.md, monitors tunnel_monitor.csv, plots velocity.png level.png cracks.png pt.png snapshot_*.png crackmap.png animation.gif, HDF5 + XDMF: open hdf5/tunnel.xmf in ParaView, log run.log, all in ${RIFT_MAINJOB_DIR}"
+  COMMAND ${CMAKE_COMMAND} -E echo "main job: hazard summary tunnel_summary.md, monitors tunnel_monitor.csv, plots velocity.png level.png cracks.png pt.png snapshot_*.png crackmap.png animation.gif, the report report.html (one page: summary, checks, pictures, options, machine, cost), HDF5 + XDMF: open hdf5/tunnel.xmf in ParaView, log run.log, all in ${RIFT_MAINJOB_DIR}"
   DEPENDS ex13_tunnel
   USES_TERMINAL)

@@ -18,4 +18,11 @@ nsnap=$(ls "$work"/h5/*.h5 | wc -l)
 echo "zoom x [$x0, $x1] of [$X0, $X1]; animation frames $frames, snapshots $nsnap"
 "$py" -c "import sys; sys.exit(0 if ($x1 - $x0) < 0.5 * ($X1 - $X0) else 1)" || { echo "tunnel plots: FAIL (not zoomed)"; exit 1; }
 [[ $frames == "$nsnap" ]] || { echo "tunnel plots: FAIL (frames)"; exit 1; }
+# the run's report: one self-contained page with every picture embedded and the checks listed
+rep=$("$py" "$(dirname "$script")/report.py" --summary "$work/t_summary.md" --log "$work/run.log" --images "$work/plots/*.png" "$work/plots/animation.gif" \
+      --options "-rift_dp 1.0" -o "$work/plots/report.html" 2>&1) || { echo "$rep"; exit 1; }
+chk=$("$py" "$(dirname "$script")/report.py" --check "$work/plots/report.html" 2>&1) || { echo "tunnel plots: FAIL ($chk)"; exit 1; }
+echo "$rep"; echo "$chk"
+nimg=$(ls "$work"/plots/*.png "$work"/plots/animation.gif | wc -l)
+grep -q "report.py --check: $nimg embedded images, [1-9][0-9]* checks" <<<"$chk" || { echo "tunnel plots: FAIL (the report does not hold the $nimg pictures and the checks)"; exit 1; }
 echo "tunnel plots: PASS"

@@ -124,7 +124,26 @@ def table(outdir, only):
             a.set_xlabel("t (s)"), a.set_ylabel(yl), a.legend(fontsize=7)
         fig.suptitle("scenario %s" % s), fig.tight_layout()
         fig.savefig(os.path.join(outdir, "scenario_%s.png" % s), dpi=110), plt.close(fig)
-    print("tunnel_study.py: %d cases: tunnel_study.md, tunnel_study.csv, tunnel_trends.md, scenario_*.png in %s" % (len(rows), outdir))
+    study_report(outdir, only)
+    print("tunnel_study.py: %d cases: tunnel_study.md, tunnel_study.csv, tunnel_trends.md, scenario_*.png, report.html in %s" % (len(rows), outdir))
+
+
+def study_report(outdir, only):
+    """report.html: the trends, the table, every case's checks (prefixed by the case) and the scenario plots"""
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    import report
+    md = os.path.join(outdir, "report_summary.md")
+    logs = []
+    for c in cases(only):
+        p = os.path.join(outdir, tag(c), "tunnel_summary.md")
+        if os.path.exists(p):
+            logs += ["%s: %s" % (tag(c), l) for l in open(p).read().splitlines() if re.search(r": (PASS|FAIL)\s*$", l)]
+    atomic_write(md, "# Table 3 study\n\n## The paper's trends\n\n" + open(os.path.join(outdir, "tunnel_trends.md")).read() +
+                 "\n## The cases\n\n" + open(os.path.join(outdir, "tunnel_study.md")).read())
+    atomic_write(os.path.join(outdir, "report_checks.txt"), "\n".join(logs) + "\n")
+    a = argparse.Namespace(summary=md, log=os.path.join(outdir, "report_checks.txt"), images=[os.path.join(outdir, "scenario_*.png")],
+                           options=" ".join(sys.argv[1:]), title="Rift karst tunnel: the Table 3 study", output=os.path.join(outdir, "report.html"))
+    report.write(a)
 
 
 def num(v, none=float("inf")):
