@@ -81,11 +81,11 @@ struct Particles {
   std::vector<RiftIOField> Fields() const
   {
     return {
-      {"pressure", 1, RIFT_IO_REAL, pressure.data()},
-      {"velocity", 3, RIFT_IO_REAL, velocity.data()},
-      {"stress", 2, RIFT_IO_REAL, stress.data()},
-      {"phase", 1, RIFT_IO_INT, phase.data()},
-      {"id", 1, RIFT_IO_INT64, id.data()},
+      {"pressure", 1, RIFT_IO_REAL, pressure.data(), NULL},
+      {"velocity", 3, RIFT_IO_REAL, velocity.data(), NULL},
+      {"stress", 2, RIFT_IO_REAL, stress.data(), "stress_a,stress_b"},
+      {"phase", 1, RIFT_IO_INT, phase.data(), NULL},
+      {"id", 1, RIFT_IO_INT64, id.data(), NULL},
     };
   }
 };
@@ -226,6 +226,9 @@ int main(int argc, char **argv)
     CHECK(x.find("Name=\"velocity\" AttributeType=\"Vector\"") != std::string::npos, "velocity not a Vector");
     CHECK(x.find("Name=\"stress\" AttributeType=\"Matrix\"") != std::string::npos, "stress (bs 2) not a Matrix");
     CHECK(x.find("Name=\"pressure\" AttributeType=\"Scalar\"") != std::string::npos, "pressure not a Scalar");
+    /* the named components of stress: each a scalar, a hyperslab (start, stride, count) of the N x 2 dataset */
+    CHECK(x.find("Name=\"stress_b\" AttributeType=\"Scalar\"") != std::string::npos, "the component stress_b is not a named Scalar");
+    CHECK(x.find("<DataItem Dimensions=\"3 2\" Format=\"XML\">0 1 1 1 " + std::to_string((long long)N) + " 1</DataItem>") != std::string::npos, "the hyperslab of the second component is wrong");
     CHECK(x.find("<Time Value=\"0.5\"/>") != std::string::npos, "time 0.5 missing from xmf");
     CHECK(!FileExists(dir + "/.particles_00000.h5.tmp") && !FileExists(dir + "/.particles.xmf.tmp"), "temporary files left behind");
   }

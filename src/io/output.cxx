@@ -58,8 +58,8 @@ PetscErrorCode RiftWriteOutput(Rift rift)
   PetscCall(VecGetArrayRead(rift->X, &x));
   for (PetscInt i = 0; i < rift->nlocal; i++)
     for (PetscInt d = 0; d < rift->dim; d++) coords[i * rift->dim + d] = x[i * rift->bs + rift->xoff + d];
-  fields[nf++] = {"gid", 1, RIFT_IO_INT64, rift->st->gid.data()};
-  fields[nf++] = {"phase", 1, RIFT_IO_INT, rift->st->phase.data()};
+  fields[nf++] = {"gid", 1, RIFT_IO_INT64, rift->st->gid.data(), NULL};
+  fields[nf++] = {"phase", 1, RIFT_IO_INT, rift->st->phase.data(), NULL};
   for (PetscInt c = 0; c < rift->nfield; c++) { /* the written fields (positions are the coordinates) */
     const RiftField *fd = &rift->field[c];
     if (fd->off == rift->xoff || !(fd->flags & RIFT_FIELD_WRITTEN)) continue;
@@ -67,8 +67,8 @@ PetscErrorCode RiftWriteOutput(Rift rift)
       comp[c].resize((size_t)rift->nlocal * fd->bs);
       for (PetscInt i = 0; i < rift->nlocal; i++)
         for (PetscInt k = 0; k < fd->bs; k++) comp[c][i * fd->bs + k] = x[i * rift->bs + fd->off + k];
-      fields[nf++] = {fd->name, fd->bs, RIFT_IO_REAL, comp[c].data()};
-    } else fields[nf++] = {fd->name, fd->bs, RIFT_IO_REAL, RiftFieldArray(rift, c)};
+      fields[nf++] = {fd->name, fd->bs, RIFT_IO_REAL, comp[c].data(), fd->comps[0] ? fd->comps : NULL};
+    } else fields[nf++] = {fd->name, fd->bs, RIFT_IO_REAL, RiftFieldArray(rift, c), fd->comps[0] ? fd->comps : NULL};
   }
   PetscCall(VecRestoreArrayRead(rift->X, &x));
   PetscCall(RiftGetTime(rift, &t));

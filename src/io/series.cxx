@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <map>
 #include <new>
 #include <string>
 #include <vector>
@@ -50,6 +51,7 @@ struct _n_RiftIOSeries {
   int                index = 0; /* index of the next file */
   std::vector<Entry> entries;
   std::string        lastfile; /* full path of the last complete file, empty if none */
+  std::map<std::string, std::vector<std::string>> comps; /* a field's component names, from its writes (the index of a restart too) */
 };
 
 static const char *RiftIOTypeName(RiftIOType t)
@@ -373,6 +375,16 @@ static int RiftIOWriteXDMF(RiftIOSeries s, const std::string &path)
       std::fprintf(fp, "        <Attribute Name=\"%s\" AttributeType=\"%s\" Center=\"Node\">\n", name.c_str(), atype);
       std::fprintf(fp, "          <DataItem Dimensions=\"%s\" NumberType=\"%s\" Precision=\"%d\" Format=\"HDF\">%s:/%s</DataItem>\n", dims, ntype, (int)RiftIOTypeSize(f.type), file.c_str(), name.c_str());
       std::fprintf(fp, "        </Attribute>\n");
+      auto cn = s->comps.find(f.name);
+      if (cn != s->comps.end() && (PetscInt)cn->second.size() == f.bs) /* each component as a named scalar, for ParaView */
+        for (PetscInt c = 0; c < f.bs; c++) {
+          std::fprintf(fp, "        <Attribute Name=\"%s\" AttributeType=\"Scalar\" Center=\"Node\">\n", RiftIOXMLEscape(cn->second[c]).c_str());
+          std::fprintf(fp, "          <DataItem ItemType=\"HyperSlab\" Dimensions=\"%lld 1\" Type=\"HyperSlab\">\n", N);
+          std::fprintf(fp, "            <DataItem Dimensions=\"3 2\" Format=\"XML\">0 %lld 1 1 %lld 1</DataItem>\n", (long long)c, N);
+          std::fprintf(fp, "            <DataItem Dimensions=\"%s\" NumberType=\"%s\" Precision=\"%d\" Format=\"HDF\">%s:/%s</DataItem>\n", dims, ntype, (int)RiftIOTypeSize(f.type), file.c_str(), name.c_str());
+          std::fprintf(fp, "          </DataItem>\n");
+          std::fprintf(fp, "        </Attribute>\n");
+        }
     }
     std::fprintf(fp, "      </Grid>\n");
   }
@@ -420,7 +432,18 @@ PetscErrorCode RiftIOSeriesWrite(RiftIOSeries s, PetscReal time, PetscInt step, 
   entry.step = step;
   entry.N    = N;
   try {
-    for (PetscInt f = 0; f < nfields; ++f) entry.fields.push_back(FieldInfo{fields[f].name, fields[f].bs, fields[f].type});
+    for (PetscInt f = 0; f < nfields; ++f) {
+      entry.fields.push_back(FieldInfo{fields[f].name, fields[f].bs, fields[f].type});
+      if (fields[f].comps && fields[f].bs > 1) { /* "a,b,c" */
+        std::vector<std::string> names;
+        std::string              all = fields[f].comps, one;
+        for (size_t k = 0; k <= all.size(); k++) {
+          if (k == all.size() || all[k] == ',') names.push_back(one), one.clear();
+          else one += all[k];
+        }
+        if ((PetscInt)names.size() == fields[f].bs) s->comps[fields[f].name] = names;
+      }
+    }
     s->entries.push_back(entry);
   } catch (const std::bad_alloc &) {
     SETERRQ(PETSC_COMM_SELF, PETSC_ERR_MEM, "RiftIOSeriesWrite: out of memory recording the series entry");

@@ -92,6 +92,7 @@ typedef struct {
   PetscInt bs;
   PetscInt flags; /* RiftFieldFlag */
   PetscInt off;   /* integrated: offset in the state block; else -1 (the values live in RiftStore::field[id]) */
+  char     comps[160]; /* bs > 1: its components' names, comma-separated, for the output (RiftFieldSetComponents); "" */
 } RiftField;
 
 /* Sparse per-pair history (docs/physics.md §3, the contact springs): entries keyed by their owner (an owned particle)
@@ -393,6 +394,7 @@ static inline PetscBool RiftSettingFromScene_Private(Rift rift, PetscInt *userse
 PETSC_INTERN PetscErrorCode RiftStateAddComponent(Rift, const char[], PetscInt bs, PetscInt *off);
 PETSC_INTERN PetscErrorCode RiftFieldRegister(Rift, const char[], PetscInt bs, PetscInt flags, PetscInt *id);
 PETSC_INTERN PetscErrorCode RiftFieldFind(Rift, const char[], PetscInt *id);
+PETSC_INTERN PetscErrorCode RiftFieldSetComponents(Rift, PetscInt id, const char names[]);
 PETSC_INTERN PetscErrorCode RiftPairStoreRegister(Rift, const char[], PetscInt nv, PetscInt *id);
 PETSC_INTERN PetscErrorCode RiftPairStoreUpdate(Rift, PetscInt id, const char keep[], const std::vector<std::pair<PetscInt, PetscInt64>> &fresh);
 PETSC_INTERN PetscErrorCode RiftStoreResize(Rift, PetscInt nl, PetscInt nall);

@@ -12,6 +12,7 @@ typedef struct {
   PetscInt    bs;
   RiftIOType  type;
   const void *data;
+  const char *comps; /* bs > 1: the components' names, comma-separated (XDMF writes each as a scalar too), or NULL */
 } RiftIOField;
 
 typedef struct _n_RiftIOSeries *RiftIOSeries;

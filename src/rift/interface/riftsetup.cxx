@@ -85,6 +85,11 @@ PetscErrorCode RiftSetUp(Rift rift)
     rift->xoff = rift->field[id].off;
   }
   PetscCall(RiftStateAddComponent(rift, "velocity", rift->dim, &rift->voff));
+  {
+    PetscInt id;
+    PetscCall(RiftFieldFind(rift, "velocity", &id));
+    PetscCall(RiftFieldSetComponents(rift, id, rift->dim == 2 ? "velocity_x,velocity_y" : "velocity_x,velocity_y,velocity_z"));
+  }
   for (PetscInt k = 0; k < rift->nphys; k++)
     if (rift->phys[k]->ops->setup) PetscCall((*rift->phys[k]->ops->setup)(rift->phys[k]));
 

@@ -21,6 +21,20 @@
   checkpoints and is ghosted with the state).  A name registered twice (water and rock both declare
   "density") gives the same field; the flags are merged and the sizes must agree.
 */
+/* The names of a field's components (comma-separated, as many as its values per particle): the output writes each as
+   a named scalar beside the field (damage_mode, failure_time, ...), so ParaView shows them without guessing. */
+PetscErrorCode RiftFieldSetComponents(Rift rift, PetscInt id, const char names[])
+{
+  PetscInt n = 1;
+
+  PetscFunctionBegin;
+  PetscCheck(id >= 0 && id < rift->nfield, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "No field %" PetscInt_FMT, id);
+  for (const char *c = names; *c; c++) n += *c == ',';
+  PetscCheck(n == rift->field[id].bs, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_WRONG, "Field %s has %" PetscInt_FMT " values per particle, but %" PetscInt_FMT " component names (%s)", rift->field[id].name, rift->field[id].bs, n, names);
+  PetscCall(PetscStrncpy(rift->field[id].comps, names, sizeof(rift->field[id].comps)));
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode RiftFieldRegister(Rift rift, const char name[], PetscInt bs, PetscInt flags, PetscInt *id)
 {
   MPI_Comm comm = PetscObjectComm((PetscObject)rift);
@@ -45,6 +59,7 @@ PetscErrorCode RiftFieldRegister(Rift rift, const char name[], PetscInt bs, Pets
   fd->bs    = bs;
   fd->flags = flags;
   fd->off   = -1;
+  fd->comps[0] = 0;
   if (flags & RIFT_FIELD_INTEGRATED) {
     fd->off = rift->bs;
     rift->bs += bs;

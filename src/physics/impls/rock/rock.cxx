@@ -545,6 +545,13 @@ static PetscErrorCode SetUp_Rock(RiftPhysics p)
   /* history that travels and restarts with the particle; neighbours read the bond key from damage and body */
   PetscCall(RiftFieldRegister(rift, "damage", 2, RIFT_FIELD_KEPT | RIFT_FIELD_GHOSTED | RIFT_FIELD_WRITTEN, &r->fid_dmg)); /* mode, failure time */
   PetscCall(RiftFieldRegister(rift, "body", 2, RIFT_FIELD_KEPT | RIFT_FIELD_GHOSTED | RIFT_FIELD_WRITTEN, &r->fid_body));  /* body, motion group */
+  PetscCall(RiftFieldSetComponents(rift, r->fid_dmg, "damage_mode,failure_time")); /* named scalars in ParaView */
+  PetscCall(RiftFieldSetComponents(rift, r->fid_body, "body_id,motion_group"));
+  {
+    PetscInt id;
+    PetscCall(RiftFieldFind(rift, "stress", &id));
+    PetscCall(RiftFieldSetComponents(rift, id, rift->dim == 2 ? "deviatoric_stress_xx,deviatoric_stress_yy,deviatoric_stress_xy,deviatoric_stress_zz" : "deviatoric_stress_xx,deviatoric_stress_yy,deviatoric_stress_zz,deviatoric_stress_xy,deviatoric_stress_xz,deviatoric_stress_yz"));
+  }
   PetscCall(RiftHasPhysics(rift, RIFTPHYSICSGRAVITY, &r->gravity)); /* the reaction is m (a - g) only with gravity */
   r->fid_B = -1;
   {
