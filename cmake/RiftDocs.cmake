@@ -37,7 +37,7 @@ set(RIFT_DOCS_DIR ${PROJECT_BINARY_DIR}/docs)
 if(DOXYGEN_EXECUTABLE)
   file(GLOB _rift_docs_md CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md)
   set(RIFT_DOCS_MAINPAGE ${PROJECT_SOURCE_DIR}/README.md)
-  string(JOIN " \\\n                         " RIFT_DOCS_PAGES ${RIFT_DOCS_MAINPAGE} ${_rift_docs_md})
+  string(JOIN " \\\n                         " RIFT_DOCS_PAGES ${RIFT_DOCS_MAINPAGE} ${PROJECT_SOURCE_DIR}/CONTRIBUTING.md ${_rift_docs_md})
   configure_file(${PROJECT_SOURCE_DIR}/docs/Doxyfile.in ${RIFT_DOCS_DIR}/Doxyfile @ONLY)
   add_custom_target(docs
     COMMAND ${CMAKE_COMMAND} -E make_directory ${RIFT_DOCS_DIR}

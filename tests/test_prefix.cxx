@@ -5,6 +5,7 @@ static const char help[] = "Two Rift objects in one program, configured apart by
    prefix and number of steps are its own; an unprefixed -ts_max_steps reaches none of them; a_ and c_ end in the same
    state bit for bit; b_ and d_ differ (the module read its prefixed option) and have the same particles. */
 #include <rift.h>
+#include "testcheck.h"
 #include <cstring>
 #include <vector>
 
@@ -45,14 +46,6 @@ static PetscErrorCode Make(const char prefix[], PetscBool append, Run *r)
   PetscCall(RiftGetState(r->rift, &x));
   r->state.assign(x, x + (size_t)nl * bs);
   PetscCall(RiftRestoreState(r->rift, &x));
-  PetscFunctionReturn(0);
-}
-
-static PetscErrorCode Expect(PetscBool ok, const char what[], PetscInt *fails)
-{
-  PetscFunctionBegin;
-  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s: %s\n", ok ? "PASS" : "FAIL", what));
-  if (!ok) (*fails)++;
   PetscFunctionReturn(0);
 }
 

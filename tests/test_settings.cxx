@@ -6,6 +6,7 @@ static const char help[] = "Module settings live in the modules (composed method
    3. A user scene that adds rock, contact, water and gravity in that order runs gravity, water, contact, coupling,
       rock: every module's declared predecessors (RiftPhysicsSetRunAfter) come first, whatever the order of addition. */
 #include <rift/private/riftimpl.h>
+#include "testcheck.h"
 #include <string>
 
 static PetscErrorCode SceneReversed(Rift rift)
@@ -47,14 +48,6 @@ static PetscErrorCode CompressionE(PetscBool program, PetscReal *E)
   PetscCall(RiftRockGetMaterial(rift, &m));
   *E = m.E;
   PetscCall(RiftDestroy(&rift));
-  PetscFunctionReturn(0);
-}
-
-static PetscErrorCode Expect(PetscBool ok, const char what[], PetscInt *fails)
-{
-  PetscFunctionBegin;
-  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s: %s\n", ok ? "PASS" : "FAIL", what));
-  if (!ok) (*fails)++;
   PetscFunctionReturn(0);
 }
 

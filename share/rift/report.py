@@ -24,6 +24,14 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 
+def atomic_write(path, text):
+    """write to a temporary name and rename: an interrupted run or study never leaves a half-written file"""
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        f.write(text)
+    os.replace(tmp, path)
+
+
 def machine():
     cpu = ""
     try:
@@ -142,10 +150,7 @@ figure{display:inline-block;margin:.5em;vertical-align:top} img{max-width:100%%;
        "options": html.escape(a.options or "(not given)"),
        "checks": "".join('<tr><td>%s</td><td class="%s">%s</td></tr>' % (html.escape(c), r, r) for c, r in rows),
        "summary": markdown(summary) if summary else "<p>(no summary)</p>", "images": "\n".join(image(p) for p in images)}
-    tmp = a.output + ".tmp"
-    with open(tmp, "w") as f:
-        f.write(page)
-    os.replace(tmp, a.output)
+    atomic_write(a.output, page)
     print("report.py: %s: %s, %d pictures" % (a.output, status, len(images)))
 
 

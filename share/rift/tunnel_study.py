@@ -35,12 +35,9 @@ def tag(c):
     return "D%g_K%g_R%g" % c
 
 
-def atomic_write(path, text):
-    """write to a temporary name and rename: an interrupted study (Ctrl-C) never leaves a half-written table"""
-    tmp = path + ".tmp"
-    with open(tmp, "w") as f:
-        f.write(text)
-    os.replace(tmp, path)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import report  # noqa: E402  (beside this script: the run report, and its atomic_write)
+from report import atomic_write  # noqa: E402  (an interrupted study, Ctrl-C, never leaves a half-written table)
 
 
 CASES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "cases")
@@ -130,8 +127,6 @@ def table(outdir, only):
 
 def study_report(outdir, only):
     """report.html: the trends, the table, every case's checks (prefixed by the case) and the scenario plots"""
-    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-    import report
     md = os.path.join(outdir, "report_summary.md")
     logs = []
     for c in cases(only):

@@ -12,6 +12,7 @@
 
 typedef struct {
   PetscViewerAndFormat *vf;
+  PetscBool             rock; /* the scene has rock (the energy adds its elastic and contact energies) */
   PetscInt              kind, every, npts;
   PetscReal             pts[3 * 16];
 } RiftCSVMonitor;
@@ -122,13 +123,11 @@ static PetscErrorCode MonitorEnergy(Rift rift, PetscInt step, PetscReal t, RiftC
 {
   PetscViewer v = m->vf->viewer;
   PetscReal   ek, ep, dt = 0, ee = 0, ec = 0;
-  PetscBool   rock;
 
   PetscFunctionBegin;
   PetscCall(RiftComputeEnergy(rift, &ek, &ep));
-  PetscCall(RiftHasPhysics(rift, RIFTPHYSICSROCK, &rock));
   if (rift->ts) PetscCall(TSGetTimeStep(rift->ts, &dt));
-  if (rock) {
+  if (m->rock) {
     PetscCall(RiftRockComputeEnergy(rift, &ee, &ec));
     PetscCall(PetscViewerASCIIPrintf(v, "%" PetscInt_FMT ",%.10e,%.6e,%.10e,%.10e,%.10e,%.10e,%.10e\n", step, (double)t, (double)dt, (double)ek, (double)ep, (double)ee, (double)ec, (double)(ek + ep + ee + ec)));
   } else PetscCall(PetscViewerASCIIPrintf(v, "%" PetscInt_FMT ",%.10e,%.6e,%.10e,%.10e,%.10e\n", step, (double)t, (double)dt, (double)ek, (double)ep, (double)(ek + ep)));
@@ -181,19 +180,67 @@ static PetscErrorCode MonitorReaction(Rift rift, PetscInt step, PetscReal t, Rif
   PetscFunctionReturn(0);
 }
 
-/* the table of the built-in monitors: option, help, what it needs, its time column (for a restart), its line */
+/* and its CSV header */
+static PetscErrorCode HeaderEnergy(Rift rift, const RiftCSVMonitor *m, char h[], size_t len)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscStrncpy(h, m->rock ? "step,t,dt,kinetic,potential,elastic,contact,total" : "step,t,dt,kinetic,potential,total", len));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode HeaderFront(Rift rift, const RiftCSVMonitor *m, char h[], size_t len)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscStrncpy(h, "t,xmax,ymax", len));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode HeaderProbe(Rift rift, const RiftCSVMonitor *m, char h[], size_t len)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscStrncpy(h, "t", len));
+  for (PetscInt j = 0; j < m->npts; j++) {
+    char col[64];
+    PetscCall(PetscSNPrintf(col, sizeof(col), ",p%" PetscInt_FMT, j));
+    PetscCall(PetscStrlcat(h, col, len));
+  }
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode HeaderCracks(Rift rift, const RiftCSVMonitor *m, char h[], size_t len)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscStrncpy(h, "t,tensile,shear", len));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode HeaderReaction(Rift rift, const RiftCSVMonitor *m, char h[], size_t len)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscStrncpy(h, "t", len));
+  for (PetscInt g = 1; g < RIFT_MAX_GROUPS; g++)
+    for (PetscInt d = 0; d < rift->dim; d++) {
+      char col[64];
+      PetscCall(PetscSNPrintf(col, sizeof(col), ",f%c_%" PetscInt_FMT, (char)('x' + d), g));
+      PetscCall(PetscStrlcat(h, col, len));
+    }
+  PetscFunctionReturn(0);
+}
+
+/* the table of the built-in monitors: option, help, what it needs, its time column (for a restart), its line, its header */
 typedef struct {
   const char *name, *help;
   PetscBool   rock, water;
   PetscInt    tcol;
   PetscErrorCode (*line)(Rift, PetscInt, PetscReal, RiftCSVMonitor *);
+  PetscErrorCode (*header)(Rift, const RiftCSVMonitor *, char[], size_t);
 } RiftCSVMonitorType;
 static const RiftCSVMonitorType RiftCSVMonitorTypes[] = {
-  {"-rift_monitor_energy", "CSV of kinetic, potential (elastic, contact) and total energy", PETSC_FALSE, PETSC_FALSE, 1, MonitorEnergy},
-  {"-rift_monitor_front", "CSV of the water front (largest x, y)", PETSC_FALSE, PETSC_FALSE, 0, MonitorFront},
-  {"-rift_monitor_probe", "CSV of the water pressure at -rift_monitor_probe_points", PETSC_FALSE, PETSC_TRUE, 0, MonitorProbe},
-  {"-rift_monitor_cracks", "CSV of the cumulative tensile and shear crack counts", PETSC_TRUE, PETSC_FALSE, 0, MonitorCracks},
-  {"-rift_monitor_reaction", "CSV of the reaction force on each motion group (platens)", PETSC_TRUE, PETSC_FALSE, 0, MonitorReaction},
+  {"-rift_monitor_energy", "CSV of kinetic, potential (elastic, contact) and total energy", PETSC_FALSE, PETSC_FALSE, 1, MonitorEnergy, HeaderEnergy},
+  {"-rift_monitor_front", "CSV of the water front (largest x, y)", PETSC_FALSE, PETSC_FALSE, 0, MonitorFront, HeaderFront},
+  {"-rift_monitor_probe", "CSV of the water pressure at -rift_monitor_probe_points", PETSC_FALSE, PETSC_TRUE, 0, MonitorProbe, HeaderProbe},
+  {"-rift_monitor_cracks", "CSV of the cumulative tensile and shear crack counts", PETSC_TRUE, PETSC_FALSE, 0, MonitorCracks, HeaderCracks},
+  {"-rift_monitor_reaction", "CSV of the reaction force on each motion group (platens)", PETSC_TRUE, PETSC_FALSE, 0, MonitorReaction, HeaderReaction},
 };
 
 static PetscErrorCode RiftCSVMonitorRun(Rift rift, PetscInt step, PetscReal t, void *ctx)
@@ -204,42 +251,6 @@ static PetscErrorCode RiftCSVMonitorRun(Rift rift, PetscInt step, PetscReal t, v
   if (step % m->every) PetscFunctionReturn(0);
   PetscCall((*RiftCSVMonitorTypes[m->kind].line)(rift, step, t, m));
   PetscCall(PetscViewerFlush(m->vf->viewer)); /* a crash leaves every completed line on disk */
-  PetscFunctionReturn(0);
-}
-
-/* the CSV header of a monitor */
-static PetscErrorCode RiftCSVMonitorHeader(Rift rift, PetscInt kind, PetscInt npts, char header[], size_t len)
-{
-  PetscBool rock;
-
-  PetscFunctionBegin;
-  PetscCall(RiftHasPhysics(rift, RIFTPHYSICSROCK, &rock));
-  switch (kind) {
-  case 0:
-    PetscCall(PetscStrncpy(header, rock ? "step,t,dt,kinetic,potential,elastic,contact,total" : "step,t,dt,kinetic,potential,total", len));
-    break;
-  case 1:
-    PetscCall(PetscStrncpy(header, "t,xmax,ymax", len));
-    break;
-  case 3:
-    PetscCall(PetscStrncpy(header, "t,tensile,shear", len));
-    break;
-  default: /* probe: p0, p1, ...; reaction: fx_1, fy_1, ... */
-    PetscCall(PetscStrncpy(header, "t", len));
-    if (kind == 2)
-      for (PetscInt j = 0; j < npts; j++) {
-        char col[64];
-        PetscCall(PetscSNPrintf(col, sizeof(col), ",p%" PetscInt_FMT, j));
-        PetscCall(PetscStrlcat(header, col, len));
-      }
-    else
-      for (PetscInt g = 1; g < RIFT_MAX_GROUPS; g++)
-        for (PetscInt d = 0; d < rift->dim; d++) {
-          char col[64];
-          PetscCall(PetscSNPrintf(col, sizeof(col), ",f%c_%" PetscInt_FMT, (char)('x' + d), g));
-          PetscCall(PetscStrlcat(header, col, len));
-        }
-  }
   PetscFunctionReturn(0);
 }
 
@@ -271,12 +282,13 @@ PetscErrorCode RiftMonitorSetFromOptions(Rift rift)
     PetscCall(PetscNew(&m));
     m->kind  = k;
     m->every = every;
-    if (k == 2) {
+    m->rock  = rock;
+    if (type->line == MonitorProbe) {
       PetscCheck(hasp && npts > 0 && npts % rift->dim == 0, comm, PETSC_ERR_ARG_WRONG, "-rift_monitor_probe needs -rift_monitor_probe_points with %" PetscInt_FMT " coordinates per point", rift->dim);
       m->npts = npts / rift->dim;
       for (PetscInt j = 0; j < npts; j++) m->pts[j] = pts[j];
     }
-    PetscCall(RiftCSVMonitorHeader(rift, k, m->npts, header, sizeof(header)));
+    PetscCall((*type->header)(rift, m, header, sizeof(header)));
     PetscCall(RiftCSVMonitorViewer(rift, type->name, file, header, type->tcol, &m->vf));
     PetscCall(RiftMonitorSet(rift, RiftCSVMonitorRun, m, RiftCSVMonitorDestroy));
   }

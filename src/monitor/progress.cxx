@@ -73,11 +73,7 @@ PetscErrorCode RiftProgressSetFromOptions_Private(Rift rift, PetscOptionItems *P
 
   PetscFunctionBegin;
   PetscCall(PetscOptionsString("-rift_monitor_progress", "Print the progress (simulated time, step, dt, particle-steps/s, time left) on standard error every this many wall seconds (no value: 5)", "RiftMonitorSet", buf, buf, sizeof(buf), &set));
-  if (!set) PetscFunctionReturn(0);
-  PetscBool off;
-  PetscCall(PetscStrcasecmp(buf, "0", &off));
-  if (!off) PetscCall(PetscStrcasecmp(buf, "false", &off));
-  if (off) PetscFunctionReturn(0);
+  if (!set || RiftOptionValueIsOff(buf)) PetscFunctionReturn(0);
   char     *end = NULL;
   PetscReal s   = buf[0] ? (PetscReal)strtod(buf, &end) : 5.0;
   PetscCheck(!buf[0] || (end && !*end && s > 0), PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_WRONG, "-rift_monitor_progress %s: give the seconds of wall time between lines (a positive number), or no value for 5 s", buf);

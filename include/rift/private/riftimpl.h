@@ -342,8 +342,8 @@ struct _p_Rift {
   PetscBool restart_fsal;
   int       restart_oidx;
 
-  PetscBool view;              /* -rift_view given: RiftView() after set-up and at the end of RiftSolve() */
-  PetscViewer       viewer;     /* its viewer (stdout, ascii:file), open for the run so both views land in one file */
+  PetscViewer       viewer;     /* -rift_view (NULL: none): RiftView() after set-up and at the end of RiftSolve(); open
+                                   for the run (stdout, ascii:file) so both views land in one file */
   PetscViewerFormat viewfmt;
   PetscInt  nswarmfields;
   size_t    swarmbytes;
@@ -381,7 +381,7 @@ PETSC_INTERN PetscErrorCode RiftKernelSetType_Private(Rift, const char[]);
 PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Private(Rift, const char[], RiftPhysics *);
 PETSC_INTERN PetscErrorCode RiftPhysicsDestroy_Private(RiftPhysics *);
 PETSC_INTERN PetscErrorCode RiftPhysicsSort_Private(Rift);
-PETSC_INTERN PetscErrorCode RiftGetPhysicsOf_Private(Rift, RiftPhysicsType, const char setter[], RiftPhysics *);
+PETSC_INTERN PetscErrorCode RiftGetPhysicsOf_Private(Rift, RiftPhysicsType, const char caller[], PetscBool sets, RiftPhysics *);
 /* A module setting from one of its setters: a program's call (outside the scene) beats the scene's (inside it), so
    that a program may set, say, the rock material before RiftSetUp() and the scene's default does not replace it.
    Returns true when this call is the scene's and the program set the value already (bit of *userset). */
@@ -442,6 +442,16 @@ PETSC_INTERN PetscErrorCode RiftStateCreate(Rift, PetscInt n, Vec *);
 PETSC_INTERN PetscErrorCode RiftParticleError(Rift, PetscInt bad, const PetscReal *x, PetscErrorCode, const char what[], PetscInt step);
 PETSC_INTERN PetscErrorCode RiftMonitorSetFromOptions(Rift);
 PETSC_INTERN PetscErrorCode RiftProgressSetFromOptions_Private(Rift, PetscOptionItems *);
+/* Whether an option's value says "off" (0, false, no, off): for options that take a value or nothing and were once
+   booleans (-rift_view, -rift_monitor_progress) */
+static inline PetscBool RiftOptionValueIsOff(const char v[])
+{
+  for (const char *f : {"0", "false", "no", "off"}) {
+    PetscBool eq = PETSC_FALSE;
+    if (PetscStrcasecmp(v, f, &eq) == 0 && eq) return PETSC_TRUE;
+  }
+  return PETSC_FALSE;
+}
 PETSC_INTERN PetscErrorCode RiftPassOptionsPrefix_Private(Rift);
 /* the TS hooks RiftSetUp() installs (riftsolve.cxx) */
 PETSC_INTERN PetscErrorCode RiftTSMonitor_Private(TS, PetscInt, PetscReal, Vec, void *);

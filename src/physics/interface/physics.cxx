@@ -1,7 +1,6 @@
 /* RiftPhysics: the registry of physics modules and their life cycle.  An implementation
    (src/physics/impls/<type>) only fills the ops table. */
 #include <rift/private/riftimpl.h>
-#include <cstring>
 
 /* the built-in modules: one line each in modules.def */
 #define RIFT_PHYSICS(name, create) PETSC_INTERN PetscErrorCode create(RiftPhysics);
@@ -156,18 +155,15 @@ PetscErrorCode RiftPhysicsSort_Private(Rift rift)
   PetscFunctionReturn(0);
 }
 
-/* The module of a type-specific setter (RiftRockSetMaterial &c.) or getter: it must have been added, and a setter acts
-   before RiftSetUp() completes (afterwards the module's derived values, moduli and reduced strengths, are fixed). */
-PetscErrorCode RiftGetPhysicsOf_Private(Rift rift, RiftPhysicsType type, const char setter[], RiftPhysics *p)
+/* The module of a type-specific setter (RiftRockSetMaterial &c.; sets) or getter: it must have been added, and a setter
+   acts before RiftSetUp() completes (afterwards the module's derived values, moduli and reduced strengths, are fixed). */
+PetscErrorCode RiftGetPhysicsOf_Private(Rift rift, RiftPhysicsType type, const char setter[], PetscBool sets, RiftPhysics *p)
 {
-  PetscBool isset;
-
   PetscFunctionBegin;
   PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
   PetscCall(RiftGetPhysics(rift, type, p));
   PetscCheck(*p, PetscObjectComm((PetscObject)rift), PETSC_ERR_ORDER, "%s() acts on the %s module, which this Rift does not have: call RiftAddPhysics(rift, \"%s\") first (a scene does so in its set-up; a program may too, before RiftSetUp(), to set values the scene must keep)", setter, type, type);
-  PetscCall(PetscStrbeginswith(setter + 4 + strlen(type), "Set", &isset)); /* Rift<Type>Set... */
-  PetscCheck(!isset || !rift->setupcalled, PetscObjectComm((PetscObject)rift), PETSC_ERR_ORDER, "%s() sets up the %s module: call it before RiftSetUp() (in the scene, or in the program before RiftSetUp()), not during the run", setter, type);
+  PetscCheck(!sets || !rift->setupcalled, PetscObjectComm((PetscObject)rift), PETSC_ERR_ORDER, "%s() sets up the %s module: call it before RiftSetUp() (in the scene, or in the program before RiftSetUp()), not during the run", setter, type);
   PetscFunctionReturn(0);
 }
 
@@ -243,13 +239,11 @@ PetscErrorCode RiftAddPhysics(Rift rift, RiftPhysicsType type)
  */
 PetscErrorCode RiftHasPhysics(Rift rift, RiftPhysicsType type, PetscBool *has)
 {
+  RiftPhysics p;
+
   PetscFunctionBegin;
-  *has = PETSC_FALSE;
-  for (PetscInt k = 0; k < rift->nphys; k++) {
-    PetscBool same;
-    PetscCall(PetscObjectTypeCompare((PetscObject)rift->phys[k], type, &same));
-    if (same) *has = PETSC_TRUE;
-  }
+  PetscCall(RiftGetPhysics(rift, type, &p));
+  *has = (PetscBool)(p != NULL);
   PetscFunctionReturn(0);
 }
 

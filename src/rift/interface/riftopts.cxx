@@ -97,17 +97,11 @@ PetscErrorCode RiftSetFromOptions(Rift rift)
   PetscCall(PetscViewerDestroy(&rift->viewer)); /* a second RiftSetFromOptions() reopens it */
   { /* -rift_view 0 (false, no, off) still switches it off, as when it was a boolean */
     char      vb[16] = "";
-    PetscBool has, off = PETSC_FALSE;
+    PetscBool has;
     PetscCall(PetscOptionsGetString(((PetscObject)rift)->options, ((PetscObject)rift)->prefix, "-rift_view", vb, sizeof(vb), &has));
-    for (const char *f : {"0", "false", "no", "off"}) {
-      PetscBool eq;
-      PetscCall(PetscStrcasecmp(vb, f, &eq));
-      if (has && eq) off = PETSC_TRUE;
-    }
-    if (off) rift->view = PETSC_FALSE;
-    else PetscCall(PetscOptionsViewer("-rift_view", "View the Rift after set-up and at the end of the run (a viewer: stdout, ascii:run.txt; 0: off)", "RiftView", &rift->viewer, &rift->viewfmt, &rift->view));
+    if (!has || !RiftOptionValueIsOff(vb)) PetscCall(PetscOptionsViewer("-rift_view", "View the Rift after set-up and at the end of the run (a viewer: stdout, ascii:run.txt; 0: off)", "RiftView", &rift->viewer, &rift->viewfmt, NULL));
   }
-  if (rift->view) {
+  if (rift->viewer) {
     PetscBool isascii;
     PetscCall(PetscObjectTypeCompare((PetscObject)rift->viewer, PETSCVIEWERASCII, &isascii));
     PetscCheck(isascii, PetscObjectComm((PetscObject)rift), PETSC_ERR_SUP, "-rift_view: the Rift views itself as text; give no value (the terminal) or ascii:FILE, not a %s viewer", ((PetscObject)rift->viewer)->type_name);

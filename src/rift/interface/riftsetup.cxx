@@ -177,7 +177,7 @@ PetscErrorCode RiftSetUp(Rift rift)
   PetscCall(RiftMonitorSetFromOptions(rift));
   rift->setupcalled = PETSC_TRUE;
   PetscCall(PetscLogEventEnd(RIFT_SetUp, rift, 0, 0, 0));
-  if (rift->view) {
+  if (rift->viewer) { /* -rift_view */
     PetscCall(PetscViewerPushFormat(rift->viewer, rift->viewfmt));
     PetscCall(RiftView(rift, rift->viewer));
     PetscCall(PetscViewerPopFormat(rift->viewer));

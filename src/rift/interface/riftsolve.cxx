@@ -119,7 +119,7 @@ PetscErrorCode RiftSolve(Rift rift)
     PetscCall(RiftCheckpointWrite(rift, NULL));
     rift->ckpt_last = rift->ts->steps;
   }
-  if (rift->view) { /* how the run went: decomposition, balance and list rebuilds at the end */
+  if (rift->viewer) { /* -rift_view: how the run went: decomposition, balance and list rebuilds at the end */
     PetscViewer v = rift->viewer;
     PetscInt    steps;
     PetscCall(PetscViewerPushFormat(v, rift->viewfmt));

@@ -511,6 +511,30 @@ static PetscInt LatticeCount(PetscReal lo, PetscReal hi, PetscReal dp)
    docs/particles.md) plus the staged copy */
 #define RIFT_BYTES_PER_PARTICLE 1024.0
 
+/* rift->memavail: rank 0's MemAvailable in bytes (-1: unknown), read once (collective on the first call) */
+static PetscErrorCode RiftMemoryAvailable(Rift rift)
+{
+  MPI_Comm    comm = PetscObjectComm((PetscObject)rift);
+  PetscMPIInt rank;
+  double      avail = -1;
+
+  PetscFunctionBegin;
+  if (rift->memavail != 0) PetscFunctionReturn(0);
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  if (rank == 0) {
+    FILE *fp = fopen("/proc/meminfo", "r");
+    char  line[256];
+    while (fp && fgets(line, sizeof(line), fp)) {
+      double kb;
+      if (sscanf(line, "MemAvailable: %lf kB", &kb) == 1) avail = 1024.0 * kb;
+    }
+    if (fp) fclose(fp);
+  }
+  PetscCallMPI(MPI_Bcast(&avail, 1, MPI_DOUBLE, 0, comm));
+  rift->memavail = avail;
+  PetscFunctionReturn(0);
+}
+
 /**
  * @brief RiftCheckParticleBudget - refuses, before anything is allocated, a scene that would make more particles than
  * the memory available can hold (a mistyped resolution such as -rift_dp 1e-7 or -rift_tank_nh 100000).
@@ -542,22 +566,7 @@ PetscErrorCode RiftCheckParticleBudget(Rift rift, PetscReal n, const char what[]
 
   PetscFunctionBegin;
   PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
-  if (rift->memavail == 0) { /* read once: rank 0's MemAvailable, in bytes (-1: unknown) */
-    PetscMPIInt rank;
-    double      avail = -1;
-    PetscCallMPI(MPI_Comm_rank(comm, &rank));
-    if (rank == 0) {
-      FILE *fp = fopen("/proc/meminfo", "r");
-      char  line[256];
-      while (fp && fgets(line, sizeof(line), fp)) {
-        double kb;
-        if (sscanf(line, "MemAvailable: %lf kB", &kb) == 1) avail = 1024.0 * kb;
-      }
-      if (fp) fclose(fp);
-    }
-    PetscCallMPI(MPI_Bcast(&avail, 1, MPI_DOUBLE, 0, comm));
-    rift->memavail = avail;
-  }
+  PetscCall(RiftMemoryAvailable(rift));
   PetscCheck(std::isfinite(n) && n >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "Scene '%s': %s would add %g particles: check the geometry and the spacing options", rift->scenetype, what, (double)n);
   PetscCheck(n < (PetscReal)PETSC_MAX_INT && total < 9.2e18, comm, PETSC_ERR_ARG_OUTOFRANGE, "Scene '%s': %s would add %.4g particles at dp = %g, more than a PetscInt can count (%d): coarsen the resolution (a larger -rift_dp or the scene's particle counts)", rift->scenetype, what, (double)n, (double)rift->dp, (int)PETSC_MAX_INT);
   PetscCheck(rift->memavail < 0 || total * RIFT_BYTES_PER_PARTICLE <= rift->memavail, comm, PETSC_ERR_ARG_OUTOFRANGE, "Scene '%s' would make %.4g particles (%s adds %.4g at dp = %g), about %.3g GB at about 1 kB per particle, more than the %.3g GB of memory available now: coarsen the resolution (a larger -rift_dp, or smaller particle counts of the scene's options)", rift->scenetype, (double)total, what, (double)n, (double)rift->dp, (double)(total * RIFT_BYTES_PER_PARTICLE / 1e9), (double)(rift->memavail / 1e9));
@@ -579,7 +588,7 @@ static PetscErrorCode RiftCheckDomainBound(Rift rift)
     else bound *= (rift->hi[d] - rift->lo[d]) / rift->dp;
   }
   if (!known) PetscFunctionReturn(0);
-  PetscCall(RiftCheckParticleBudget(rift, 0, "the domain")); /* reads the memory available */
+  PetscCall(RiftMemoryAvailable(rift));
   PetscCheck(bound < 8.0 * (PetscReal)PETSC_MAX_INT && (rift->memavail < 0 || bound * RIFT_BYTES_PER_PARTICLE <= 8 * rift->memavail), PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Scene '%s': its domain holds up to %.4g particles at dp = %g (about %.3g GB at about 1 kB per particle), far more than the %.3g GB of memory available now: coarsen the resolution (a larger -rift_dp, or smaller particle counts of the scene's options)", rift->scenetype, (double)bound, (double)rift->dp, (double)(bound * RIFT_BYTES_PER_PARTICLE / 1e9), (double)(rift->memavail / 1e9));
   PetscFunctionReturn(0);
 }

@@ -94,7 +94,7 @@ PetscErrorCode RiftContactSetParameters(Rift rift, PetscReal kn, PetscReal fric)
   RiftPhysics p;
 
   PetscFunctionBegin;
-  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSCONTACT, "RiftContactSetParameters", &p));
+  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSCONTACT, "RiftContactSetParameters", PETSC_TRUE, &p));
   PetscUseMethod(p, "RiftContactSetParameters_C", (RiftPhysics, PetscReal, PetscReal), (p, kn, fric));
   PetscFunctionReturn(0);
 }
@@ -124,7 +124,7 @@ PetscErrorCode RiftContactSetSlots(Rift rift, PetscInt nslot)
   RiftPhysics p;
 
   PetscFunctionBegin;
-  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSCONTACT, "RiftContactSetSlots", &p));
+  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSCONTACT, "RiftContactSetSlots", PETSC_TRUE, &p));
   PetscUseMethod(p, "RiftContactSetSlots_C", (RiftPhysics, PetscInt), (p, nslot));
   PetscFunctionReturn(0);
 }

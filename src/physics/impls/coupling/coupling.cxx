@@ -81,7 +81,7 @@ PetscErrorCode RiftCouplingSetRepulsion(Rift rift, PetscReal chi)
   RiftPhysics p;
 
   PetscFunctionBegin;
-  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSCOUPLING, "RiftCouplingSetRepulsion", &p));
+  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSCOUPLING, "RiftCouplingSetRepulsion", PETSC_TRUE, &p));
   PetscUseMethod(p, "RiftCouplingSetRepulsion_C", (RiftPhysics, PetscReal), (p, chi));
   PetscFunctionReturn(0);
 }
@@ -113,7 +113,7 @@ PetscErrorCode RiftCouplingSetBrokenAsWall(Rift rift, PetscBool on)
   RiftPhysics p;
 
   PetscFunctionBegin;
-  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSCOUPLING, "RiftCouplingSetBrokenAsWall", &p));
+  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSCOUPLING, "RiftCouplingSetBrokenAsWall", PETSC_TRUE, &p));
   PetscUseMethod(p, "RiftCouplingSetBrokenAsWall_C", (RiftPhysics, PetscBool), (p, on));
   PetscFunctionReturn(0);
 }

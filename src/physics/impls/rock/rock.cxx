@@ -80,7 +80,7 @@ PetscErrorCode RiftRockSetMaterial(Rift rift, const RiftRockMaterial *m)
   RiftPhysics p;
 
   PetscFunctionBegin;
-  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSROCK, "RiftRockSetMaterial", &p));
+  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSROCK, "RiftRockSetMaterial", PETSC_TRUE, &p));
   PetscUseMethod(p, "RiftRockSetMaterial_C", (RiftPhysics, const RiftRockMaterial *), (p, m));
   PetscFunctionReturn(0);
 }
@@ -190,7 +190,7 @@ PetscErrorCode RiftRockSetFailure(Rift rift, PetscBool on)
   RiftPhysics p;
 
   PetscFunctionBegin;
-  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSROCK, "RiftRockSetFailure", &p));
+  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSROCK, "RiftRockSetFailure", PETSC_TRUE, &p));
   PetscUseMethod(p, "RiftRockSetFailure_C", (RiftPhysics, PetscBool), (p, on));
   PetscFunctionReturn(0);
 }
@@ -224,7 +224,7 @@ PetscErrorCode RiftRockSetSleep(Rift rift, PetscBool on)
   RiftPhysics p;
 
   PetscFunctionBegin;
-  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSROCK, "RiftRockSetSleep", &p));
+  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSROCK, "RiftRockSetSleep", PETSC_TRUE, &p));
   PetscUseMethod(p, "RiftRockSetSleep_C", (RiftPhysics, PetscBool), (p, on));
   PetscFunctionReturn(0);
 }
@@ -255,7 +255,7 @@ PetscErrorCode RiftRockSetViscosity(Rift rift, PetscReal alpha, PetscReal beta)
   RiftPhysics p;
 
   PetscFunctionBegin;
-  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSROCK, "RiftRockSetViscosity", &p));
+  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSROCK, "RiftRockSetViscosity", PETSC_TRUE, &p));
   PetscUseMethod(p, "RiftRockSetViscosity_C", (RiftPhysics, PetscReal, PetscReal), (p, alpha, beta));
   PetscFunctionReturn(0);
 }
@@ -287,7 +287,7 @@ PetscErrorCode RiftRockSetArtificialStress(Rift rift, PetscReal eps)
   RiftPhysics p;
 
   PetscFunctionBegin;
-  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSROCK, "RiftRockSetArtificialStress", &p));
+  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSROCK, "RiftRockSetArtificialStress", PETSC_TRUE, &p));
   PetscUseMethod(p, "RiftRockSetArtificialStress_C", (RiftPhysics, PetscReal), (p, eps));
   PetscFunctionReturn(0);
 }
@@ -379,7 +379,7 @@ PetscErrorCode RiftRockSetDamping(Rift rift, PetscReal c)
   RiftPhysics p;
 
   PetscFunctionBegin;
-  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSROCK, "RiftRockSetDamping", &p));
+  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSROCK, "RiftRockSetDamping", PETSC_TRUE, &p));
   PetscUseMethod(p, "RiftRockSetDamping_C", (RiftPhysics, PetscReal), (p, c));
   PetscFunctionReturn(0);
 }
@@ -413,8 +413,7 @@ PetscErrorCode RiftRockSetInitialStress(Rift rift, PetscErrorCode (*fn)(const Pe
   RiftPhysics p;
 
   PetscFunctionBegin;
-  PetscCheck(!rift->setupcalled, PetscObjectComm((PetscObject)rift), PETSC_ERR_ORDER, "Set the initial stress before RiftSetUp() completes (in the scene)");
-  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSROCK, "RiftRockSetInitialStress", &p));
+  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSROCK, "RiftRockSetInitialStress", PETSC_TRUE, &p)); /* before RiftSetUp() */
   PetscUseMethod(p, "RiftRockSetInitialStress_C", (RiftPhysics, PetscErrorCode(*)(const PetscReal[], PetscReal[], void *), void *), (p, fn, ctx));
   PetscFunctionReturn(0);
 }
@@ -447,7 +446,7 @@ PetscErrorCode RiftRockGetMaterial(Rift rift, RiftRockMaterial *m)
   RiftPhysics p;
 
   PetscFunctionBegin;
-  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSROCK, "RiftRockGetMaterial", &p));
+  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSROCK, "RiftRockGetMaterial", PETSC_FALSE, &p));
   PetscUseMethod(p, "RiftRockGetMaterial_C", (RiftPhysics, RiftRockMaterial *), (p, m));
   if (rift->setupcalled) PetscFunctionReturn(0);
   PetscCall(PetscOptionsGetReal(NULL, pre, "-rift_rock_rho0", &m->rho0, NULL));

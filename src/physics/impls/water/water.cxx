@@ -92,7 +92,7 @@ PetscErrorCode RiftWaterSetReference(Rift rift, PetscReal rho0, PetscReal c0)
   RiftPhysics p;
 
   PetscFunctionBegin;
-  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSWATER, "RiftWaterSetReference", &p));
+  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSWATER, "RiftWaterSetReference", PETSC_TRUE, &p));
   PetscUseMethod(p, "RiftWaterSetReference_C", (RiftPhysics, PetscReal, PetscReal), (p, rho0, c0));
   PetscFunctionReturn(0);
 }
@@ -123,7 +123,7 @@ PetscErrorCode RiftWaterSetViscosity(Rift rift, PetscReal alpha, PetscReal beta)
   RiftPhysics p;
 
   PetscFunctionBegin;
-  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSWATER, "RiftWaterSetViscosity", &p));
+  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSWATER, "RiftWaterSetViscosity", PETSC_TRUE, &p));
   PetscUseMethod(p, "RiftWaterSetViscosity_C", (RiftPhysics, PetscReal, PetscReal), (p, alpha, beta));
   PetscFunctionReturn(0);
 }

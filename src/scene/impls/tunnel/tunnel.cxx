@@ -79,6 +79,13 @@ static PetscReal PaperFill(void)
   return 0.5 * (lo + hi);
 }
 
+/* the default sound speed of the water: 25 times the free fall from the cave top to the tunnel floor (see its use) */
+static PetscReal TunnelC0(PetscReal yf, PetscReal hw, PetscReal rc, PetscReal D, PetscReal R, PetscReal g)
+{
+  const PetscReal ycave = yf + hw + rc + D + R; /* as ycv below: the same operations, the same bits */
+  return 25 * std::sqrt(2 * g * (ycave + R - yf));
+}
+
 /**
  * @def RIFTSCENETUNNEL
  * @brief RIFTSCENETUNNEL - "tunnel": water inrush into the Jigongling karst tunnel (docs/physics.md §8.2; the paper's
@@ -148,10 +155,7 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Tunnel(Rift rift)
   PetscCall(PetscOptionsBool("-rift_tunnel_geostatic", "Start from the geostatic stress (false: stress-free rock loaded by gravity at t = 0)", "RIFTSCENETUNNEL", geostatic, &geostatic, NULL));
   PetscCall(PetscOptionsReal("-rift_tunnel_strength_scale", "Factor S on Table 2's particle strengths c and R_t (calibration of the particle strengths; with K: c S/K, R_t S/K)", "RIFTSCENETUNNEL", S, &S, NULL));
   PetscCall(PetscOptionsReal("-rift_tunnel_K0", "Horizontal-to-vertical ratio of the geostatic stress (negative: nu/(1 - nu))", "RIFTSCENETUNNEL", K0, &K0, NULL));
-  { /* the real default, for -help: from the geometry read so far, as computed below (same operations, same bits) */
-    const PetscReal ycave = yf + hw + rc + D + R;
-    c0                    = 25 * std::sqrt(2 * gmag * (ycave + R - yf));
-  }
+  c0 = TunnelC0(yf, hw, rc, D, R, gmag); /* the real default, for -help (0 given: the same, below) */
   PetscCall(PetscOptionsReal("-rift_tunnel_c0", "Sound speed of the water (m/s; default 25 times the free-fall speed from the cave top to the tunnel floor; 0: the same)", "RIFTSCENETUNNEL", c0, &c0, NULL));
   PetscCall(PetscOptionsInt("-rift_tunnel_boundary_layers", "Layers of fixed rock around the section (negative: the kernel support)", "RIFTSCENETUNNEL", nl, &nl, NULL));
   PetscCall(PetscOptionsReal("-rift_tunnel_rock_h_over_dp", "Smoothing length of the rock over dp (the paper's 1.0; the water keeps -rift_h_over_dp)", "RiftSetPhaseSmoothing", hrock, &hrock, NULL));
@@ -188,7 +192,7 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Tunnel(Rift rift)
      to the tunnel floor (53-66 m/s at dp 0.2 m), and with c0 = 10 v_top a dp 0.2 m run stopped at 1.48 s on a water
      density outside [0.5, 2] rho0; 25 v_top ran through (docs/performance.md).  The rock's step binds up to
      c0 + |v| ~ 900 m/s, so the water's larger c0 costs no step */
-  if (c0 == 0) c0 = 25 * std::sqrt(2 * gmag * (ycv + R - yf));
+  if (c0 == 0) c0 = TunnelC0(yf, hw, rc, D, R, gmag);
   /* Broken rock meets the water as a moving wall, like intact rock (RiftCouplingSetBrokenAsWall): with
      Monaghan's repulsion switching on as a wall particle breaks, water the wall law had let within 0.3-0.75 dp
      of it was thrown at 10^2-10^4 m/s and runs blew up (R 6, D 1, K 1.4 at 1.45 s; R 8 at 0.19 s) */
@@ -219,7 +223,6 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Tunnel(Rift rift)
     PetscCall(RiftSetDomain(rift, lo, hi));
   }
   /* the lattice: rock outside the openings, water in the filled part of the cave */
-  PetscCall(RiftCheckParticleBudget(rift, (std::floor(W / dp + 0.5) + 2 * nl) * (std::floor(H / dp + 0.5) + 2 * nl), "the section's lattice")); /* before the loop */
   const PetscInt         nx = (PetscInt)std::floor(W / dp + 0.5), ny = (PetscInt)std::floor(H / dp + 0.5);
   const PetscReal        yfill = ycv - R + fill * 2 * R, rhow = 1000.0;
   RiftTunnelGeometry *geo = &scene->geo; /* the geometry as built, for the lattice and the monitors (RiftTunnelGetGeometry) */
