@@ -32,6 +32,18 @@ typedef enum {
 } RiftPhase;
 PETSC_EXTERN const char *const RiftPhases[]; /**< the phases' names "water", "wall", "rock" (then "RiftPhase", "RIFT_PHASE_", NULL) */
 
+/** @brief The faces of the domain box: RiftSetFaceOpen() declares one open (particles that leave through it are removed). */
+typedef enum {
+  RIFT_FACE_XMIN = 0, /**< x = lo[0] */
+  RIFT_FACE_XMAX = 1, /**< x = hi[0] */
+  RIFT_FACE_YMIN = 2, /**< y = lo[1] */
+  RIFT_FACE_YMAX = 3, /**< y = hi[1] */
+  RIFT_FACE_ZMIN = 4, /**< z = lo[2] (3D) */
+  RIFT_FACE_ZMAX = 5, /**< z = hi[2] (3D) */
+  RIFT_NUM_FACES = 6  /**< the number of faces of a 3D box */
+} RiftFace;
+PETSC_EXTERN const char *const RiftFaces[]; /**< the faces' names "xmin", ..., "zmax" (then "RiftFace", "RIFT_FACE_", NULL) */
+
 /** @brief A scene: a RIFTSCENE* name or one registered with RiftSceneRegister() (RiftSetSceneType(), -rift_scene). */
 typedef const char *RiftSceneType;
 #define RIFTSCENETANK     "tank"
@@ -155,6 +167,9 @@ PETSC_EXTERN PetscErrorCode RiftGetNumLayers(Rift rift, PetscInt *n);
 /* Periodic directions (per[d] for d < dim): particles leaving one face enter at the other. */
 PETSC_EXTERN PetscErrorCode RiftSetPeriodic(Rift rift, const PetscBool per[]);
 PETSC_EXTERN PetscErrorCode RiftGetPeriodic(Rift rift, PetscBool per[]);
+/* Open faces of the domain: a particle that leaves through one is removed and counted (docs/boundaries.md). */
+PETSC_EXTERN PetscErrorCode RiftSetFaceOpen(Rift rift, RiftFace face, PetscBool open);
+PETSC_EXTERN PetscErrorCode RiftGetFaceOpen(Rift rift, RiftFace face, PetscBool *open);
 PETSC_EXTERN PetscErrorCode RiftSetDefaultFinalTime(Rift rift, PetscReal t);
 /* A scene's private data and view (called by the scene's set-up function) */
 PETSC_EXTERN PetscErrorCode RiftSceneSetContext(Rift rift, void *ctx, PetscErrorCode (*destroy)(void **));
@@ -239,6 +254,7 @@ PETSC_EXTERN PetscErrorCode RiftRockGetFailureIndex(Rift rift, PetscReal fi[]);
 /* ---- particle access (owned particles; valid between steps) */
 PETSC_EXTERN PetscErrorCode RiftGetLocalSize(Rift rift, PetscInt *n);
 PETSC_EXTERN PetscErrorCode RiftGetGlobalSize(Rift rift, PetscInt *n);
+PETSC_EXTERN PetscErrorCode RiftGetRemoved(Rift rift, RiftPhase phase, PetscInt64 *count, PetscReal *mass);
 PETSC_EXTERN PetscErrorCode RiftGetStateLayout(Rift rift, PetscInt *bs, PetscInt *xoff, PetscInt *voff, PetscInt *rhooff);
 PETSC_EXTERN PetscErrorCode RiftGetState(Rift rift, const PetscReal **x);
 PETSC_EXTERN PetscErrorCode RiftRestoreState(Rift rift, const PetscReal **x);

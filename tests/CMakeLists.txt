@@ -62,6 +62,10 @@ rift_ranks_test(ranks_dambreak_8 8 -rift_scene dambreak -rift_dambreak_nx 10 -ts
 # checkpoint + restart equals the uninterrupted run, on the same and on other rank counts
 rift_ranks_test(restart_same_ranks_2 2 -test restart -rift_scene dambreak -rift_dambreak_nx 20 -steps 300 -restart_sizes 2,2 -checkpoint restart_same.h5)
 rift_ranks_test(restart_1_to_3_ranks 3 -test restart -rift_scene dambreak -rift_dambreak_nx 20 -steps 300 -restart_sizes 1,3 -checkpoint restart_1to3.h5)
+# open faces (docs/boundaries.md): the splash out of a short open tank; the same particles leave, and the books
+# (removed ids, counts, masses) survive a restart on another rank count
+rift_ranks_test(ranks_dambreak_splash_open_faces 3 -rift_scene dambreak -rift_dambreak_length 1.5 -rift_dambreak_tank_height 1 -rift_dambreak_nx 10 -ts_max_time 3 -sizes 1,2,3)
+rift_ranks_test(restart_splash_1_to_2_ranks 2 -test restart -rift_scene dambreak -rift_dambreak_length 1.5 -rift_dambreak_tank_height 1 -rift_dambreak_nx 10 -steps 2500 -restart_sizes 1,2 -checkpoint restart_splash.h5)
 rift_ranks_test(restart_3_to_2_ranks_periodic 3 -test restart -rift_scene channel -rift_channel_nh 10 -steps 200 -restart_sizes 3,2 -checkpoint restart_3to2.h5)
 # the hand-written AVX2 pair loops against the portable ones: the same sums in another order, so equal to
 # round-off over a short run (chaotic flows and cracks amplify round-off later); the runs must differ somewhere
@@ -102,6 +106,12 @@ rift_error_test(bad_h "-rift_h_over_dp -2. must be positive" ex2_dambreak -rift_
 rift_error_test(bad_cfl "-rift_cfl 2. must lie in" ex2_dambreak -rift_cfl 2)
 rift_error_test(bad_option_value "Input string" ex2_dambreak -rift_dambreak_nx abc)
 rift_error_test(bad_geometry_outside "lies outside the domain" ex3_embed -blob_lift 2)
+# open faces (docs/boundaries.md): over the top of a closed side is an error that names the face and says it is no leak;
+# an open face on a periodic direction, an unknown face and a z face in 2D are refused
+rift_error_test(open_faces_closed_side "through its closed face xmax .x = [0-9.]+., past the end of the walls that line it .over their top, not a wall leak.: declare the face open to remove what leaves there .-rift_open_faces xmax,ymax." ex2_dambreak -rift_dambreak_length 1.5 -rift_dambreak_tank_height 1 -rift_dambreak_nx 10 -ts_max_time 3 -rift_open_faces ymax)
+rift_error_test(open_faces_periodic "Face xmax is declared open, but direction x is periodic" ex2_dambreak -rift_scene channel -rift_open_faces xmax)
+rift_error_test(open_faces_unknown "-rift_open_faces: unknown face 'top'; give a comma-separated list of xmin, xmax, ymin, ymax, zmin, zmax, or none" ex2_dambreak -rift_open_faces ymax,top)
+rift_error_test(open_faces_z_in_2d "-rift_open_faces: face 'zmin' does not exist in a 2D scene" ex2_dambreak -rift_open_faces zmin)
 rift_error_test(bad_geometry_inconsistent "exceeds the tank length" ex2_dambreak -rift_dambreak_width 8 -rift_dambreak_length 5)
 rift_error_test(fixed_dt_too_large "exceeds the stable limit" ex2_dambreak -rift_dambreak_nx 10 -ts_adapt_type none -ts_dt 0.01)
 rift_error_test(periodic_too_short "Periodic length .* is below twice the support" ex4_channel -rift_channel_length 0.05)

@@ -49,6 +49,24 @@ static PetscErrorCode ReadReference(const char *file, std::vector<PetscReal> &T,
   PetscFunctionReturn(0);
 }
 
+/* the mass of the water in the domain, summed over the ranks */
+static PetscErrorCode WaterMass(Rift rift, PetscReal *m)
+{
+  const PetscInt  *ph;
+  const PetscReal *mass;
+  PetscInt         n;
+  PetscReal        loc = 0;
+
+  PetscFunctionBegin;
+  PetscCall(RiftGetLocalSize(rift, &n));
+  PetscCall(RiftGetPhases(rift, &ph));
+  PetscCall(RiftGetMasses(rift, &mass));
+  for (PetscInt i = 0; i < n; i++)
+    if (ph[i] == RIFT_PHASE_WATER) loc += mass[i];
+  PetscCallMPI(MPI_Allreduce(&loc, m, 1, MPIU_REAL, MPI_SUM, PetscObjectComm((PetscObject)rift)));
+  PetscFunctionReturn(0);
+}
+
 int main(int argc, char **argv)
 {
   Rift        rift;
@@ -92,6 +110,10 @@ int main(int argc, char **argv)
     }
   }
   PetscCall(RiftMonitorSet(rift, DamBreakMonitor, &d, NULL));
+  PetscReal m0;
+  PetscInt  N0;
+  PetscCall(WaterMass(rift, &m0));
+  PetscCall(RiftGetGlobalSize(rift, &N0));
   PetscCall(PetscTime(&t0));
   PetscCall(RiftSolve(rift));
   PetscCall(PetscTime(&t1));
@@ -140,6 +162,18 @@ int main(int argc, char **argv)
     const PetscBool hit = (PetscBool)(pmax > 0.1 * 1000 * g * H), reached = (PetscBool)(!d.front.empty() && d.front.back() >= 0.99 * d.xprobe[0]);
     if (hit || reached) PetscCall(PetscPrintf(PETSC_COMM_WORLD, "far-wall probe at 0.2 H: peak %.3g rho g H at t sqrt(g/H) = %.3g: %s\n", (double)(pmax / (1000 * g * H)), (double)(tpk * std::sqrt(g / H)), hit ? "impact recorded" : "no impact (FAIL)"));
     else PetscCall(PetscPrintf(PETSC_COMM_WORLD, "far-wall probe at 0.2 H: the front (x = %.3g) has not reached the far wall (x = %.3g) by the end: not checked (raise -ts_max_time)\n", (double)(d.front.empty() ? 0 : d.front.back()), (double)d.xprobe[0]));
+  }
+  { /* what splashed out through the open faces (docs/boundaries.md): the mass left in the domain plus the mass
+       removed is the mass made (a conservation law; sums in a different order on other rank counts, so relative
+       round-off, not zero) */
+    PetscInt64 nrem;
+    PetscReal  mrem, m1;
+    PetscCall(RiftGetRemoved(rift, RIFT_PHASE_WATER, &nrem, &mrem));
+    PetscCall(WaterMass(rift, &m1));
+    if (nrem) {
+      const PetscReal rel = PetscAbsReal(m1 + mrem - m0) / m0;
+      PetscCall(PetscPrintf(PETSC_COMM_WORLD, "splash: %" PetscInt64_FMT " water particles (%.4g of the water's mass) left through the open faces; particles %" PetscInt_FMT " + %" PetscInt64_FMT " removed = %" PetscInt_FMT " made: %s; mass in the domain + removed = mass made within %.0e (tolerance 1e-12): %s\n", nrem, (double)(mrem / m0), N, nrem, N0, N + nrem == N0 ? "PASS" : "FAIL", (double)PetscMax(rel, 1e-16), rel <= 1e-12 ? "PASS" : "FAIL"));
+    }
   }
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "RESULT error=%.6e particles=%" PetscInt_FMT " steps=%" PetscInt_FMT " wall=%.3f\n", (double)PetscAbsReal(lead), N, steps, (double)(t1 - t0)));
   PetscCall(RiftDestroy(&rift));

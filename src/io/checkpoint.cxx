@@ -195,6 +195,20 @@ PetscErrorCode RiftCheckpointWrite(Rift rift, const char file[])
     PetscCall(RiftIOWriteAttribute(comm, fh.id, "fsal", H5T_NATIVE_INT, H5T_STD_I32LE, &ifs));
     PetscCall(RiftIOWriteAttribute(comm, fh.id, "step", H5T_NATIVE_INT64, H5T_STD_I64LE, &st64));
     PetscCall(RiftIOWriteAttribute(comm, fh.id, "nglobal", H5T_NATIVE_INT64, H5T_STD_I64LE, &N64));
+    { /* open faces (docs/boundaries.md): the ids issued, the ids removed (every rank holds them all; rank 0 writes) and
+         the booked counts and masses, so a restart continues the books bit for bit */
+      int64_t nids = rift->nids, nr = (int64_t)rift->st->removed.size();
+      PetscCall(RiftIOWriteAttribute(comm, fh.id, "nids", H5T_NATIVE_INT64, H5T_STD_I64LE, &nids));
+      PetscCall(RiftIOWriteAttribute(comm, fh.id, "removed_count", H5T_NATIVE_INT64, H5T_STD_I64LE, &nr));
+      if (nr) PetscCall(RiftIOWriteDataset(comm, fh.id, dxpl.id, "removed", H5T_NATIVE_INT64, H5T_STD_I64LE, (hsize_t)nr, 1, true, 0, rank == 0 ? (hsize_t)nr : 0, rift->st->removed.data()));
+      for (PetscInt p = 0; p < RIFT_NUM_PHASES; p++) {
+        const std::string nn = std::string("removed_n_") + RiftPhases[p], mn = std::string("removed_mass_") + RiftPhases[p];
+        int64_t           c  = rift->nremoved[p];
+        double            m  = (double)rift->mremoved[p];
+        PetscCall(RiftIOWriteAttribute(comm, fh.id, nn.c_str(), H5T_NATIVE_INT64, H5T_STD_I64LE, &c));
+        PetscCall(RiftIOWriteAttribute(comm, fh.id, mn.c_str(), H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, &m));
+      }
+    }
     if (rift->series) PetscCall(RiftIOSeriesGetIndex(rift->series, &oidx));
     PetscCall(RiftIOWriteAttribute(comm, fh.id, "output_index", H5T_NATIVE_INT, H5T_STD_I32LE, &oidx));
     for (int k = 0; k < 12; k++) PetscCall(RiftIOWriteAttribute(comm, fh.id, dn[k], H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, &dv[k]));
@@ -273,6 +287,7 @@ PetscErrorCode RiftCheckpointLoad(Rift rift)
   const char    *path = rift->restart_file;
   const PetscInt bs = rift->bs, dim = rift->dim;
   char           msg[8192] = "", m2[768] = "";
+  int64_t        Nfile = 0; /* the particles in the file (the scene's less those removed through open faces) */
 
   PetscFunctionBegin;
   PetscCall(PetscLogEventBegin(RIFT_Checkpoint, rift, 0, 0, 0));
@@ -304,7 +319,10 @@ PetscErrorCode RiftCheckpointLoad(Rift rift)
           ReadScalar(f, "bs", H5T_NATIVE_INT, &b);
           ReadScalar(f, "nglobal", H5T_NATIVE_INT64, &N);
           ReadScalar(f, "dp", H5T_NATIVE_DOUBLE, &dp);
-          if (scene != rift->scenetype || layout != Layout(rift) || d != dim || N != rift->nglobal || dp != (double)rift->dp)
+          Nfile = N;
+          if (!ReadScalar(f, "nids", H5T_NATIVE_INT64, &N)) N = Nfile; /* the particles the scene made (before any left) */
+          if (!(Nfile >= 0 && Nfile <= N)) std::snprintf(msg, sizeof(msg), "Restart file \"%s\" holds %lld particles of %lld issued ids (damaged file)", path, (long long)Nfile, (long long)N);
+          else if (scene != rift->scenetype || layout != Layout(rift) || d != dim || N != rift->nglobal || dp != (double)rift->dp)
             std::snprintf(msg, sizeof(msg), "Restart file \"%s\" was written for scene '%s' (%s, dimension %d, %lld particles, dp %g), but this run sets up scene '%s' (%s, dimension %d, %lld particles, dp %g): restart with the options of the run that wrote it", path, scene.c_str(), layout.c_str(), d, (long long)N, dp, rift->scenetype,
                           Layout(rift).c_str(), (int)dim, (long long)rift->nglobal, (double)rift->dp);
         }
@@ -316,7 +334,8 @@ PetscErrorCode RiftCheckpointLoad(Rift rift)
   PetscCall(RiftIOAgree(comm, msg, PETSC_ERR_FILE_UNEXPECTED));
 
   /* every rank reads a contiguous share of the rows; the first redistribution sends them home */
-  const PetscInt64 N = rift->nglobal, s0 = N * rank / size, s1 = N * (rank + 1) / size;
+  PetscCallMPI(MPI_Bcast(&Nfile, 1, MPI_INT64_T, 0, comm));
+  const PetscInt64 nids = rift->nglobal, N = Nfile, s0 = N * rank / size, s1 = N * (rank + 1) / size;
   const PetscInt   n = (PetscInt)(s1 - s0);
   RiftStore       *st = rift->st;
   int              ifs = 0, oidx = 0;
@@ -406,6 +425,28 @@ PetscErrorCode RiftCheckpointLoad(Rift rift)
       }
       for (PetscInt i = 0; i < n; i++) ps.start[i + 1] += ps.start[i];
     }
+    { /* the removed ids and the books of the open faces (absent in a file of a run without open faces: none) */
+      int64_t NR = 0;
+      char    e3[768] = "";
+      if (!ReadScalar(fh.id, "removed_count", H5T_NATIVE_INT64, &NR)) NR = 0;
+      if (NR < 0 || NR != nids - N) {
+        std::snprintf(e3, sizeof(e3), "lists %lld removed particles, but %lld of its %lld ids are missing (damaged file)", (long long)NR, (long long)(nids - N), (long long)nids);
+        NR = 0;
+      }
+      st->removed.assign((size_t)NR, 0);
+      if (!e3[0] && NR > 0) PetscCall(ReadRows(comm, fh.id, dxpl.id, "removed", H5T_NATIVE_INT64, (hsize_t)NR, 1, 0, (hsize_t)NR, st->removed.data(), e3, sizeof(e3)));
+      if (!e3[0] && !std::is_sorted(st->removed.begin(), st->removed.end())) std::snprintf(e3, sizeof(e3), "lists its removed particles out of order (damaged file)");
+      for (PetscInt p = 0; p < RIFT_NUM_PHASES; p++) {
+        const std::string nn = std::string("removed_n_") + RiftPhases[p], mn = std::string("removed_mass_") + RiftPhases[p];
+        int64_t           c  = 0;
+        double            m  = 0;
+        if (NR && !(ReadScalar(fh.id, nn.c_str(), H5T_NATIVE_INT64, &c) && ReadScalar(fh.id, mn.c_str(), H5T_NATIVE_DOUBLE, &m)) && !e3[0]) std::snprintf(e3, sizeof(e3), "lacks the counts of its removed particles (damaged file)");
+        rift->nremoved[p] = c;
+        rift->mremoved[p] = m;
+        rift->nphase[p] -= c;
+      }
+      if (!m2[0] && e3[0]) PetscCall(PetscStrncpy(m2, e3, sizeof(m2)));
+    }
     for (int k = 5; k >= 0; k--)
       if (e[k][0]) PetscCall(PetscStrncpy(m2, e[k], sizeof(m2)));
     H5Eset_auto2(H5E_DEFAULT, efunc, edata);
@@ -417,7 +458,7 @@ PetscErrorCode RiftCheckpointLoad(Rift rift)
   {
     PetscInt bad = -1;
     for (PetscInt i = 0; i < n && bad < 0; i++)
-      if (st->gid[i] < 0 || st->gid[i] >= N || st->phase[i] < 0 || st->phase[i] >= RIFT_NUM_PHASES || !(st->mass[i] > 0)) bad = i;
+      if (st->gid[i] < 0 || st->gid[i] >= nids || st->phase[i] < 0 || st->phase[i] >= RIFT_NUM_PHASES || !(st->mass[i] > 0)) bad = i;
     PetscInt gbad;
     PetscCallMPI(MPI_Allreduce(&bad, &gbad, 1, MPIU_INT, MPI_MAX, comm));
     PetscCheck(gbad < 0, comm, PETSC_ERR_FILE_UNEXPECTED, "Restart file \"%s\" holds an invalid particle id, phase or mass (damaged file)", path);
@@ -429,7 +470,9 @@ PetscErrorCode RiftCheckpointLoad(Rift rift)
   for (PetscInt c = 0; c < rift->nfield; c++) /* per-step fields: recomputed by the first rhs */
     if (!(rift->field[c].flags & RIFT_FIELD_CHECKPOINTED)) st->field[c].assign((size_t)n * rift->field[c].bs, 0.0);
   PetscCall(DMSwarmSetLocalSizes(rift->swarm, n, 4));
-  PetscCall(RiftCensus(rift, "in the restart file (damaged file)")); /* every id exactly once */
+  rift->nglobal = N;
+  rift->nids    = nids;
+  PetscCall(RiftCensus(rift, "in the restart file (damaged file)")); /* every id exactly once (but the removed: none) */
   rift->restarted     = PETSC_TRUE;
   rift->restart_fsal  = (PetscBool)(ifs != 0);
   rift->restart_t     = dv[0];

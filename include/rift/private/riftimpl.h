@@ -203,6 +203,8 @@ struct RiftStore {
   std::vector<PetscReal> rates, ratept;
   /* pre-cuts of the rock (RiftRockAddCut): x0, y0, x1, y1, p per cut */
   std::vector<PetscReal> cuts;
+  /* global ids removed through open faces, sorted (the same on every rank; the census expects none of them) */
+  std::vector<PetscInt64> removed;
 };
 #define RIFT_HOT(dim)     (2 * (dim) + 4)
 #define RIFT_HOT_X        0
@@ -274,7 +276,7 @@ struct _p_Rift {
      max |x - x_build|, max |v| and max (|x - x_build| + 2 dt |v|) with dt the step just taken */
   struct {
     PetscBool valid;
-    PetscInt  badfinite, baddomain;
+    PetscInt  badfinite, baddomain, nout; /* nout: owned particles beyond an open face (removed at the next rebuild) */
     PetscReal dmax[RIFT_NUM_PHASES], vmax[RIFT_NUM_PHASES], dvmax[RIFT_NUM_PHASES], dt; /* per phase: each has its skin */
   } chk;
 
@@ -307,6 +309,13 @@ struct _p_Rift {
   RiftPartitionType parttype;
   PetscReal         balance_threshold; /* rebalance (RCB) when max/mean particles exceeds it */
   PetscBool         periodic[RIFT_MAX_DIM];
+  /* open faces (RiftSetFaceOpen, docs/boundaries.md): what leaves through them is removed at the next rebuild */
+  PetscBool         open[2 * RIFT_MAX_DIM];
+  PetscInt          openset;            /* faces a program set before the scene (the scene's call does not replace them) */
+  PetscInt64        nids;               /* ids ever issued: 0..nids-1; nglobal = nids - removed */
+  PetscInt64        nremoved[RIFT_NUM_PHASES];
+  PetscReal         mremoved[RIFT_NUM_PHASES]; /* summed in global-id order within each removal */
+  PetscInt          nremovals;          /* rebuilds that removed particles */
   PetscSF           ghostsf;            /* roots: owned particles; leaves: ghost slots */
   MPI_Datatype      rowtype, ptype, fieldtype; /* bs reals (a state row), dim reals (a position), gfbs reals (the ghosted fields of a particle) */
   MPI_Datatype      unittype[RIFT_MAX_GHOST_UNIT]; /* k+1 reals, for RiftGhostsUpdatePacked */
@@ -419,6 +428,13 @@ PETSC_INTERN PetscErrorCode RiftRelaxView_Private(Rift, PetscViewer);
 PETSC_INTERN PetscErrorCode RiftNeighborsBuild(Rift);
 PETSC_INTERN PetscErrorCode RiftRedistribute(Rift, PetscBool fromxref);
 PETSC_INTERN PetscErrorCode RiftCensus(Rift, const char when[]);
+PETSC_INTERN PetscErrorCode RiftOpenFacesSetUp_Private(Rift);
+PETSC_INTERN PetscErrorCode RiftFaceOf_Private(Rift, const PetscReal x[], PetscInt *face);
+PETSC_INTERN PetscErrorCode RiftDomainError_Private(Rift, PetscInt bad, const PetscReal x[], PetscInt step, PetscBool open);
+PETSC_INTERN PetscErrorCode RiftPairStoresDrop_Private(Rift, const std::vector<char> &gone, const std::vector<PetscInt64> &gonegid);
+PETSC_INTERN PetscErrorCode RiftOutflowBook_Private(Rift, std::vector<char> &gone, PetscInt64 *nleave, PetscInt step);
+PETSC_INTERN PetscErrorCode RiftOpenFacesView_Private(Rift, PetscViewer);
+PETSC_INTERN PetscErrorCode RiftRemovedSummary_Private(Rift, char line[], size_t len);
 PETSC_INTERN PetscErrorCode RiftGhostsUpdateState(Rift, const PetscReal *x, PetscReal *yghost);
 PETSC_INTERN PetscErrorCode RiftGhostsUpdatePacked(Rift, PetscReal *arr, PetscInt stride, PetscInt off, PetscInt n);
 PETSC_INTERN PetscErrorCode RiftDecompView(Rift, PetscViewer);
@@ -440,6 +456,7 @@ PETSC_INTERN PetscErrorCode RiftOutputSetUp(Rift);
 PETSC_INTERN PetscErrorCode RiftSyncStateToSwarm(Rift);
 PETSC_INTERN PetscErrorCode RiftStateCreate(Rift, PetscInt n, Vec *);
 PETSC_INTERN PetscErrorCode RiftParticleError(Rift, PetscInt bad, const PetscReal *x, PetscErrorCode, const char what[], PetscInt step);
+PETSC_INTERN PetscErrorCode RiftParticleLocate_Private(Rift, PetscInt bad, const PetscReal *x, PetscInt64 *gid, PetscReal pos[4]);
 PETSC_INTERN PetscErrorCode RiftMonitorSetFromOptions(Rift);
 PETSC_INTERN PetscErrorCode RiftProgressSetFromOptions_Private(Rift, PetscOptionItems *);
 /* Whether an option's value says "off" (0, false, no, off): for options that take a value or nothing and were once

@@ -88,6 +88,9 @@ PetscErrorCode RiftGetLocalSize(Rift rift, PetscInt *n)
 /**
  * @brief RiftGetGlobalSize - the number of particles on all ranks.
  *
+ * It drops as particles leave through open faces (RiftGetRemoved() counts them); global ids keep their values, so
+ * after a removal they are no longer 0 to n - 1.
+ *
  * @par Not collective
  *
  * @param[in]  rift the Rift, after RiftSetUp()

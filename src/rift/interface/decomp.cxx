@@ -257,7 +257,7 @@ PetscErrorCode RiftCensus(Rift rift, const char when[])
 {
   MPI_Comm              comm = PetscObjectComm((PetscObject)rift);
   PetscMPIInt           rank, size;
-  const PetscInt64      N = rift->nglobal;
+  const PetscInt64      N = rift->nids; /* ids 0..nids-1: each once, but those removed through open faces (none) */
   const PetscInt        nl = rift->nlocal;
   PetscSF               sf;
   std::vector<PetscSFNode> rem(nl);
@@ -292,8 +292,9 @@ PetscErrorCode RiftCensus(Rift rift, const char when[])
   PetscCall(PetscSFReduceBegin(sf, MPIU_INT, ones.data(), cnt.data(), MPI_SUM));
   PetscCall(PetscSFReduceEnd(sf, MPIU_INT, ones.data(), cnt.data(), MPI_SUM));
   PetscCall(PetscSFDestroy(&sf));
+  const std::vector<PetscInt64> &gone = rift->st->removed;
   for (PetscInt64 g = s0; g < s1; g++)
-    if (cnt[g - s0] != 1 && g < badg) {
+    if (cnt[g - s0] != (std::binary_search(gone.begin(), gone.end(), g) ? 0 : 1) && g < badg) {
       badg = g;
       badc = cnt[g - s0];
       break;
@@ -304,6 +305,7 @@ PetscErrorCode RiftCensus(Rift rift, const char when[])
   bad[1] = gbad[0] == badg ? badc : -1;
   PetscCallMPI(MPI_Allreduce(&bad[1], &gbad[1], 1, MPIU_INT64, MPI_MAX, comm));
   if (gbad[0] < 0 || gbad[0] >= N) SETERRQ(comm, PETSC_ERR_PLIB, "Particle id %" PetscInt64_FMT " appeared %s; the particle data are corrupt (please report this)", gbad[0], when);
+  if (std::binary_search(gone.begin(), gone.end(), gbad[0])) SETERRQ(comm, PETSC_ERR_PLIB, "Particle %" PetscInt64_FMT ", removed through an open face, came back %s (%" PetscInt64_FMT " copies); the run cannot continue (please report this)", gbad[0], when, gbad[1]);
   SETERRQ(comm, PETSC_ERR_PLIB, "Particle %" PetscInt64_FMT " was %s %s (%" PetscInt64_FMT " copies instead of 1); the run cannot continue (please report this)", gbad[0], gbad[1] == 0 ? "lost" : "duplicated", when, gbad[1]);
 }
 
@@ -329,7 +331,7 @@ static PetscErrorCode RiftTSRestart(Rift rift)
 }
 
 /* ---- migration through the swarm (basic mode: the destination rank is written into DMSwarm_rank) */
-static PetscErrorCode RiftMigrate(Rift rift, const std::vector<PetscMPIInt> &owner, PetscInt step, PetscInt64 droptest)
+static PetscErrorCode RiftMigrate(Rift rift, const std::vector<PetscMPIInt> &owner, PetscInt step, PetscInt64 droptest, const std::vector<char> *gone)
 {
   MPI_Comm       comm = PetscObjectComm((PetscObject)rift);
   RiftStore     *st   = rift->st;
@@ -342,17 +344,40 @@ static PetscErrorCode RiftMigrate(Rift rift, const std::vector<PetscMPIInt> &own
   PetscInt       n;
 
   PetscFunctionBegin;
-  PetscCheck(rift->migrate_fields, comm, PETSC_ERR_PLIB, "Migration on a swarm without the migration fields");
+  /* one rank carries the positions at build and the rates beside the swarm (it has no migration fields: a removal
+     through an open face is its only migration, and every particle stays), matched again by global id below */
+  const PetscBool        carry = rift->migrate_fields;
+  std::vector<PetscReal> keepx, keepr, keepp;
+  PetscMPIInt            size;
+  PetscCallMPI(MPI_Comm_size(comm, &size));
+  PetscCheck(carry || size == 1, comm, PETSC_ERR_PLIB, "Migration on a swarm without the migration fields");
   PetscCall(RiftSyncStateToSwarm(rift));
   if (rift->ts) PetscCall(TSRiftKDKGetRates_Private(rift->ts, &F0, &Y, &fsal));
   else fsal = rift->restart_fsal; /* a restart before the TS exists: the same on every rank */
   PetscCall(DMSwarmGetField(sw, DMSwarmField_rank, NULL, NULL, (void **)&rk));
   for (PetscInt i = 0; i < nl; i++) rk[i] = owner[i];
   PetscCall(DMSwarmRestoreField(sw, DMSwarmField_rank, NULL, NULL, (void **)&rk));
-  PetscCall(DMSwarmGetField(sw, "rift_xref", NULL, NULL, (void **)&f));
-  for (PetscInt i = 0; i < nl * dim; i++) f[i] = st->nb.xref[i];
-  PetscCall(DMSwarmRestoreField(sw, "rift_xref", NULL, NULL, (void **)&f));
-  if (fsal) {
+  if (!carry) {
+    keepx.assign(st->nb.xref.begin(), st->nb.xref.begin() + (size_t)nl * dim);
+    if (fsal) {
+      const PetscReal *a0 = st->rates.data(), *a1 = st->ratept.data();
+      if (rift->ts) {
+        PetscCall(VecGetArrayRead(F0, &a0));
+        PetscCall(VecGetArrayRead(Y, &a1));
+      }
+      keepr.assign(a0, a0 + (size_t)nl * bs);
+      keepp.assign(a1, a1 + (size_t)nl * bs);
+      if (rift->ts) {
+        PetscCall(VecRestoreArrayRead(F0, &a0));
+        PetscCall(VecRestoreArrayRead(Y, &a1));
+      }
+    }
+  } else {
+    PetscCall(DMSwarmGetField(sw, "rift_xref", NULL, NULL, (void **)&f));
+    for (PetscInt i = 0; i < nl * dim; i++) f[i] = st->nb.xref[i];
+    PetscCall(DMSwarmRestoreField(sw, "rift_xref", NULL, NULL, (void **)&f));
+  }
+  if (fsal && carry) {
     const PetscReal *a0 = st->rates.data(), *a1 = st->ratept.data();
     if (rift->ts) {
       PetscCall(VecGetArrayRead(F0, &a0));
@@ -368,12 +393,14 @@ static PetscErrorCode RiftMigrate(Rift rift, const std::vector<PetscMPIInt> &own
       PetscCall(VecRestoreArrayRead(Y, &a1));
     }
   }
-  if (droptest >= 0) { /* fault injection for the census test: this particle is removed, not sent */
-    for (PetscInt i = 0; i < nl; i++)
-      if (st->gid[i] == droptest) {
-        PetscCall(DMSwarmRemovePointAtIndex(sw, i));
-        break;
-      }
+  { /* removed, not sent: what left through an open face (booked by RiftOutflowBook_Private), and the fault
+       injection of the census test; from the last index down, since a removal moves the last point into its slot */
+    std::vector<char> rm(nl, 0);
+    if (gone) rm = *gone;
+    for (PetscInt i = 0; i < nl && droptest >= 0; i++)
+      if (st->gid[i] == droptest) rm[i] = 1;
+    for (PetscInt i = nl - 1; i >= 0; i--)
+      if (rm[i]) PetscCall(DMSwarmRemovePointAtIndex(sw, i));
   }
   const std::vector<PetscInt64> oldgid(st->gid.begin(), st->gid.begin() + nl); /* the pair entries follow their owners */
   PetscCall(DMSwarmMigrate(sw, PETSC_TRUE));
@@ -397,11 +424,23 @@ static PetscErrorCode RiftMigrate(Rift rift, const std::vector<PetscMPIInt> &own
   for (PetscInt i = 0; i < n; i++) st->phase[i] = ph[order[i]], st->mass[i] = m[order[i]];
   PetscCall(DMSwarmRestoreField(sw, "mass", NULL, NULL, (void **)&m));
   PetscCall(DMSwarmRestoreField(sw, "phase", NULL, NULL, (void **)&ph));
-  PetscCall(DMSwarmGetField(sw, "rift_xref", NULL, NULL, (void **)&f));
+  std::vector<PetscInt> src; /* one rank: the old local index of each particle, by global id */
+  if (!carry) {
+    std::vector<std::pair<PetscInt64, PetscInt>> byid(nl);
+    for (PetscInt i = 0; i < nl; i++) byid[i] = {oldgid[i], i};
+    std::sort(byid.begin(), byid.end());
+    src.resize(n);
+    for (PetscInt i = 0; i < n; i++) src[i] = std::lower_bound(byid.begin(), byid.end(), std::make_pair(st->gid[i], (PetscInt)-1))->second;
+  }
   st->nb.xref.resize((size_t)n * dim);
-  for (PetscInt i = 0; i < n; i++)
-    for (PetscInt d = 0; d < dim; d++) st->nb.xref[i * dim + d] = f[order[i] * dim + d];
-  PetscCall(DMSwarmRestoreField(sw, "rift_xref", NULL, NULL, (void **)&f));
+  if (carry) {
+    PetscCall(DMSwarmGetField(sw, "rift_xref", NULL, NULL, (void **)&f));
+    for (PetscInt i = 0; i < n; i++)
+      for (PetscInt d = 0; d < dim; d++) st->nb.xref[i * dim + d] = f[order[i] * dim + d];
+    PetscCall(DMSwarmRestoreField(sw, "rift_xref", NULL, NULL, (void **)&f));
+  } else
+    for (PetscInt i = 0; i < n; i++)
+      for (PetscInt d = 0; d < dim; d++) st->nb.xref[i * dim + d] = keepx[(size_t)src[i] * dim + d];
   Vec Xn;
   PetscCall(RiftStateCreate(rift, n, &Xn));
   {
@@ -425,7 +464,12 @@ static PetscErrorCode RiftMigrate(Rift rift, const std::vector<PetscMPIInt> &own
     }
     PetscCall(VecRestoreArray(Xn, &x));
   }
-  if (fsal) {
+  if (fsal && !carry) {
+    st->rates.resize((size_t)n * bs);
+    st->ratept.resize((size_t)n * bs);
+    for (PetscInt i = 0; i < n; i++)
+      for (PetscInt c = 0; c < bs; c++) st->rates[i * bs + c] = keepr[(size_t)src[i] * bs + c], st->ratept[i * bs + c] = keepp[(size_t)src[i] * bs + c];
+  } else if (fsal) {
     st->rates.resize((size_t)n * bs);
     st->ratept.resize((size_t)n * bs);
     PetscCall(DMSwarmGetField(sw, "rift_rates", NULL, NULL, (void **)&fr));
@@ -749,6 +793,20 @@ PetscErrorCode RiftRedistribute(Rift rift, PetscBool fromxref)
         if (xi >= rift->hi[d]) xi -= L;
         else if (xi < rift->lo[d]) xi += L;
       }
+    PetscCall(VecRestoreArray(rift->X, &x));
+    { /* what left through an open face is removed here, before anything counts it (docs/boundaries.md) */
+      std::vector<char> gone;
+      PetscInt64        nleave;
+      PetscCall(RiftOutflowBook_Private(rift, gone, &nleave, step));
+      if (nleave) { /* every particle stays on its rank (the owners of the last build); only the leavers go */
+        std::vector<PetscMPIInt> self(rift->nlocal, rank);
+        PetscCall(PetscLogEventBegin(RIFT_Migrate, rift, 0, 0, 0));
+        PetscCall(RiftMigrate(rift, self, step, -1, &gone));
+        PetscCall(PetscLogEventEnd(RIFT_Migrate, rift, 0, 0, 0));
+        rift->nremovals++;
+      }
+    }
+    PetscCall(VecGetArray(rift->X, &x));
     st->nb.xref.resize((size_t)rift->nlocal * dim);
     for (PetscInt i = 0; i < rift->nlocal; i++)
       for (PetscInt d = 0; d < dim; d++) st->nb.xref[i * dim + d] = x[i * bs + rift->xoff + d];
@@ -784,7 +842,7 @@ PetscErrorCode RiftRedistribute(Rift rift, PetscBool fromxref)
     const PetscInt64 drop = rift->nmigrate ? -1 : rift->droptest;
     if (gsend > 0 || drop >= 0) {
       PetscCall(PetscLogEventBegin(RIFT_Migrate, rift, 0, 0, 0));
-      PetscCall(RiftMigrate(rift, owner, step, drop));
+      PetscCall(RiftMigrate(rift, owner, step, drop, NULL));
       rift->nmigrate++;
       rift->nmoved += gsend;
       PetscCall(PetscLogEventEnd(RIFT_Migrate, rift, 0, 0, 0));

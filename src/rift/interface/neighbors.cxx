@@ -161,13 +161,17 @@ PetscErrorCode RiftNeighborsCheck(Rift rift, const PetscReal *x, PetscReal dt, P
 {
   const RiftNeighbors &nb = rift->st->nb;
   const PetscInt       dim = rift->dim, bs = rift->bs, NP = RIFT_NUM_PHASES;
-  PetscReal            m[RIFT_NUM_PHASES] = {0}, g[RIFT_NUM_PHASES];
+  PetscReal            m[RIFT_NUM_PHASES + 1] = {0}, g[RIFT_NUM_PHASES + 1]; /* + 1: particles beyond an open face */
 
   PetscFunctionBegin;
-  if (rift->chk.valid) /* the end-of-step pass measured the state: two upper bounds for the coming step dt */
+  if (rift->chk.valid) { /* the end-of-step pass measured the state: two upper bounds for the coming step dt */
     for (PetscInt p = 0; p < NP; p++) m[p] = PetscMin(rift->chk.dmax[p] + 2.0 * dt * rift->chk.vmax[p], rift->chk.dvmax[p] * PetscMax(1.0, dt / rift->chk.dt));
-  else
+    m[NP] = rift->chk.nout;
+  } else
     for (PetscInt i = 0; i < rift->nlocal; i++) {
+      PetscInt f;
+      PetscCall(RiftFaceOf_Private(rift, x + (size_t)i * bs + rift->xoff, &f));
+      if (f >= 0 && rift->open[f]) m[NP] = 1;
       PetscReal r2 = 0, v2 = 0;
       for (PetscInt d = 0; d < dim; d++) {
         const PetscReal dd = x[i * bs + rift->xoff + d] - nb.xref[i * dim + d], v = x[i * bs + rift->voff + d];
@@ -178,8 +182,8 @@ PetscErrorCode RiftNeighborsCheck(Rift rift, const PetscReal *x, PetscReal dt, P
       m[p]             = PetscMax(m[p], std::sqrt(r2) + 2.0 * dt * std::sqrt(v2));
     }
   rift->chk.valid = PETSC_FALSE; /* used once: the next step measures again */
-  PetscCallMPI(MPI_Allreduce(m, g, NP, MPIU_REAL, MPI_MAX, PetscObjectComm((PetscObject)rift)));
-  *rebuild = PETSC_FALSE;
+  PetscCallMPI(MPI_Allreduce(m, g, NP + 1, MPIU_REAL, MPI_MAX, PetscObjectComm((PetscObject)rift)));
+  *rebuild = (PetscBool)(g[NP] > 0); /* a particle beyond an open face is removed at a rebuild (docs/boundaries.md) */
   for (PetscInt p = 0; p < NP; p++)
     if (2.0 * g[p] >= nb.skinph[p] * rift->dp && g[p] > 0) *rebuild = PETSC_TRUE, rift->st->nb.triggered[p]++;
   PetscFunctionReturn(0);

@@ -4,22 +4,36 @@
 #include <cmath>
 #include <algorithm>
 
+/* The first (lowest gid) offending particle of all ranks: its gid (INT64_MAX: none) and pos[0..2] = its position,
+   pos[3] = its phase, on every rank.  bad: this rank's offending local index or -1; x: its position. */
+PetscErrorCode RiftParticleLocate_Private(Rift rift, PetscInt bad, const PetscReal *x, PetscInt64 *gid, PetscReal pos[4])
+{
+  MPI_Comm   comm = PetscObjectComm((PetscObject)rift);
+  PetscInt64 g    = bad >= 0 ? rift->st->gid[bad] : INT64_MAX;
+  PetscReal  mine[4] = {-PETSC_MAX_REAL, -PETSC_MAX_REAL, -PETSC_MAX_REAL, -PETSC_MAX_REAL};
+
+  PetscFunctionBegin;
+  PetscCallMPI(MPI_Allreduce(&g, gid, 1, MPIU_INT64, MPI_MIN, comm));
+  if (*gid == INT64_MAX) PetscFunctionReturn(0);
+  if (bad >= 0 && g == *gid) {
+    for (PetscInt d = 0; d < rift->dim; d++) mine[d] = x[d];
+    mine[3] = rift->st->phase[bad];
+  }
+  PetscCallMPI(MPI_Allreduce(mine, pos, 4, MPIU_REAL, MPI_MAX, comm));
+  PetscFunctionReturn(0);
+}
+
 /* Stops every rank with the same message about the first (lowest gid) offending particle.
    bad: this rank's offending local index or -1. */
 PetscErrorCode RiftParticleError(Rift rift, PetscInt bad, const PetscReal *x, PetscErrorCode code, const char what[], PetscInt step)
 {
   MPI_Comm   comm = PetscObjectComm((PetscObject)rift);
-  PetscInt64 g    = bad >= 0 ? rift->st->gid[bad] : INT64_MAX, gmin;
-  PetscReal  pos[4] = {-PETSC_MAX_REAL, -PETSC_MAX_REAL, -PETSC_MAX_REAL, -PETSC_MAX_REAL}, gpos[4];
+  PetscInt64 gmin;
+  PetscReal  gpos[4];
 
   PetscFunctionBegin;
-  PetscCallMPI(MPI_Allreduce(&g, &gmin, 1, MPIU_INT64, MPI_MIN, comm));
+  PetscCall(RiftParticleLocate_Private(rift, bad, x, &gmin, gpos));
   if (gmin == INT64_MAX) PetscFunctionReturn(0);
-  if (bad >= 0 && g == gmin) {
-    for (PetscInt d = 0; d < rift->dim; d++) pos[d] = x[d];
-    pos[3] = rift->st->phase[bad];
-  }
-  PetscCallMPI(MPI_Allreduce(pos, gpos, 4, MPIU_REAL, MPI_MAX, comm));
   if (rift->dim == 3) SETERRQ(comm, code, "Particle %" PetscInt64_FMT " (%s) at (%g, %g, %g) %s at step %" PetscInt_FMT, gmin, RiftPhases[(int)gpos[3]], (double)gpos[0], (double)gpos[1], (double)gpos[2], what, step);
   SETERRQ(comm, code, "Particle %" PetscInt64_FMT " (%s) at (%g, %g) %s at step %" PetscInt_FMT, gmin, RiftPhases[(int)gpos[3]], (double)gpos[0], (double)gpos[1], what, step);
 }
@@ -78,7 +92,7 @@ PetscErrorCode RiftParticlesSetUp(Rift rift)
   {
     PetscMPIInt size;
     PetscCallMPI(MPI_Comm_size(comm, &size));
-    rift->migrate_fields = (PetscBool)(size > 1);
+    rift->migrate_fields = (PetscBool)(size > 1); /* one rank: a removal through an open face carries them beside (RiftMigrate) */
   }
   if (rift->migrate_fields) { /* what a migration carries besides: positions at build, integrator rates */
     PetscCall(DMSwarmRegisterPetscDatatypeField(rift->swarm, "rift_xref", dim, PETSC_REAL));
@@ -126,6 +140,7 @@ PetscErrorCode RiftParticlesSetUp(Rift rift)
   rift->nlocal  = nl;
   rift->nghost  = 0;
   rift->nglobal = rift->nstaged_global;
+  rift->nids    = rift->nglobal;
 
   /* packed state vector */
   PetscCall(RiftStateCreate(rift, nl, &rift->X));
@@ -212,18 +227,22 @@ PetscErrorCode RiftKDKFinalKick_Private(Rift rift, PetscReal *x, const PetscReal
   const PetscReal *xref = rift->st->nb.xref.data();
   PetscInt         badf = -1, badd = -1;
   const PetscInt  *phase = rift->st->phase.data();
-  PetscReal        dmax[RIFT_NUM_PHASES] = {0}, vmax[RIFT_NUM_PHASES] = {0}, dvmax[RIFT_NUM_PHASES] = {0}, lo[3], hi[3];
+  PetscReal        dmax[RIFT_NUM_PHASES] = {0}, vmax[RIFT_NUM_PHASES] = {0}, dvmax[RIFT_NUM_PHASES] = {0}, lo[3], hi[3], olo[3], ohi[3];
+  PetscInt         nout = 0;
 
   PetscFunctionBegin;
   PetscCheck(np == rift->nlocal, PETSC_COMM_SELF, PETSC_ERR_PLIB, "KDK step over %" PetscInt_FMT " particles, Rift has %" PetscInt_FMT, np, rift->nlocal);
-  for (PetscInt d = 0; d < D; d++) { /* periodic positions are wrapped at the next list rebuild */
-    lo[d] = rift->periodic[d] ? -PETSC_MAX_REAL : rift->lo[d];
-    hi[d] = rift->periodic[d] ? PETSC_MAX_REAL : rift->hi[d];
+  for (PetscInt d = 0; d < D; d++) { /* periodic positions are wrapped at the next list rebuild; beyond a closed face
+                                        is an error (lo, hi), beyond an open one a removal at the next rebuild (olo, ohi) */
+    lo[d]  = rift->periodic[d] || rift->open[2 * d] ? -PETSC_MAX_REAL : rift->lo[d];
+    hi[d]  = rift->periodic[d] || rift->open[2 * d + 1] ? PETSC_MAX_REAL : rift->hi[d];
+    olo[d] = rift->open[2 * d] ? rift->lo[d] : -PETSC_MAX_REAL;
+    ohi[d] = rift->open[2 * d + 1] ? rift->hi[d] : PETSC_MAX_REAL;
   }
   for (PetscInt i = 0; i < np; i++) {
     PetscReal       *xi = x + (size_t)i * bs;
     const PetscReal *fi = f + (size_t)i * bs;
-    bool             fin = true, in = true;
+    bool             fin = true, in = true, out = false;
     if (xo == 0) /* positions first (Rift's layout) */
       for (PetscInt c = D; c < bs; c++) xi[c] += hdt * fi[c];
     else
@@ -235,8 +254,10 @@ PetscErrorCode RiftKDKFinalKick_Private(Rift rift, PetscReal *x, const PetscReal
       const PetscReal dd = xi[xo + d] - xref[(size_t)i * D + d], v = xi[vo + d];
       r2 += dd * dd;
       v2 += v * v;
-      in = in && xi[xo + d] >= lo[d] && xi[xo + d] <= hi[d];
+      in  = in && xi[xo + d] >= lo[d] && xi[xo + d] <= hi[d];
+      out = out || xi[xo + d] < olo[d] || xi[xo + d] > ohi[d];
     }
+    nout += out;
     if (!fin && badf < 0) badf = i;
     if (!in && badd < 0) badd = i;
     const PetscReal r = std::sqrt(r2), v = std::sqrt(v2);
@@ -248,6 +269,7 @@ PetscErrorCode RiftKDKFinalKick_Private(Rift rift, PetscReal *x, const PetscReal
   rift->chk.valid     = PETSC_TRUE;
   rift->chk.badfinite = badf;
   rift->chk.baddomain = badd;
+  rift->chk.nout      = nout;
   for (PetscInt p = 0; p < RIFT_NUM_PHASES; p++) rift->chk.dmax[p] = dmax[p], rift->chk.vmax[p] = vmax[p], rift->chk.dvmax[p] = dvmax[p];
   rift->chk.dt        = dt;
   PetscFunctionReturn(0);
@@ -267,16 +289,13 @@ PetscErrorCode RiftCheckState(Rift rift, PetscInt step)
       const PetscReal *xi = x + i * rift->bs;
       for (PetscInt c = 0; c < rift->bs; c++)
         if (!std::isfinite(xi[c])) badfinite = i;
-      for (PetscInt d = 0; d < rift->dim; d++) /* periodic positions are wrapped at the next list rebuild */
-        if (!rift->periodic[d] && !(xi[rift->xoff + d] >= rift->lo[d] && xi[rift->xoff + d] <= rift->hi[d])) bad = i;
+      PetscInt f; /* periodic positions are wrapped at the next list rebuild; an open face removes at the next */
+      PetscCall(RiftFaceOf_Private(rift, xi + rift->xoff, &f));
+      if (f >= 0 && !rift->open[f]) bad = i;
     }
   if (badfinite >= 0) bad = -1; /* one message: the non-finite value first */
   PetscCall(RiftParticleError(rift, badfinite, badfinite >= 0 ? x + badfinite * rift->bs + rift->xoff : NULL, PETSC_ERR_FP, "has a non-finite state value (the run became unstable: lower -rift_cfl or check the material parameters)", step));
-  {
-    char msg[512];
-    PetscCall(PetscSNPrintf(msg, sizeof(msg), "left the domain [%g, %g] x [%g, %g]%s (a wall leaks or the time step is too large; enlarge the domain or check the walls)", (double)rift->lo[0], (double)rift->hi[0], (double)rift->lo[1], (double)rift->hi[1], rift->dim == 3 ? " x [...]" : ""));
-    PetscCall(RiftParticleError(rift, bad, bad >= 0 ? x + bad * rift->bs + rift->xoff : NULL, PETSC_ERR_ARG_OUTOFRANGE, msg, step));
-  }
+  PetscCall(RiftDomainError_Private(rift, bad, bad >= 0 ? x + bad * rift->bs + rift->xoff : NULL, step, PETSC_FALSE)); /* which face, and why */
   PetscCall(VecRestoreArrayRead(rift->X, &x));
   PetscCall(PetscLogEventEnd(RIFT_Checks, rift, 0, 0, 0));
   PetscFunctionReturn(0);

@@ -62,6 +62,7 @@ PetscErrorCode RiftSetUp(Rift rift)
       PetscCall((*rift->relax.hook)(rift, RIFT_PRESTAGE_SETUP, &wait, rift->relax.hookctx));
     }
   }
+  PetscCall(RiftOpenFacesSetUp_Private(rift)); /* after the scene: -rift_open_faces overrides its open faces */
   PetscCheck(rift->dp > 0, comm, PETSC_ERR_ARG_WRONGSTATE, "Scene '%s' set no particle spacing: call RiftSetSpacing() with a positive dp", rift->scenetype);
   PetscCheck(rift->nstaged_global > 0, comm, PETSC_ERR_ARG_WRONGSTATE, "Scene '%s' added no particles: check its geometry options", rift->scenetype);
   for (PetscInt d = 0; d < rift->dim; d++)

@@ -126,6 +126,7 @@ PetscErrorCode RiftSolve(Rift rift)
     PetscCall(TSGetStepNumber(rift->ts, &steps));
     PetscCall(PetscViewerASCIIPrintf(v, "Rift at the end: %" PetscInt_FMT " steps\n", steps));
     PetscCall(PetscViewerASCIIPushTab(v));
+    PetscCall(RiftOpenFacesView_Private(rift, v));
     PetscCall(RiftDecompView(rift, v));
     PetscCall(PetscViewerASCIIPopTab(v));
     PetscCall(PetscViewerPopFormat(v));

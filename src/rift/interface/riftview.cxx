@@ -93,6 +93,7 @@ PetscErrorCode RiftView(Rift rift, PetscViewer viewer)
         PetscCall(PetscStrlcat(line, piece, sizeof(line)));
       }
     PetscCall(PetscViewerASCIIPrintf(viewer, "%s\n", line));
+    PetscCall(RiftOpenFacesView_Private(rift, viewer));
     PetscCall(RiftDecompView(rift, viewer));
     PetscCall(PetscSNPrintf(line, sizeof(line), "physics modules (in order):"));
     for (PetscInt k = 0; k < rift->nphys; k++) {

@@ -40,7 +40,8 @@ PetscErrorCode RiftSetDimension(Rift rift, PetscInt dim)
  * @brief RiftSetDomain - the box [lo, hi] that holds every particle for the whole run (m).
  *
  * RiftSetUp() stops with an error if a particle of the scene lies outside it, and the run stops if one leaves it
- * (a leaking wall, a too large step).  The cell grid of the neighbour search and the decomposition cover it, so a
+ * through a closed face (the message says which face and why); through an open face (RiftSetFaceOpen()) it is
+ * removed and counted.  The cell grid of the neighbour search and the decomposition cover it, so a
  * box much larger than the particles' reach costs memory.  Call it in the scene after RiftSetDimension().
  *
  * @par Logically collective
@@ -56,7 +57,7 @@ PetscErrorCode RiftSetDimension(Rift rift, PetscInt dim)
  * @par Level
  * intermediate
  *
- * @see RiftGetDomain(), RiftSetPeriodic(), RiftSetDimension()
+ * @see RiftGetDomain(), RiftSetFaceOpen(), RiftSetPeriodic(), RiftSetDimension()
  */
 PetscErrorCode RiftSetDomain(Rift rift, const PetscReal lo[], const PetscReal hi[])
 {

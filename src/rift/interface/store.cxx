@@ -513,3 +513,31 @@ PetscErrorCode RiftGetPairStore(Rift rift, PetscInt k, const char **name, PetscI
   if (values) *values = ps.val.data();
   PetscFunctionReturn(0);
 }
+
+/* RiftPairStoresDrop_Private - the pair entries of the owned particles with gone[i] set, and every entry whose
+   partner is in gonegid (sorted), leave the pair stores (particles removed through an open face). */
+PetscErrorCode RiftPairStoresDrop_Private(Rift rift, const std::vector<char> &gone, const std::vector<PetscInt64> &gonegid)
+{
+  const PetscInt nl = rift->nlocal;
+
+  PetscFunctionBegin;
+  for (PetscInt p = 0; p < rift->npairstore; p++) {
+    RiftPairStore &ps = rift->st->pairs[p];
+    const PetscInt nv = ps.nv;
+    PetscInt       w  = 0;
+    std::vector<PetscInt> start(nl + 1, 0);
+    for (PetscInt i = 0; i < nl; i++) {
+      for (PetscInt e = ps.start[i]; e < ps.start[i + 1]; e++) {
+        if (gone[i] || std::binary_search(gonegid.begin(), gonegid.end(), ps.partner[e])) continue;
+        ps.partner[w] = ps.partner[e];
+        for (PetscInt c = 0; c < nv; c++) ps.val[(size_t)w * nv + c] = ps.val[(size_t)e * nv + c];
+        w++;
+      }
+      start[i + 1] = w;
+    }
+    ps.start.swap(start);
+    ps.partner.resize(w);
+    ps.val.resize((size_t)w * nv);
+  }
+  PetscFunctionReturn(0);
+}

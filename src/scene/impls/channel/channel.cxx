@@ -76,6 +76,7 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Channel(Rift rift)
   const PetscBool per[2] = {PETSC_TRUE, PETSC_FALSE};
   PetscCall(RiftSetDomain(rift, lo, hi));
   PetscCall(RiftSetPeriodic(rift, per));
+  PetscCall(RiftSetFaceOpen(rift, RIFT_FACE_YMAX, PETSC_TRUE)); /* a splash leaves above the headroom (docs/boundaries.md) */
   {
     const PetscReal wlo[2] = {0, 0}, whi[2] = {Lp, H};
     const PetscInt  ny = (PetscInt)std::floor(H / dp + 1e-9);

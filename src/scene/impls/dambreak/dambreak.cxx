@@ -72,8 +72,15 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_DamBreak(Rift rift)
   PetscInt  nl;
   PetscCall(RiftGetSpacing(rift, &dp, &h));
   PetscCall(RiftGetNumLayers(rift, &nl));
-  const PetscReal margin = (nl + 2) * dp, lo[2] = {-margin, -margin}, hi[2] = {L + margin, 3.0 * H + margin};
+  /* headroom: the domain reaches a wall height above the walls (at least 3 H), and what splashes over the walls or
+     out of the top leaves through open faces (docs/boundaries.md); only the floor's face is closed.  The side faces
+     are the walls' outer surfaces, so that what leaves there beside a wall crossed it (a leak) and what leaves
+     above it went over the top */
+  const PetscReal margin = (nl + 2) * dp, lo[2] = {-nl * dp, -margin}, hi[2] = {L + nl * dp, PetscMax(3.0 * H, 2.0 * Ht) + margin};
   PetscCall(RiftSetDomain(rift, lo, hi));
+  PetscCall(RiftSetFaceOpen(rift, RIFT_FACE_XMIN, PETSC_TRUE));
+  PetscCall(RiftSetFaceOpen(rift, RIFT_FACE_XMAX, PETSC_TRUE));
+  PetscCall(RiftSetFaceOpen(rift, RIFT_FACE_YMAX, PETSC_TRUE));
   {
     const PetscInt         nxc = (PetscInt)std::floor(a / dp + 1e-9), nyc = (PetscInt)std::floor(H / dp + 1e-9);
     std::vector<PetscReal> x, p0;

@@ -113,8 +113,12 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Gate(Rift rift)
   const PetscReal ae = nx * dp, He = ny * dp; /* the column on the lattice */
   const PetscInt  nfree = (PetscInt)std::floor(l / dp + 0.5 - 1e-9), nrow = (PetscInt)std::floor((Ht - gap) / dp + 1e-9);
   PetscCheck(nfree < nrow && gap + nfree * dp < He, comm, PETSC_ERR_ARG_OUTOFRANGE, "On the lattice (dp %g) the gate's free part reaches %g m, at or above the water column (%g m) or the tank top (%g m): lower -rift_gate_length or -rift_gate_gap", (double)dp, (double)(gap + nfree * dp), (double)He, (double)Ht);
-  const PetscReal margin = (nl + 2) * dp, lo[2] = {-margin, -margin}, hi[2] = {Lt + margin, 1.5 * Ht + margin};
+  /* headroom of half a wall height; open faces but the floor's, the side ones at the walls' outer surfaces (docs/boundaries.md) */
+  const PetscReal margin = (nl + 2) * dp, lo[2] = {-nl * dp, -margin}, hi[2] = {Lt + nl * dp, 1.5 * Ht + margin};
   PetscCall(RiftSetDomain(rift, lo, hi));
+  PetscCall(RiftSetFaceOpen(rift, RIFT_FACE_XMIN, PETSC_TRUE));
+  PetscCall(RiftSetFaceOpen(rift, RIFT_FACE_XMAX, PETSC_TRUE));
+  PetscCall(RiftSetFaceOpen(rift, RIFT_FACE_YMAX, PETSC_TRUE));
   { /* the water column, hydrostatic */
     std::vector<PetscReal> x, p0;
     for (PetscInt j = 0; j < ny; j++)

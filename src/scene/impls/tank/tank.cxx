@@ -63,8 +63,13 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Tank(Rift rift)
   PetscInt  nl;
   PetscCall(RiftGetSpacing(rift, &dp, &h));
   PetscCall(RiftGetNumLayers(rift, &nl));
-  const PetscReal margin = (nl + 2) * dp, lo[2] = {-margin, -margin}, hi[2] = {L + margin, Ht + margin};
+  /* headroom of half a wall height above the walls, and open faces but the floor's; the side faces are the walls'
+     outer surfaces, so what leaves beside a wall crossed it (docs/boundaries.md) */
+  const PetscReal margin = (nl + 2) * dp, lo[2] = {-nl * dp, -margin}, hi[2] = {L + nl * dp, 1.5 * Ht + margin};
   PetscCall(RiftSetDomain(rift, lo, hi));
+  PetscCall(RiftSetFaceOpen(rift, RIFT_FACE_XMIN, PETSC_TRUE));
+  PetscCall(RiftSetFaceOpen(rift, RIFT_FACE_XMAX, PETSC_TRUE));
+  PetscCall(RiftSetFaceOpen(rift, RIFT_FACE_YMAX, PETSC_TRUE));
   {
     const PetscReal wlo[2] = {0, 0}, whi[2] = {L, H};
     PetscInt        nx = (PetscInt)std::floor(L / dp + 1e-9), ny = (PetscInt)std::floor(H / dp + 1e-9);

@@ -1,0 +1,332 @@
+/* Open faces of the domain (docs/boundaries.md): declaring them (RiftSetFaceOpen, -rift_open_faces), the face a
+   particle leaves by, the error for one that leaves through a closed face (which face, and why), the booking of what
+   leaves through an open face, and what was removed (RiftGetRemoved). */
+#include <rift/private/riftimpl.h>
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+const char *const RiftFaces[] = {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax", "RiftFace", "RIFT_FACE_", NULL};
+
+/**
+ * @brief RiftSetFaceOpen - declares a face of the domain open or closed.
+ *
+ * A particle that leaves the domain through an open face is removed at the next neighbour-list rebuild (the step
+ * after it left), counted and its mass booked per phase (RiftGetRemoved(), -rift_view); the result is the same on
+ * any number of ranks.  A particle that leaves through a closed face stops the run with an error that names the
+ * face and says why: past the top of the walls that line it (not a leak), beside them (a leaking wall), or where no
+ * wall is.  An open face removes whatever crosses it, so a scene that opens a face lined by walls puts the face at
+ * the walls' outer surface: what leaves there went over them (or leaked through them).  Faces are closed
+ * unless a scene or the program opens them; a program's call before RiftSetUp() beats the scene's.  A face of a
+ * periodic direction cannot be open.
+ *
+ * @par Logically collective
+ * every rank passes the same values.
+ *
+ * @param[in] rift the Rift
+ * @param[in] face the face (RIFT_FACE_XMIN, ..., RIFT_FACE_ZMAX; the z faces only in 3D)
+ * @param[in] open PETSC_TRUE: particles may leave through it
+ *
+ * @par Options Database Keys
+ * - `-rift_open_faces <list>` - the open faces, e.g. `xmax,ymax`, or `none` (replaces the scene's and the program's)
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftGetFaceOpen(), RiftGetRemoved(), RiftSetDomain(), RiftSetPeriodic()
+ */
+PetscErrorCode RiftSetFaceOpen(Rift rift, RiftFace face, PetscBool open)
+{
+  PetscFunctionBegin;
+  PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
+  PetscCheck(!rift->setupcalled, PetscObjectComm((PetscObject)rift), PETSC_ERR_ORDER, "Declare open faces before RiftSetUp() completes");
+  PetscCheck(face >= 0 && face < RIFT_NUM_FACES, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Face %d is not a RiftFace (0 to %d: RIFT_FACE_XMIN to RIFT_FACE_ZMAX)", (int)face, RIFT_NUM_FACES - 1);
+  if (RiftSettingFromScene_Private(rift, &rift->openset, (PetscInt)1 << face)) PetscFunctionReturn(0);
+  rift->open[face] = open;
+  PetscFunctionReturn(0);
+}
+
+/**
+ * @brief RiftGetFaceOpen - whether a face of the domain is open.
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift the Rift
+ * @param[in]  face the face
+ * @param[out] open whether particles may leave through it
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftSetFaceOpen()
+ */
+PetscErrorCode RiftGetFaceOpen(Rift rift, RiftFace face, PetscBool *open)
+{
+  PetscFunctionBegin;
+  PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
+  PetscCheck(face >= 0 && face < RIFT_NUM_FACES, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Face %d is not a RiftFace (0 to %d)", (int)face, RIFT_NUM_FACES - 1);
+  *open = rift->open[face];
+  PetscFunctionReturn(0);
+}
+
+/**
+ * @brief RiftGetRemoved - the particles of a phase removed through the open faces so far, and their mass.
+ *
+ * The count and mass are global and the same on every rank and any number of ranks; a restart carries them.  With
+ * them, the mass in the domain plus the mass removed is the mass the scene made.
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift  the Rift
+ * @param[in]  phase the phase
+ * @param[out] count particles removed (or NULL)
+ * @param[out] mass  their mass, kg (per metre in 2D; or NULL)
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftSetFaceOpen(), RiftGetGlobalSize()
+ */
+PetscErrorCode RiftGetRemoved(Rift rift, RiftPhase phase, PetscInt64 *count, PetscReal *mass)
+{
+  PetscFunctionBegin;
+  PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
+  PetscCheck(phase >= 0 && phase < RIFT_NUM_PHASES, PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_OUTOFRANGE, "Phase %d is not a RiftPhase", (int)phase);
+  if (count) *count = rift->nremoved[phase];
+  if (mass) *mass = rift->mremoved[phase];
+  PetscFunctionReturn(0);
+}
+
+/* "xmin,ymax" (or "none") */
+static std::string OpenList(Rift rift, PetscInt plus)
+{
+  std::string s;
+  for (PetscInt f = 0; f < 2 * rift->dim; f++)
+    if (rift->open[f] || f == plus) s += (s.empty() ? "" : ",") + std::string(RiftFaces[f]);
+  return s.empty() ? "none" : s;
+}
+
+/* After the scene: -rift_open_faces, then the checks (a face of the dimension, not periodic). */
+PetscErrorCode RiftOpenFacesSetUp_Private(Rift rift)
+{
+  MPI_Comm  comm = PetscObjectComm((PetscObject)rift);
+  char      buf[256];
+  PetscBool set;
+
+  PetscFunctionBegin;
+  PetscCall(PetscStrncpy(buf, OpenList(rift, -1).c_str(), sizeof(buf)));
+  PetscOptionsBegin(comm, ((PetscObject)rift)->prefix, "Rift open boundary options (docs/boundaries.md)", "RiftSetFaceOpen");
+  PetscCall(PetscOptionsString("-rift_open_faces", "Faces of the domain through which particles leave (removed and counted): a list of xmin,xmax,ymin,ymax,zmin,zmax, or none", "RiftSetFaceOpen", buf, buf, sizeof(buf), &set));
+  PetscOptionsEnd();
+  if (set) {
+    PetscBool open[RIFT_NUM_FACES] = {PETSC_FALSE};
+    std::string s(buf);
+    size_t      a = 0;
+    while (a <= s.size()) {
+      size_t            b = s.find(',', a);
+      const std::string t = s.substr(a, b == std::string::npos ? std::string::npos : b - a);
+      a                   = b == std::string::npos ? s.size() + 1 : b + 1;
+      if (t.empty() || t == "none") continue;
+      PetscInt f = -1;
+      for (PetscInt k = 0; k < RIFT_NUM_FACES; k++)
+        if (t == RiftFaces[k]) f = k;
+      PetscCheck(f >= 0, comm, PETSC_ERR_ARG_WRONG, "-rift_open_faces: unknown face '%s'; give a comma-separated list of xmin, xmax, ymin, ymax, zmin, zmax, or none", t.c_str());
+      PetscCheck(f < 2 * rift->dim, comm, PETSC_ERR_ARG_WRONG, "-rift_open_faces: face '%s' does not exist in a %" PetscInt_FMT "D scene", t.c_str(), rift->dim);
+      open[f] = PETSC_TRUE;
+    }
+    for (PetscInt f = 0; f < RIFT_NUM_FACES; f++) rift->open[f] = open[f];
+  }
+  for (PetscInt f = 0; f < RIFT_NUM_FACES; f++) {
+    if (!rift->open[f]) continue;
+    PetscCheck(f < 2 * rift->dim, comm, PETSC_ERR_ARG_WRONG, "Face %s is declared open, but scene '%s' is %" PetscInt_FMT "D", RiftFaces[f], rift->scenetype, rift->dim);
+    PetscCheck(!rift->periodic[f / 2], comm, PETSC_ERR_ARG_INCOMP, "Face %s is declared open, but direction %c is periodic (a particle that leaves through one face enters at the other): drop %s from -rift_open_faces (open faces now: %s)", RiftFaces[f], (char)('x' + f / 2), RiftFaces[f], OpenList(rift, -1).c_str());
+  }
+  PetscFunctionReturn(0);
+}
+
+/* The face through which x lies outside the domain (the first direction that is out), or -1. */
+PetscErrorCode RiftFaceOf_Private(Rift rift, const PetscReal x[], PetscInt *face)
+{
+  PetscFunctionBegin;
+  *face = -1;
+  for (PetscInt d = 0; d < rift->dim && *face < 0; d++) {
+    if (rift->periodic[d]) continue;
+    if (x[d] < rift->lo[d]) *face = 2 * d;
+    else if (x[d] > rift->hi[d]) *face = 2 * d + 1;
+  }
+  PetscFunctionReturn(0);
+}
+
+/* The walls that line each face: for face f (direction d), the extent in every other direction e of the wall
+   particles within (layers + 3) dp of the face, ext[f][e] = {min, max} (min > max: none).  Collective. */
+static PetscErrorCode WallExtents(Rift rift, PetscReal ext[RIFT_NUM_FACES][RIFT_MAX_DIM][2])
+{
+  const PetscInt   dim = rift->dim, bs = rift->bs;
+  const PetscReal  band = (rift->nlayers + 3) * rift->dp;
+  PetscReal        loc[RIFT_NUM_FACES * RIFT_MAX_DIM * 2], glob[RIFT_NUM_FACES * RIFT_MAX_DIM * 2];
+  const PetscReal *x;
+
+  PetscFunctionBegin;
+  for (PetscInt k = 0; k < RIFT_NUM_FACES * RIFT_MAX_DIM * 2; k++) loc[k] = -PETSC_MAX_REAL; /* -min and max, one MPI_MAX */
+  PetscCall(VecGetArrayRead(rift->X, &x));
+  for (PetscInt i = 0; i < rift->nlocal; i++) {
+    if (rift->st->phase[i] != RIFT_PHASE_WALL) continue;
+    const PetscReal *xi = x + (size_t)i * bs + rift->xoff;
+    for (PetscInt f = 0; f < 2 * dim; f++) {
+      const PetscInt d = f / 2;
+      if (f % 2 ? xi[d] < rift->hi[d] - band : xi[d] > rift->lo[d] + band) continue;
+      for (PetscInt e = 0; e < dim; e++) {
+        PetscReal *m = &loc[(f * RIFT_MAX_DIM + e) * 2];
+        m[0]         = PetscMax(m[0], -xi[e]);
+        m[1]         = PetscMax(m[1], xi[e]);
+      }
+    }
+  }
+  PetscCall(VecRestoreArrayRead(rift->X, &x));
+  PetscCallMPI(MPI_Allreduce(loc, glob, RIFT_NUM_FACES * RIFT_MAX_DIM * 2, MPIU_REAL, MPI_MAX, PetscObjectComm((PetscObject)rift)));
+  for (PetscInt f = 0; f < RIFT_NUM_FACES; f++)
+    for (PetscInt e = 0; e < RIFT_MAX_DIM; e++) ext[f][e][0] = -glob[(f * RIFT_MAX_DIM + e) * 2], ext[f][e][1] = glob[(f * RIFT_MAX_DIM + e) * 2 + 1];
+  PetscFunctionReturn(0);
+}
+
+/* whether x, leaving through face f, lies beside the walls that line f, below their top (it crossed them, or fell
+   along their outside); *lined:
+   whether walls line f at all */
+static PetscBool AcrossWall(Rift rift, const PetscReal ext[RIFT_NUM_FACES][RIFT_MAX_DIM][2], PetscInt f, const PetscReal x[], PetscBool *lined)
+{
+  /* inside the walls' extent by more than a support radius: what passes over a wall's top edge dips below it by
+     up to a support (its pressure holds it off the top particles), a leak crosses the wall deeper down */
+  const PetscReal tol = -rift->rc;
+  PetscBool       in  = PETSC_TRUE;
+  *lined              = (PetscBool)(ext[f][0][0] <= ext[f][0][1]);
+  for (PetscInt e = 0; e < rift->dim; e++)
+    if (e != f / 2 && !(x[e] >= ext[f][e][0] - tol && x[e] <= ext[f][e][1] + tol)) in = PETSC_FALSE;
+  return (PetscBool)(*lined && in);
+}
+
+/*
+  RiftDomainError_Private - stops every rank with the message about the first (lowest gid) particle that left the
+  domain: which face, and why (across a wall: a leak; through a closed face past the walls or where none are:
+  declare it open).  bad: this rank's local index or -1; x: its position.  Collective.
+*/
+PetscErrorCode RiftDomainError_Private(Rift rift, PetscInt bad, const PetscReal x[], PetscInt step, PetscBool open)
+{
+  MPI_Comm   comm = PetscObjectComm((PetscObject)rift);
+  PetscInt64 g;
+  PetscReal  pos[4], ext[RIFT_NUM_FACES][RIFT_MAX_DIM][2];
+  PetscInt   f;
+  char       where[128], head[256];
+
+  PetscFunctionBegin;
+  PetscCall(RiftParticleLocate_Private(rift, bad, x, &g, pos));
+  if (g == INT64_MAX) PetscFunctionReturn(0);
+  PetscCall(WallExtents(rift, ext));
+  PetscCall(RiftFaceOf_Private(rift, pos, &f));
+  if (rift->dim == 3) PetscCall(PetscSNPrintf(where, sizeof(where), "(%g, %g, %g)", (double)pos[0], (double)pos[1], (double)pos[2]));
+  else PetscCall(PetscSNPrintf(where, sizeof(where), "(%g, %g)", (double)pos[0], (double)pos[1]));
+  PetscCheck(f >= 0, comm, PETSC_ERR_PLIB, "Particle %" PetscInt64_FMT " at %s is reported outside the domain but lies inside it (please report this)", g, where);
+  const PetscInt  d     = f / 2;
+  const PetscReal plane = f % 2 ? rift->hi[d] : rift->lo[d];
+  PetscBool       lined;
+  const PetscBool leak = AcrossWall(rift, ext, f, pos, &lined);
+  PetscCall(PetscSNPrintf(head, sizeof(head), "Particle %" PetscInt64_FMT " (%s) at %s left the domain at step %" PetscInt_FMT " through its %s face %s (%c = %g)", g, RiftPhases[(int)pos[3]], where, step, open && rift->open[f] ? "open" : "closed", RiftFaces[f], (char)('x' + d), (double)plane));
+  if (leak) SETERRQ(comm, PETSC_ERR_ARG_OUTOFRANGE, "%s, beside the walls that line that face and below their top: a wall leaks (the step is too large for the flow, or the wall too thin: lower -rift_cfl or add wall layers), or the particle went over the top and fell along the wall's outside (then declare the face open: -rift_open_faces %s)", head, OpenList(rift, f).c_str());
+  if (lined) SETERRQ(comm, PETSC_ERR_ARG_OUTOFRANGE, "%s, past the end of the walls that line it (over their top, not a wall leak): declare the face open to remove what leaves there (-rift_open_faces %s) or enlarge the domain", head, OpenList(rift, f).c_str());
+  SETERRQ(comm, PETSC_ERR_ARG_OUTOFRANGE, "%s, where no wall lines it: declare the face open to remove what leaves there (-rift_open_faces %s), enlarge the domain, or lower the time step if the particle was thrown out", head, OpenList(rift, f).c_str());
+}
+
+/*
+  RiftOutflowBook_Private - at a rebuild: marks the owned particles beyond an open face (gone[i] = 1), books them (count and mass per phase, summed in
+  global-id order; their ids join the sorted list of removed ids on every rank), drops their pair entries and
+  those of their partners, and lowers the global counts.  *nleave: how many, over all ranks.  The caller removes
+  them (RiftRedistribute).  Collective.
+*/
+PetscErrorCode RiftOutflowBook_Private(Rift rift, std::vector<char> &gone, PetscInt64 *nleave, PetscInt step)
+{
+  MPI_Comm         comm = PetscObjectComm((PetscObject)rift);
+  RiftStore       *st   = rift->st;
+  const PetscInt   nl = rift->nlocal, dim = rift->dim, bs = rift->bs;
+  const PetscReal *x;
+  PetscInt64       n = 0;
+  PetscBool        any = PETSC_FALSE;
+
+  PetscFunctionBegin;
+  *nleave = 0;
+  for (PetscInt f = 0; f < 2 * dim; f++) any = (PetscBool)(any || rift->open[f]);
+  if (!any) PetscFunctionReturn(0);
+  gone.assign(nl, 0);
+  PetscCall(VecGetArrayRead(rift->X, &x));
+  for (PetscInt i = 0; i < nl; i++) {
+    PetscInt f;
+    PetscCall(RiftFaceOf_Private(rift, x + (size_t)i * bs + rift->xoff, &f));
+    if (f >= 0 && rift->open[f]) gone[i] = 1, n++;
+  }
+  PetscCallMPI(MPI_Allreduce(&n, nleave, 1, MPIU_INT64, MPI_SUM, comm));
+  if (!*nleave) {
+    PetscCall(VecRestoreArrayRead(rift->X, &x));
+    PetscFunctionReturn(0);
+  }
+  PetscCall(VecRestoreArrayRead(rift->X, &x));
+  /* every rank books all of them in global-id order: the same sums on any number of ranks */
+  std::vector<PetscReal> mine;
+  for (PetscInt i = 0; i < nl; i++)
+    if (gone[i]) mine.push_back((PetscReal)st->gid[i]), mine.push_back((PetscReal)st->phase[i]), mine.push_back(st->mass[i]); /* ids are exact in a double below 2^53 */
+  PetscMPIInt size, cnt = (PetscMPIInt)mine.size();
+  PetscCallMPI(MPI_Comm_size(comm, &size));
+  std::vector<PetscMPIInt> cnts(size), offs(size + 1, 0);
+  PetscCallMPI(MPI_Allgather(&cnt, 1, MPI_INT, cnts.data(), 1, MPI_INT, comm));
+  for (PetscMPIInt r = 0; r < size; r++) offs[r + 1] = offs[r] + cnts[r];
+  std::vector<PetscReal> all(offs[size]);
+  PetscCallMPI(MPI_Allgatherv(mine.data(), cnt, MPIU_REAL, all.data(), cnts.data(), offs.data(), MPIU_REAL, comm));
+  std::vector<std::pair<PetscInt64, PetscInt>> rows;
+  for (PetscMPIInt k = 0; k < offs[size] / 3; k++) rows.push_back({(PetscInt64)all[3 * k], k});
+  std::sort(rows.begin(), rows.end());
+  std::vector<PetscInt64> gids;
+  for (const auto &r : rows) {
+    const PetscInt p = (PetscInt)all[3 * r.second + 1];
+    rift->nremoved[p]++;
+    rift->mremoved[p] += all[3 * r.second + 2];
+    rift->nphase[p]--;
+    gids.push_back(r.first);
+  }
+  std::vector<PetscInt64> merged;
+  std::merge(st->removed.begin(), st->removed.end(), gids.begin(), gids.end(), std::back_inserter(merged));
+  st->removed.swap(merged);
+  rift->nglobal -= *nleave;
+  PetscCall(RiftPairStoresDrop_Private(rift, gone, gids));
+  PetscFunctionReturn(0);
+}
+
+/* "water 12 (3.6 kg), rock 1 (5 kg)" or "none": what left through the open faces (mass per metre in 2D) */
+PetscErrorCode RiftRemovedSummary_Private(Rift rift, char line[], size_t len)
+{
+  char piece[128];
+
+  PetscFunctionBegin;
+  line[0] = 0;
+  for (PetscInt p = 0; p < RIFT_NUM_PHASES; p++)
+    if (rift->nremoved[p]) {
+      PetscCall(PetscSNPrintf(piece, sizeof(piece), "%s%s %" PetscInt64_FMT " (%g kg%s)", line[0] ? ", " : "", RiftPhases[p], rift->nremoved[p], (double)rift->mremoved[p], rift->dim == 2 ? " per m" : ""));
+      PetscCall(PetscStrlcat(line, piece, len));
+    }
+  if (!line[0]) PetscCall(PetscStrncpy(line, "none", len));
+  PetscFunctionReturn(0);
+}
+
+/* -rift_view: the open faces and what left through them */
+PetscErrorCode RiftOpenFacesView_Private(Rift rift, PetscViewer viewer)
+{
+  char line[512];
+
+  PetscFunctionBegin;
+  if (OpenList(rift, -1) == "none") PetscFunctionReturn(0);
+  PetscCall(RiftRemovedSummary_Private(rift, line, sizeof(line)));
+  PetscCall(PetscViewerASCIIPrintf(viewer, "open faces: %s; removed through them: %s (in %" PetscInt_FMT " rebuilds)\n", OpenList(rift, -1).c_str(), line, rift->nremovals));
+  PetscFunctionReturn(0);
+}
