@@ -181,6 +181,7 @@ PETSC_EXTERN PetscErrorCode RiftWaterSetReference(Rift rift, PetscReal rho0, Pet
 PETSC_EXTERN PetscErrorCode RiftWaterGetReference(Rift rift, PetscReal *rho0, PetscReal *c0);
 /* The scene's artificial viscosity of water (alpha, beta; default 0.02, 0); -rift_water_alpha|beta override. */
 PETSC_EXTERN PetscErrorCode RiftWaterSetViscosity(Rift rift, PetscReal alpha, PetscReal beta);
+PETSC_EXTERN PetscErrorCode RiftWaterSetPressureFloor(Rift rift, PetscReal pfloor);
 
 /* ---- rock */
 /** @brief RiftRockMaterial - material of the rock phase (docs/physics.md §2-3; RiftRockSetMaterial()): the scene sets
@@ -291,6 +292,7 @@ PETSC_EXTERN PetscErrorCode RiftComputeStableTimeStep(Rift rift, PetscReal *dt);
 PETSC_EXTERN PetscErrorCode RiftMonitorSet(Rift rift, PetscErrorCode (*fn)(Rift, PetscInt, PetscReal, void *), void *ctx, PetscErrorCode (*destroy)(void **));
 /* Opens a CSV file on rank 0 that survives crashes line by line. */
 PETSC_EXTERN PetscErrorCode RiftCSVOpen(MPI_Comm comm, const char file[], const char header[], FILE **fp);
+PETSC_EXTERN PetscErrorCode RiftCSVContinue(Rift rift, const char file[], const char header[], PetscInt tcol, FILE **fp, PetscBool *continued);
 
 /* ---- output: one HDF5 file per output step plus an XDMF index */
 PETSC_EXTERN PetscErrorCode RiftWriteOutput(Rift rift);

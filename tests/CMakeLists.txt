@@ -165,6 +165,8 @@ add_test(NAME bad_resolution_tunnel COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FIL
 # The Table 3 study driver skips complete cases and reruns changed ones (issue 16 item 7)
 add_test(NAME study_resume COMMAND bash ${PROJECT_SOURCE_DIR}/tests/check_study_resume.sh /usr/bin/python3 ${PROJECT_SOURCE_DIR}/share/rift/tunnel_study.py ${CMAKE_CURRENT_BINARY_DIR}/study_resume)
 set_tests_properties(study_resume PROPERTIES PASS_REGULAR_EXPRESSION "study resume: PASS")
+add_test(NAME hydrofrac_study_resume COMMAND bash ${PROJECT_SOURCE_DIR}/tests/check_hydrofrac_resume.sh /usr/bin/python3 ${PROJECT_SOURCE_DIR}/share/rift/hydrofrac_study.py ${CMAKE_CURRENT_BINARY_DIR}/hydrofrac_resume)
+set_tests_properties(hydrofrac_study_resume PROPERTIES PASS_REGULAR_EXPRESSION "hydrofrac resume: PASS")
 
 # "What resolution do I need?" on the stored accuracy-cost table (share/rift/resolution.py; issue 16 item 6)
 set(_res /usr/bin/python3 ${PROJECT_SOURCE_DIR}/share/rift/resolution.py)
@@ -182,3 +184,8 @@ set_tests_properties(resolution_unknown_case PROPERTIES PASS_REGULAR_EXPRESSION 
 # The karst tunnel's pictures (issue 16 item 4): zoomed snapshots, the crack map by mode and time, the animation
 add_test(NAME tunnel_plots_zoom_crackmap_animation COMMAND bash ${PROJECT_SOURCE_DIR}/tests/check_tunnel_plots.sh $<TARGET_FILE:ex13_tunnel> /usr/bin/python3 ${PROJECT_SOURCE_DIR}/share/rift/tunnel_plots.py ${CMAKE_CURRENT_BINARY_DIR}/tunnel_plots)
 set_tests_properties(tunnel_plots_zoom_crackmap_animation PROPERTIES PASS_REGULAR_EXPRESSION "tunnel plots: PASS" ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+# ---- output fields by name (issue 16 item 4, docs/design.md): speed = |v|, the rock's failure index, the named scalars
+add_test(NAME output_fields_rock COMMAND ${CMAKE_COMMAND} -E env sh -c "rm -rf out_fields_rock && $<TARGET_FILE:ex6_disc> -rift_disc_nd 20 -ts_max_time 0.001 -rift_output_dir out_fields_rock > out_fields_rock.log && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_output_fields.py out_fields_rock disc --rock")
+add_test(NAME output_fields_water COMMAND ${CMAKE_COMMAND} -E env sh -c "rm -rf out_fields_water && $<TARGET_FILE:ex1_tank> -rift_tank_nh 10 -ts_max_time 0.05 -rift_output_dir out_fields_water > out_fields_water.log && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_output_fields.py out_fields_water tank --water")
+set_tests_properties(output_fields_rock output_fields_water PROPERTIES PASS_REGULAR_EXPRESSION "output fields: PASS" FAIL_REGULAR_EXPRESSION "FAIL" WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

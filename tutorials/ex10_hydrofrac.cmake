@@ -49,5 +49,5 @@ set_tests_properties(tutorial_ex10_hydrofrac_dry PROPERTIES LABELS tutorial PASS
 # each sets up its pressure (at dp 3.2 mm for speed)
 foreach(P 0 4)
   add_test(NAME case_hydrofrac_P${P}MPa COMMAND $<TARGET_FILE:ex10_hydrofrac> -options_file ${PROJECT_SOURCE_DIR}/share/rift/cases/hydrofrac_P${P}MPa.opts -rift_dp 3.2e-3 -hf_csv none -hf_cracks_csv none)
-  set_tests_properties(case_hydrofrac_P${P}MPa PROPERTIES LABELS tutorial PASS_REGULAR_EXPRESSION "flaw pressure P = ${P} MPa")
+  set_tests_properties(case_hydrofrac_P${P}MPa PROPERTIES LABELS tutorial PASS_REGULAR_EXPRESSION "flaw pressure P = ${P} MPa" FAIL_REGULAR_EXPRESSION "ERROR;WARNING!")
 endforeach()

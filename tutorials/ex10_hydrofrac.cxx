@@ -32,6 +32,7 @@ static const char help[] = "Hydraulic fracturing of a rock sample with two water
                            "  -hf_study (P = 0, 4, 8 MPa) with the calibrated material.\n";
 
 #include <rift.h>
+#include "tutorial.h"
 #include <petsctao.h>
 #include <cmath>
 #include <cstring>
@@ -673,6 +674,6 @@ int main(int argc, char **argv)
     Result r;
     PetscCall(RunOne(0, PETSC_FALSE, csv, ccsv, NULL, PETSC_FALSE, &r));
   } else PetscCall(Study(np, plist, csv, ccsv, NULL));
-  PetscCall(PetscFinalize());
+  PetscCall(TutorialFinalize());
   return 0;
 }

@@ -12,6 +12,7 @@ static const char help[] = "Dam break through an elastic rubber gate (Antoci, Ga
                            "  -gate_csv FILE (default gate_tip.csv, 'none' to skip), -gate_csv_interval 1e-3 (s between CSV lines),\n"
                            "  -gate_check_interval 500 (steps between state checks), -gate_inside 0.5 (dp).\n";
 #include <rift.h>
+#include "tutorial.h"
 #include <cmath>
 #include <algorithm>
 #include <vector>
@@ -354,6 +355,6 @@ int main(int argc, char **argv)
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "RESULT dxmax=%.6e tdxmax=%.6e dymax=%.6e tdymax=%.6e force_error=%.6e particles=%" PetscInt_FMT " steps=%" PetscInt_FMT " wall=%.3f gate_mass=%.6e\n", (double)c.dxmax, (double)c.tdxmax, (double)c.dymax, (double)c.tdymax, (double)eF, N, steps, (double)(w1 - w0), (double)mg));
   }
   PetscCall(RiftDestroy(&rift));
-  PetscCall(PetscFinalize());
+  PetscCall(TutorialFinalize());
   return 0;
 }

@@ -7,6 +7,7 @@ static const char help[] = "A pressurised pre-cut slit in an elastic block (scen
                            "Asserted: the profile error (RMS over the slit, relative to the RMS of the theory) within -slit_tol,\n"
                            "the block at rest (kinetic energy below 1e-3 of the work of the pressure), finite state.\n";
 #include <rift.h>
+#include "tutorial.h"
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -184,6 +185,6 @@ int main(int argc, char **argv)
   }
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "RESULT error=%.6e particles=%" PetscInt_FMT " steps=%" PetscInt_FMT " wall=%.3f\n", (double)rms, f.N, f.steps, (double)f.wall));
   (void)err;
-  PetscCall(PetscFinalize());
+  PetscCall(TutorialFinalize());
   return 0;
 }

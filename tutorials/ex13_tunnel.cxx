@@ -27,8 +27,10 @@ static const char help[] = "Water inrush into the Jigongling karst tunnel (scene
                            "Scene options: -rift_tunnel_cave_radius R, -rift_tunnel_thickness D, -rift_tunnel_strength_reduction K, ...\n";
 
 #include <rifttunnel.h> /* the tunnel scene's geometry; it includes rift.h */
+#include "tutorial.h"
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <algorithm>
 #include <string>
 #include <vector>
@@ -55,7 +57,7 @@ static inline bool InWall(const RiftTunnelGeometry *g, PetscReal x, PetscReal y)
   return PetscAbsReal(x - g->xc) < g->rc && y > g->yf + g->hw && y < g->ycave && !RiftTunnelInOpening(g, x, y) && !RiftTunnelInCave(g, x, y);
 }
 
-static PetscErrorCode Measure(Rift rift, Ctx *c, PetscInt step, PetscReal t)
+static PetscErrorCode Measure(Rift rift, Ctx *c, PetscInt step, PetscReal t, PetscBool csv)
 {
   PetscInt          n, bs, xo, vo, ro;
   const PetscReal  *X, *m;
@@ -144,9 +146,59 @@ static PetscErrorCode Measure(Rift rift, Ctx *c, PetscInt step, PetscReal t)
   const PetscReal row[NCOL] = {level, c->nwater0 > 0 ? gsum[2] / c->nwater0 : 0, gmax[0], gmax[1], vbar, (PetscReal)ntun, (PetscReal)nt, (PetscReal)ns, Pt, gmax[2], gmax[5], gmax[6], ntun > 0 ? -gmax[4] : PETSC_MAX_REAL, (PetscReal)nsleep, v99, gsum[6]};
   c->t.push_back(t);
   for (int k = 0; k < NCOL; k++) c->col[k].push_back(row[k]);
-  if (c->csv)
-    PetscCall(PetscFPrintf(PETSC_COMM_WORLD, c->csv, "%.6e,%.6e,%.6e,%.6e,%.6e,%.6e,%" PetscInt_FMT ",%lld,%lld,%.6e,%.6e,%.6e,%.6e,%lld,%.6e,%.6e\n", (double)t, (double)level, (double)row[FRAC], (double)gmax[0], (double)gmax[1], (double)vbar, ntun, (long long)nt, (long long)ns, (double)Pt, (double)gmax[2], (double)gmax[5], (double)gmax[6], (long long)nsleep, (double)v99, (double)gsum[6]));
+  if (c->csv && csv)
+    PetscCall(PetscFPrintf(PETSC_COMM_WORLD, c->csv, "%.6e,%.6e,%.6e,%.6e,%.6e,%.6e,%" PetscInt_FMT ",%lld,%lld,%.6e,%.6e,%.6e,%.6e,%lld,%.6e,%.6e,%.6e,%" PetscInt_FMT ",%.17g\n", (double)t, (double)level, (double)row[FRAC], (double)gmax[0], (double)gmax[1], (double)vbar, ntun, (long long)nt, (long long)ns, (double)Pt, (double)gmax[2], (double)gmax[5], (double)gmax[6], (long long)nsleep, (double)v99, (double)gsum[6], (double)row[YTUN], nw, (double)mw));
   if (c->csv) fflush(c->csv);
+  PetscFunctionReturn(0);
+}
+
+/* After a restart: the samples up to the checkpoint, from the CSV the interrupted run wrote (RiftCSVContinue kept
+   those lines), into the history; the water count and mass at the start are its first line's.  Figures come back
+   with the CSV's seven digits (the mass with all of its).  Collective: rank 0 reads, every rank gets the rows. */
+static PetscErrorCode ReadHistory(const char file[], Ctx *c)
+{
+  PetscMPIInt         rank;
+  std::vector<double> rows; /* per line: t, the NCOL columns, n_water, water_mass */
+  const int           W = NCOL + 3;
+  /* the CSV's columns after t, in the order of the enum (YTUN is written after them) */
+  const int order[NCOL] = {LEVEL, FRAC, VMAX, VTMAX, VTMEAN, NTUN, TENS, SHEAR, PT, VROCK, FIMAX, FIWALL, ASLEEP, V99, QCROWN, YTUN};
+
+  PetscFunctionBegin;
+  PetscCallMPI(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
+  if (rank == 0) {
+    FILE *in = fopen(file, "r");
+    char  line[4096];
+    PetscCheck(in, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot read %s to continue its history after the restart", file);
+    PetscCheck(fgets(line, sizeof(line), in), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s is empty: no history to continue", file);
+    while (fgets(line, sizeof(line), in)) {
+      double v[NCOL + 3];
+      int    k = 0;
+      for (char *s = line; k < W && *s;) {
+        char *e;
+        v[k++] = std::strtod(s, &e);
+        if (e == s) break;
+        s = *e == ',' ? e + 1 : e;
+      }
+      PetscCheck(k == W, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: a line with %d of its %d values (not written by this version of ex13_tunnel?): %s", file, k, W, line);
+      rows.insert(rows.end(), v, v + W);
+    }
+    fclose(in);
+  }
+  PetscInt nrow = (PetscInt)(rows.size() / W);
+  PetscCallMPI(MPI_Bcast(&nrow, 1, MPIU_INT, 0, PETSC_COMM_WORLD));
+  rows.resize((size_t)nrow * W);
+  PetscCallMPI(MPI_Bcast(rows.data(), (PetscMPIInt)rows.size(), MPI_DOUBLE, 0, PETSC_COMM_WORLD));
+  PetscCheck(nrow > 0, PETSC_COMM_WORLD, PETSC_ERR_FILE_UNEXPECTED, "%s holds no sample up to the restart time: no history to continue", file);
+  for (PetscInt r = 0; r < nrow; r++) {
+    const double *v = &rows[(size_t)r * W];
+    c->t.push_back(v[0]);
+    for (int k = 0; k < NCOL; k++) c->col[order[k]].push_back(v[1 + k]);
+    const PetscInt nw = (PetscInt)v[NCOL + 1];
+    const double   mw = v[NCOL + 2];
+    if (r == 0) c->nwater0 = nw, c->mwater0 = mw, c->nwater_min = nw, c->nwater_max = nw;
+    c->nwater_min = PetscMin(c->nwater_min, nw), c->nwater_max = PetscMax(c->nwater_max, nw);
+    c->dmass_max  = PetscMax(c->dmass_max, PetscAbsReal(mw - c->mwater0) / c->mwater0);
+  }
   PetscFunctionReturn(0);
 }
 
@@ -159,7 +211,7 @@ static PetscErrorCode TunnelMonitor(Rift rift, PetscInt step, PetscReal t, void 
     PetscCall(RiftWriteOutput(rift));
     while (c->nextsnap < c->snap.size() && t >= c->snap[c->nextsnap] - 1e-12) c->nextsnap++;
   }
-  if (step % c->every == 0) PetscCall(Measure(rift, c, step, t));
+  if (step % c->every == 0 && (c->t.empty() || t > c->t.back())) PetscCall(Measure(rift, c, step, t, PETSC_TRUE)); /* a restart's first sample is the history's last */
   PetscFunctionReturn(0);
 }
 
@@ -282,7 +334,14 @@ int main(int argc, char **argv)
   c.g   = std::sqrt(gv[0] * gv[0] + gv[1] * gv[1]);
   c.vff = std::sqrt(2 * c.g * (c.geo.ycave - c.geo.R - c.geo.yf));
   PetscCall(PetscSNPrintf(file, sizeof(file), "%s_monitor.csv", prefix));
-  PetscCall(RiftCSVOpen(PETSC_COMM_WORLD, file, "t,water_level_m,cave_water_fraction,max_speed_water,max_speed_tunnel,mean_speed_tunnel,n_water_tunnel,tensile,shear,Pt_kPa,max_speed_rock,failure_index,failure_index_wall,rock_asleep,p99_speed_water,discharge_crown", &c.csv));
+  { /* a restarted run (-rift_restart) continues its CSV and takes its history back from it (the summary needs all of it) */
+    PetscBool cont;
+    PetscCall(RiftCSVContinue(rift, file, "t,water_level_m,cave_water_fraction,max_speed_water,max_speed_tunnel,mean_speed_tunnel,n_water_tunnel,tensile,shear,Pt_kPa,max_speed_rock,failure_index,failure_index_wall,rock_asleep,p99_speed_water,discharge_crown,lowest_water_tunnel_m,n_water,water_mass", 0, &c.csv, &cont));
+    if (cont) {
+      PetscCall(ReadHistory(file, &c));
+      while (c.nextsnap < c.snap.size() && c.snap[c.nextsnap] <= c.t.back() + 1e-12) c.nextsnap++; /* the interrupted run wrote those */
+    }
+  }
   PetscCall(RiftMonitorSet(rift, TunnelMonitor, &c, NULL));
   PetscCall(PetscTime(&w0));
   PetscCall(RiftSolve(rift));
@@ -290,7 +349,9 @@ int main(int argc, char **argv)
   PetscCall(RiftGetTime(rift, &tend));
   PetscCall(RiftGetStepNumber(rift, &steps));
   PetscCall(RiftGetGlobalSize(rift, &N));
-  if (c.t.empty() || c.t.back() < tend) PetscCall(Measure(rift, &c, steps, tend)); /* the final state */
+  /* the final state, for the summary; in the CSV only at a sampling step, so that the CSV of a run interrupted by a
+     checkpoint and restarted is the uninterrupted run's line for line (ReadHistory) */
+  if (c.t.empty() || c.t.back() < tend) PetscCall(Measure(rift, &c, steps, tend, (PetscBool)(steps % c.every == 0)));
   if (c.csv) fclose(c.csv);
 
   /* ---- hazard summary */
@@ -405,6 +466,6 @@ int main(int argc, char **argv)
     }
   }
   PetscCall(RiftDestroy(&rift));
-  PetscCall(PetscFinalize());
+  PetscCall(TutorialFinalize());
   return 0;
 }

@@ -5,6 +5,7 @@ static const char help[] = "Hydrostatic tank (Adami, Hu & Adams 2012): water at 
                            "-tank_drift (tolerance on the change of the mean water height, in dp), -tank_decay (final/peak kinetic energy).\n";
 
 #include <rift.h>
+#include "tutorial.h"
 #include <cmath>
 #include <vector>
 
@@ -120,6 +121,6 @@ int main(int argc, char **argv)
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "RESULT error=%.6e particles=%" PetscInt_FMT " steps=%" PetscInt_FMT " wall=%.3f\n", (double)err, N, steps, (double)(w1 - w0)));
   }
   PetscCall(RiftDestroy(&rift));
-  PetscCall(PetscFinalize());
+  PetscCall(TutorialFinalize());
   return 0;
 }

@@ -6,6 +6,7 @@ static const char help[] = "2D dam break: a water column of width a and height 2
                            "-data_dir (reference CSVs).\n";
 
 #include <rift.h>
+#include "tutorial.h"
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -177,6 +178,6 @@ int main(int argc, char **argv)
   }
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "RESULT error=%.6e particles=%" PetscInt_FMT " steps=%" PetscInt_FMT " wall=%.3f\n", (double)PetscAbsReal(lead), N, steps, (double)(t1 - t0)));
   PetscCall(RiftDestroy(&rift));
-  PetscCall(PetscFinalize());
+  PetscCall(TutorialFinalize());
   return 0;
 }

@@ -5,6 +5,7 @@ static const char help[] = "Embedding Rift: a user program registers its own sce
                            "Options: -blob_n (particles per side), -blob_tol (relative centroid error), -blob_lift (raise the blob).\n";
 
 #include <rift.h>
+#include "tutorial.h"
 #include <cmath>
 #include <vector>
 
@@ -91,6 +92,6 @@ int main(int argc, char **argv)
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "User scene 'blob': t = %.3g, wall module %s\n", (double)t, haswall ? "present (FAIL)" : "absent"));
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "centroid vs free fall: max error %.2e of the drop (tolerance %.0e): %s\n", (double)rel, (double)tol, rel <= tol ? "PASS" : "FAIL"));
   PetscCall(RiftDestroy(&rift));
-  PetscCall(PetscFinalize());
+  PetscCall(TutorialFinalize());
   return 0;
 }

@@ -5,6 +5,7 @@ static const char help[] = "Periodic channel: a water layer flowing at u0 over a
                            "(mean velocity, relative), -channel_spread (velocity spread / u), -channel_ptol (profile, of rho g H).\n";
 
 #include <rift.h>
+#include "tutorial.h"
 #include <cmath>
 #include <vector>
 
@@ -89,6 +90,6 @@ int main(int argc, char **argv)
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "RESULT uerr=%.6e perr=%.6e particles=%" PetscInt_FMT " steps=%" PetscInt_FMT " wall=%.3f\n", (double)uerr, (double)PetscMax(err[0], err[1]), N, steps, (double)(w1 - w0)));
   }
   PetscCall(RiftDestroy(&rift));
-  PetscCall(PetscFinalize());
+  PetscCall(TutorialFinalize());
   return 0;
 }

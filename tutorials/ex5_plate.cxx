@@ -6,6 +6,7 @@ static const char help[] = "Oscillating cantilever plate (Gray, Monaghan & Swift
                            "Options: -rift_plate_nh (H/dp), -rift_plate_vf, -rift_plate_free, -plate_tol (relative period error, default 0.10).\n";
 
 #include <rift.h>
+#include "tutorial.h"
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -155,6 +156,6 @@ int main(int argc, char **argv)
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "RESULT error=%.6e particles=%" PetscInt_FMT " steps=%" PetscInt_FMT " wall=%.3f\n", (double)PetscAbsReal(err), N, steps, (double)(w1 - w0)));
   }
   PetscCall(RiftDestroy(&rift));
-  PetscCall(PetscFinalize());
+  PetscCall(TutorialFinalize());
   return 0;
 }

@@ -8,6 +8,7 @@ static const char help[] = "Brazilian disc (docs/validation.md): a disc between 
                            "  -disc_csv FILE (t, platen displacement, load), -disc_data FILE (reference profiles).\n";
 
 #include <rift.h>
+#include "tutorial.h"
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -279,6 +280,6 @@ int main(int argc, char **argv)
   }
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "RESULT error=%.6e err_pointload=%.6e peak_err=%.6e band=%.4f span=%.4f particles=%" PetscInt_FMT " steps=%" PetscInt_FMT " wall=%.3f\n", (double)errf, (double)errcsv, (double)errp, (double)band_frac, (double)span, N, steps, (double)(w1 - w0)));
   PetscCall(RiftDestroy(&rift));
-  PetscCall(PetscFinalize());
+  PetscCall(TutorialFinalize());
   return 0;
 }

@@ -9,6 +9,7 @@ static const char help[] = "Block on an incline (docs/validation.md): an elastic
                            "-incline_fit_delay (s after the ramp before the fit window, default 0.02), -incline_trace (print s(t)), and the scene's -rift_incline_*.\n";
 
 #include <rift.h>
+#include "tutorial.h"
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -199,6 +200,6 @@ int main(int argc, char **argv)
     PetscCall(RiftDestroy(&rift));
   }
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "incline: %s\n", nfail ? "FAIL" : "PASS"));
-  PetscCall(PetscFinalize());
+  PetscCall(TutorialFinalize());
   return 0;
 }

@@ -7,6 +7,7 @@ static const char help[] = "Uniaxial compression of an intact rectangular sample
                            "  of the peak stress, 0.1 and 0.5).\n";
 
 #include <rift.h>
+#include "tutorial.h"
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -191,6 +192,6 @@ int main(int argc, char **argv)
   if (!none) PetscCall(PetscPrintf(PETSC_COMM_WORLD, "stress-strain curve written to %s\n", csv));
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "RESULT error=%.6e err_platen=%.6e ucs_err=%.6e E=%.6e ucs=%.6e particles=%" PetscInt_FMT " steps=%" PetscInt_FMT " wall=%.3f\n", (double)PetscAbsReal(errE), (double)errP, (double)errU, (double)Egauge, (double)c.smax, N, steps, (double)(w1 - w0)));
   PetscCall(RiftDestroy(&rift));
-  PetscCall(PetscFinalize());
+  PetscCall(TutorialFinalize());
   return 0;
 }

@@ -7,6 +7,7 @@ static const char help[] = "Elastic plate clamped at both ends under a still wat
                            "Asserted: the clamps carry the weight of the plate and the water (global equilibrium: the pair\n"
                            "forces of the coupling are equal and opposite), and the pressure on the plate.\n";
 #include <rift.h>
+#include "tutorial.h"
 #include <cmath>
 #include <algorithm>
 #include <vector>
@@ -156,6 +157,6 @@ int main(int argc, char **argv)
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "RESULT error=%.6e particles=%" PetscInt_FMT " steps=%" PetscInt_FMT " wall=%.3f\n", (double)PetscAbsReal(err), N, steps, (double)(w1 - w0)));
   }
   PetscCall(RiftDestroy(&rift));
-  PetscCall(PetscFinalize());
+  PetscCall(TutorialFinalize());
   return 0;
 }

@@ -19,6 +19,10 @@ Subcommands:
                by 'pressures', or by ex10 -hf_csv RUNDIR/stress_strain.csv -rift_output_dir RUNDIR/out).
 
 Runs are one at a time (one MPI rank each unless --mpiexec-np); wall times are those ex10 prints for its solve.
+While a run goes, its progress line (-rift_monitor_progress, every --progress seconds) is printed here; the rest of
+what it prints goes to its output.log.  The study resumes: a run whose last attempt ended well with the same command
+(its mark run_done.txt holds the command) is not run again but read back from its output.log (--force reruns it),
+and the tables are written to a temporary name and renamed, so Ctrl-C never leaves a half-written table.
 Extra ex10 options go in --args, with an equals sign (they start with -): --args="-rift_hydrofrac_hold_pressure".
 
 Examples:
@@ -29,13 +33,18 @@ Examples:
 import argparse
 import csv
 import glob
+import io
 import os
 import re
 import shlex
 import shutil
 import subprocess
 import sys
+import threading
 import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from report import atomic_write  # noqa: E402  (an interrupted study, Ctrl-C, never leaves a half-written table)
 
 PAPER_E = 6.12e9     # apparent modulus (Pa), the paper's §3
 PAPER_UCS = 17.6e6   # UCS at P = 4 MPa (Pa)
@@ -94,6 +103,8 @@ def find_exe(a):
 def run_ex10(a, exe, opts, rundir, label):
     """Runs ex10 with opts in rundir; returns the parsed RESULT line as a dict."""
     os.makedirs(rundir, exist_ok=True)
+    if a.progress > 0:
+        opts = opts + ["-rift_monitor_progress", "%g" % a.progress, "-rift_monitor_progress_label", os.path.basename(rundir)]
     cmd = [exe] + opts + shlex.split(a.args)
     env = dict(os.environ)
     if a.mpiexec_np > 1:
@@ -106,25 +117,42 @@ def run_ex10(a, exe, opts, rundir, label):
             env.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
             env.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
     pretty = " ".join(shlex.quote(c) for c in cmd)
-    print("%s ..." % label, end="", flush=True)
+    logpath, done = os.path.join(rundir, "output.log"), os.path.join(rundir, "run_done.txt")
     t0 = time.time()
-    try:
-        proc = subprocess.run(cmd, cwd=rundir, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                              universal_newlines=True, timeout=a.timeout if a.timeout > 0 else None)
-        out, rc = proc.stdout, proc.returncode
-    except subprocess.TimeoutExpired as e:
-        out = e.stdout if isinstance(e.stdout, str) else (e.stdout or b"").decode(errors="replace")
-        rc = "timeout after %g s" % a.timeout
-    except OSError as e:
-        die("cannot run %s: %s" % (pretty, e))
-    logpath = os.path.join(rundir, "output.log")
-    with open(logpath, "w") as fp:
-        fp.write("$ cd %s && %s\n%s" % (rundir, pretty, out))
+    if not a.force and os.path.isfile(done) and open(done).read().strip() == pretty and os.path.isfile(logpath):
+        out, rc = open(logpath).read(), 0  # complete with the same command: read back, not run again
+        print("%s: complete (same command, %s): read back; --force reruns it" % (label, done), flush=True)
+    else:
+        if os.path.exists(done):
+            os.remove(done)
+        if os.path.isdir(os.path.join(rundir, "out")):
+            shutil.rmtree(os.path.join(rundir, "out"))  # no stale snapshots of an earlier run
+        print("%s ..." % label, flush=True)
+        lines, expired = [], []
+        try:
+            proc = subprocess.Popen(cmd, cwd=rundir, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+        except OSError as e:
+            die("cannot run %s: %s" % (pretty, e))
+        timer = None
+        if a.timeout > 0:  # the run is stopped after --timeout seconds
+            timer = threading.Timer(a.timeout, lambda: (expired.append(1), proc.kill()))
+            timer.start()
+        for line in proc.stdout:  # progress lines to the terminal, everything to the log
+            lines.append(line)
+            if line.startswith("progress"):
+                print("  " + line, end="", flush=True)
+        rc = proc.wait()
+        if timer:
+            timer.cancel()
+        if expired:
+            rc = "timeout after %g s" % a.timeout
+        out = "".join(lines)
+        atomic_write(logpath, "$ cd %s && %s\n%s" % (rundir, pretty, out))
     m = RESULT_RE.findall(out)
     if rc != 0 or not m:
         keep = [ln for ln in out.rstrip().splitlines() if "Configure options" not in ln]
         tail = "\n".join("    " + ln[:300] for ln in keep[-25:])
-        print(" failed", flush=True)
+        print("%s: failed" % label, flush=True)
         msg = "%s failed (exit %s, %.1f s):\n  %s\nlast lines of %s:\n%s" % (label, rc, time.time() - t0, pretty, logpath, tail)
         # above the breakdown pressure the pressurisation alone cracks the sample and cannot come to rest (docs/flaws.md)
         breakdown = "Failure was on in the pre-stage" in out
@@ -144,7 +172,8 @@ def run_ex10(a, exe, opts, rundir, label):
                dp_mm=1e3 * float(extra.get("dp", "nan")), h_over_dp=float(extra.get("hdp", "nan")),
                c_MPa=float(extra.get("c", "nan")) / 1e6, Rt_MPa=float(extra.get("Rt", "nan")) / 1e6,
                Emat_GPa=float(extra.get("Emat", "nan")) / 1e9)
-    print(" UCS %.3f MPa, E %.3f GPa, %d + %d cracks, %.1f s%s" % (row["ucs_MPa"], row["E_GPa"], row["tensile"], row["shear"],
+    atomic_write(done, pretty + "\n")  # the mark of a complete run: its command
+    print("%s: UCS %.3f MPa, E %.3f GPa, %d + %d cracks, %.1f s%s" % (label, row["ucs_MPa"], row["E_GPa"], row["tensile"], row["shear"],
                                                                row["wall_s"], "" if not fails else " (a check FAILed)"), flush=True)
     for f in fails:
         sys.stderr.write("hydrofrac_study.py: note: %s: %s\n" % (label, f))
@@ -152,11 +181,12 @@ def run_ex10(a, exe, opts, rundir, label):
 
 
 def write_csv(path, rows, cols):
-    with open(path, "w", newline="") as fp:
-        w = csv.writer(fp)
-        w.writerow(cols)
-        for r in rows:
-            w.writerow([("%.6g" % r[c]) if isinstance(r[c], float) else r[c] for c in cols])
+    buf = io.StringIO()
+    w = csv.writer(buf)
+    w.writerow(cols)
+    for r in rows:
+        w.writerow([("%.6g" % r[c]) if isinstance(r[c], float) else r[c] for c in cols])
+    atomic_write(path, buf.getvalue())
 
 
 # ---- plots -----------------------------------------------------------------------------------------
@@ -285,8 +315,6 @@ def cmd_pressures(a):
     for k, p in enumerate(a.pressures):
         tag = "P%g" % p
         rd = os.path.join(out, tag)
-        if os.path.isdir(os.path.join(rd, "out")):
-            shutil.rmtree(os.path.join(rd, "out"))  # no stale snapshots of an earlier run
         case = os.path.join(os.path.dirname(os.path.abspath(__file__)), "cases", "hydrofrac_P%gMPa.opts" % p)
         # the paper's pressures are case files (share/rift/cases), the run a user makes by hand; others by option
         popts = ["-options_file", case] if os.path.isfile(case) else ["-rift_hydrofrac_pressure", "%.10g" % (p * 1e6)]
@@ -323,8 +351,7 @@ def cmd_pressures(a):
             line += " (paper 6.5 MPa, error %+.0f %%; docs/validation.md aim: within 20 %%: %s)" % (
                 100 * (drop / 6.5 - 1), "met" if abs(drop / 6.5 - 1) <= 0.2 else "not met")
         lines.append(line + ".")
-    with open(os.path.join(out, "hydrofrac.md"), "w") as fp:
-        fp.write("\n".join(lines) + "\n")
+    atomic_write(os.path.join(out, "hydrofrac.md"), "\n".join(lines) + "\n")
     print("wrote %s\nwrote %s" % (os.path.join(out, "hydrofrac.csv"), os.path.join(out, "hydrofrac.md")))
     if a.no_plot:
         return 0
@@ -393,8 +420,7 @@ def cmd_sensitivity(a):
     if any(r["checks"] != "PASS" for r in rows):
         lines.append("Runs with a FAILed check: " + ", ".join("dp %g h/dp %g" % (r["dp_mm"], r["h_over_dp"]) for r in rows if r["checks"] != "PASS") + ".")
     mdpath = os.path.join(out, "hydrofrac_sensitivity.md")
-    with open(mdpath, "w") as fp:
-        fp.write("\n".join(lines) + "\n")
+    atomic_write(mdpath, "\n".join(lines) + "\n")
     print("wrote %s\nwrote %s" % (csvpath, mdpath))
     if a.no_plot:
         return 0
@@ -450,6 +476,8 @@ def main(argv=None):
     common.add_argument("--timeout", type=float, default=0, help="seconds allowed per run, 0 = no limit")
     common.add_argument("--no-plot", action="store_true", help="no PNGs (no matplotlib needed)")
     common.add_argument("--keep-going", action="store_true", help="tabulate a failed run as ERROR and go on (default: stop)")
+    common.add_argument("--force", action="store_true", help="rerun runs that are complete (by default a run whose last attempt had the same command and ended well is read back)")
+    common.add_argument("--progress", type=float, default=30, help="seconds of wall time between a run's progress lines (-rift_monitor_progress; 0: none)")
     pp = sub.add_parser("pressures", parents=[common], help="P = 0, 4, 8 MPa at one resolution")
     pp.add_argument("--outdir", default="hydrofrac")
     pp.add_argument("--pressures", type=float_list, default=[0.0, 4.0, 8.0], help="flaw pressures in MPa (default 0,4,8)")
@@ -469,7 +497,10 @@ def main(argv=None):
         return 2
     if a.cmd != "plot" and a.mpiexec_np < 1:
         p.error("--mpiexec-np must be at least 1")
-    return {"pressures": cmd_pressures, "sensitivity": cmd_sensitivity, "plot": cmd_plot}[a.cmd](a)
+    try:
+        return {"pressures": cmd_pressures, "sensitivity": cmd_sensitivity, "plot": cmd_plot}[a.cmd](a)
+    except KeyboardInterrupt:  # the running ex10 got the signal too; complete runs keep their mark
+        die("interrupted; complete runs are kept and read back when the study is run again", 130)
 
 
 if __name__ == "__main__":

@@ -225,6 +225,7 @@ def main():
     p.add_argument("--strength-scale", type=float, default=1.0, help="factor S on Table 2's c and R_t (-rift_tunnel_strength_scale)")
     p.add_argument("--extra", default="", help="more ex13_tunnel options")
     p.add_argument("--force", action="store_true", help="rerun cases that are complete (by default a case whose last run had the same command and ended well is skipped)")
+    p.add_argument("--checkpoint-steps", type=int, default=2000, help="steps between a case's checkpoints (0: none); a case interrupted after one continues from it when the study runs again with the same command")
     a = p.parse_args()
     only = [s.strip() for s in a.only.split(",") if s.strip()]
     for s in only:
@@ -247,16 +248,28 @@ def main():
                "-rift_tunnel_strength_scale", repr(a.strength_scale),
                "-tunnel_monitor_interval", "20", "-tunnel_prefix", os.path.join(d, "tunnel"),
                "-rift_monitor_progress", "30", "-rift_monitor_progress_label", tag(c)] + a.extra.split()
+        ck = os.path.join(d, "checkpoint.h5")
+        if a.checkpoint_steps > 0:
+            cmd += ["-rift_checkpoint_interval", str(a.checkpoint_steps), "-rift_checkpoint_file", ck]
         done, line = os.path.join(d, "case_done.txt"), " ".join(cmd)
+        started = os.path.join(d, "case_started.txt")
         if not a.force and os.path.isfile(done) and open(done).read().strip() == line:
             print("tunnel_study.py: case %s complete (same command, %s): skipped; --force reruns it" % (tag(c), done), flush=True)
             return 0
-        print("tunnel_study.py: case %s: %s" % (tag(c), line), flush=True)
+        # an interrupted case (started with the same command, a checkpoint on disk, no mark of completion) continues
+        # from its last checkpoint; ex13 continues its monitor CSV and takes its history back from it
+        resume = (not a.force and a.checkpoint_steps > 0 and os.path.isfile(ck) and os.path.isfile(started)
+                  and open(started).read().strip() == line)
+        run = cmd + (["-rift_restart", ck] if resume else [])
+        print("tunnel_study.py: case %s%s: %s" % (tag(c), " (continued from its checkpoint)" if resume else "", " ".join(run)), flush=True)
         if os.path.exists(done):
             os.remove(done)
-        with open(os.path.join(d, "run.log"), "w") as log:
+        if not resume and os.path.exists(ck):
+            os.remove(ck)  # a checkpoint of another command
+        atomic_write(started, line + "\n")
+        with open(os.path.join(d, "run.log"), "a" if resume else "w") as log:
             # standard output to the log; standard error to the log too, its progress lines also to the terminal
-            proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.PIPE, text=True)
+            proc = subprocess.Popen(run, stdout=log, stderr=subprocess.PIPE, text=True)
             for line in proc.stderr:
                 log.write(line), log.flush()
                 if line.startswith("progress"):

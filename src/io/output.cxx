@@ -58,8 +58,17 @@ PetscErrorCode RiftWriteOutput(Rift rift)
   PetscCall(VecGetArrayRead(rift->X, &x));
   for (PetscInt i = 0; i < rift->nlocal; i++)
     for (PetscInt d = 0; d < rift->dim; d++) coords[i * rift->dim + d] = x[i * rift->bs + rift->xoff + d];
+  for (PetscInt k = 0; k < rift->nphys; k++) /* the modules' derived fields (the rock's failure index) */
+    if (rift->phys[k]->ops->output) PetscCall((*rift->phys[k]->ops->output)(rift->phys[k]));
+  std::vector<PetscReal> speed(rift->nlocal); /* |v|: what ParaView would otherwise compute from velocity_x, _y */
+  for (PetscInt i = 0; i < rift->nlocal; i++) {
+    PetscReal v2 = 0;
+    for (PetscInt d = 0; d < rift->dim; d++) v2 += x[i * rift->bs + rift->voff + d] * x[i * rift->bs + rift->voff + d];
+    speed[i] = std::sqrt(v2);
+  }
   fields[nf++] = {"gid", 1, RIFT_IO_INT64, rift->st->gid.data(), NULL};
   fields[nf++] = {"phase", 1, RIFT_IO_INT, rift->st->phase.data(), NULL};
+  fields[nf++] = {"speed", 1, RIFT_IO_REAL, speed.data(), NULL};
   for (PetscInt c = 0; c < rift->nfield; c++) { /* the written fields (positions are the coordinates) */
     const RiftField *fd = &rift->field[c];
     if (fd->off == rift->xoff || !(fd->flags & RIFT_FIELD_WRITTEN)) continue;

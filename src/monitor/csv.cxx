@@ -84,7 +84,9 @@ PetscErrorCode RiftCSVTrimForRestart(Rift rift, const char file[], PetscInt tcol
             if (c) c++;
           }
           if (!c) continue;
-          if (atof(c) <= rift->restart_t * (1 + 1e-12) + 1e-300) fputs(line, out);
+          /* the line of the restart time itself is kept though its time was printed rounded (7 digits, %.6e): up to
+             half a step later is the same time */
+          if (atof(c) <= rift->restart_t + PetscMin(1e-6 * PetscAbsReal(rift->restart_t), 0.5 * rift->restart_dt) + 1e-300) fputs(line, out);
         }
         fclose(out);
         if (rename(tmp.c_str(), file)) PetscCall(PetscSNPrintf(msg, sizeof(msg), "Cannot rename %s to %s", tmp.c_str(), file));
@@ -95,5 +97,56 @@ PetscErrorCode RiftCSVTrimForRestart(Rift rift, const char file[], PetscInt tcol
   PetscCallMPI(MPI_Bcast(msg, (PetscMPIInt)sizeof(msg), MPI_CHAR, 0, comm));
   PetscCheck(!msg[0], comm, PETSC_ERR_FILE_OPEN, "%s", msg);
   *append = PETSC_TRUE;
+  PetscFunctionReturn(0);
+}
+
+/**
+ * @brief RiftCSVContinue - opens a program's monitor CSV so that a restarted run continues it (rank 0 of the Rift).
+ *
+ * After RiftSetUp() read a checkpoint (-rift_restart), the lines of the file up to the restart time (the value in
+ * column tcol, counted from 0) are kept, the later ones (written by the interrupted run after its checkpoint) dropped,
+ * and the file is opened for appending; *continued is then PETSC_TRUE and the program may read the kept lines back
+ * to restore its own history.  Otherwise (no restart, or a run that starts from a relaxed state) the file is written
+ * afresh with its header, as RiftCSVOpen() does.
+ *
+ * @par Collective
+ * on the Rift's communicator; only its rank 0 opens the file.
+ *
+ * @param[in]  rift      the Rift, after RiftSetUp()
+ * @param[in]  file      the file name
+ * @param[in]  header    the header line, without the newline
+ * @param[in]  tcol      the column that holds the time
+ * @param[out] fp        the file on rank 0, NULL on the other ranks
+ * @param[out] continued whether the file was continued (or NULL)
+ *
+ * @par Options Database Keys
+ * none
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftCSVOpen(), RiftCheckpointWrite(), RiftMonitorSet()
+ */
+PetscErrorCode RiftCSVContinue(Rift rift, const char file[], const char header[], PetscInt tcol, FILE **fp, PetscBool *continued)
+{
+  MPI_Comm    comm = PetscObjectComm((PetscObject)rift);
+  PetscBool   append;
+  PetscMPIInt rank;
+
+  PetscFunctionBegin;
+  PetscValidHeaderSpecific(rift, RIFT_CLASSID, 1);
+  PetscCheck(rift->setupcalled, comm, PETSC_ERR_ORDER, "RiftCSVContinue() after RiftSetUp(): it must know whether the run restarted");
+  PetscCall(RiftCSVTrimForRestart(rift, file, tcol, &append));
+  if (continued) *continued = append;
+  if (!append) {
+    PetscCall(RiftCSVOpen(comm, file, header, fp));
+    PetscFunctionReturn(0);
+  }
+  *fp = NULL;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  if (rank == 0) {
+    *fp = fopen(file, "a");
+    PetscCheck(*fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot open CSV file %s to continue it after the restart", file);
+  }
   PetscFunctionReturn(0);
 }

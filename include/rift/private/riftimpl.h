@@ -54,6 +54,7 @@ struct _RiftPhysicsOps {
   PetscErrorCode (*stabledt)(RiftPhysics, PetscReal *); /* local limit from the last rhs */
   PetscErrorCode (*prestage)(RiftPhysics, PetscBool on, PetscReal c); /* the relaxation pre-stage (docs/starts.md): on, with damping c (1/s); off */
   PetscErrorCode (*view)(RiftPhysics, PetscViewer);
+  PetscErrorCode (*output)(RiftPhysics); /* before an output: fill the module's derived written fields (failure index) */
   PetscErrorCode (*destroy)(RiftPhysics);
 };
 

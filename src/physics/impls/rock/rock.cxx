@@ -546,6 +546,8 @@ static PetscErrorCode SetUp_Rock(RiftPhysics p)
   PetscCall(RiftFieldRegister(rift, "body", 2, RIFT_FIELD_KEPT | RIFT_FIELD_GHOSTED | RIFT_FIELD_WRITTEN, &r->fid_body));  /* body, motion group */
   PetscCall(RiftFieldSetComponents(rift, r->fid_dmg, "damage_mode,failure_time")); /* named scalars in ParaView */
   PetscCall(RiftFieldSetComponents(rift, r->fid_body, "body_id,motion_group"));
+  r->fid_fi = -1;
+  if (rift->outdir[0]) PetscCall(RiftFieldRegister(rift, "failure_index", 1, RIFT_FIELD_WRITTEN, &r->fid_fi)); /* with an output series (-rift_output_dir): filled by Output_Rock */
   {
     PetscInt id;
     PetscCall(RiftFieldFind(rift, "stress", &id));
@@ -1955,6 +1957,21 @@ PetscErrorCode RiftRockGetFailureIndex(Rift rift, PetscReal fi[])
   PetscFunctionReturn(0);
 }
 
+/* Before an output: the failure index of every owned particle (RiftRockGetFailureIndex: 0 off intact rock), capped
+   at 10 so that the infinite index beyond the Mohr-Coulomb apex does not swamp a colour map (docs/design.md, output). */
+static PetscErrorCode Output_Rock(RiftPhysics p)
+{
+  Rift  rift = p->rift;
+  Rock *r    = (Rock *)p->data;
+
+  PetscFunctionBegin;
+  if (r->fid_fi < 0) PetscFunctionReturn(0);
+  PetscReal *fi = RiftFieldArray(rift, r->fid_fi);
+  PetscCall(RiftRockGetFailureIndex(rift, fi));
+  for (PetscInt i = 0; i < rift->nlocal; i++) fi[i] = PetscMin(fi[i], 10.0);
+  PetscFunctionReturn(0);
+}
+
 /**
  * @brief RiftRockGetBodies - the body and the motion group (RiftSetBody()) of each owned particle, in local order; -1
  * for particles that are not rock.
@@ -2106,6 +2123,7 @@ PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Rock(RiftPhysics p)
   p->ops->rhs            = RHS_Rock;
   p->ops->poststep       = PostStep_Rock;
   p->ops->view           = View_Rock;
+  p->ops->output         = Output_Rock;
   p->ops->prestage       = PreStage_Rock;
   p->ops->destroy        = Destroy_Rock;
   PetscFunctionReturn(0);

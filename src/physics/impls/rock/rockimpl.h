@@ -45,6 +45,7 @@ typedef struct {
   RiftRockCorrection corr;                      /* kernel gradient correction */
   PetscInt         off_tau;                     /* state offset of the deviatoric stress (integrated) */
   PetscInt         fid_dmg, fid_body;           /* fields [mode, t_fail], [body, motion group] (migrated, ghosted, checkpointed, written) */
+  PetscInt         fid_fi;                      /* field failure_index (written only, filled before each output; -1: no output) */
   PetscInt         ntau;                        /* 4 in 2D (xx, yy, xy, zz), 6 in 3D */
   PetscInt         fid_B;                       /* field of the correction matrix B of the last step (full correction) or -1 */
   std::vector<PetscReal> Bnew;                  /* B of the last rhs, by local index, for PostStep */

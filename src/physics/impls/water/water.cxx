@@ -15,6 +15,7 @@ typedef struct {
   PetscInt       aux_p, aux_wall; /* pressure; wall state [rho_w, v_w] (or -1) */
   PetscBool      scalar;          /* the scalar pair loop instead of the vectorised one (-rift_water_scalar_loop) */
   PetscReal      damping;         /* a -= c v, in the relaxation pre-stage only (docs/starts.md) */
+  PetscReal      pfloor;          /* cavitation: the EOS pressure is not taken below it (Pa; -PETSC_MAX_REAL: none) */
   PetscInt       userset;         /* settings a program made before the scene (RiftSettingFromScene_Private) */
 } Water;
 
@@ -49,6 +50,16 @@ static PetscErrorCode RiftWaterGetReference_Water(RiftPhysics p, PetscReal *rho0
   PetscFunctionBegin;
   if (rho0) *rho0 = w->rho0;
   if (c0) *c0 = w->c0;
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode RiftWaterSetPressureFloor_Water(RiftPhysics p, PetscReal pfloor)
+{
+  Water *w = (Water *)p->data;
+
+  PetscFunctionBegin;
+  PetscCheck(pfloor <= 0, PetscObjectComm((PetscObject)p), PETSC_ERR_ARG_OUTOFRANGE, "Pressure floor %g Pa must not be positive: it bounds the tension of the water (minus the atmosphere's pressure is a vacuum)", (double)pfloor);
+  if (!RiftSettingFromScene_Private(p->rift, &w->userset, 4)) w->pfloor = pfloor;
   PetscFunctionReturn(0);
 }
 
@@ -94,6 +105,39 @@ PetscErrorCode RiftWaterSetReference(Rift rift, PetscReal rho0, PetscReal c0)
   PetscFunctionBegin;
   PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSWATER, "RiftWaterSetReference", PETSC_TRUE, &p));
   PetscUseMethod(p, "RiftWaterSetReference_C", (RiftPhysics, PetscReal, PetscReal), (p, rho0, c0));
+  PetscFunctionReturn(0);
+}
+
+/**
+ * @brief RiftWaterSetPressureFloor - the scene's cavitation floor of the water pressure (docs/physics.md §4).
+ *
+ * The Tait equation lets weakly compressible water pull with a tension of order rho0 c0^2/gamma times its density
+ * deficit (tens of MPa at 22 % below rho0 with c0 = 519 m/s), which real water cannot sustain: it cavitates once its
+ * absolute pressure reaches the vapour pressure, about minus the atmosphere's in gauge terms.  With a floor the
+ * pressure that enters the momentum equation, the walls and the coupling is max(P_Tait, floor); the density itself
+ * is not changed.  Without a call there is no floor.
+ *
+ * @par Logically collective
+ * every rank passes the same value.
+ *
+ * @param[in] rift   the Rift, in the scene
+ * @param[in] pfloor the lowest (gauge) pressure in Pa, not positive (-101325: a vacuum under one atmosphere)
+ *
+ * @par Options Database Keys
+ * - `-rift_water_pressure_floor <none>` - overrides it (Pa; a very large negative value: none)
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftWaterSetReference(), RIFTPHYSICSWATER, RIFTSCENETUNNEL
+ */
+PetscErrorCode RiftWaterSetPressureFloor(Rift rift, PetscReal pfloor)
+{
+  RiftPhysics p;
+
+  PetscFunctionBegin;
+  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSWATER, "RiftWaterSetPressureFloor", PETSC_TRUE, &p));
+  PetscUseMethod(p, "RiftWaterSetPressureFloor_C", (RiftPhysics, PetscReal), (p, pfloor));
   PetscFunctionReturn(0);
 }
 
@@ -184,6 +228,8 @@ static PetscErrorCode SetFromOptions_Water(RiftPhysics p, PetscOptionItems *Pets
   PetscCheck(w->delta >= 0 && w->delta <= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_water_delta %g must lie in [0, 1] (0.1 is usual)", (double)w->delta);
   PetscCall(PetscOptionsReal("-rift_water_xsph", "XSPH coefficient epsilon (0: off)", "RIFTPHYSICSWATER", w->xsph, &w->xsph, NULL));
   PetscCheck(w->xsph >= 0 && w->xsph <= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_water_xsph %g must lie in [0, 1]", (double)w->xsph);
+  PetscCall(PetscOptionsReal("-rift_water_pressure_floor", "Cavitation floor of the water's gauge pressure (Pa; the EOS pressure is not taken below it; -1.79769e+308: none)", "RiftWaterSetPressureFloor", w->pfloor, &w->pfloor, NULL));
+  PetscCheck(w->pfloor <= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-rift_water_pressure_floor %g must not be positive (Pa; -101325 is a vacuum under one atmosphere)", (double)w->pfloor);
   PetscCall(PetscOptionsBool("-rift_water_scalar_loop", "The scalar water pair loop instead of the vectorised one (the same sums in another order; for comparison)", "RIFTPHYSICSWATER", w->scalar, &w->scalar, NULL));
   PetscOptionsHeadEnd();
   PetscFunctionReturn(0);
@@ -234,7 +280,7 @@ static PetscErrorCode Prepare_Water(RiftPhysics p)
   for (PetscInt k = 0; k < n; k++) {
     PetscReal *hk = hot + k * HS;
     if (hph[k] != RIFT_PHASE_WATER) continue;
-    const PetscReal r = hk[RIFT_HOT_RHO(D)], p = TaitP(w, r);
+    const PetscReal r = hk[RIFT_HOT_RHO(D)], p = PetscMax(TaitP(w, r), w->pfloor); /* cavitation (RiftWaterSetPressureFloor) */
     hk[RIFT_HOT_P(D)] = p / (r * r);
     P[perm[k]]        = p;
   }
@@ -478,13 +524,14 @@ static PetscErrorCode View_Water(RiftPhysics p, PetscViewer viewer)
 
   PetscFunctionBegin;
   PetscCall(PetscViewerASCIIPrintf(viewer, "water: rho0 %g, c0 %g, gamma %g, viscosity alpha %g beta %g, diffusion %s (delta %g), XSPH %g\n", (double)w->rho0, (double)w->c0, (double)w->gamma, (double)w->alpha, (double)w->beta, WaterDiffusions[w->diffusion], (double)w->delta, (double)w->xsph));
+  if (w->pfloor > -PETSC_MAX_REAL) PetscCall(PetscViewerASCIIPrintf(viewer, "water: pressure floor %g Pa (cavitation: the EOS pressure is not taken below it)\n", (double)w->pfloor));
   PetscFunctionReturn(0);
 }
 
 static PetscErrorCode Destroy_Water(RiftPhysics p)
 {
   PetscFunctionBegin;
-  for (const char *name : {"RiftWaterSetReference_C", "RiftWaterGetReference_C", "RiftWaterSetViscosity_C"}) PetscCall(PetscObjectComposeFunction((PetscObject)p, name, NULL));
+  for (const char *name : {"RiftWaterSetReference_C", "RiftWaterGetReference_C", "RiftWaterSetViscosity_C", "RiftWaterSetPressureFloor_C"}) PetscCall(PetscObjectComposeFunction((PetscObject)p, name, NULL));
   PetscCall(PetscFree(p->data));
   PetscFunctionReturn(0);
 }
@@ -540,6 +587,7 @@ PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Water(RiftPhysics p)
   w->xsph      = 0;
   w->rhomin    = 0.5;
   w->rhomax    = 2.0;
+  w->pfloor    = -PETSC_MAX_REAL;
   w->aux_p     = -1;
   w->aux_wall  = -1;
   p->data      = w;
@@ -547,6 +595,7 @@ PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Water(RiftPhysics p)
   PetscCall(PetscObjectComposeFunction((PetscObject)p, "RiftWaterSetReference_C", RiftWaterSetReference_Water));
   PetscCall(PetscObjectComposeFunction((PetscObject)p, "RiftWaterGetReference_C", RiftWaterGetReference_Water));
   PetscCall(PetscObjectComposeFunction((PetscObject)p, "RiftWaterSetViscosity_C", RiftWaterSetViscosity_Water));
+  PetscCall(PetscObjectComposeFunction((PetscObject)p, "RiftWaterSetPressureFloor_C", RiftWaterSetPressureFloor_Water));
   p->ops->setfromoptions = SetFromOptions_Water;
   p->ops->setup          = SetUp_Water;
   p->ops->initialize     = Initialize_Water;

@@ -198,6 +198,10 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Tunnel(Rift rift)
      of it was thrown at 10^2-10^4 m/s and runs blew up (R 6, D 1, K 1.4 at 1.45 s; R 8 at 0.19 s) */
   PetscCall(RiftCouplingSetBrokenAsWall(rift, PETSC_TRUE));
   PetscCall(RiftWaterSetReference(rift, 1000.0, c0));
+  /* water cavitates (RiftWaterSetPressureFloor): at c0 = 519 m/s the Tait pressure of spray 22 % below rho0 is -32 MPa,
+     and two such particles 0.1 dp apart in the tunnel were thrown to 140 m/s (R 6, D 1, K 1, dp 0.2 m, t = 1.46 s:
+     docs/tunnel.md); real water pulls no harder than a vacuum */
+  PetscCall(RiftWaterSetPressureFloor(rift, -101325.0));
   PetscCall(RiftSetDefaultFinalTime(rift, tmax));
   {
     const PetscReal g[2] = {0, -gmag};
