@@ -44,6 +44,7 @@ import threading
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import report  # noqa: E402  (beside this script: the study's report page)
 from report import atomic_write  # noqa: E402  (an interrupted study, Ctrl-C, never leaves a half-written table)
 
 PAPER_E = 6.12e9     # apparent modulus (Pa), the paper's §3
@@ -178,6 +179,20 @@ def run_ex10(a, exe, opts, rundir, label):
     for f in fails:
         sys.stderr.write("hydrofrac_study.py: note: %s: %s\n" % (label, f))
     return row
+
+
+def study_report(a, out, md, images, title, rundirs, name="report", rows=()):
+    """<name>.html beside the tables: the study's Markdown table, every run's checks (prefixed by its run; a run that
+    ended without a result is a FAIL of its own) and the pictures, one self-contained page (share/rift/report.py)"""
+    checks = ["%s: the run ended without a result (%s): FAIL" % (os.path.basename(r["dir"]), r["checks"]) for r in rows
+              if r.get("checks") in ("ERROR", "BREAKDOWN")]
+    for d in rundirs:
+        log = os.path.join(d, "output.log")
+        if os.path.isfile(log):
+            checks += ["%s: %s" % (os.path.basename(d), ln.strip()) for ln in open(log, errors="replace") if re.search(r": (PASS|FAIL)\s*$", ln)]
+    atomic_write(os.path.join(out, name + "_checks.txt"), "\n".join(checks) + "\n")
+    report.write(argparse.Namespace(summary=md, log=os.path.join(out, name + "_checks.txt"), images=images,
+                                    options=" ".join(sys.argv[1:]), title=title, output=os.path.join(out, name + ".html")))
 
 
 def write_csv(path, rows, cols):
@@ -354,6 +369,7 @@ def cmd_pressures(a):
     atomic_write(os.path.join(out, "hydrofrac.md"), "\n".join(lines) + "\n")
     print("wrote %s\nwrote %s" % (os.path.join(out, "hydrofrac.csv"), os.path.join(out, "hydrofrac.md")))
     if a.no_plot:
+        study_report(a, out, os.path.join(out, "hydrofrac.md"), [], "Rift flawed sample: the flaw-pressure study", [r["dir"] for r in rows], rows=rows)
         return 0
     plt = pyplot()
     curves = [("P = %g MPa: UCS %.2f MPa" % (r["P_MPa"], r["ucs_MPa"]), os.path.join(r["dir"], "stress_strain.csv")) for r in rows
@@ -374,6 +390,8 @@ def cmd_pressures(a):
     if panels:
         plot_cracks(plt, panels, os.path.join(out, "cracks.png"))
     print("wrote %s/stress_strain.png, cracks.png and cracks_P<p>.png" % out)
+    study_report(a, out, os.path.join(out, "hydrofrac.md"), [os.path.join(out, "stress_strain.png"), os.path.join(out, "cracks.png")],
+                 "Rift flawed sample: the flaw-pressure study", [r["dir"] for r in rows], rows=rows)
     return 0
 
 
@@ -422,7 +440,9 @@ def cmd_sensitivity(a):
     mdpath = os.path.join(out, "hydrofrac_sensitivity.md")
     atomic_write(mdpath, "\n".join(lines) + "\n")
     print("wrote %s\nwrote %s" % (csvpath, mdpath))
+    rundirs = [os.path.join(out, "runs", "hydrofrac_dp%g_h%g" % (dp, hf)) for dp, hf in plan]
     if a.no_plot:
+        study_report(a, out, mdpath, [], "Rift flawed sample: resolution sensitivity", rundirs, "hydrofrac_sensitivity_report")
         return 0
     plt = pyplot()
     fig, axs = plt.subplots(1, 3, figsize=(14, 4.3))
@@ -449,6 +469,7 @@ def cmd_sensitivity(a):
     fig.savefig(png, dpi=120)
     plt.close(fig)
     print("wrote %s" % png)
+    study_report(a, out, mdpath, [png], "Rift flawed sample: resolution sensitivity", rundirs, "hydrofrac_sensitivity_report")
     return 0
 
 
