@@ -36,6 +36,7 @@ struct State {
   PetscReal               imbalance = 1;
   PetscInt                nrebalance = 0;
   PetscInt64              nnonzero = -1; /* particles with a non-zero -expect_nonzero field */
+  std::vector<PetscReal>  removed;       /* per phase: count and mass removed through open faces (RiftGetRemoved) */
 };
 
 static PetscErrorCode Gather(Rift rift, MPI_Comm comm, State *s)
@@ -177,6 +178,13 @@ static PetscErrorCode Run(PetscInt k, const std::vector<std::string> &opts, Stat
     PetscCall(RiftGetStepNumber(rift, &s->start)); /* a restart starts at the checkpoint's step */
     PetscCall(RiftSolve(rift));
     PetscCall(Gather(rift, comm, s));
+    s->removed.clear();
+    for (PetscInt p = 0; p < RIFT_NUM_PHASES; p++) {
+      PetscInt64 n;
+      PetscReal  m;
+      PetscCall(RiftGetRemoved(rift, (RiftPhase)p, &n, &m));
+      s->removed.push_back((PetscReal)n), s->removed.push_back(m);
+    }
     PetscCall(RiftGetRelaxation(rift, &s->relaxed, &s->relaxloaded, NULL, NULL, NULL, NULL));
     {
       char      fname[64];
@@ -205,6 +213,10 @@ static PetscBool Compare(const State &a, const State &b, PetscReal tol, const ch
 {
   if (a.gid != b.gid || a.bs != b.bs) {
     PetscPrintf(PETSC_COMM_SELF, "%s: particle sets differ (%zu vs %zu particles): FAIL\n", what, a.gid.size(), b.gid.size());
+    return PETSC_FALSE;
+  }
+  if (a.removed != b.removed) { /* the books of the open faces, bit for bit (docs/boundaries.md) */
+    PetscPrintf(PETSC_COMM_SELF, "%s: particles removed through open faces differ (water %g, %.17g kg vs %g, %.17g kg): FAIL\n", what, (double)a.removed[0], (double)a.removed[1], (double)b.removed[0], (double)b.removed[1]);
     return PETSC_FALSE;
   }
   if (a.pairs.size() != b.pairs.size()) {

@@ -342,11 +342,15 @@ int main(int argc, char **argv)
     const PetscReal Ftot = 0.5 * rho0 * gg * (wtop - gbot) * (wtop - gbot), Fcl = 0.5 * rho0 * gg * (wtop - gtop) * (wtop - gtop), Fg = Ftot - Fcl;
     const PetscReal fg1 = c.t1 > 0 ? c.px1 / c.t1 : 0, fcl1 = c.rx1, ftot1 = fg1 + fcl1, eF = (ftot1 - Ftot) / Ftot;
     const PetscReal uuni = ElasticaRise(PETSC_FALSE, c.dxmax / lfree) * lfree, utip = ElasticaRise(PETSC_TRUE, c.dxmax / lfree) * lfree;
-    const PetscBool okf = (PetscBool)(c.nonfinite == 0), okm = (PetscBool)(nw == c.nwater0 && PetscAbsReal(mw - c.mwater0) <= 1e-12 * c.mwater0), okin = (PetscBool)(c.nclose_max == 0);
+    PetscInt64 nrem; /* water that splashed out through the tank's open faces (docs/boundaries.md) counts as kept */
+    PetscReal  mrem;
+    PetscCall(RiftGetRemoved(rift, RIFT_PHASE_WATER, &nrem, &mrem));
+    const PetscBool okf = (PetscBool)(c.nonfinite == 0), okm = (PetscBool)(nw + nrem == c.nwater0 && PetscAbsReal(mw + mrem - c.mwater0) <= 1e-12 * c.mwater0), okin = (PetscBool)(c.nclose_max == 0);
     const PetscBool okF = (PetscBool)(PetscAbsReal(eF) <= 0.03), okdir = (PetscBool)(c.dxmax > 0.1 * lfree && c.dymax > 0 && c.dxmin > -0.5 * dp), okr = (PetscBool)(uuni > 0 && utip > 0 && c.dyatdxmax >= 0.9 * uuni && c.dyatdxmax <= 1.1 * utip);
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "run: t = %.3g s, %" PetscInt_FMT " particles\n", (double)tend, N));
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "check: no non-finite state value: %s\n", okf ? "PASS" : "FAIL"));
-    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "check: water mass %.6e kg/m (%" PetscInt_FMT " particles) at the start, %.6e kg/m (%" PetscInt_FMT ") at the end: %s\n", (double)c.mwater0, c.nwater0, (double)mw, nw, okm ? "PASS" : "FAIL"));
+    if (nrem) PetscCall(PetscPrintf(PETSC_COMM_WORLD, "check: water mass %.6e kg/m (%" PetscInt_FMT " particles) at the start, %.6e kg/m (%" PetscInt_FMT ") at the end plus %.6e kg/m (%" PetscInt64_FMT ") removed through the open faces: %s\n", (double)c.mwater0, c.nwater0, (double)mw, nw, (double)mrem, nrem, okm ? "PASS" : "FAIL"));
+    else PetscCall(PetscPrintf(PETSC_COMM_WORLD, "check: water mass %.6e kg/m (%" PetscInt_FMT " particles) at the start, %.6e kg/m (%" PetscInt_FMT ") at the end: %s\n", (double)c.mwater0, c.nwater0, (double)mw, nw, okm ? "PASS" : "FAIL"));
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "check: no water within %.2g dp of the rubber (closest %.2f dp): %s\n", (double)c.inside, (double)c.dmin_min, okin ? "PASS" : "FAIL"));
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "check: force of the water at release %.4g N/m (gate %.4g from its momentum after the first step, clamp %.4g) vs rho g H^2/2 = %.4g N/m (gate %.4g, clamp %.4g): error %+.2f %% (tolerance 3 %%): %s\n", (double)ftot1, (double)fg1, (double)fcl1, (double)Ftot, (double)Fg, (double)Fcl, (double)(100 * eF), okF ? "PASS" : "FAIL"));
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "check: the free end moves downstream and up: largest dx %.4f m (> 0.1 l), dy %.4f m (> 0), never upstream (smallest dx %+.1e m > -dp/2): %s\n", (double)c.dxmax, (double)c.dymax, (double)c.dxmin, okdir ? "PASS" : "FAIL"));

@@ -163,27 +163,35 @@ static PetscErrorCode ReadHistory(const char file[], Ctx *c)
   /* the CSV's columns after t, in the order of the enum (YTUN is written after them) */
   const int order[NCOL] = {LEVEL, FRAC, VMAX, VTMAX, VTMEAN, NTUN, TENS, SHEAR, PT, VROCK, FIMAX, FIWALL, ASLEEP, V99, QCROWN, YTUN};
 
+  char msg[4352] = ""; /* rank 0's problem, agreed on below so that no rank waits alone */
+
   PetscFunctionBegin;
   PetscCallMPI(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
   if (rank == 0) {
     FILE *in = fopen(file, "r");
     char  line[4096];
-    PetscCheck(in, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot read %s to continue its history after the restart", file);
-    PetscCheck(fgets(line, sizeof(line), in), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s is empty: no history to continue", file);
-    while (fgets(line, sizeof(line), in)) {
-      double v[NCOL + 3];
-      int    k = 0;
-      for (char *s = line; k < W && *s;) {
-        char *e;
-        v[k++] = std::strtod(s, &e);
-        if (e == s) break;
-        s = *e == ',' ? e + 1 : e;
+    if (!in) PetscCall(PetscSNPrintf(msg, sizeof(msg), "Cannot read %s to continue its history after the restart", file));
+    else if (!fgets(line, sizeof(line), in)) PetscCall(PetscSNPrintf(msg, sizeof(msg), "%s is empty: no history to continue", file));
+    else
+      while (!msg[0] && fgets(line, sizeof(line), in)) {
+        double v[NCOL + 3];
+        int    k = 0;
+        char  *s = line, *e = line;
+        while (k < W) { /* W values separated by commas, then the end of the line */
+          v[k] = std::strtod(s, &e);
+          if (e == s) break;
+          k++;
+          if (k < W && *e != ',') break;
+          s = e + 1;
+        }
+        while (*e == ' ' || *e == '\r' || *e == '\n') e++;
+        if (k != W || *e) PetscCall(PetscSNPrintf(msg, sizeof(msg), "%s: a line that is not %d comma-separated numbers (not written by this version of ex13_tunnel?): %s", file, W, line));
+        else rows.insert(rows.end(), v, v + W);
       }
-      PetscCheck(k == W, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: a line with %d of its %d values (not written by this version of ex13_tunnel?): %s", file, k, W, line);
-      rows.insert(rows.end(), v, v + W);
-    }
-    fclose(in);
+    if (in) fclose(in);
   }
+  PetscCallMPI(MPI_Bcast(msg, (PetscMPIInt)sizeof(msg), MPI_CHAR, 0, PETSC_COMM_WORLD));
+  PetscCheck(!msg[0], PETSC_COMM_WORLD, PETSC_ERR_FILE_UNEXPECTED, "%s", msg);
   PetscInt nrow = (PetscInt)(rows.size() / W);
   PetscCallMPI(MPI_Bcast(&nrow, 1, MPIU_INT, 0, PETSC_COMM_WORLD));
   rows.resize((size_t)nrow * W);
@@ -195,6 +203,7 @@ static PetscErrorCode ReadHistory(const char file[], Ctx *c)
     for (int k = 0; k < NCOL; k++) c->col[order[k]].push_back(v[1 + k]);
     const PetscInt nw = (PetscInt)v[NCOL + 1];
     const double   mw = v[NCOL + 2];
+    PetscCheck(mw > 0, PETSC_COMM_WORLD, PETSC_ERR_FILE_UNEXPECTED, "%s: a line with a water mass of %g (damaged file?)", file, mw);
     if (r == 0) c->nwater0 = nw, c->mwater0 = mw, c->nwater_min = nw, c->nwater_max = nw;
     c->nwater_min = PetscMin(c->nwater_min, nw), c->nwater_max = PetscMax(c->nwater_max, nw);
     c->dmass_max  = PetscMax(c->dmass_max, PetscAbsReal(mw - c->mwater0) / c->mwater0);

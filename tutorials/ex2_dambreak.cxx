@@ -115,6 +115,12 @@ int main(int argc, char **argv)
   PetscInt  N0;
   PetscCall(WaterMass(rift, &m0));
   PetscCall(RiftGetGlobalSize(rift, &N0));
+  { /* what the scene made: a restarted run may have lost some already */
+    PetscInt64 nrem0;
+    PetscReal  mrem0;
+    PetscCall(RiftGetRemoved(rift, RIFT_PHASE_WATER, &nrem0, &mrem0));
+    N0 += (PetscInt)nrem0, m0 += mrem0;
+  }
   PetscCall(PetscTime(&t0));
   PetscCall(RiftSolve(rift));
   PetscCall(PetscTime(&t1));

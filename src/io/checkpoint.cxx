@@ -197,8 +197,9 @@ PetscErrorCode RiftCheckpointWrite(Rift rift, const char file[])
     PetscCall(RiftIOWriteAttribute(comm, fh.id, "nglobal", H5T_NATIVE_INT64, H5T_STD_I64LE, &N64));
     { /* open faces (docs/boundaries.md): the ids issued, the ids removed (every rank holds them all; rank 0 writes) and
          the booked counts and masses, so a restart continues the books bit for bit */
-      int64_t nids = rift->nids, nr = (int64_t)rift->st->removed.size();
+      int64_t nids = rift->nids, nr = (int64_t)rift->st->removed.size(), nrb = rift->nremovals;
       PetscCall(RiftIOWriteAttribute(comm, fh.id, "nids", H5T_NATIVE_INT64, H5T_STD_I64LE, &nids));
+      PetscCall(RiftIOWriteAttribute(comm, fh.id, "removals", H5T_NATIVE_INT64, H5T_STD_I64LE, &nrb));
       PetscCall(RiftIOWriteAttribute(comm, fh.id, "removed_count", H5T_NATIVE_INT64, H5T_STD_I64LE, &nr));
       if (nr) PetscCall(RiftIOWriteDataset(comm, fh.id, dxpl.id, "removed", H5T_NATIVE_INT64, H5T_STD_I64LE, (hsize_t)nr, 1, true, 0, rank == 0 ? (hsize_t)nr : 0, rift->st->removed.data()));
       for (PetscInt p = 0; p < RIFT_NUM_PHASES; p++) {
@@ -429,6 +430,8 @@ PetscErrorCode RiftCheckpointLoad(Rift rift)
       int64_t NR = 0;
       char    e3[768] = "";
       if (!ReadScalar(fh.id, "removed_count", H5T_NATIVE_INT64, &NR)) NR = 0;
+      int64_t nrb = 0;
+      if (NR && ReadScalar(fh.id, "removals", H5T_NATIVE_INT64, &nrb)) rift->nremovals = (PetscInt)nrb;
       if (NR < 0 || NR != nids - N) {
         std::snprintf(e3, sizeof(e3), "lists %lld removed particles, but %lld of its %lld ids are missing (damaged file)", (long long)NR, (long long)(nids - N), (long long)nids);
         NR = 0;

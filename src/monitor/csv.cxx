@@ -144,9 +144,9 @@ PetscErrorCode RiftCSVContinue(Rift rift, const char file[], const char header[]
   }
   *fp = NULL;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  if (rank == 0) {
-    *fp = fopen(file, "a");
-    PetscCheck(*fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot open CSV file %s to continue it after the restart", file);
-  }
+  PetscMPIInt bad = 0;
+  if (rank == 0) bad = !(*fp = fopen(file, "a"));
+  PetscCallMPI(MPI_Bcast(&bad, 1, MPI_INT, 0, comm)); /* every rank stops, not rank 0 alone */
+  PetscCheck(!bad, comm, PETSC_ERR_FILE_OPEN, "Cannot open CSV file %s to continue it after the restart", file);
   PetscFunctionReturn(0);
 }

@@ -150,16 +150,22 @@ PetscErrorCode RiftOpenFacesSetUp_Private(Rift rift)
   PetscFunctionReturn(0);
 }
 
-/* The face through which x lies outside the domain (the first direction that is out), or -1. */
+/* The face through which x lies outside the domain, or -1: a closed one if x is beyond any (then it is an error,
+   as the end-of-step pass decides), else the first open one (a removal). */
 PetscErrorCode RiftFaceOf_Private(Rift rift, const PetscReal x[], PetscInt *face)
 {
+  PetscInt open = -1;
+
   PetscFunctionBegin;
   *face = -1;
   for (PetscInt d = 0; d < rift->dim && *face < 0; d++) {
     if (rift->periodic[d]) continue;
-    if (x[d] < rift->lo[d]) *face = 2 * d;
-    else if (x[d] > rift->hi[d]) *face = 2 * d + 1;
+    const PetscInt f = x[d] < rift->lo[d] ? 2 * d : (x[d] > rift->hi[d] ? 2 * d + 1 : -1);
+    if (f < 0) continue;
+    if (!rift->open[f]) *face = f;
+    else if (open < 0) open = f;
   }
+  if (*face < 0) *face = open;
   PetscFunctionReturn(0);
 }
 
@@ -277,11 +283,12 @@ PetscErrorCode RiftOutflowBook_Private(Rift rift, std::vector<char> &gone, Petsc
   std::vector<PetscReal> mine;
   for (PetscInt i = 0; i < nl; i++)
     if (gone[i]) mine.push_back((PetscReal)st->gid[i]), mine.push_back((PetscReal)st->phase[i]), mine.push_back(st->mass[i]); /* ids are exact in a double below 2^53 */
-  PetscMPIInt size, cnt = (PetscMPIInt)mine.size();
+  PetscMPIInt size, cnt;
+  PetscCall(PetscMPIIntCast((PetscInt64)mine.size(), &cnt));
   PetscCallMPI(MPI_Comm_size(comm, &size));
   std::vector<PetscMPIInt> cnts(size), offs(size + 1, 0);
   PetscCallMPI(MPI_Allgather(&cnt, 1, MPI_INT, cnts.data(), 1, MPI_INT, comm));
-  for (PetscMPIInt r = 0; r < size; r++) offs[r + 1] = offs[r] + cnts[r];
+  for (PetscMPIInt r = 0; r < size; r++) PetscCall(PetscMPIIntCast((PetscInt64)offs[r] + cnts[r], &offs[r + 1]));
   std::vector<PetscReal> all(offs[size]);
   PetscCallMPI(MPI_Allgatherv(mine.data(), cnt, MPIU_REAL, all.data(), cnts.data(), offs.data(), MPIU_REAL, comm));
   std::vector<std::pair<PetscInt64, PetscInt>> rows;
