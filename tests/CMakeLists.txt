@@ -112,6 +112,9 @@ rift_error_test(open_faces_closed_side "through its closed face xmax .x = [0-9.]
 rift_error_test(open_faces_periodic "Face xmax is declared open, but direction x is periodic" ex2_dambreak -rift_scene channel -rift_open_faces xmax)
 rift_error_test(open_faces_unknown "-rift_open_faces: unknown face 'top'; give a comma-separated list of xmin, xmax, ymin, ymax, zmin, zmax, or none" ex2_dambreak -rift_open_faces ymax,top)
 rift_error_test(open_faces_adapt_basic "-ts_adapt_type basic cannot follow a change of the local particle count in PETSc 3.18 .its work vectors keep the old size., which a migration between ranks or a removal through an open face makes" ex2_dambreak -rift_dambreak_nx 10 -ts_adapt_type basic)
+# a wall that leaks is an error even where the faces beyond it are open: the tank (open sides and top) with water far too
+# compressible for its depth (c0 = 2 m/s, 10 sqrt(g H) = 30 m/s) is pressed into the corner of its walls
+rift_error_test(wall_leak_tank "Particle [0-9]+ .water. at .* is inside the wall layers on the [xy]m[ai][nx] side of a wall box .[xy] between .*: the wall leaks" ex1_tank -rift_tank_nh 10 -rift_water_c0 2 -ts_max_time 2)
 rift_error_test(open_faces_z_in_2d "-rift_open_faces: face 'zmin' does not exist in a 2D scene" ex2_dambreak -rift_open_faces zmin)
 rift_error_test(bad_geometry_inconsistent "exceeds the tank length" ex2_dambreak -rift_dambreak_width 8 -rift_dambreak_length 5)
 rift_error_test(fixed_dt_too_large "exceeds the stable limit" ex2_dambreak -rift_dambreak_nx 10 -ts_adapt_type none -ts_dt 0.01)

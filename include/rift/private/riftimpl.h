@@ -206,6 +206,10 @@ struct RiftStore {
   std::vector<PetscReal> cuts;
   /* global ids removed through open faces, sorted (the same on every rank; the census expects none of them) */
   std::vector<PetscInt64> removed;
+  /* the slabs of wall layers RiftAddWallLayers made (docs/boundaries.md): per slab RIFT_SLAB values: face, plane
+     (the box face), thickness, the box's lo[3], hi[3], and the mask of its walled faces; water inside one, past the
+     inner layer's centres by dp/2 and 1.5 dp short of its outer side, has leaked into it (RiftWallLeakCheck_Private) */
+  std::vector<PetscReal> slabs;
 };
 #define RIFT_HOT(dim)     (2 * (dim) + 4)
 #define RIFT_HOT_X        0
@@ -435,6 +439,8 @@ PETSC_INTERN PetscErrorCode RiftDomainError_Private(Rift, PetscInt bad, const Pe
 PETSC_INTERN PetscErrorCode RiftPairStoresDrop_Private(Rift, const std::vector<char> &gone, const std::vector<PetscInt64> &gonegid);
 PETSC_INTERN PetscErrorCode RiftOutflowBook_Private(Rift, std::vector<char> &gone, PetscInt64 *nleave, PetscInt step);
 PETSC_INTERN PetscErrorCode RiftOpenFacesView_Private(Rift, PetscViewer);
+PETSC_INTERN PetscErrorCode RiftWallLeakCheck_Private(Rift, PetscInt step);
+#define RIFT_SLAB 10
 PETSC_INTERN PetscErrorCode RiftRemovedSummary_Private(Rift, char line[], size_t len);
 PETSC_INTERN PetscErrorCode RiftGhostsUpdateState(Rift, const PetscReal *x, PetscReal *yghost);
 PETSC_INTERN PetscErrorCode RiftGhostsUpdatePacked(Rift, PetscReal *arr, PetscInt stride, PetscInt off, PetscInt n);

@@ -16,7 +16,8 @@ const char *const RiftFaces[] = {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax",
  * any number of ranks.  A particle that leaves through a closed face stops the run with an error that names the
  * face and says why: past the top of the walls that line it (not a leak), beside them (a leaking wall), or where no
  * wall is.  An open face removes whatever crosses it, so a scene that opens a face lined by walls puts the face at
- * the walls' outer surface: what leaves there went over them (or leaked through them).  Faces are closed
+ * the walls' outer surface: what leaves there went over them.  Water found inside the layers of a RiftAddWallLayers()
+ * wall at a rebuild stops the run as a leak, so a leak does not pass for an outflow.  Faces are closed
  * unless a scene or the program opens them; a program's call before RiftSetUp() beats the scene's.  A face of a
  * periodic direction cannot be open.
  *
@@ -335,5 +336,69 @@ PetscErrorCode RiftOpenFacesView_Private(Rift rift, PetscViewer viewer)
   if (OpenList(rift, -1) == "none") PetscFunctionReturn(0);
   PetscCall(RiftRemovedSummary_Private(rift, line, sizeof(line)));
   PetscCall(PetscViewerASCIIPrintf(viewer, "open faces: %s; removed through them: %s (in %" PetscInt_FMT " rebuilds)\n", OpenList(rift, -1).c_str(), line, rift->nremovals));
+  PetscFunctionReturn(0);
+}
+
+/*
+  RiftWallLeakCheck_Private - at a rebuild: stops the run if an owned water particle lies inside the wall layers of
+  a RiftAddWallLayers box, more than dp deep and more than 1.5 dp short of its outer side (so not water that went
+  over the top and hugs the wall's outside), within the slab's extent (a support short of a wall's free end, its
+  top; in a corner, as deep into the other wall): the wall leaks.  What goes over a wall's top never enters the slab below the top, so
+  this tells a leak from an outflow that the position at the open face cannot (docs/boundaries.md).  Collective.
+*/
+PetscErrorCode RiftWallLeakCheck_Private(Rift rift, PetscInt step)
+{
+  const std::vector<PetscReal> &sl = rift->st->slabs;
+  const PetscInt                ns = (PetscInt)(sl.size() / RIFT_SLAB), dim = rift->dim, bs = rift->bs;
+  const PetscReal               half = 0.5 * rift->dp;
+  PetscInt                      bad = -1, badslab = -1;
+  const PetscReal              *x;
+
+  PetscFunctionBegin;
+  if (!ns || !rift->hasphase[RIFT_PHASE_WATER]) PetscFunctionReturn(0);
+  PetscCall(VecGetArrayRead(rift->X, &x));
+  for (PetscInt i = 0; i < rift->nlocal; i++) {
+    if (rift->st->phase[i] != RIFT_PHASE_WATER) continue;
+    const PetscReal *p = x + (size_t)i * bs + rift->xoff;
+    for (PetscInt k = 0; k < ns; k++) {
+      const PetscReal *s = &sl[(size_t)k * RIFT_SLAB];
+      const PetscInt   f = (PetscInt)s[0], d = f / 2, mask = (PetscInt)s[9];
+      const PetscReal  depth = f % 2 ? p[d] - s[1] : s[1] - p[d], thick = s[2];
+      /* past the inner layer's centres, and short of the outer layer by more than that: not reached from outside */
+      auto inwall = [&](PetscReal z) { return z > 2 * half && z < thick - 3 * half; };
+      if (!inwall(depth)) continue;
+      PetscBool in = PETSC_TRUE;
+      for (PetscInt e = 0; e < dim && in; e++) { /* across the face: along the box (a support short of a free end, a wall's top), or in a corner, as deep into that wall too */
+        if (e == d) continue;
+        const PetscBool wlo = (PetscBool)((mask >> (2 * e)) & 1), whi = (PetscBool)((mask >> (2 * e + 1)) & 1);
+        const PetscReal blo = s[3 + e], bhi = s[6 + e];
+        if (p[e] >= blo + (wlo ? 0 : rift->rc) && p[e] <= bhi - (whi ? 0 : rift->rc)) continue;
+        if (wlo && p[e] < blo && inwall(blo - p[e])) continue;
+        if (whi && p[e] > bhi && inwall(p[e] - bhi)) continue;
+        in = PETSC_FALSE;
+      }
+      if (in && (bad < 0 || rift->st->gid[i] < rift->st->gid[bad])) bad = i, badslab = k;
+    }
+  }
+  char msg[512] = "";
+  if (bad >= 0) {
+    const PetscReal *s = &sl[(size_t)badslab * RIFT_SLAB];
+    const PetscInt   f = (PetscInt)s[0];
+    PetscCall(PetscSNPrintf(msg, sizeof(msg), "is inside the wall layers on the %s side of a wall box (%c between %g and %g)", RiftFaces[f], (char)('x' + f / 2), (double)PetscMin(s[1], f % 2 ? s[1] + s[2] : s[1] - s[2]), (double)PetscMax(s[1], f % 2 ? s[1] + s[2] : s[1] - s[2])));
+  }
+  { /* the message of the lowest id (its slab's words travel with it) */
+    PetscInt64 g = bad >= 0 ? rift->st->gid[bad] : INT64_MAX, gmin;
+    PetscCallMPI(MPI_Allreduce(&g, &gmin, 1, MPIU_INT64, MPI_MIN, PetscObjectComm((PetscObject)rift)));
+    if (gmin != INT64_MAX) {
+      PetscMPIInt rank, owner = -1, gowner;
+      PetscCallMPI(MPI_Comm_rank(PetscObjectComm((PetscObject)rift), &rank));
+      if (g == gmin) owner = rank;
+      PetscCallMPI(MPI_Allreduce(&owner, &gowner, 1, MPI_INT, MPI_MAX, PetscObjectComm((PetscObject)rift)));
+      PetscCallMPI(MPI_Bcast(msg, (PetscMPIInt)sizeof(msg), MPI_CHAR, gowner, PetscObjectComm((PetscObject)rift)));
+      PetscCall(PetscStrlcat(msg, ": the wall leaks (the step is too large for the flow, the water too compressible for its load, or the wall too thin); lower -rift_cfl, raise -rift_water_c0 or add wall layers", sizeof(msg)));
+    }
+  }
+  PetscCall(RiftParticleError(rift, bad, bad >= 0 ? x + (size_t)bad * bs + rift->xoff : NULL, PETSC_ERR_ARG_OUTOFRANGE, msg, step));
+  PetscCall(VecRestoreArrayRead(rift->X, &x));
   PetscFunctionReturn(0);
 }

@@ -794,6 +794,7 @@ PetscErrorCode RiftRedistribute(Rift rift, PetscBool fromxref)
         else if (xi < rift->lo[d]) xi += L;
       }
     PetscCall(VecRestoreArray(rift->X, &x));
+    PetscCall(RiftWallLeakCheck_Private(rift, step)); /* water inside a wall's layers: a leak, not an outflow */
     { /* what left through an open face is removed here, before anything counts it (docs/boundaries.md) */
       std::vector<char> gone;
       PetscInt64        nleave;

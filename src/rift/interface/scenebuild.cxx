@@ -701,5 +701,12 @@ PetscErrorCode RiftAddWallLayers(Rift rift, const PetscReal lo[], const PetscRea
   const PetscInt np = (PetscInt)(x.size() / dim);
   PetscCall(RiftAddParticles(rift, RIFT_PHASE_WALL, np, x.data(), NULL, NULL));
   if (nadded) *nadded = np;
+  for (PetscInt f = 0; f < 2 * dim; f++) { /* the slabs, for the leak check at every rebuild (RiftWallLeakCheck_Private) */
+    if (!(mask & (1 << f))) continue;
+    const PetscInt d = f / 2;
+    PetscReal      s[RIFT_SLAB] = {(PetscReal)f, f % 2 ? lo[d] + n[d] * rift->dp : lo[d], nl * rift->dp, 0, 0, 0, 0, 0, 0, (PetscReal)mask};
+    for (PetscInt e = 0; e < dim; e++) s[3 + e] = lo[e], s[6 + e] = lo[e] + n[e] * rift->dp;
+    rift->st->slabs.insert(rift->st->slabs.end(), s, s + RIFT_SLAB);
+  }
   PetscFunctionReturn(0);
 }
