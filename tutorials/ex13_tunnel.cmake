@@ -39,7 +39,7 @@ endforeach()
 # an options file with a mistyped option: the tutorial runs and says at its end which option it never used
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/case_typo.opts "-rift_scene tunnel\n-rift_tunnel_thicknes 2\n")
 add_test(NAME case_unknown_option COMMAND $<TARGET_FILE:ex13_tunnel> -options_file ${CMAKE_CURRENT_BINARY_DIR}/case_typo.opts -rift_dp 0.5 -ts_max_steps 1 -tunnel_prefix ${CMAKE_CURRENT_BINARY_DIR}/case_typo)
-set_tests_properties(case_unknown_option PROPERTIES LABELS badinput PASS_REGULAR_EXPRESSION "WARNING! 1 option given but never used .a typo, or an option of a module or scene this run does not have.: -rift_tunnel_thicknes 2")
+set_tests_properties(case_unknown_option PROPERTIES LABELS badinput PASS_REGULAR_EXPRESSION "WARNING! 1 option given but never used .a typo, or an option of a module or scene this run does not have.:\nOption left: name:-rift_tunnel_thicknes value: 2")
 add_test(NAME case_missing_file COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ex13_tunnel> -options_file ${PROJECT_SOURCE_DIR}/share/rift/cases/tunnel_D9_K9_R9.opts" "-DREGEX=[Uu]nable to open (the )?options file" -P ${PROJECT_SOURCE_DIR}/tests/check_error.cmake)
 # a run interrupted after a checkpoint and restarted continues its CSV and history (the Table 3 study relies on it)
 add_test(NAME tunnel_restart_continues_history COMMAND bash ${PROJECT_SOURCE_DIR}/tests/check_tunnel_restart.sh $<TARGET_FILE:ex13_tunnel> ${CMAKE_CURRENT_BINARY_DIR}/tunnel_restart)

@@ -7,19 +7,16 @@
 static inline PetscErrorCode TutorialWarnUnused(void)
 {
   PetscInt  n;
-  char    **names, **values;
   PetscBool set;
 
   PetscFunctionBegin;
   PetscCall(PetscOptionsHasName(NULL, NULL, "-options_left", &set)); /* given: PETSc's own report */
   if (!set) {
-    PetscCall(PetscOptionsLeftGet(NULL, &n, &names, &values));
+    PetscCall(PetscOptionsAllUsed(NULL, &n));
     if (n) {
-      PetscCall(PetscPrintf(PETSC_COMM_WORLD, "WARNING! %" PetscInt_FMT " option%s given but never used (a typo, or an option of a module or scene this run does not have):", n, n > 1 ? "s" : ""));
-      for (PetscInt i = 0; i < n; i++) PetscCall(PetscPrintf(PETSC_COMM_WORLD, " -%s%s%s", names[i], values[i] ? " " : "", values[i] ? values[i] : ""));
-      PetscCall(PetscPrintf(PETSC_COMM_WORLD, "\n"));
+      PetscCall(PetscPrintf(PETSC_COMM_WORLD, "WARNING! %" PetscInt_FMT " option%s given but never used (a typo, or an option of a module or scene this run does not have):\n", n, n > 1 ? "s" : ""));
+      PetscCall(PetscOptionsLeft(NULL)); /* one "Option left: name:-x value: v" line each */
     }
-    PetscCall(PetscOptionsLeftRestore(NULL, &n, &names, &values));
   }
   PetscFunctionReturn(0);
 }

@@ -184,15 +184,10 @@ def run_ex10(a, exe, opts, rundir, label):
 def study_report(a, out, md, images, title, rundirs, name="report", rows=()):
     """<name>.html beside the tables: the study's Markdown table, every run's checks (prefixed by its run; a run that
     ended without a result is a FAIL of its own) and the pictures, one self-contained page (share/rift/report.py)"""
-    checks = ["%s: the run ended without a result (%s): FAIL" % (os.path.basename(r["dir"]), r["checks"]) for r in rows
+    failed = ["%s: the run ended without a result (%s): FAIL" % (os.path.basename(r["dir"]), r["checks"]) for r in rows
               if r.get("checks") in ("ERROR", "BREAKDOWN")]
-    for d in rundirs:
-        log = os.path.join(d, "output.log")
-        if os.path.isfile(log):
-            checks += ["%s: %s" % (os.path.basename(d), ln.strip()) for ln in open(log, errors="replace") if re.search(r": (PASS|FAIL)\s*$", ln)]
-    atomic_write(os.path.join(out, name + "_checks.txt"), "\n".join(checks) + "\n")
-    report.write(argparse.Namespace(summary=md, log=os.path.join(out, name + "_checks.txt"), images=images,
-                                    options=" ".join(sys.argv[1:]), title=title, output=os.path.join(out, name + ".html")))
+    report.write_study(md, [(os.path.basename(d), os.path.join(d, "output.log")) for d in rundirs], images, title,
+                       os.path.join(out, name + ".html"), failed)
 
 
 def write_csv(path, rows, cols):

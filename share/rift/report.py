@@ -100,6 +100,19 @@ def checks(texts):
     return rows
 
 
+def write_study(summary, runs, images, title, output, extra=()):
+    """the report of a study: its Markdown summary, the check lines of every run's log or summary prefixed by the
+    run's label (runs: [(label, path)]; a path that does not exist is skipped) after the extra lines, and the
+    pictures; the checks are kept beside the page as <output>_checks.txt"""
+    lines = list(extra)
+    for label, path in runs:
+        if os.path.isfile(path):
+            lines += ["%s: %s" % (label, ln.strip()) for ln in open(path, errors="replace") if re.search(r": (PASS|FAIL)\s*$", ln)]
+    log = os.path.splitext(output)[0] + "_checks.txt"
+    atomic_write(log, "\n".join(lines) + "\n")
+    write(argparse.Namespace(summary=summary, log=log, images=images, options=" ".join(sys.argv[1:]), title=title, output=output))
+
+
 def image(path):
     ext = os.path.splitext(path)[1].lower().lstrip(".")
     mime = {"png": "image/png", "gif": "image/gif", "jpg": "image/jpeg", "jpeg": "image/jpeg", "svg": "image/svg+xml"}.get(ext)

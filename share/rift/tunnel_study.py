@@ -128,17 +128,10 @@ def table(outdir, only):
 def study_report(outdir, only):
     """report.html: the trends, the table, every case's checks (prefixed by the case) and the scenario plots"""
     md = os.path.join(outdir, "report_summary.md")
-    logs = []
-    for c in cases(only):
-        p = os.path.join(outdir, tag(c), "tunnel_summary.md")
-        if os.path.exists(p):
-            logs += ["%s: %s" % (tag(c), l) for l in open(p).read().splitlines() if re.search(r": (PASS|FAIL)\s*$", l)]
     atomic_write(md, "# Table 3 study\n\n## The paper's trends\n\n" + open(os.path.join(outdir, "tunnel_trends.md")).read() +
                  "\n## The cases\n\n" + open(os.path.join(outdir, "tunnel_study.md")).read())
-    atomic_write(os.path.join(outdir, "report_checks.txt"), "\n".join(logs) + "\n")
-    a = argparse.Namespace(summary=md, log=os.path.join(outdir, "report_checks.txt"), images=[os.path.join(outdir, "scenario_*.png")],
-                           options=" ".join(sys.argv[1:]), title="Rift karst tunnel: the Table 3 study", output=os.path.join(outdir, "report.html"))
-    report.write(a)
+    report.write_study(md, [(tag(c), os.path.join(outdir, tag(c), "tunnel_summary.md")) for c in cases(only)],
+                       [os.path.join(outdir, "scenario_*.png")], "Rift karst tunnel: the Table 3 study", os.path.join(outdir, "report.html"))
 
 
 def num(v, none=float("inf")):

@@ -435,7 +435,7 @@ PETSC_INTERN PetscErrorCode RiftRedistribute(Rift, PetscBool fromxref);
 PETSC_INTERN PetscErrorCode RiftCensus(Rift, const char when[]);
 PETSC_INTERN PetscErrorCode RiftOpenFacesSetUp_Private(Rift);
 PETSC_INTERN PetscErrorCode RiftFaceOf_Private(Rift, const PetscReal x[], PetscInt *face);
-PETSC_INTERN PetscErrorCode RiftDomainError_Private(Rift, PetscInt bad, const PetscReal x[], PetscInt step, PetscBool open);
+PETSC_INTERN PetscErrorCode RiftDomainError_Private(Rift, PetscInt bad, const PetscReal x[], PetscInt step);
 PETSC_INTERN PetscErrorCode RiftPairStoresDrop_Private(Rift, const std::vector<char> &gone, const std::vector<PetscInt64> &gonegid);
 PETSC_INTERN PetscErrorCode RiftOutflowBook_Private(Rift, std::vector<char> &gone, PetscInt64 *nleave, PetscInt step);
 PETSC_INTERN PetscErrorCode RiftOpenFacesView_Private(Rift, PetscViewer);

@@ -170,80 +170,53 @@ PetscErrorCode RiftFaceOf_Private(Rift rift, const PetscReal x[], PetscInt *face
   PetscFunctionReturn(0);
 }
 
-/* The walls that line each face: for face f (direction d), the extent in every other direction e of the wall
-   particles within (layers + 3) dp of the face, ext[f][e] = {min, max} (min > max: none).  Collective. */
-static PetscErrorCode WallExtents(Rift rift, PetscReal ext[RIFT_NUM_FACES][RIFT_MAX_DIM][2])
+/* Whether x lies across the slab s (RiftStore::slabs) from its wall box: along the box face it lines, from corner
+   to corner where walls continue it, a support short of a free end (what passes over a wall's top edge dips below
+   it by up to a support: its pressure holds it off the top particles). */
+static PetscBool SlabAcross(Rift rift, const PetscReal *s, const PetscReal x[])
 {
-  const PetscInt   dim = rift->dim, bs = rift->bs;
-  const PetscReal  band = (rift->nlayers + 3) * rift->dp;
-  PetscReal        loc[RIFT_NUM_FACES * RIFT_MAX_DIM * 2], glob[RIFT_NUM_FACES * RIFT_MAX_DIM * 2];
-  const PetscReal *x;
+  const PetscInt d = (PetscInt)s[0] / 2, mask = (PetscInt)s[9];
 
-  PetscFunctionBegin;
-  for (PetscInt k = 0; k < RIFT_NUM_FACES * RIFT_MAX_DIM * 2; k++) loc[k] = -PETSC_MAX_REAL; /* -min and max, one MPI_MAX */
-  PetscCall(VecGetArrayRead(rift->X, &x));
-  for (PetscInt i = 0; i < rift->nlocal; i++) {
-    if (rift->st->phase[i] != RIFT_PHASE_WALL) continue;
-    const PetscReal *xi = x + (size_t)i * bs + rift->xoff;
-    for (PetscInt f = 0; f < 2 * dim; f++) {
-      const PetscInt d = f / 2;
-      if (f % 2 ? xi[d] < rift->hi[d] - band : xi[d] > rift->lo[d] + band) continue;
-      for (PetscInt e = 0; e < dim; e++) {
-        PetscReal *m = &loc[(f * RIFT_MAX_DIM + e) * 2];
-        m[0]         = PetscMax(m[0], -xi[e]);
-        m[1]         = PetscMax(m[1], xi[e]);
-      }
-    }
+  for (PetscInt e = 0; e < rift->dim; e++) {
+    if (e == d) continue;
+    const PetscReal lo = s[3 + e] - (((mask >> (2 * e)) & 1) ? s[2] : -rift->rc), hi = s[6 + e] + (((mask >> (2 * e + 1)) & 1) ? s[2] : -rift->rc);
+    if (!(x[e] >= lo && x[e] <= hi)) return PETSC_FALSE;
   }
-  PetscCall(VecRestoreArrayRead(rift->X, &x));
-  PetscCallMPI(MPI_Allreduce(loc, glob, RIFT_NUM_FACES * RIFT_MAX_DIM * 2, MPIU_REAL, MPI_MAX, PetscObjectComm((PetscObject)rift)));
-  for (PetscInt f = 0; f < RIFT_NUM_FACES; f++)
-    for (PetscInt e = 0; e < RIFT_MAX_DIM; e++) ext[f][e][0] = -glob[(f * RIFT_MAX_DIM + e) * 2], ext[f][e][1] = glob[(f * RIFT_MAX_DIM + e) * 2 + 1];
-  PetscFunctionReturn(0);
-}
-
-/* whether x, leaving through face f, lies beside the walls that line f, below their top (it crossed them, or fell
-   along their outside); *lined:
-   whether walls line f at all */
-static PetscBool AcrossWall(Rift rift, const PetscReal ext[RIFT_NUM_FACES][RIFT_MAX_DIM][2], PetscInt f, const PetscReal x[], PetscBool *lined)
-{
-  /* inside the walls' extent by more than a support radius: what passes over a wall's top edge dips below it by
-     up to a support (its pressure holds it off the top particles), a leak crosses the wall deeper down */
-  const PetscReal tol = -rift->rc;
-  PetscBool       in  = PETSC_TRUE;
-  *lined              = (PetscBool)(ext[f][0][0] <= ext[f][0][1]);
-  for (PetscInt e = 0; e < rift->dim; e++)
-    if (e != f / 2 && !(x[e] >= ext[f][e][0] - tol && x[e] <= ext[f][e][1] + tol)) in = PETSC_FALSE;
-  return (PetscBool)(*lined && in);
+  return PETSC_TRUE;
 }
 
 /*
   RiftDomainError_Private - stops every rank with the message about the first (lowest gid) particle that left the
-  domain: which face, and why (across a wall: a leak; through a closed face past the walls or where none are:
-  declare it open).  bad: this rank's local index or -1; x: its position.  Collective.
+  domain through a closed face: which face, and why, from the wall slabs of RiftAddWallLayers that line it (beside
+  them and below their top: a leak, or water fallen along their outside; past their end: over the top, not a leak;
+  no slab: nothing lines the face).  bad: this rank's local index or -1; x: its position.  Collective.
 */
-PetscErrorCode RiftDomainError_Private(Rift rift, PetscInt bad, const PetscReal x[], PetscInt step, PetscBool open)
+PetscErrorCode RiftDomainError_Private(Rift rift, PetscInt bad, const PetscReal x[], PetscInt step)
 {
   MPI_Comm   comm = PetscObjectComm((PetscObject)rift);
   PetscInt64 g;
-  PetscReal  pos[4], ext[RIFT_NUM_FACES][RIFT_MAX_DIM][2];
+  PetscReal  pos[4];
   PetscInt   f;
   char       where[128], head[256];
 
   PetscFunctionBegin;
   PetscCall(RiftParticleLocate_Private(rift, bad, x, &g, pos));
   if (g == INT64_MAX) PetscFunctionReturn(0);
-  PetscCall(WallExtents(rift, ext));
   PetscCall(RiftFaceOf_Private(rift, pos, &f));
   if (rift->dim == 3) PetscCall(PetscSNPrintf(where, sizeof(where), "(%g, %g, %g)", (double)pos[0], (double)pos[1], (double)pos[2]));
   else PetscCall(PetscSNPrintf(where, sizeof(where), "(%g, %g)", (double)pos[0], (double)pos[1]));
   PetscCheck(f >= 0, comm, PETSC_ERR_PLIB, "Particle %" PetscInt64_FMT " at %s is reported outside the domain but lies inside it (please report this)", g, where);
   const PetscInt  d     = f / 2;
   const PetscReal plane = f % 2 ? rift->hi[d] : rift->lo[d];
-  PetscBool       lined;
-  const PetscBool leak = AcrossWall(rift, ext, f, pos, &lined);
-  PetscCall(PetscSNPrintf(head, sizeof(head), "Particle %" PetscInt64_FMT " (%s) at %s left the domain at step %" PetscInt_FMT " through its %s face %s (%c = %g)", g, RiftPhases[(int)pos[3]], where, step, open && rift->open[f] ? "open" : "closed", RiftFaces[f], (char)('x' + d), (double)plane));
-  if (leak) SETERRQ(comm, PETSC_ERR_ARG_OUTOFRANGE, "%s, beside the walls that line that face and below their top: a wall leaks (the step is too large for the flow, or the wall too thin: lower -rift_cfl or add wall layers), or the particle went over the top and fell along the wall's outside (then declare the face open: -rift_open_faces %s)", head, OpenList(rift, f).c_str());
+  PetscBool       lined = PETSC_FALSE, beside = PETSC_FALSE; /* the slabs are the same on every rank */
+  for (size_t k = 0; k < rift->st->slabs.size(); k += RIFT_SLAB) {
+    const PetscReal *s = &rift->st->slabs[k];
+    if ((PetscInt)s[0] != f) continue;
+    lined  = PETSC_TRUE;
+    beside = (PetscBool)(beside || SlabAcross(rift, s, pos));
+  }
+  PetscCall(PetscSNPrintf(head, sizeof(head), "Particle %" PetscInt64_FMT " (%s) at %s left the domain at step %" PetscInt_FMT " through its closed face %s (%c = %g)", g, RiftPhases[(int)pos[3]], where, step, RiftFaces[f], (char)('x' + d), (double)plane));
+  if (beside) SETERRQ(comm, PETSC_ERR_ARG_OUTOFRANGE, "%s, beside the walls that line that face and below their top: a wall leaks (the step is too large for the flow, or the wall too thin: lower -rift_cfl or add wall layers), or the particle went over the top and fell along the wall's outside (then declare the face open: -rift_open_faces %s)", head, OpenList(rift, f).c_str());
   if (lined) SETERRQ(comm, PETSC_ERR_ARG_OUTOFRANGE, "%s, past the end of the walls that line it (over their top, not a wall leak): declare the face open to remove what leaves there (-rift_open_faces %s) or enlarge the domain", head, OpenList(rift, f).c_str());
   SETERRQ(comm, PETSC_ERR_ARG_OUTOFRANGE, "%s, where no wall lines it: declare the face open to remove what leaves there (-rift_open_faces %s), enlarge the domain, or lower the time step if the particle was thrown out", head, OpenList(rift, f).c_str());
 }
@@ -339,6 +312,31 @@ PetscErrorCode RiftOpenFacesView_Private(Rift rift, PetscViewer viewer)
   PetscFunctionReturn(0);
 }
 
+/* the slab of wall layers water at x has leaked into (RiftWallLeakCheck_Private), or -1 */
+static PetscInt SlabHolding(Rift rift, const PetscReal x[])
+{
+  const std::vector<PetscReal> &sl = rift->st->slabs;
+  const PetscReal               half = 0.5 * rift->dp;
+
+  for (size_t k = 0; k < sl.size(); k += RIFT_SLAB) {
+    const PetscReal *s = &sl[k];
+    const PetscInt   f = (PetscInt)s[0], d = f / 2, mask = (PetscInt)s[9];
+    const PetscReal  thick = s[2];
+    /* more than dp deep, and short of the outer layer by more than that: not water that hugs the wall's outside */
+    auto inwall = [&](PetscReal z) { return z > 2 * half && z < thick - 3 * half; };
+    if (!inwall(f % 2 ? x[d] - s[1] : s[1] - x[d])) continue;
+    PetscBool in = PETSC_TRUE;
+    for (PetscInt e = 0; e < rift->dim && in; e++) { /* along the box (a support short of a free end, a wall's top), or in a corner, as deep into that wall too */
+      if (e == d) continue;
+      const PetscBool wlo = (PetscBool)((mask >> (2 * e)) & 1), whi = (PetscBool)((mask >> (2 * e + 1)) & 1);
+      const PetscReal blo = s[3 + e], bhi = s[6 + e];
+      in = (PetscBool)((x[e] >= blo + (wlo ? 0 : rift->rc) && x[e] <= bhi - (whi ? 0 : rift->rc)) || (wlo && x[e] < blo && inwall(blo - x[e])) || (whi && x[e] > bhi && inwall(x[e] - bhi)));
+    }
+    if (in) return (PetscInt)(k / RIFT_SLAB);
+  }
+  return -1;
+}
+
 /*
   RiftWallLeakCheck_Private - at a rebuild: stops the run if an owned water particle lies inside the wall layers of
   a RiftAddWallLayers box, more than dp deep and more than 1.5 dp short of its outer side (so not water that went
@@ -348,57 +346,25 @@ PetscErrorCode RiftOpenFacesView_Private(Rift rift, PetscViewer viewer)
 */
 PetscErrorCode RiftWallLeakCheck_Private(Rift rift, PetscInt step)
 {
-  const std::vector<PetscReal> &sl = rift->st->slabs;
-  const PetscInt                ns = (PetscInt)(sl.size() / RIFT_SLAB), dim = rift->dim, bs = rift->bs;
-  const PetscReal               half = 0.5 * rift->dp;
-  PetscInt                      bad = -1, badslab = -1;
-  const PetscReal              *x;
+  const PetscInt   bs = rift->bs;
+  PetscInt         bad = -1;
+  const PetscReal *x;
 
   PetscFunctionBegin;
-  if (!ns || !rift->hasphase[RIFT_PHASE_WATER]) PetscFunctionReturn(0);
+  if (rift->st->slabs.empty() || !rift->hasphase[RIFT_PHASE_WATER]) PetscFunctionReturn(0);
   PetscCall(VecGetArrayRead(rift->X, &x));
-  for (PetscInt i = 0; i < rift->nlocal; i++) {
-    if (rift->st->phase[i] != RIFT_PHASE_WATER) continue;
-    const PetscReal *p = x + (size_t)i * bs + rift->xoff;
-    for (PetscInt k = 0; k < ns; k++) {
-      const PetscReal *s = &sl[(size_t)k * RIFT_SLAB];
-      const PetscInt   f = (PetscInt)s[0], d = f / 2, mask = (PetscInt)s[9];
-      const PetscReal  depth = f % 2 ? p[d] - s[1] : s[1] - p[d], thick = s[2];
-      /* past the inner layer's centres, and short of the outer layer by more than that: not reached from outside */
-      auto inwall = [&](PetscReal z) { return z > 2 * half && z < thick - 3 * half; };
-      if (!inwall(depth)) continue;
-      PetscBool in = PETSC_TRUE;
-      for (PetscInt e = 0; e < dim && in; e++) { /* across the face: along the box (a support short of a free end, a wall's top), or in a corner, as deep into that wall too */
-        if (e == d) continue;
-        const PetscBool wlo = (PetscBool)((mask >> (2 * e)) & 1), whi = (PetscBool)((mask >> (2 * e + 1)) & 1);
-        const PetscReal blo = s[3 + e], bhi = s[6 + e];
-        if (p[e] >= blo + (wlo ? 0 : rift->rc) && p[e] <= bhi - (whi ? 0 : rift->rc)) continue;
-        if (wlo && p[e] < blo && inwall(blo - p[e])) continue;
-        if (whi && p[e] > bhi && inwall(p[e] - bhi)) continue;
-        in = PETSC_FALSE;
-      }
-      if (in && (bad < 0 || rift->st->gid[i] < rift->st->gid[bad])) bad = i, badslab = k;
-    }
-  }
-  char msg[512] = "";
-  if (bad >= 0) {
-    const PetscReal *s = &sl[(size_t)badslab * RIFT_SLAB];
+  for (PetscInt i = 0; i < rift->nlocal; i++)
+    if (rift->st->phase[i] == RIFT_PHASE_WATER && (bad < 0 || rift->st->gid[i] < rift->st->gid[bad]) && SlabHolding(rift, x + (size_t)i * bs + rift->xoff) >= 0) bad = i;
+  PetscInt64 g;
+  PetscReal  pos[4];
+  PetscCall(RiftParticleLocate_Private(rift, bad, bad >= 0 ? x + (size_t)bad * bs + rift->xoff : NULL, &g, pos));
+  if (g != INT64_MAX) { /* every rank has the position and the slabs, so every rank words the same message */
+    const PetscReal *s = &rift->st->slabs[(size_t)SlabHolding(rift, pos) * RIFT_SLAB];
     const PetscInt   f = (PetscInt)s[0];
-    PetscCall(PetscSNPrintf(msg, sizeof(msg), "is inside the wall layers on the %s side of a wall box (%c between %g and %g)", RiftFaces[f], (char)('x' + f / 2), (double)PetscMin(s[1], f % 2 ? s[1] + s[2] : s[1] - s[2]), (double)PetscMax(s[1], f % 2 ? s[1] + s[2] : s[1] - s[2])));
+    char             msg[512];
+    PetscCall(PetscSNPrintf(msg, sizeof(msg), "is inside the wall layers on the %s side of a wall box (%c between %g and %g): the wall leaks (the step is too large for the flow, the water too compressible for its load, or the wall too thin); lower -rift_cfl, raise -rift_water_c0 or add wall layers", RiftFaces[f], (char)('x' + f / 2), (double)PetscMin(s[1], f % 2 ? s[1] + s[2] : s[1] - s[2]), (double)PetscMax(s[1], f % 2 ? s[1] + s[2] : s[1] - s[2])));
+    PetscCall(RiftParticleError(rift, bad, bad >= 0 ? x + (size_t)bad * bs + rift->xoff : NULL, PETSC_ERR_ARG_OUTOFRANGE, msg, step));
   }
-  { /* the message of the lowest id (its slab's words travel with it) */
-    PetscInt64 g = bad >= 0 ? rift->st->gid[bad] : INT64_MAX, gmin;
-    PetscCallMPI(MPI_Allreduce(&g, &gmin, 1, MPIU_INT64, MPI_MIN, PetscObjectComm((PetscObject)rift)));
-    if (gmin != INT64_MAX) {
-      PetscMPIInt rank, owner = -1, gowner;
-      PetscCallMPI(MPI_Comm_rank(PetscObjectComm((PetscObject)rift), &rank));
-      if (g == gmin) owner = rank;
-      PetscCallMPI(MPI_Allreduce(&owner, &gowner, 1, MPI_INT, MPI_MAX, PetscObjectComm((PetscObject)rift)));
-      PetscCallMPI(MPI_Bcast(msg, (PetscMPIInt)sizeof(msg), MPI_CHAR, gowner, PetscObjectComm((PetscObject)rift)));
-      PetscCall(PetscStrlcat(msg, ": the wall leaks (the step is too large for the flow, the water too compressible for its load, or the wall too thin); lower -rift_cfl, raise -rift_water_c0 or add wall layers", sizeof(msg)));
-    }
-  }
-  PetscCall(RiftParticleError(rift, bad, bad >= 0 ? x + (size_t)bad * bs + rift->xoff : NULL, PETSC_ERR_ARG_OUTOFRANGE, msg, step));
   PetscCall(VecRestoreArrayRead(rift->X, &x));
   PetscFunctionReturn(0);
 }

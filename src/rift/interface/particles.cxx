@@ -295,7 +295,7 @@ PetscErrorCode RiftCheckState(Rift rift, PetscInt step)
     }
   if (badfinite >= 0) bad = -1; /* one message: the non-finite value first */
   PetscCall(RiftParticleError(rift, badfinite, badfinite >= 0 ? x + badfinite * rift->bs + rift->xoff : NULL, PETSC_ERR_FP, "has a non-finite state value (the run became unstable: lower -rift_cfl or check the material parameters)", step));
-  PetscCall(RiftDomainError_Private(rift, bad, bad >= 0 ? x + bad * rift->bs + rift->xoff : NULL, step, PETSC_FALSE)); /* which face, and why */
+  PetscCall(RiftDomainError_Private(rift, bad, bad >= 0 ? x + bad * rift->bs + rift->xoff : NULL, step)); /* which face, and why */
   PetscCall(VecRestoreArrayRead(rift->X, &x));
   PetscCall(PetscLogEventEnd(RIFT_Checks, rift, 0, 0, 0));
   PetscFunctionReturn(0);
