@@ -437,9 +437,16 @@ PETSC_INTERN PetscErrorCode RiftOpenFacesSetUp_Private(Rift);
 PETSC_INTERN PetscErrorCode RiftFaceOf_Private(Rift, const PetscReal x[], PetscInt *face);
 PETSC_INTERN PetscErrorCode RiftDomainError_Private(Rift, PetscInt bad, const PetscReal x[], PetscInt step);
 PETSC_INTERN PetscErrorCode RiftPairStoresDrop_Private(Rift, const std::vector<char> &gone, const std::vector<PetscInt64> &gonegid);
-PETSC_INTERN PetscErrorCode RiftOutflowBook_Private(Rift, std::vector<char> &gone, PetscInt64 *nleave, PetscInt step);
+PETSC_INTERN PetscErrorCode RiftOutflowBook_Private(Rift, std::vector<char> &gone, PetscInt64 *nleave);
 PETSC_INTERN PetscErrorCode RiftOpenFacesView_Private(Rift, PetscViewer);
 PETSC_INTERN PetscErrorCode RiftWallLeakCheck_Private(Rift, PetscInt step);
+/* whether any face of the domain is open (RiftSetFaceOpen) */
+static inline PetscBool RiftAnyFaceOpen(const struct _p_Rift *rift)
+{
+  for (PetscInt f = 0; f < 2 * rift->dim; f++)
+    if (rift->open[f]) return PETSC_TRUE;
+  return PETSC_FALSE;
+}
 #define RIFT_SLAB 10
 PETSC_INTERN PetscErrorCode RiftRemovedSummary_Private(Rift, char line[], size_t len);
 PETSC_INTERN PetscErrorCode RiftGhostsUpdateState(Rift, const PetscReal *x, PetscReal *yghost);

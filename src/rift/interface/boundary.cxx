@@ -227,19 +227,17 @@ PetscErrorCode RiftDomainError_Private(Rift rift, PetscInt bad, const PetscReal 
   those of their partners, and lowers the global counts.  *nleave: how many, over all ranks.  The caller removes
   them (RiftRedistribute).  Collective.
 */
-PetscErrorCode RiftOutflowBook_Private(Rift rift, std::vector<char> &gone, PetscInt64 *nleave, PetscInt step)
+PetscErrorCode RiftOutflowBook_Private(Rift rift, std::vector<char> &gone, PetscInt64 *nleave)
 {
   MPI_Comm         comm = PetscObjectComm((PetscObject)rift);
   RiftStore       *st   = rift->st;
-  const PetscInt   nl = rift->nlocal, dim = rift->dim, bs = rift->bs;
+  const PetscInt   nl = rift->nlocal, bs = rift->bs;
   const PetscReal *x;
   PetscInt64       n = 0;
-  PetscBool        any = PETSC_FALSE;
 
   PetscFunctionBegin;
   *nleave = 0;
-  for (PetscInt f = 0; f < 2 * dim; f++) any = (PetscBool)(any || rift->open[f]);
-  if (!any) PetscFunctionReturn(0);
+  if (!RiftAnyFaceOpen(rift)) PetscFunctionReturn(0);
   gone.assign(nl, 0);
   PetscCall(VecGetArrayRead(rift->X, &x));
   for (PetscInt i = 0; i < nl; i++) {
@@ -306,7 +304,7 @@ PetscErrorCode RiftOpenFacesView_Private(Rift rift, PetscViewer viewer)
   char line[512];
 
   PetscFunctionBegin;
-  if (OpenList(rift, -1) == "none") PetscFunctionReturn(0);
+  if (!RiftAnyFaceOpen(rift)) PetscFunctionReturn(0);
   PetscCall(RiftRemovedSummary_Private(rift, line, sizeof(line)));
   PetscCall(PetscViewerASCIIPrintf(viewer, "open faces: %s; removed through them: %s (in %" PetscInt_FMT " rebuilds)\n", OpenList(rift, -1).c_str(), line, rift->nremovals));
   PetscFunctionReturn(0);

@@ -344,20 +344,21 @@ static PetscErrorCode RiftMigrate(Rift rift, const std::vector<PetscMPIInt> &own
   PetscInt       n;
 
   PetscFunctionBegin;
-  /* one rank carries the positions at build and the rates beside the swarm (it has no migration fields: a removal
-     through an open face is its only migration, and every particle stays), matched again by global id below */
-  const PetscBool        carry = rift->migrate_fields;
+  /* inswarm: the swarm carries the positions at build and the rates (more than one rank); one rank has no migration
+     fields (a removal through an open face is its only migration, and every particle stays), so it keeps them beside
+     the swarm and matches them again by global id below */
+  const PetscBool        inswarm = rift->migrate_fields;
   std::vector<PetscReal> keepx, keepr, keepp;
   PetscMPIInt            size;
   PetscCallMPI(MPI_Comm_size(comm, &size));
-  PetscCheck(carry || size == 1, comm, PETSC_ERR_PLIB, "Migration on a swarm without the migration fields");
+  PetscCheck(inswarm || size == 1, comm, PETSC_ERR_PLIB, "Migration on a swarm without the migration fields");
   PetscCall(RiftSyncStateToSwarm(rift));
   if (rift->ts) PetscCall(TSRiftKDKGetRates_Private(rift->ts, &F0, &Y, &fsal));
   else fsal = rift->restart_fsal; /* a restart before the TS exists: the same on every rank */
   PetscCall(DMSwarmGetField(sw, DMSwarmField_rank, NULL, NULL, (void **)&rk));
   for (PetscInt i = 0; i < nl; i++) rk[i] = owner[i];
   PetscCall(DMSwarmRestoreField(sw, DMSwarmField_rank, NULL, NULL, (void **)&rk));
-  if (!carry) {
+  if (!inswarm) {
     keepx.assign(st->nb.xref.begin(), st->nb.xref.begin() + (size_t)nl * dim);
     if (fsal) {
       const PetscReal *a0 = st->rates.data(), *a1 = st->ratept.data();
@@ -377,7 +378,7 @@ static PetscErrorCode RiftMigrate(Rift rift, const std::vector<PetscMPIInt> &own
     for (PetscInt i = 0; i < nl * dim; i++) f[i] = st->nb.xref[i];
     PetscCall(DMSwarmRestoreField(sw, "rift_xref", NULL, NULL, (void **)&f));
   }
-  if (fsal && carry) {
+  if (fsal && inswarm) {
     const PetscReal *a0 = st->rates.data(), *a1 = st->ratept.data();
     if (rift->ts) {
       PetscCall(VecGetArrayRead(F0, &a0));
@@ -425,7 +426,7 @@ static PetscErrorCode RiftMigrate(Rift rift, const std::vector<PetscMPIInt> &own
   PetscCall(DMSwarmRestoreField(sw, "mass", NULL, NULL, (void **)&m));
   PetscCall(DMSwarmRestoreField(sw, "phase", NULL, NULL, (void **)&ph));
   std::vector<PetscInt> src; /* one rank: the old local index of each particle, by global id */
-  if (!carry) {
+  if (!inswarm) {
     std::vector<std::pair<PetscInt64, PetscInt>> byid(nl);
     for (PetscInt i = 0; i < nl; i++) byid[i] = {oldgid[i], i};
     std::sort(byid.begin(), byid.end());
@@ -433,7 +434,7 @@ static PetscErrorCode RiftMigrate(Rift rift, const std::vector<PetscMPIInt> &own
     for (PetscInt i = 0; i < n; i++) src[i] = std::lower_bound(byid.begin(), byid.end(), std::make_pair(st->gid[i], (PetscInt)-1))->second;
   }
   st->nb.xref.resize((size_t)n * dim);
-  if (carry) {
+  if (inswarm) {
     PetscCall(DMSwarmGetField(sw, "rift_xref", NULL, NULL, (void **)&f));
     for (PetscInt i = 0; i < n; i++)
       for (PetscInt d = 0; d < dim; d++) st->nb.xref[i * dim + d] = f[order[i] * dim + d];
@@ -464,7 +465,7 @@ static PetscErrorCode RiftMigrate(Rift rift, const std::vector<PetscMPIInt> &own
     }
     PetscCall(VecRestoreArray(Xn, &x));
   }
-  if (fsal && !carry) {
+  if (fsal && !inswarm) {
     st->rates.resize((size_t)n * bs);
     st->ratept.resize((size_t)n * bs);
     for (PetscInt i = 0; i < n; i++)
@@ -798,7 +799,7 @@ PetscErrorCode RiftRedistribute(Rift rift, PetscBool fromxref)
     { /* what left through an open face is removed here, before anything counts it (docs/boundaries.md) */
       std::vector<char> gone;
       PetscInt64        nleave;
-      PetscCall(RiftOutflowBook_Private(rift, gone, &nleave, step));
+      PetscCall(RiftOutflowBook_Private(rift, gone, &nleave));
       if (nleave) { /* every particle stays on its rank (the owners of the last build); only the leavers go */
         std::vector<PetscMPIInt> self(rift->nlocal, rank);
         PetscCall(PetscLogEventBegin(RIFT_Migrate, rift, 0, 0, 0));

@@ -166,8 +166,7 @@ PetscErrorCode RiftSetUp(Rift rift)
     PetscCall(PetscObjectTypeCompare((PetscObject)adapt, TSADAPTNONE, &ok2));
     /* PETSc 3.18's TSAdaptReset keeps the other adaptors' work vectors at the old local size; the local size changes
        in a migration (more than one rank) and when particles leave through an open face (docs/boundaries.md) */
-    PetscBool anyopen = PETSC_FALSE;
-    for (PetscInt f = 0; f < 2 * rift->dim; f++) anyopen = (PetscBool)(anyopen || rift->open[f]);
+    const PetscBool anyopen = RiftAnyFaceOpen(rift);
     PetscCheck((size == 1 && !anyopen) || ok1 || ok2, comm, PETSC_ERR_SUP, "-ts_adapt_type %s cannot follow a change of the local particle count in PETSc 3.18 (its work vectors keep the old size), which a migration between ranks or a removal through an open face makes: use -ts_adapt_type rift (the default) or none%s", ((PetscObject)adapt)->type_name, anyopen ? ", or close the faces (-rift_open_faces none)" : " on more than one rank");
   }
   PetscCall(TSGetMaxTime(rift->ts, &tmax));
