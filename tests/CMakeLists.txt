@@ -148,8 +148,13 @@ foreach(frag IN LISTS RIFT_TEST_FRAGMENTS)
   include(${frag})
 endforeach()
 # the linearised rock operator in thin plates (docs/bending.md): the linear correction is soft in bending, weights
-# exact for quadratic fields are not, and the Timoshenko reference
+# exact for quadratic fields are not, the Timoshenko and plane-strain continuum references, and the clamp's share
+# (root rotation with fixed clamp particles, none with a mirror clamp)
 add_test(NAME bending_operator_check COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/share/rift/bending_operator.py check)
+# the plate under water deflects as the plate under a body load of the same resultant, and with artificial stress the
+# t/dp 10 plate is linear in its load (docs/bending.md, "The water-loaded plate")
+add_test(NAME plate_water_acts_as_weight COMMAND bash ${PROJECT_SOURCE_DIR}/tests/check_plate_load.sh $<TARGET_FILE:ex9_waterplate>)
+set_tests_properties(plate_water_acts_as_weight PROPERTIES PASS_REGULAR_EXPRESSION "plate load: PASS")
 # the tables of the tutorials' reference outputs in docs/validation.md are what share/rift/validation_tables.py makes of
 # tutorials/output/*.out (run it after changing an output)
 add_test(NAME validation_tables_up_to_date COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/share/rift/validation_tables.py --check)

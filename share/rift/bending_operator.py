@@ -11,9 +11,11 @@ holds for both.  With `quad` the weights are exact for quadratic fields (moving 
   static  the plate clamped at both ends under its own weight (tutorials/ex9_waterplate, dry): K u = f solved
   modal   the free-free plate (tutorials/ex5_plate -rift_plate_free): the first bending frequency of K, M = rho V
   beam    Timoshenko beam references (a beam finite-element model: shear and rotary inertia)
+  clamp   the clamped plate against the plane-strain continuum (bilinear finite elements): the midspan error split
+          into the bending share and the root rotation, with Rift's clamp (fixed particles) and a mirror clamp
   check   asserts the findings of docs/bending.md at t/dp = 3 (seconds): exits 1 if one fails
 
-Usage: bending_operator.py static|modal|beam|check [t/dp ...]
+Usage: bending_operator.py static|modal|beam|clamp|check [t/dp ...]
 """
 import sys
 import numpy as np
@@ -45,15 +47,20 @@ def weights(P, dp, h, mode):
     return np.einsum('aji,abj->abi', Ai, q)[..., :2]
 
 
-def stiffness(P, dp, om, E, nu, cols):
-    """the columns `cols` (dof indices) of dF/du, F the particles' internal forces (plane strain)"""
+def stiffness(P, dp, om, E, nu, cols, image=None):
+    """the columns `cols` (dof indices) of dF/du, F the particles' internal forces (plane strain).  image: for the
+    fixed particles (the others -1), the particle whose displacement they take with the sign reversed (a mirror
+    clamp); without it a fixed particle stays at u = 0 and its stress comes from its neighbours, as in Rift"""
     V = dp * dp
     lam, mu = E * nu / ((1 + nu) * (1 - 2 * nu)), E / (2 * (1 + nu))
     N = len(P)
     K = np.zeros((2 * N, len(cols)))
+    img = np.where(image >= 0)[0] if image is not None else []
     for k, c in enumerate(cols):
         u = np.zeros((N, 2))
         u[c // 2, c % 2] = 1.0
+        if len(img):
+            u[img] = -u[image[img]]
         G = np.einsum('abi,abj->aij', (u[None, :, :] - u[:, None, :]) * V, om)
         eps = 0.5 * (G + G.transpose(0, 2, 1))
         sig = 2 * mu * eps + lam * (eps[:, 0, 0] + eps[:, 1, 1])[:, None, None] * np.eye(2)
@@ -90,21 +97,85 @@ def timoshenko(L, t, E, nu, rho, bc, q=None, ne=400, kappa=5 / 6):
     return np.sqrt(ev[2] if bc == 'ff' else ev[0])
 
 
-def static(nt, hf, mode, L=1.0, t=0.1, Lc=0.2, E=1e8, nu=0.3, rho=2000, g=9.81):
-    """midspan deflection of the dry clamped plate (ex9's defaults), and the beam theories"""
+def static(nt, hf, mode, L=1.0, t=0.1, Lc=0.2, E=1e8, nu=0.3, rho=2000, g=9.81, clamp='elastic', profile=False):
+    """midspan deflection of the dry clamped plate (ex9's defaults), and the beam theories.  clamp 'elastic': the
+    clamps are fixed particles (Rift's); 'mirror': each clamp particle takes the reversed displacement of its
+    mirror image across the clamp face, an odd extension of the span's field.  profile: also the midline
+    deflection (mean over each column) against x"""
     dp = t / nt
     X, Y = np.meshgrid(np.arange(-Lc + dp / 2, L + Lc, dp), -t + dp * (np.arange(nt) + 0.5))
     P = np.c_[X.ravel(), Y.ravel()]
     free = np.where((P[:, 0] > 0) & (P[:, 0] < L))[0]
+    image = None
+    if clamp == 'mirror':
+        cell = {(int(round(2 * x / dp)), int(round(2 * y / dp))): a for a, (x, y) in enumerate(P)}
+        xm = np.where(P[:, 0] < 0, -P[:, 0], 2 * L - P[:, 0])
+        image = np.array([-1 if (0 < P[a, 0] < L) else cell.get((int(round(2 * xm[a] / dp)), int(round(2 * P[a, 1] / dp))), -1)
+                          for a in range(len(P))])
     dofs = np.ravel([[2 * a, 2 * a + 1] for a in free])
-    K = stiffness(P, dp, weights(P, dp, hf * dp, mode), E, nu, dofs)[dofs]
+    K = stiffness(P, dp, weights(P, dp, hf * dp, mode), E, nu, dofs, image)[dofs]
     f = np.zeros((len(free), 2))
     f[:, 1] = -rho * g * dp * dp
     u = np.linalg.lstsq(K, -f.ravel(), rcond=1e-12)[0].reshape(-1, 2)
     w = -u[np.abs(P[free, 0] - L / 2) < 0.6 * dp, 1].mean()
     q = rho * g * t
     wEB = q * L**4 / (384 * E * t**3 / (12 * (1 - nu**2)))
+    if profile:
+        xs = np.unique(np.round(P[free, 0], 12))
+        return w, wEB, timoshenko(L, t, E, nu, rho, 'cc', q=q), xs, np.array([-u[np.isclose(P[free, 0], x), 1].mean() for x in xs])
     return w, wEB, timoshenko(L, t, E, nu, rho, 'cc', q=q)
+
+
+def continuum(nx, ny, L=1.0, t=0.1, E=1e8, nu=0.3, rho=2000, g=9.81):
+    """the plane-strain continuum of the dry clamped plate: bilinear finite elements on an nx x ny grid, the faces
+    x = 0 and x = L fixed, the plate's weight as body force.  The midline deflection (mean over each column of
+    nodes) at the nodes' x"""
+    import scipy.sparse as sp
+    import scipy.sparse.linalg as spl
+    lam, mu = E * nu / ((1 + nu) * (1 - 2 * nu)), E / (2 * (1 + nu))
+    C = np.array([[lam + 2 * mu, lam, 0], [lam, lam + 2 * mu, 0], [0, 0, mu]])
+    hx, hy = L / nx, t / ny
+    Ke = np.zeros((8, 8))
+    for xi in (-1 / np.sqrt(3), 1 / np.sqrt(3)):
+        for eta in (-1 / np.sqrt(3), 1 / np.sqrt(3)):
+            dN = 0.25 * np.array([[eta - 1, 1 - eta, 1 + eta, -1 - eta], [xi - 1, -1 - xi, 1 + xi, 1 - xi]]) * np.array([[2 / hx], [2 / hy]])
+            B = np.zeros((3, 8))
+            B[0, 0::2], B[1, 1::2], B[2, 0::2], B[2, 1::2] = dN[0], dN[1], dN[1], dN[0]
+            Ke += B.T @ C @ B * hx * hy / 4
+    I, J = np.meshgrid(np.arange(nx), np.arange(ny))
+    n0 = (J * (nx + 1) + I).ravel()
+    nodes = np.c_[n0, n0 + 1, n0 + nx + 2, n0 + nx + 1]
+    d = np.repeat(2 * nodes, 2, axis=1) + np.tile([0, 1], 4)
+    N = (nx + 1) * (ny + 1)
+    K = sp.csr_matrix((np.tile(Ke.ravel(), len(d)), (np.repeat(d, 8, axis=1).ravel(), np.tile(d, 8).ravel())), shape=(2 * N, 2 * N))
+    f = np.zeros(2 * N)
+    np.add.at(f, d[:, 1::2].ravel(), -rho * g * hx * hy / 4)
+    col = np.arange(N) % (nx + 1)
+    fr = np.repeat((col > 0) & (col < nx), 2)
+    u = np.zeros(2 * N)
+    u[fr] = spl.spsolve(K[fr][:, fr].tocsc(), f[fr])
+    return np.arange(nx + 1) * hx, -u[1::2].reshape(ny + 1, nx + 1).mean(axis=0)
+
+
+def continuum_midspan(n=(100, 200, 400)):
+    """the continuum's midspan deflection, extrapolated from grids of n x n/10 elements (Richardson, order 2), with
+    the last grid's profile"""
+    ws = []
+    for nx in n:
+        xs, w = continuum(nx, nx // 10)
+        ws.append(w[nx // 2])
+    return ws[-1] + (ws[-1] - ws[-2]) / 3, xs, w
+
+
+def split(nt, hf, mode, clamp='elastic'):
+    """the clamped plate's midspan error against the continuum, split: the SPH midline profile fitted as
+    a (the continuum's profile) + b x (L - x), the second term being the mode that an end rotation adds.
+    Returns (error, bending share a - 1, root-rotation share b L^2/4 / w_continuum)"""
+    wc, xc, pc = continuum_midspan()
+    w, _, _, xs, px = static(nt, hf, mode, clamp=clamp, profile=True)
+    A = np.c_[np.interp(xs, xc, pc), xs * (1 - xs)]
+    (a, b), *_ = np.linalg.lstsq(A, px, rcond=None)
+    return w / wc - 1, a - 1, b / 4 / wc
 
 
 def modal(nt, hf, mode, L=0.4, t=0.02, E=2e6, nu=0.3975, rho=1000):
@@ -119,6 +190,16 @@ def modal(nt, hf, mode, L=0.4, t=0.02, E=2e6, nu=0.3975, rho=1000):
     return np.sqrt(ev[k]), wEB, timoshenko(L, t, E, nu, rho, 'ff')
 
 
+def wEB0(L=1.0, t=0.1, E=1e8, nu=0.3, rho=2000, g=9.81):
+    """Euler-Bernoulli midspan deflection of the dry clamped plate (ex9's defaults)"""
+    return rho * g * t * L**4 / (384 * E * t**3 / (12 * (1 - nu**2)))
+
+
+def wT0(L=1.0, t=0.1, E=1e8, nu=0.3, rho=2000, g=9.81):
+    """the Timoshenko beam model's midspan deflection of the dry clamped plate"""
+    return timoshenko(L, t, E, nu, rho, 'cc', q=rho * g * t)
+
+
 def main(argv):
     what = argv[1] if len(argv) > 1 else 'check'
     nts = [int(a) for a in argv[2:]] or [3, 4, 5]
@@ -130,6 +211,17 @@ def main(argv):
         for bc, L, kL in [('cf', 0.2, 1.875104069), ('ff', 0.4, 4.730040745), ('ff', 0.2, 4.730040745)]:
             wEB = (kL / L) ** 2 * np.sqrt(E * H**2 / (12 * rho * (1 - nu**2)))
             print('%s plate (ex5), L/H %g: Timoshenko / Euler-Bernoulli period %.4f' % ({'cf': 'cantilever', 'ff': 'free-free'}[bc], L / H, wEB / timoshenko(L, H, E, nu, rho, bc)))
+        return 0
+    if what == 'clamp':
+        wc, _, _ = continuum_midspan((100, 200, 400, 800))
+        print('continuum (plane strain, bilinear elements to 800 x 80, extrapolated): midspan deflection %.5e m, '
+              '%+.2f %% vs Euler-Bernoulli, %+.2f %% vs Timoshenko' % (wc, 100 * (wc / wEB0() - 1), 100 * (wc / wT0() - 1)))
+        for mode in ('lin', 'quad'):
+            for nt in nts:
+                for clamp in ('elastic', 'mirror'):
+                    e, eb, er = split(nt, 1.3, mode, clamp)
+                    print('%-4s t/dp %2d h/dp 1.3, %-7s clamp: %+6.1f %% vs the continuum = bending %+6.1f %% + root rotation %+6.1f %%'
+                          % (mode, nt, clamp, 100 * e, 100 * eb, 100 * er), flush=True)
         return 0
     if what in ('static', 'modal'):
         for mode in ('lin', 'quad'):
@@ -149,7 +241,15 @@ def main(argv):
     w, wEB, wT = modal(3, 1.3, 'quad')
     e_quad = wT / w - 1
     ws, wsEB, wsT = static(3, 1.3, 'lin')
-    for name, val, lo, hi in [('linear correction, free-free period error vs Timoshenko', e_lin, 0.40, 0.80),
+    wc, _, _ = continuum_midspan()
+    e_el, eb_el, er_el = split(3, 1.3, 'quad', 'elastic')
+    e_mi, _, _ = split(3, 1.3, 'quad', 'mirror')
+    for name, val, lo, hi in [('the continuum / Timoshenko, clamped plate', wc / wsT, 0.98, 1.0),
+                              ('quadratic weights, fixed-particle clamp: error vs the continuum', e_el, 0.30, 0.60),
+                              ('  of which the root rotation', er_el, 0.25, 0.60),
+                              ('  of which the bending', eb_el, -0.05, 0.10),
+                              ('quadratic weights, mirror clamp: error vs the continuum', e_mi, -0.05, 0.08),
+('linear correction, free-free period error vs Timoshenko', e_lin, 0.40, 0.80),
                               ('quadratic weights, free-free period error vs Timoshenko', e_quad, 0.0, 0.10),
                               ('linear correction, clamped deflection error vs Timoshenko', ws / wsT - 1, 0.8, 3.0),
                               ('Timoshenko / Euler-Bernoulli, clamped plate', wsT / wsEB, 1.130, 1.145)]:

@@ -72,6 +72,7 @@ def parse_summary(path):
          "peak_Pt_kPa": g(r"peak (\S+) kPa"), "peak_Pt_time_s": g(r"peak \S+ kPa at (\S+) s"),
          "time_above_limit_s": g(r"time above \S+ kPa: (\S+) s"),
          "failure_index_wall": g(r"^closest to failure .*?, (\S+) at \S+ s in the wall"),
+         "failure_index_free": g(r"^closest to failure .*?: (\S+ at \S+ s) in all free rock"),
          "strength_scale": g(r"strength scale S = (\S+),"), "particles": g(r"dp = \S+ m, (\d+) particles"),
          "steps": g(r"^(\d+) steps in"), "wall_s": g(r"steps in (\S+) s wall")}
     for k, s in enumerate(["I", "II", "III", "IV", "V"]):
