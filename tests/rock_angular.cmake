@@ -1,0 +1,20 @@
+# Angular momentum of a free stressed rock block (docs/rock.md, "Angular momentum"): no support, no gravity, a uniform
+# initial stress that relaxes.  The continuum has no internal torque; the SPH rock's pair forces must not make one.
+add_executable(test_rock_angular test_rock_angular.cxx)
+target_link_libraries(test_rock_angular PRIVATE rift)
+function(rift_angular_test name)
+  string(JOIN " " args ${ARGN})
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DEXE=$<TARGET_FILE:test_rock_angular>" -DNP=1 -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+    "-DARGS=${args}" -DOUT=${CMAKE_CURRENT_BINARY_DIR}/${name}.log -P ${PROJECT_SOURCE_DIR}/cmake/RunTutorial.cmake)
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${RIFT_TEST_ENV}" LABELS unit)
+endfunction()
+# central pair forces (an isotropic stress, no correction, no artificial stress) and the kick-drift-kick step:
+# the angular momentum stays zero to round-off
+rift_angular_test(rock_angular_central -stress -1e6,-1e6,0 -rift_rock_correction none -rift_rock_artificial_stress 0 -steps 200 -tol 1e-12)
+# an anisotropic stress with the full correction: torque-free up to the density weighting and the lagged correction
+# matrix (measured 3.8e-4)
+rift_angular_test(rock_angular_full -rift_rock_artificial_stress 0 -steps 200 -tol 2e-3)
+# what is not torque-free, pinned at what was measured (docs/rock.md): the uncorrected stress divergence (2.4e-2) and
+# Monaghan's artificial stress (4.0e-2), a tensor that acts along grad W, where the support is cut off
+rift_angular_test(rock_angular_uncorrected_torque -rift_rock_correction none -rift_rock_artificial_stress 0 -steps 200 -expect torque -tol 1e-2)
+rift_angular_test(rock_angular_artificial_stress_torque -rift_rock_artificial_stress 0.3 -steps 200 -expect torque -tol 1e-2)
