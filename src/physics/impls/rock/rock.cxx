@@ -479,6 +479,7 @@ static PetscErrorCode SetFromOptions_Rock(RiftPhysics p, PetscOptionItems *Petsc
   PetscCall(PetscOptionsReal("-rift_rock_beta", "Artificial viscosity beta", "RIFTPHYSICSROCK", r->beta, &r->beta, NULL));
   PetscCall(PetscOptionsReal("-rift_rock_artificial_stress", "Artificial stress epsilon (0: off)", "RIFTPHYSICSROCK", r->as_eps, &r->as_eps, NULL));
   PetscCall(PetscOptionsReal("-rift_rock_artificial_stress_exponent", "Artificial stress exponent n", "RIFTPHYSICSROCK", r->as_n, &r->as_n, NULL));
+  PetscCall(PetscOptionsBool("-rift_rock_artificial_stress_central", "Trial: the artificial stress's pair force projected on the pair direction, a central force with no torque (docs/rock.md, Angular momentum; the scalar loop)", "RIFTPHYSICSROCK", r->as_central, &r->as_central, NULL));
   PetscCall(PetscOptionsEnum("-rift_rock_correction", "Kernel gradient correction: none, of the velocity gradient, or also of the stress divergence (full)", "RIFTPHYSICSROCK", RiftRockCorrections, (PetscEnum)r->corr, (PetscEnum *)&r->corr, NULL));
   PetscCall(PetscOptionsReal("-rift_rock_damping", "Mass-proportional damping c of free rock, a -= c v (1/s; dynamic relaxation)", "RiftRockSetDamping", r->damping, &r->damping, NULL));
   PetscCall(PetscOptionsBool("-rift_rock_failure", "Mohr-Coulomb failure with tension cut-off (kernel-broken cracking)", "RIFTPHYSICSROCK", r->failure, &r->failure, NULL));
@@ -852,6 +853,7 @@ static PetscErrorCode RHS_Rock_Impl(Rift rift, Rock *r)
   const PetscReal  c = std::sqrt((r->K + 4.0 * r->G / 3.0) / r->mat.rho0), alpha = r->alpha, beta = r->beta;
   const PetscReal  iWdp = 1.0 / (K::W(rift->dp * ih) * f0), asn = r->as_n;
   const PetscBool  n4 = (PetscBool)(asn == 4.0);
+  const bool       central = r->as_central;
   PetscReal        sigmax = 0, *Bnew = NULL;
   PetscLogDouble   npair = 0;
 
@@ -922,10 +924,17 @@ static PetscErrorCode RHS_Rock_Impl(Rift rift, Rock *r)
       const PetscReal *sb = SR + (size_t)b * WS;
       PetscReal        Rb[D][D];
       if (AS) SymToMat<D>(sb + D * D, Rb);
+      PetscReal qc = 0; /* -rift_rock_artificial_stress_central: (R_a + R_b) along the pair, x^T (R_a + R_b) x / r^2 */
+      if (AS && central) {
+        for (PetscInt d = 0; d < D; d++)
+          for (PetscInt e = 0; e < D; e++) qc += (Ra[d][e] + Rb[d][e]) * dx[d] * dx[e];
+        qc *= fn / r2;
+      }
       for (PetscInt d = 0; d < D; d++) {
         PetscReal s = 0;
         for (PetscInt e = 0; e < D; e++) s += (Sa[d][e] + sb[d * D + e]) * dx[e];
-        if (AS)
+        if (AS && central) s += qc * dx[d];
+        else if (AS)
           for (PetscInt e = 0; e < D; e++) s += (Ra[d][e] + Rb[d][e]) * fn * dx[e];
         s -= pi * dx[d];
         acc[d] += mb * s * dWr;
@@ -1371,7 +1380,7 @@ static PetscErrorCode RHS_Rock_Loop(Rift rift, Rock *r)
   PetscFunctionBegin;
 #if defined(RIFT_AVX2)
   if constexpr (D == 2 && K::simd) {
-    if (!r->ncut && r->as_n == 4.0 && !r->scalar && !r->generic && !r->mixed) { /* the AVX2 loop (docs/performance.md) */
+    if (!r->ncut && r->as_n == 4.0 && !r->scalar && !r->generic && !r->mixed && !r->as_central) { /* the AVX2 loop (docs/performance.md) */
       if (vc && as) PetscCall(RHS_Rock_AVX2<K, true, true>(rift, r));
       else if (vc) PetscCall(RHS_Rock_AVX2<K, true, false>(rift, r));
       else if (as) PetscCall(RHS_Rock_AVX2<K, false, true>(rift, r));
@@ -1381,7 +1390,7 @@ static PetscErrorCode RHS_Rock_Loop(Rift rift, Rock *r)
   }
 #endif
   if constexpr (K::simd) {
-    if (r->mixed && !r->ncut && r->as_n == 4.0 && !r->scalar) { /* the mixed-precision trial: float pair arithmetic */
+    if (r->mixed && !r->ncut && r->as_n == 4.0 && !r->scalar && !r->as_central) { /* the mixed-precision trial: float pair arithmetic */
       constexpr int WF = 2 * RIFT_SIMD_W;
       if (vc && as) PetscCall(RHS_Rock_SIMD<D, K, true, true, float, WF>(rift, r));
       else if (vc) PetscCall(RHS_Rock_SIMD<D, K, true, false, float, WF>(rift, r));
@@ -1390,7 +1399,7 @@ static PetscErrorCode RHS_Rock_Loop(Rift rift, Rock *r)
       PetscFunctionReturn(0);
     }
   }
-  if (K::simd && !r->ncut && r->as_n == 4.0 && !r->scalar) { /* the vectorised loop (docs/performance.md) */
+  if (K::simd && !r->ncut && r->as_n == 4.0 && !r->scalar && !r->as_central) { /* the vectorised loop (docs/performance.md) */
     if (vc && as) PetscCall(RHS_Rock_SIMD<D, K, true, true>(rift, r));
     else if (vc) PetscCall(RHS_Rock_SIMD<D, K, true, false>(rift, r));
     else if (as) PetscCall(RHS_Rock_SIMD<D, K, false, true>(rift, r));
@@ -1667,7 +1676,7 @@ static PetscErrorCode View_Rock(RiftPhysics p, PetscViewer viewer)
   Rock *r = (Rock *)p->data;
 
   PetscFunctionBegin;
-  PetscCall(PetscViewerASCIIPrintf(viewer, "rock: rho0 %g, E %g, nu %g (K %g, G %g, c %g m/s); viscosity alpha %g beta %g; artificial stress %g (n %g)\n", (double)r->mat.rho0, (double)r->mat.E, (double)r->mat.nu, (double)r->K, (double)r->G, (double)std::sqrt((r->K + 4 * r->G / 3) / r->mat.rho0), (double)r->alpha, (double)r->beta, (double)r->as_eps, (double)r->as_n));
+  PetscCall(PetscViewerASCIIPrintf(viewer, "rock: rho0 %g, E %g, nu %g (K %g, G %g, c %g m/s); viscosity alpha %g beta %g; artificial stress %g (n %g%s)\n", (double)r->mat.rho0, (double)r->mat.E, (double)r->mat.nu, (double)r->K, (double)r->G, (double)std::sqrt((r->K + 4 * r->G / 3) / r->mat.rho0), (double)r->alpha, (double)r->beta, (double)r->as_eps, (double)r->as_n, r->as_central ? ", along the pair" : ""));
   if (r->failure) PetscCall(PetscViewerASCIIPrintf(viewer, "rock failure: tension cut-off R_t %g, Mohr-Coulomb c %g, phi %g deg (strength reduction K %g), kernel-broken bonds\n", (double)r->Rt, (double)r->c, (double)r->mat.friction, (double)r->mat.strength_reduction));
   else PetscCall(PetscViewerASCIIPrintf(viewer, "rock failure: off (elastic)\n"));
   {
@@ -2076,6 +2085,7 @@ static PetscErrorCode PreStage_Rock(RiftPhysics p, PetscBool on, PetscReal c)
  * - `-rift_rock_visibility <true>` - no kernel bond between intact particles with broken rock between them (2D)
  * - `-rift_rock_visibility_keep <true>` - a bond hidden by broken rock stays broken when the broken particles move away
  * - `-rift_rock_sleep <the scene's, else false>` and `-rift_rock_sleep_*` - sleeping far-field rock (RiftRockSetSleep())
+ * - `-rift_rock_artificial_stress_central <false>` - trial: the artificial stress's pair force along the pair only, torque-free (the scalar loop)
  * - `-rift_rock_scalar_loop <false>`, `-rift_rock_generic_simd <false>` - the scalar, or the compiler-vectorised, pair loop instead of the hand-written AVX2 one (for comparison)
  * - `-rift_rock_mixed_precision <false>` - trial: float pair arithmetic in the vectorised loop (docs/performance.md: not adopted)
  *
