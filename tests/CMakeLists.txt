@@ -174,6 +174,9 @@ add_test(NAME bad_resolution_tunnel COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FIL
 # The Table 3 study driver skips complete cases and reruns changed ones (issue 16 item 7)
 add_test(NAME study_resume COMMAND bash ${PROJECT_SOURCE_DIR}/tests/check_study_resume.sh /usr/bin/python3 ${PROJECT_SOURCE_DIR}/share/rift/tunnel_study.py ${CMAKE_CURRENT_BINARY_DIR}/study_resume)
 set_tests_properties(study_resume PROPERTIES PASS_REGULAR_EXPRESSION "study resume: PASS")
+# the strength bisection of the stability brackets (docs/strength.md) on a stand-in solver
+add_test(NAME brackets_bisect COMMAND bash ${PROJECT_SOURCE_DIR}/tests/check_brackets_bisect.sh /usr/bin/python3 ${PROJECT_SOURCE_DIR}/share/rift/tunnel_brackets.py ${CMAKE_CURRENT_BINARY_DIR}/brackets_bisect)
+set_tests_properties(brackets_bisect PROPERTIES PASS_REGULAR_EXPRESSION "brackets bisect: PASS")
 add_test(NAME hydrofrac_study_resume COMMAND bash ${PROJECT_SOURCE_DIR}/tests/check_hydrofrac_resume.sh /usr/bin/python3 ${PROJECT_SOURCE_DIR}/share/rift/hydrofrac_study.py ${CMAKE_CURRENT_BINARY_DIR}/hydrofrac_resume)
 set_tests_properties(hydrofrac_study_resume PROPERTIES PASS_REGULAR_EXPRESSION "hydrofrac resume: PASS")
 

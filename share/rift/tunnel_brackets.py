@@ -58,14 +58,7 @@ def run(exe, outdir, dp, scales, jobs, tmax, only):
 
     def one(job):
         S, (D, K, _) = job
-        pre = os.path.join(outdir, "S%.4g_D%g_K%g" % (S, D, K))
-        if not os.path.exists(pre + "_summary.md"):
-            cmd = MPI + [exe, "-rift_dp", str(dp), "-ts_max_time", str(tmax), "-rift_tunnel_thickness", str(D),
-                   "-rift_tunnel_strength_reduction", str(K), "-rift_tunnel_strength_scale", repr(S),
-                   "-rift_relax_time", "3", "-rift_relax_file", files[D], "-tunnel_monitor_interval", "20", "-tunnel_prefix", pre] + EXTRA
-            with open(pre + ".log", "w") as out:
-                subprocess.call(cmd, stdout=out, stderr=subprocess.STDOUT)
-        return job, parse_summary(pre + "_summary.md") if os.path.exists(pre + "_summary.md") else None
+        return job, one_case(exe, outdir, dp, D, K, S, tmax, files[D])
 
     with ThreadPoolExecutor(max_workers=jobs) as ex:
         res = list(ex.map(one, todo))
