@@ -34,6 +34,7 @@ echo "runs: $n1 in $((t1 - t0)) s; the second call ran $((n2 - n1)) more"
 awk -v r="$res" -v n1="$n1" -v n2="$n2" -v dt="$((t1 - t0))" 'BEGIN {
   n = split(r, a, /[ =]/); for (i = 1; i < n; i++) v[a[i]] = a[i + 1]
   lo = v["S_fail"] + 0; hi = v["S_hold"] + 0
+  if (lo <= 0 || hi <= 0) { print "no RESULT line"; print "brackets bisect: FAIL"; exit 1 }
   ok = lo < 0.025 && hi >= 0.025 && hi / lo <= 1.02 && n2 == n1 && dt < 50
   printf "bracket (%g, %g]: contains 0.025 %s, width %.4f (at most 1.02)\n", lo, hi, (lo < 0.025 && hi >= 0.025) ? "yes" : "no", hi / lo
   print ok ? "brackets bisect: PASS" : "brackets bisect: FAIL"; exit !ok }'

@@ -2,13 +2,14 @@ static const char help[] = "Angular momentum of a free, stressed rock block (doc
                            "support and no gravity starts from a uniform stress and relaxes.  A continuum has no internal torque, so\n"
                            "its angular momentum about the mass centre stays zero; the test reports it against the sum of |m (x - xc) x v|\n"
                            "and asserts -tol on their ratio (-expect conserved) or that it exceeds -tol (-expect torque).\n"
-                           "Options: -n, -m (lattice sites), -steps, -sxx, -syy, -sxy (initial stress, Pa), -holes (knock out every 7th\n"
+                           "Options: -n, -m (lattice sites), -steps, -stress xx,yy,xy (initial stress, Pa), -holes (knock out every 7th\n"
                            "site inside: a cut-off support inside the block), -expect conserved|torque, -tol.\n";
 #include <rift.h>
 #include <cmath>
 #include <vector>
 
-static PetscInt  nx = 16, ny = 8, holes = 0;
+static PetscInt  nx = 16, ny = 8;
+static PetscBool holes = PETSC_FALSE;
 static PetscReal s0[3] = {-2e6, 1e6, 1.5e6};
 
 static PetscErrorCode Stress(const PetscReal x[], PetscReal s[], void *ctx)
@@ -84,7 +85,7 @@ int main(int argc, char **argv)
   PetscBool set;
   PetscCall(PetscOptionsRealArray("-stress", "Initial stress xx,yy,xy (Pa, tension positive)", "", s0, &ns, &set));
   if (!set) ns = 3;
-  PetscCall(PetscOptionsBool("-holes", "Knock out every 7th inner site", "", (PetscBool)holes, (PetscBool *)&holes, NULL));
+  PetscCall(PetscOptionsBool("-holes", "Knock out every 7th inner site", "", holes, &holes, NULL));
   PetscCall(PetscOptionsEList("-expect", "conserved: |L| / sum |m r x v| below -tol; torque: above it", "", expects, 2, expects[expect], &expect, NULL));
   PetscCall(PetscOptionsReal("-tol", "Bound on |L| / sum |m r x v|", "", tol, &tol, NULL));
   PetscOptionsEnd();

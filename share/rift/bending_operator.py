@@ -11,12 +11,14 @@ holds for both.  With `quad` the weights are exact for quadratic fields (moving 
   static  the plate clamped at both ends under its own weight (tutorials/ex9_waterplate, dry): K u = f solved
   modal   the free-free plate (tutorials/ex5_plate -rift_plate_free): the first bending frequency of K, M = rho V
   beam    Timoshenko beam references (a beam finite-element model: shear and rotary inertia)
-  clamp   the clamped plate against the plane-strain continuum (bilinear finite elements): the midspan error split
+  clamp   the clamped plate against the plane-strain continuum (bilinear finite elements, scipy's sparse solver:
+          python3-scipy): the midspan error split
           into the bending share and the root rotation, with Rift's clamp (fixed particles) and a mirror clamp
   check   asserts the findings of docs/bending.md at t/dp = 3 (seconds): exits 1 if one fails
 
 Usage: bending_operator.py static|modal|beam|clamp|check [t/dp ...]
 """
+import functools
 import sys
 import numpy as np
 
@@ -157,6 +159,7 @@ def continuum(nx, ny, L=1.0, t=0.1, E=1e8, nu=0.3, rho=2000, g=9.81):
     return np.arange(nx + 1) * hx, -u[1::2].reshape(ny + 1, nx + 1).mean(axis=0)
 
 
+@functools.lru_cache(maxsize=None)
 def continuum_midspan(n=(100, 200, 400)):
     """the continuum's midspan deflection, extrapolated from grids of n x n/10 elements (Richardson, order 2), with
     the last grid's profile"""
@@ -167,15 +170,15 @@ def continuum_midspan(n=(100, 200, 400)):
     return ws[-1] + (ws[-1] - ws[-2]) / 3, xs, w
 
 
-def split(nt, hf, mode, clamp='elastic'):
+def split(nt, hf, mode, clamp='elastic', L=1.0):
     """the clamped plate's midspan error against the continuum, split: the SPH midline profile fitted as
     a (the continuum's profile) + b x (L - x), the second term being the mode that an end rotation adds.
     Returns (error, bending share a - 1, root-rotation share b L^2/4 / w_continuum)"""
     wc, xc, pc = continuum_midspan()
     w, _, _, xs, px = static(nt, hf, mode, clamp=clamp, profile=True)
-    A = np.c_[np.interp(xs, xc, pc), xs * (1 - xs)]
+    A = np.c_[np.interp(xs, xc, pc), xs * (L - xs)]
     (a, b), *_ = np.linalg.lstsq(A, px, rcond=None)
-    return w / wc - 1, a - 1, b / 4 / wc
+    return w / wc - 1, a - 1, b * L * L / 4 / wc
 
 
 def modal(nt, hf, mode, L=0.4, t=0.02, E=2e6, nu=0.3975, rho=1000):

@@ -19,6 +19,7 @@ packages=(
   g++ make             # compilers and make (mpicxx wraps g++; cmake only recommends them)
   cmake pkg-config
   python3-numpy python3-h5py python3-matplotlib python3-pil   # share/rift/*.py post-processing (Pillow: the GIF animation)
+  python3-scipy                                                # share/rift/bending_operator.py: the continuum reference (sparse solve)
 )
 
 say() { echo "deps.sh: $*"; }

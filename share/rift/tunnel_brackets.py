@@ -98,7 +98,7 @@ def one_case(exe, outdir, dp, D, K, S, tmax, relaxed_file, stop_at_crack=False):
     stop_at_crack the run is stopped at the first monitor sample with a broken particle, and the result is
     {"stopped": True, "first_crack": "T s", "tensile": n, "shear": 0, ...} (a bisection needs no more)"""
     pre = os.path.join(outdir, "S%.5g_D%g_K%g_t%g" % (S, D, K, tmax))
-    if os.path.exists(pre + "_stopped.txt"):
+    if stop_at_crack and os.path.exists(pre + "_stopped.txt"):
         t, n = open(pre + "_stopped.txt").read().split()
         return {"stopped": True, "first_crack": "%s s" % t, "tensile": n, "shear": "0", "failure_index_free": "", "wall_s": ""}
     if not os.path.exists(pre + "_summary.md"):
@@ -106,16 +106,26 @@ def one_case(exe, outdir, dp, D, K, S, tmax, relaxed_file, stop_at_crack=False):
                      "-rift_tunnel_strength_reduction", str(K), "-rift_tunnel_strength_scale", repr(S),
                      "-rift_relax_time", "3", "-rift_relax_file", relaxed_file, "-tunnel_monitor_interval", "20",
                      "-tunnel_prefix", pre] + EXTRA
+        if os.path.exists(pre + "_monitor.csv"):  # an earlier, interrupted attempt: its cracks are not this run's
+            os.remove(pre + "_monitor.csv")
         with open(pre + ".log", "w") as out:
+            # its own process group, so that the first crack stops the solver and all its ranks; an interrupted
+            # driver stops them too
             proc = subprocess.Popen(cmd, stdout=out, stderr=subprocess.STDOUT, start_new_session=True)
-            while proc.poll() is None:
-                time.sleep(1)
-                fc = first_crack(pre + "_monitor.csv") if stop_at_crack else None
-                if fc:
+            try:
+                while proc.poll() is None:
+                    time.sleep(1)
+                    fc = first_crack(pre + "_monitor.csv") if stop_at_crack else None
+                    if fc:
+                        os.killpg(proc.pid, signal.SIGTERM)
+                        proc.wait()
+                        open(pre + "_stopped.txt", "w").write("%.6g %d\n" % fc)
+                        return one_case(exe, outdir, dp, D, K, S, tmax, relaxed_file, stop_at_crack)
+            except BaseException:
+                if proc.poll() is None:
                     os.killpg(proc.pid, signal.SIGTERM)
                     proc.wait()
-                    open(pre + "_stopped.txt", "w").write("%.6g %d\n" % fc)
-                    return one_case(exe, outdir, dp, D, K, S, tmax, relaxed_file, stop_at_crack)
+                raise
     return parse_summary(pre + "_summary.md") if os.path.exists(pre + "_summary.md") else None
 
 

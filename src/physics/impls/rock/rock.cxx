@@ -1380,7 +1380,7 @@ static PetscErrorCode RHS_Rock_Loop(Rift rift, Rock *r)
   PetscFunctionBegin;
 #if defined(RIFT_AVX2)
   if constexpr (D == 2 && K::simd) {
-    if (!r->ncut && r->as_n == 4.0 && !r->scalar && !r->generic && !r->mixed && !r->as_central) { /* the AVX2 loop (docs/performance.md) */
+    if (!r->ncut && r->as_n == 4.0 && !r->scalar && !r->generic && !r->mixed && !(r->as_central && r->as_eps > 0)) { /* the AVX2 loop (docs/performance.md) */
       if (vc && as) PetscCall(RHS_Rock_AVX2<K, true, true>(rift, r));
       else if (vc) PetscCall(RHS_Rock_AVX2<K, true, false>(rift, r));
       else if (as) PetscCall(RHS_Rock_AVX2<K, false, true>(rift, r));
@@ -1390,7 +1390,7 @@ static PetscErrorCode RHS_Rock_Loop(Rift rift, Rock *r)
   }
 #endif
   if constexpr (K::simd) {
-    if (r->mixed && !r->ncut && r->as_n == 4.0 && !r->scalar && !r->as_central) { /* the mixed-precision trial: float pair arithmetic */
+    if (r->mixed && !r->ncut && r->as_n == 4.0 && !r->scalar && !(r->as_central && r->as_eps > 0)) { /* the mixed-precision trial: float pair arithmetic */
       constexpr int WF = 2 * RIFT_SIMD_W;
       if (vc && as) PetscCall(RHS_Rock_SIMD<D, K, true, true, float, WF>(rift, r));
       else if (vc) PetscCall(RHS_Rock_SIMD<D, K, true, false, float, WF>(rift, r));
@@ -1399,7 +1399,7 @@ static PetscErrorCode RHS_Rock_Loop(Rift rift, Rock *r)
       PetscFunctionReturn(0);
     }
   }
-  if (K::simd && !r->ncut && r->as_n == 4.0 && !r->scalar && !r->as_central) { /* the vectorised loop (docs/performance.md) */
+  if (K::simd && !r->ncut && r->as_n == 4.0 && !r->scalar && !(r->as_central && r->as_eps > 0)) { /* the vectorised loop (docs/performance.md) */
     if (vc && as) PetscCall(RHS_Rock_SIMD<D, K, true, true>(rift, r));
     else if (vc) PetscCall(RHS_Rock_SIMD<D, K, true, false>(rift, r));
     else if (as) PetscCall(RHS_Rock_SIMD<D, K, false, true>(rift, r));
@@ -1676,7 +1676,7 @@ static PetscErrorCode View_Rock(RiftPhysics p, PetscViewer viewer)
   Rock *r = (Rock *)p->data;
 
   PetscFunctionBegin;
-  PetscCall(PetscViewerASCIIPrintf(viewer, "rock: rho0 %g, E %g, nu %g (K %g, G %g, c %g m/s); viscosity alpha %g beta %g; artificial stress %g (n %g%s)\n", (double)r->mat.rho0, (double)r->mat.E, (double)r->mat.nu, (double)r->K, (double)r->G, (double)std::sqrt((r->K + 4 * r->G / 3) / r->mat.rho0), (double)r->alpha, (double)r->beta, (double)r->as_eps, (double)r->as_n, r->as_central ? ", along the pair" : ""));
+  PetscCall(PetscViewerASCIIPrintf(viewer, "rock: rho0 %g, E %g, nu %g (K %g, G %g, c %g m/s); viscosity alpha %g beta %g; artificial stress %g (n %g%s)\n", (double)r->mat.rho0, (double)r->mat.E, (double)r->mat.nu, (double)r->K, (double)r->G, (double)std::sqrt((r->K + 4 * r->G / 3) / r->mat.rho0), (double)r->alpha, (double)r->beta, (double)r->as_eps, (double)r->as_n, r->as_central && r->as_eps > 0 ? ", along the pair" : ""));
   if (r->failure) PetscCall(PetscViewerASCIIPrintf(viewer, "rock failure: tension cut-off R_t %g, Mohr-Coulomb c %g, phi %g deg (strength reduction K %g), kernel-broken bonds\n", (double)r->Rt, (double)r->c, (double)r->mat.friction, (double)r->mat.strength_reduction));
   else PetscCall(PetscViewerASCIIPrintf(viewer, "rock failure: off (elastic)\n"));
   {
