@@ -109,9 +109,9 @@ def one_case(exe, outdir, dp, D, K, S, tmax, relaxed_file, stop_at_crack=False):
         if os.path.exists(pre + "_monitor.csv"):  # an earlier, interrupted attempt: its cracks are not this run's
             os.remove(pre + "_monitor.csv")
         with open(pre + ".log", "w") as out:
-            # its own process group, so that the first crack stops the solver and all its ranks; an interrupted
-            # driver stops them too
-            proc = subprocess.Popen(cmd, stdout=out, stderr=subprocess.STDOUT, start_new_session=True)
+            # to stop it at its first crack: its own process group, so that the solver and all its ranks stop (an
+            # interrupted driver stops them too); otherwise the terminal's Ctrl-C reaches it as before
+            proc = subprocess.Popen(cmd, stdout=out, stderr=subprocess.STDOUT, start_new_session=bool(stop_at_crack))
             try:
                 while proc.poll() is None:
                     time.sleep(1)
@@ -122,7 +122,7 @@ def one_case(exe, outdir, dp, D, K, S, tmax, relaxed_file, stop_at_crack=False):
                         open(pre + "_stopped.txt", "w").write("%.6g %d\n" % fc)
                         return one_case(exe, outdir, dp, D, K, S, tmax, relaxed_file, stop_at_crack)
             except BaseException:
-                if proc.poll() is None:
+                if stop_at_crack and proc.poll() is None:
                     os.killpg(proc.pid, signal.SIGTERM)
                     proc.wait()
                 raise
