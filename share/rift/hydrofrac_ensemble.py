@@ -39,7 +39,7 @@ def main():
     a.add_argument("--seeds", type=int, default=5)
     a.add_argument("--jitter", type=float, default=0.01)
     a.add_argument("-j", type=int, default=2, help="runs at a time (the machine is shared: at most 2)")
-    a.add_argument("--args", default="", help="more ex10 options, e.g. '-rift_hydrofrac_flaw hold'")
+    a.add_argument("--args", default="", help="more ex10 options, e.g. '-rift_hydrofrac_flaw hold' (one option alone: --args=-rift_rock_artificial_stress_central)")
     o = a.parse_args()
     os.makedirs(o.out, exist_ok=True)
     Ps = [float(x) for x in o.pressures.split(",")]
