@@ -349,8 +349,9 @@ int main(int argc, char **argv)
     const PetscBool okF = (PetscBool)(PetscAbsReal(eF) <= 0.03), okdir = (PetscBool)(c.dxmax > 0.1 * lfree && c.dymax > 0 && c.dxmin > -0.5 * dp), okr = (PetscBool)(uuni > 0 && utip > 0 && c.dyatdxmax >= 0.9 * uuni && c.dyatdxmax <= 1.1 * utip);
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "run: t = %.3g s, %" PetscInt_FMT " particles\n", (double)tend, N));
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "check: no non-finite state value: %s\n", okf ? "PASS" : "FAIL"));
-    if (nrem) PetscCall(PetscPrintf(PETSC_COMM_WORLD, "check: water mass %.6e kg/m (%" PetscInt_FMT " particles) at the start, %.6e kg/m (%" PetscInt_FMT ") at the end plus %.6e kg/m (%" PetscInt64_FMT ") removed through the open faces: %s\n", (double)c.mwater0, c.nwater0, (double)mw, nw, (double)mrem, nrem, okm ? "PASS" : "FAIL"));
-    else PetscCall(PetscPrintf(PETSC_COMM_WORLD, "check: water mass %.6e kg/m (%" PetscInt_FMT " particles) at the start, %.6e kg/m (%" PetscInt_FMT ") at the end: %s\n", (double)c.mwater0, c.nwater0, (double)mw, nw, okm ? "PASS" : "FAIL"));
+    char removed[128] = "";
+    if (nrem) PetscCall(PetscSNPrintf(removed, sizeof(removed), " plus %.6e kg/m (%" PetscInt64_FMT ") removed through the open faces", (double)mrem, nrem));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "check: water mass %.6e kg/m (%" PetscInt_FMT " particles) at the start, %.6e kg/m (%" PetscInt_FMT ") at the end%s: %s\n", (double)c.mwater0, c.nwater0, (double)mw, nw, removed, okm ? "PASS" : "FAIL"));
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "check: no water within %.2g dp of the rubber (closest %.2f dp): %s\n", (double)c.inside, (double)c.dmin_min, okin ? "PASS" : "FAIL"));
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "check: force of the water at release %.4g N/m (gate %.4g from its momentum after the first step, clamp %.4g) vs rho g H^2/2 = %.4g N/m (gate %.4g, clamp %.4g): error %+.2f %% (tolerance 3 %%): %s\n", (double)ftot1, (double)fg1, (double)fcl1, (double)Ftot, (double)Fg, (double)Fcl, (double)(100 * eF), okF ? "PASS" : "FAIL"));
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "check: the free end moves downstream and up: largest dx %.4f m (> 0.1 l), dy %.4f m (> 0), never upstream (smallest dx %+.1e m > -dp/2): %s\n", (double)c.dxmax, (double)c.dymax, (double)c.dxmin, okdir ? "PASS" : "FAIL"));

@@ -120,12 +120,11 @@ def static(nt, hf, mode, L=1.0, t=0.1, Lc=0.2, E=1e8, nu=0.3, rho=2000, g=9.81, 
     f[:, 1] = -rho * g * dp * dp
     u = np.linalg.lstsq(K, -f.ravel(), rcond=1e-12)[0].reshape(-1, 2)
     w = -u[np.abs(P[free, 0] - L / 2) < 0.6 * dp, 1].mean()
-    q = rho * g * t
-    wEB = q * L**4 / (384 * E * t**3 / (12 * (1 - nu**2)))
+    wEB, wT = wEB0(L, t, E, nu, rho, g), wT0(L, t, E, nu, rho, g)
     if profile:
         xs = np.unique(np.round(P[free, 0], 12))
-        return w, wEB, timoshenko(L, t, E, nu, rho, 'cc', q=q), xs, np.array([-u[np.isclose(P[free, 0], x), 1].mean() for x in xs])
-    return w, wEB, timoshenko(L, t, E, nu, rho, 'cc', q=q)
+        return w, wEB, wT, xs, np.array([-u[np.isclose(P[free, 0], x), 1].mean() for x in xs])
+    return w, wEB, wT
 
 
 def continuum(nx, ny, L=1.0, t=0.1, E=1e8, nu=0.3, rho=2000, g=9.81):

@@ -39,13 +39,18 @@ EXTRA = []  # --extra: more ex13_tunnel options, for the relaxation and every ru
 MPI = []  # --np N > 1: mpiexec -n N before the program
 
 
+def tunnel_cmd(exe, dp, D, relaxed_file, prefix, *more):
+    """ex13_tunnel at dp with wall thickness D, relaxed into (or from) relaxed_file, its outputs at prefix"""
+    return MPI + [exe, "-rift_dp", str(dp), "-rift_tunnel_thickness", str(D), "-rift_relax_time", "3",
+                  "-rift_relax_file", relaxed_file, "-tunnel_prefix", prefix, *more] + EXTRA
+
+
 def relaxed(exe, outdir, D, dp):
     """the relaxed state of thickness D (R 6 m, the paper's fill): written once, read by every later run"""
     f = os.path.join(outdir, "relaxed_D%g_dp%g.h5" % (D, dp))
     log = os.path.join(outdir, "relax_D%g_dp%g.log" % (D, dp))
     if not os.path.exists(f):
-        cmd = MPI + [exe, "-rift_dp", str(dp), "-rift_tunnel_thickness", str(D), "-rift_relax_time", "3", "-rift_relax_file", f,
-               "-ts_max_time", "0.001", "-tunnel_prefix", os.path.join(outdir, "relax_D%g_dp%g" % (D, dp))] + EXTRA
+        cmd = tunnel_cmd(exe, dp, D, f, os.path.join(outdir, "relax_D%g_dp%g" % (D, dp)), "-ts_max_time", "0.001")
         with open(log, "w") as out:
             if subprocess.call(cmd, stdout=out, stderr=subprocess.STDOUT):
                 sys.exit("tunnel_brackets.py: the relaxation of D = %g failed, see %s" % (D, log))
@@ -102,10 +107,8 @@ def one_case(exe, outdir, dp, D, K, S, tmax, relaxed_file, stop_at_crack=False):
         t, n = open(pre + "_stopped.txt").read().split()
         return {"stopped": True, "first_crack": "%s s" % t, "tensile": n, "shear": "0", "failure_index_free": "", "wall_s": ""}
     if not os.path.exists(pre + "_summary.md"):
-        cmd = MPI + [exe, "-rift_dp", str(dp), "-ts_max_time", str(tmax), "-rift_tunnel_thickness", str(D),
-                     "-rift_tunnel_strength_reduction", str(K), "-rift_tunnel_strength_scale", repr(S),
-                     "-rift_relax_time", "3", "-rift_relax_file", relaxed_file, "-tunnel_monitor_interval", "20",
-                     "-tunnel_prefix", pre] + EXTRA
+        cmd = tunnel_cmd(exe, dp, D, relaxed_file, pre, "-ts_max_time", str(tmax), "-rift_tunnel_strength_reduction", str(K),
+                         "-rift_tunnel_strength_scale", repr(S), "-tunnel_monitor_interval", "20")
         if os.path.exists(pre + "_monitor.csv"):  # an earlier, interrupted attempt: its cracks are not this run's
             os.remove(pre + "_monitor.csv")
         with open(pre + ".log", "w") as out:

@@ -1375,12 +1375,12 @@ static PetscErrorCode RockPrescribed(Rift rift, Rock *r)
 template <int D, class K>
 static PetscErrorCode RHS_Rock_Loop(Rift rift, Rock *r)
 {
-  const bool vc = r->corr != RIFT_ROCK_CORRECTION_NONE, as = r->as_eps > 0;
+  const bool vc = r->corr != RIFT_ROCK_CORRECTION_NONE, as = r->as_eps > 0, central = as && r->as_central; /* central: the scalar loop only */
 
   PetscFunctionBegin;
 #if defined(RIFT_AVX2)
   if constexpr (D == 2 && K::simd) {
-    if (!r->ncut && r->as_n == 4.0 && !r->scalar && !r->generic && !r->mixed && !(r->as_central && r->as_eps > 0)) { /* the AVX2 loop (docs/performance.md) */
+    if (!r->ncut && r->as_n == 4.0 && !r->scalar && !r->generic && !r->mixed && !central) { /* the AVX2 loop (docs/performance.md) */
       if (vc && as) PetscCall(RHS_Rock_AVX2<K, true, true>(rift, r));
       else if (vc) PetscCall(RHS_Rock_AVX2<K, true, false>(rift, r));
       else if (as) PetscCall(RHS_Rock_AVX2<K, false, true>(rift, r));
@@ -1390,7 +1390,7 @@ static PetscErrorCode RHS_Rock_Loop(Rift rift, Rock *r)
   }
 #endif
   if constexpr (K::simd) {
-    if (r->mixed && !r->ncut && r->as_n == 4.0 && !r->scalar && !(r->as_central && r->as_eps > 0)) { /* the mixed-precision trial: float pair arithmetic */
+    if (r->mixed && !r->ncut && r->as_n == 4.0 && !r->scalar && !central) { /* the mixed-precision trial: float pair arithmetic */
       constexpr int WF = 2 * RIFT_SIMD_W;
       if (vc && as) PetscCall(RHS_Rock_SIMD<D, K, true, true, float, WF>(rift, r));
       else if (vc) PetscCall(RHS_Rock_SIMD<D, K, true, false, float, WF>(rift, r));
@@ -1399,7 +1399,7 @@ static PetscErrorCode RHS_Rock_Loop(Rift rift, Rock *r)
       PetscFunctionReturn(0);
     }
   }
-  if (K::simd && !r->ncut && r->as_n == 4.0 && !r->scalar && !(r->as_central && r->as_eps > 0)) { /* the vectorised loop (docs/performance.md) */
+  if (K::simd && !r->ncut && r->as_n == 4.0 && !r->scalar && !central) { /* the vectorised loop (docs/performance.md) */
     if (vc && as) PetscCall(RHS_Rock_SIMD<D, K, true, true>(rift, r));
     else if (vc) PetscCall(RHS_Rock_SIMD<D, K, true, false>(rift, r));
     else if (as) PetscCall(RHS_Rock_SIMD<D, K, false, true>(rift, r));
