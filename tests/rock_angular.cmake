@@ -21,6 +21,7 @@ rift_angular_test(rock_angular_artificial_stress_torque -rift_rock_artificial_st
 # the trial central artificial stress (-rift_rock_artificial_stress_central: the pair force along the pair) leaves only
 # the corrected operator's residual (measured 7.2e-4)
 rift_angular_test(rock_angular_artificial_stress_central -rift_rock_artificial_stress 0.3 -rift_rock_artificial_stress_central -steps 200 -tol 2e-3)
+rift_angular_test(rock_angular_artificial_stress_central_scalar -rift_rock_artificial_stress 0.3 -rift_rock_artificial_stress_central -rift_rock_scalar_loop -steps 200 -tol 2e-3)
 # ... and the loose rock bridge that the 6 MPa pressurisation cuts out of the flawed sample comes to rest with it
 # (docs/flaws.md); with Monaghan's artificial stress it keeps turning and the pre-stage stops with an error
 add_test(NAME hydrofrac_P6_central_artificial_stress_rests COMMAND ${CMAKE_COMMAND} -E env ${RIFT_TEST_ENV}

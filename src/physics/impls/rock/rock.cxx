@@ -479,7 +479,7 @@ static PetscErrorCode SetFromOptions_Rock(RiftPhysics p, PetscOptionItems *Petsc
   PetscCall(PetscOptionsReal("-rift_rock_beta", "Artificial viscosity beta", "RIFTPHYSICSROCK", r->beta, &r->beta, NULL));
   PetscCall(PetscOptionsReal("-rift_rock_artificial_stress", "Artificial stress epsilon (0: off)", "RIFTPHYSICSROCK", r->as_eps, &r->as_eps, NULL));
   PetscCall(PetscOptionsReal("-rift_rock_artificial_stress_exponent", "Artificial stress exponent n", "RIFTPHYSICSROCK", r->as_n, &r->as_n, NULL));
-  PetscCall(PetscOptionsBool("-rift_rock_artificial_stress_central", "Trial: the artificial stress's pair force projected on the pair direction, a central force with no torque (docs/rock.md, Angular momentum; the scalar loop)", "RIFTPHYSICSROCK", r->as_central, &r->as_central, NULL));
+  PetscCall(PetscOptionsBool("-rift_rock_artificial_stress_central", "Trial: the artificial stress's pair force projected on the pair direction, a central force with no torque (docs/rock.md, Angular momentum)", "RIFTPHYSICSROCK", r->as_central, &r->as_central, NULL));
   PetscCall(PetscOptionsEnum("-rift_rock_correction", "Kernel gradient correction: none, of the velocity gradient, or also of the stress divergence (full)", "RIFTPHYSICSROCK", RiftRockCorrections, (PetscEnum)r->corr, (PetscEnum *)&r->corr, NULL));
   PetscCall(PetscOptionsReal("-rift_rock_damping", "Mass-proportional damping c of free rock, a -= c v (1/s; dynamic relaxation)", "RiftRockSetDamping", r->damping, &r->damping, NULL));
   PetscCall(PetscOptionsBool("-rift_rock_failure", "Mohr-Coulomb failure with tension cut-off (kernel-broken cracking)", "RIFTPHYSICSROCK", r->failure, &r->failure, NULL));
@@ -620,6 +620,15 @@ static PetscErrorCode Initialize_Rock(RiftPhysics p)
 }
 
 /* symmetric tensors packed as 2D: xx, yy, xy; 3D: xx, yy, zz, xy, xz, yz */
+template <int D>
+static constexpr PetscInt RockSymIndex(PetscInt d, PetscInt e)
+{
+  return d == e ? d : (D == 2 ? 2 : (d + e == 1 ? 3 : (d + e == 2 ? 4 : 5)));
+}
+
+/* the artificial stress of the pair loops (their template argument AS) */
+enum { RIFT_ROCK_AS_OFF, RIFT_ROCK_AS_TENSOR, RIFT_ROCK_AS_CENTRAL };
+
 template <int D>
 static inline void SymToMat(const PetscReal *s, PetscReal M[D][D])
 {
@@ -837,8 +846,10 @@ static inline PetscErrorCode JaumannRate(const PetscReal *tau, const PetscReal L
      dv_a/dt  += sum_b m_b (S_a + S_b - Pi_ab I + (R_a + R_b) f_ab^n) . grad W_ab,   S = sigma/rho^2
      L_a       = sum_b (m_b/rho_b) (v_b - v_a) (x) grad W_ab
      dtau/dt   = 2G (eps_dot - tr(eps_dot)/3 I) + tau Omega^T + Omega tau          (Jaumann)
-   The order of the sum is the list order, so results do not depend on the rank layout. */
-template <int D, class K, bool VCORR, bool AS>
+   The order of the sum is the list order, so results do not depend on the rank layout.
+   AS: the artificial stress, RIFT_ROCK_AS_OFF, _TENSOR (Monaghan's, (R_a + R_b) f^n . grad W) or _CENTRAL (its part
+   along the pair, x^T (R_a + R_b) x f^n / r^2 x . grad W: no torque; docs/rock.md, Angular momentum) */
+template <int D, class K, bool VCORR, int AS>
 static PetscErrorCode RHS_Rock_Impl(Rift rift, Rock *r)
 {
   const PetscInt   bs = rift->bs, vo = rift->voff, ro = rift->rhooff, nl = rift->nlocal, NP = RIFT_NUM_PHASES;
@@ -853,7 +864,6 @@ static PetscErrorCode RHS_Rock_Impl(Rift rift, Rock *r)
   const PetscReal  c = std::sqrt((r->K + 4.0 * r->G / 3.0) / r->mat.rho0), alpha = r->alpha, beta = r->beta;
   const PetscReal  iWdp = 1.0 / (K::W(rift->dp * ih) * f0), asn = r->as_n;
   const PetscBool  n4 = (PetscBool)(asn == 4.0);
-  const bool       central = r->as_central;
   PetscReal        sigmax = 0, *Bnew = NULL;
   PetscLogDouble   npair = 0;
 
@@ -925,7 +935,7 @@ static PetscErrorCode RHS_Rock_Impl(Rift rift, Rock *r)
       PetscReal        Rb[D][D];
       if (AS) SymToMat<D>(sb + D * D, Rb);
       PetscReal qc = 0; /* -rift_rock_artificial_stress_central: (R_a + R_b) along the pair, x^T (R_a + R_b) x / r^2 */
-      if (AS && central) {
+      if (AS == RIFT_ROCK_AS_CENTRAL) {
         for (PetscInt d = 0; d < D; d++)
           for (PetscInt e = 0; e < D; e++) qc += (Ra[d][e] + Rb[d][e]) * dx[d] * dx[e];
         qc *= fn / r2;
@@ -933,7 +943,7 @@ static PetscErrorCode RHS_Rock_Impl(Rift rift, Rock *r)
       for (PetscInt d = 0; d < D; d++) {
         PetscReal s = 0;
         for (PetscInt e = 0; e < D; e++) s += (Sa[d][e] + sb[d * D + e]) * dx[e];
-        if (AS && central) s += qc * dx[d];
+        if (AS == RIFT_ROCK_AS_CENTRAL) s += qc * dx[d];
         else if (AS)
           for (PetscInt e = 0; e < D; e++) s += (Ra[d][e] + Rb[d][e]) * fn * dx[e];
         s -= pi * dx[d];
@@ -1054,7 +1064,7 @@ static inline const PetscReal *RockBondMask(Rift rift, Rock *r, size_t j, PetscI
    every W-th bond, the lanes added in order at the end (a fixed order: the result does not depend on the rank
    layout).  Bonds beyond the support add exact zeros (the kernels vanish there), so no test is needed; one
    square root and one division per pair.  For kernels with WdW, n = 4 and no pre-cuts. */
-template <int D, class K, bool VCORR, bool AS, typename T = PetscReal, int W = RIFT_SIMD_W>
+template <int D, class K, bool VCORR, int AS, typename T = PetscReal, int W = RIFT_SIMD_W>
 static PetscErrorCode RHS_Rock_SIMD(Rift rift, Rock *r)
 {
   constexpr PetscInt DD = D * D;
@@ -1146,14 +1156,19 @@ static PetscErrorCode RHS_Rock_SIMD(Rift rift, Rock *r)
         const T dWr = dw * (T)f1 * re * rs * inv, fm = bf * mb * dWr, gv = bf * Vb * dWr;
         T       fn = 0;
         if (AS) fn = w * (T)fs, fn *= fn, fn *= fn;
+        T qc = 0; /* central: (R_a + R_b) along the pair, as in RHS_Rock_Impl; 1/r^2 from the one division */
+        if (AS == RIFT_ROCK_AS_CENTRAL) {
+          for (PetscInt d = 0; d < D; d++)
+            for (PetscInt e = 0; e < D; e++) qc += (T)(Ra[RockSymIndex<D>(d, e)] + SR[is + DD + RockSymIndex<D>(d, e)]) * dx[d] * dx[e];
+          const T ir = re * rs * inv;
+          qc *= fn * ir * ir;
+        }
         for (PetscInt d = 0; d < D; d++) {
           T s = -pi * dx[d];
           for (PetscInt e = 0; e < D; e++) s += (T)(Sa[d * D + e] + SR[is + d * D + e]) * dx[e];
-          if (AS) { /* symmetric R packed 2D: xx, yy, xy; 3D: xx, yy, zz, xy, xz, yz */
-            for (PetscInt e = 0; e < D; e++) {
-              const PetscInt p = d == e ? d : (D == 2 ? 2 : (d + e == 1 ? 3 : (d + e == 2 ? 4 : 5)));
-              s += (T)(Ra[p] + SR[is + DD + p]) * fn * dx[e];
-            }
+          if (AS == RIFT_ROCK_AS_CENTRAL) s += qc * dx[d];
+          else if (AS) { /* symmetric R packed 2D: xx, yy, xy; 3D: xx, yy, zz, xy, xz, yz */
+            for (PetscInt e = 0; e < D; e++) s += (T)(Ra[RockSymIndex<D>(d, e)] + SR[is + DD + RockSymIndex<D>(d, e)]) * fn * dx[e];
           }
           pacc[d][l] += fm * s;
           for (PetscInt e = 0; e < D; e++) {
@@ -1209,7 +1224,7 @@ static PetscErrorCode RHS_Rock_SIMD(Rift rift, Rock *r)
 /* RHS_Rock_SIMD in two dimensions written with AVX2 intrinsics: four bonds per step, each neighbour's pair-loop row
    (x, y, vx, vy | rho, P, V, m) and stress row (SB | R) loaded as two 256-bit halves and turned into columns in
    registers; the same per-lane sums, lane order and chunk skip as RHS_Rock_SIMD with four lanes. */
-template <class K, bool VCORR, bool AS>
+template <class K, bool VCORR, int AS>
 static PetscErrorCode RHS_Rock_AVX2(Rift rift, Rock *r)
 {
   constexpr PetscInt D = 2, W = 4, DD = 4;
@@ -1279,7 +1294,10 @@ static PetscErrorCode RHS_Rock_AVX2(Rift rift, Rock *r)
         __m256d fn = w * vfs;
         fn = fn * fn, fn = fn * fn;
         const __m256d rxx = (rxa + R[0]) * fn, ryy = (rya + R[1]) * fn, rxy = (rxya + R[2]) * fn;
-        sx = sx + rxx * dx + rxy * dy, sy = sy + rxy * dx + ryy * dy;
+        if (AS == RIFT_ROCK_AS_CENTRAL) { /* along the pair only, as in RHS_Rock_Impl */
+          const __m256d ir = re * rs * inv, qc = (rxx * dx * dx + ryy * dy * dy + two * rxy * dx * dy) * ir * ir;
+          sx = sx + qc * dx, sy = sy + qc * dy;
+        } else sx = sx + rxx * dx + rxy * dy, sy = sy + rxy * dx + ryy * dy;
       }
       ax = ax + fm * sx, ay = ay + fm * sy, dr = dr + fm * vdx;
       l00 = l00 - gv * dvx * dx, l01 = l01 - gv * dvx * dy, l10 = l10 - gv * dvy * dx, l11 = l11 - gv * dvy * dy;
@@ -1371,45 +1389,42 @@ static PetscErrorCode RockPrescribed(Rift rift, Rock *r)
   PetscFunctionReturn(0);
 }
 
-/* the loop compiled for each combination of the per-pair switches (no test inside the loop) */
+/* calls f(VCORR, AS) with the per-pair switches as compile-time constants: each loop is compiled for each
+   combination, so no test of them is inside a loop */
+template <class F>
+static PetscErrorCode RockLoopVariant(bool vc, int as, F &&f)
+{
+  using I0 = std::integral_constant<int, RIFT_ROCK_AS_OFF>;
+  using I1 = std::integral_constant<int, RIFT_ROCK_AS_TENSOR>;
+  using I2 = std::integral_constant<int, RIFT_ROCK_AS_CENTRAL>;
+  if (vc) return as == RIFT_ROCK_AS_CENTRAL ? f(std::true_type{}, I2{}) : as == RIFT_ROCK_AS_TENSOR ? f(std::true_type{}, I1{}) : f(std::true_type{}, I0{});
+  return as == RIFT_ROCK_AS_CENTRAL ? f(std::false_type{}, I2{}) : as == RIFT_ROCK_AS_TENSOR ? f(std::false_type{}, I1{}) : f(std::false_type{}, I0{});
+}
+
 template <int D, class K>
 static PetscErrorCode RHS_Rock_Loop(Rift rift, Rock *r)
 {
-  const bool vc = r->corr != RIFT_ROCK_CORRECTION_NONE, as = r->as_eps > 0, central = as && r->as_central; /* central: the scalar loop only */
+  const bool vc = r->corr != RIFT_ROCK_CORRECTION_NONE;
+  const int  as = r->as_eps > 0 ? (r->as_central ? RIFT_ROCK_AS_CENTRAL : RIFT_ROCK_AS_TENSOR) : RIFT_ROCK_AS_OFF;
 
   PetscFunctionBegin;
 #if defined(RIFT_AVX2)
   if constexpr (D == 2 && K::simd) {
-    if (!r->ncut && r->as_n == 4.0 && !r->scalar && !r->generic && !r->mixed && !central) { /* the AVX2 loop (docs/performance.md) */
-      if (vc && as) PetscCall(RHS_Rock_AVX2<K, true, true>(rift, r));
-      else if (vc) PetscCall(RHS_Rock_AVX2<K, true, false>(rift, r));
-      else if (as) PetscCall(RHS_Rock_AVX2<K, false, true>(rift, r));
-      else PetscCall(RHS_Rock_AVX2<K, false, false>(rift, r));
+    if (!r->ncut && r->as_n == 4.0 && !r->scalar && !r->generic && !r->mixed) { /* the AVX2 loop (docs/performance.md) */
+      PetscCall(RockLoopVariant(vc, as, [&](auto V, auto A) { return RHS_Rock_AVX2<K, decltype(V)::value, decltype(A)::value>(rift, r); }));
       PetscFunctionReturn(0);
     }
   }
 #endif
   if constexpr (K::simd) {
-    if (r->mixed && !r->ncut && r->as_n == 4.0 && !r->scalar && !central) { /* the mixed-precision trial: float pair arithmetic */
+    if (!r->ncut && r->as_n == 4.0 && !r->scalar) { /* the vectorised loop (docs/performance.md); mixed: the trial with float pair arithmetic */
       constexpr int WF = 2 * RIFT_SIMD_W;
-      if (vc && as) PetscCall(RHS_Rock_SIMD<D, K, true, true, float, WF>(rift, r));
-      else if (vc) PetscCall(RHS_Rock_SIMD<D, K, true, false, float, WF>(rift, r));
-      else if (as) PetscCall(RHS_Rock_SIMD<D, K, false, true, float, WF>(rift, r));
-      else PetscCall(RHS_Rock_SIMD<D, K, false, false, float, WF>(rift, r));
+      if (r->mixed) PetscCall(RockLoopVariant(vc, as, [&](auto V, auto A) { return RHS_Rock_SIMD<D, K, decltype(V)::value, decltype(A)::value, float, WF>(rift, r); }));
+      else PetscCall(RockLoopVariant(vc, as, [&](auto V, auto A) { return RHS_Rock_SIMD<D, K, decltype(V)::value, decltype(A)::value>(rift, r); }));
       PetscFunctionReturn(0);
     }
   }
-  if (K::simd && !r->ncut && r->as_n == 4.0 && !r->scalar && !central) { /* the vectorised loop (docs/performance.md) */
-    if (vc && as) PetscCall(RHS_Rock_SIMD<D, K, true, true>(rift, r));
-    else if (vc) PetscCall(RHS_Rock_SIMD<D, K, true, false>(rift, r));
-    else if (as) PetscCall(RHS_Rock_SIMD<D, K, false, true>(rift, r));
-    else PetscCall(RHS_Rock_SIMD<D, K, false, false>(rift, r));
-    PetscFunctionReturn(0);
-  }
-  if (vc && as) PetscCall(RHS_Rock_Impl<D, K, true, true>(rift, r));
-  else if (vc) PetscCall(RHS_Rock_Impl<D, K, true, false>(rift, r));
-  else if (as) PetscCall(RHS_Rock_Impl<D, K, false, true>(rift, r));
-  else PetscCall(RHS_Rock_Impl<D, K, false, false>(rift, r));
+  PetscCall(RockLoopVariant(vc, as, [&](auto V, auto A) { return RHS_Rock_Impl<D, K, decltype(V)::value, decltype(A)::value>(rift, r); }));
   PetscFunctionReturn(0);
 }
 
@@ -2085,7 +2100,7 @@ static PetscErrorCode PreStage_Rock(RiftPhysics p, PetscBool on, PetscReal c)
  * - `-rift_rock_visibility <true>` - no kernel bond between intact particles with broken rock between them (2D)
  * - `-rift_rock_visibility_keep <true>` - a bond hidden by broken rock stays broken when the broken particles move away
  * - `-rift_rock_sleep <the scene's, else false>` and `-rift_rock_sleep_*` - sleeping far-field rock (RiftRockSetSleep())
- * - `-rift_rock_artificial_stress_central <false>` - trial: the artificial stress's pair force along the pair only, torque-free (the scalar loop)
+ * - `-rift_rock_artificial_stress_central <false>` - trial: the artificial stress's pair force along the pair only, torque-free
  * - `-rift_rock_scalar_loop <false>`, `-rift_rock_generic_simd <false>` - the scalar, or the compiler-vectorised, pair loop instead of the hand-written AVX2 one (for comparison)
  * - `-rift_rock_mixed_precision <false>` - trial: float pair arithmetic in the vectorised loop (docs/performance.md: not adopted)
  *

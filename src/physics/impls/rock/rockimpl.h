@@ -29,7 +29,7 @@ typedef struct {
   PetscReal        as_eps, as_n;                /* artificial stress epsilon and exponent */
   PetscBool        failure;                     /* Mohr-Coulomb / tension cut-off on */
   PetscBool        scalar;                      /* the scalar pair loop instead of the vectorised one (-rift_rock_scalar_loop) */
-  PetscBool        as_central;                  /* trial: the artificial stress's pair force along the pair only (-rift_rock_artificial_stress_central) */
+  PetscBool        as_central;                  /* trial: the artificial stress's pair force along the pair only (-rift_rock_artificial_stress_central; every pair loop) */
   PetscBool        generic;                     /* the compiler-vectorised loop instead of the AVX2 one (-rift_rock_generic_simd) */
   PetscBool        prestage_failure;            /* failure as set, kept while the relaxation pre-stage turns it off */
   PetscReal        prestage_damping;            /* damping as set, likewise */
