@@ -40,6 +40,8 @@ def weights(P, dp, h, mode):
     nb = (r < 2 * h) & (r > 0)
     w = np.where(nb, w / h**2, 0)
     gW = np.where(nb[..., None], -e * (dw / h**3 / np.where(r > 0, r, 1))[..., None], 0)  # grad_a W_ab
+    if mode == 'raw':  # the uncorrected kernel gradient (Rift's continuity equation)
+        return gW
     if mode == 'lin':
         B = np.linalg.inv(np.einsum('abi,abj->aij', e * V, gW))
         return np.einsum('abj,ajk->abk', gW, B)
@@ -68,6 +70,52 @@ def stiffness(P, dp, om, E, nu, cols, image=None):
         sig = 2 * mu * eps + lam * (eps[:, 0, 0] + eps[:, 1, 1])[:, None, None] * np.eye(2)
         K[:, k] = (V * V * (np.einsum('aij,abj->ai', sig, om) - np.einsum('bij,baj->ai', sig, om))).ravel()
     return K
+
+
+def dynamic_operator(P, dp, h, mode, pressure, E, nu):
+    """the 2N x 2N matrix K of F = K u as Rift's time stepping has it: the deviatoric stress from the corrected velocity
+    gradient ('lin' or 'quad' weights), the pressure from the continuity equation, whose divergence is the raw kernel
+    sum (pressure 'raw', Rift's) or the same corrected one ('var': then K is symmetric), the stress divergence with
+    the corrected weights.  Plane strain: sigma = K_b div u I + 2G (eps - tr eps / 3 I)"""
+    V, N = dp * dp, len(P)
+    Kb, G = E / (3 * (1 - 2 * nu)), E / (2 * (1 + nu))
+
+    def grad_matrices(om):  # u_b - u_a weighted: W_j[a, b] = V om_ab,j, W_j[a, a] = -V sum_b om_ab,j
+        Ws = []
+        for j in range(2):
+            Wj = V * om[:, :, j]
+            Wj[np.diag_indices(N)] -= Wj.sum(axis=1)
+            Ws.append(Wj)
+        return Ws
+    A0, A1 = grad_matrices(weights(P, dp, h, mode))
+    R0, R1 = grad_matrices(weights(P, dp, h, 'raw')) if pressure == 'raw' else (A0, A1)
+    Z = np.zeros((N, N))
+    # strains as maps of (u0, u1): [N x 2N] blocks
+    e00, e11, e01 = np.hstack([A0, Z]), np.hstack([Z, A1]), 0.5 * np.hstack([A1, A0])
+    trq, trr = e00 + e11, np.hstack([R0, R1])
+    s00 = Kb * trr + 2 * G * (e00 - trq / 3)
+    s11 = Kb * trr + 2 * G * (e11 - trq / 3)
+    s01 = 2 * G * e01
+    F0 = -V * (A0.T @ s00 + A1.T @ s01)
+    F1 = -V * (A0.T @ s01 + A1.T @ s11)
+    return np.vstack([F0, F1])
+
+
+def stability(nt, hf, mode, pressure, L=0.2, t=0.02, E=2e6, nu=0.3975, rho=1000):
+    """the free-free plate's linearised dynamics u'' = K u / (rho V): the highest frequency (for the step limit, as
+    omega_max h / c) and the fastest growing mode (growth rate over the first bending frequency); stable iff every
+    eigenvalue of K / (rho V) is real and not positive"""
+    dp, h = t / nt, hf * t / nt
+    X, Y = np.meshgrid(np.arange(dp / 2, L, dp), dp * (np.arange(nt) + 0.5))
+    P = np.c_[X.ravel(), Y.ravel()]
+    lam = np.linalg.eigvals(dynamic_operator(P, dp, h, mode, pressure, E, nu) / (rho * dp * dp))
+    s = np.sqrt(lam.astype(complex))
+    growth = np.abs(s.real).max()  # the roots come in pairs +-s: the larger real part grows
+    c = np.sqrt((E / (3 * (1 - 2 * nu)) + 4 * E / (2 * (1 + nu)) / 3) / rho)
+    wEB = (4.730040745 / L) ** 2 * np.sqrt(E * t**2 / (12 * rho * (1 - nu**2)))
+    wmax = np.abs(s).max()
+    nzero = int((np.abs(s) < 1e-4 * wmax).sum()) // 2 - 3  # zero-energy modes beyond the three rigid ones (roots in pairs)
+    return wmax * h / c, growth / wEB, growth * h / c, nzero
 
 
 def timoshenko(L, t, E, nu, rho, bc, q=None, ne=400, kappa=5 / 6):
@@ -224,6 +272,15 @@ def main(argv):
                     e, eb, er = split(nt, 1.3, mode, clamp)
                     print('%-4s t/dp %2d h/dp 1.3, %-7s clamp: %+6.1f %% vs the continuum = bending %+6.1f %% + root rotation %+6.1f %%'
                           % (mode, nt, clamp, 100 * e, 100 * eb, 100 * er), flush=True)
+        return 0
+    if what == 'stability':
+        for mode in ('lin', 'quad'):
+            for pressure in ('raw', 'var'):
+                for nt in nts:
+                    for hf in (1.0, 1.3):
+                        wmax, g, gh, nz = stability(nt, hf, mode, pressure)
+                        print('%-4s pressure %-3s t/dp %2d h/dp %.1f: omega_max h/c %.3f, fastest growth %.2e x the first bending '
+                              'frequency (%.2e c/h), zero-energy modes %d' % (mode, pressure, nt, hf, wmax, g, gh, nz), flush=True)
         return 0
     if what in ('static', 'modal'):
         for mode in ('lin', 'quad'):

@@ -15,6 +15,9 @@
    gradient only, or also of the stress divergence (sum_b m_b (S_a B_a + S_b B_b) grad W_ab, with B
    from the previous step, kept in the state) */
 typedef enum { RIFT_ROCK_CORRECTION_NONE, RIFT_ROCK_CORRECTION_VELOCITY, RIFT_ROCK_CORRECTION_FULL } RiftRockCorrection;
+/* the density rate: the kernel sum (drho/dt = sum_b m_b v_ab . grad W_ab) or -rho tr L with the corrected L
+   (-rift_rock_continuity, a trial; docs/bending.md, Stability) */
+typedef enum { RIFT_ROCK_CONTINUITY_KERNEL, RIFT_ROCK_CONTINUITY_CORRECTED } RiftRockContinuity;
 /* per-particle row of the packed prepare array: S B (D x D), R (NS) */
 #define RIFT_ROCK_SR(D) ((D) * (D) + (D) * ((D) + 1) / 2)
 #define RIFT_ROCK_SRW(D) ((D) == 2 ? 8 : 16) /* the row's stride: one or two cache lines */
@@ -44,6 +47,7 @@ typedef struct {
   PetscInt         ncut;                        /* pre-cuts (RiftRockAddCut), in rift->st->cuts */
   PetscBool        cutload;                     /* some cut carries a pressure */
   RiftRockCorrection corr;                      /* kernel gradient correction */
+  RiftRockContinuity cont_corr;                 /* the density rate (-rift_rock_continuity) */
   PetscInt         off_tau;                     /* state offset of the deviatoric stress (integrated) */
   PetscInt         fid_dmg, fid_body;           /* fields [mode, t_fail], [body, motion group] (migrated, ghosted, checkpointed, written) */
   PetscInt         fid_fi;                      /* field failure_index (written only, filled before each output; -1: no output) */
