@@ -161,6 +161,8 @@ add_test(NAME bending_operator_check COMMAND /usr/bin/python3 ${PROJECT_SOURCE_D
 # t/dp 10 plate is linear in its load (docs/bending.md, "The water-loaded plate")
 add_test(NAME plate_water_acts_as_weight COMMAND bash ${PROJECT_SOURCE_DIR}/tests/check_plate_load.sh $<TARGET_FILE:ex9_waterplate>)
 set_tests_properties(plate_water_acts_as_weight PROPERTIES PASS_REGULAR_EXPRESSION "plate load: PASS")
+add_test(NAME plate_stability_without_viscosity COMMAND bash ${PROJECT_SOURCE_DIR}/tests/check_plate_stability.sh $<TARGET_FILE:ex9_waterplate> ${PROJECT_SOURCE_DIR}/share/rift)
+set_tests_properties(plate_stability_without_viscosity PROPERTIES ENVIRONMENT "${RIFT_TEST_ENV}" PASS_REGULAR_EXPRESSION "plate stability: PASS")
 # the tables of the tutorials' reference outputs in docs/validation.md are what share/rift/validation_tables.py makes of
 # tutorials/output/*.out (run it after changing an output)
 add_test(NAME validation_tables_up_to_date COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/share/rift/validation_tables.py --check)

@@ -14,9 +14,11 @@ holds for both.  With `quad` the weights are exact for quadratic fields (moving 
   clamp   the clamped plate against the plane-strain continuum (bilinear finite elements, scipy's sparse solver:
           python3-scipy): the midspan error split
           into the bending share and the root rotation, with Rift's clamp (fixed particles) and a mirror clamp
+  stability  the free-free plate's linearised dynamics as Rift steps them (the pressure from the kernel-sum continuity
+          equation, or from the corrected strain): the highest frequency and the fastest growing mode
   check   asserts the findings of docs/bending.md at t/dp = 3 (seconds): exits 1 if one fails
 
-Usage: bending_operator.py static|modal|beam|clamp|check [t/dp ...]
+Usage: bending_operator.py static|modal|beam|clamp|stability|check [t/dp ...]
 """
 import functools
 import sys
@@ -113,9 +115,7 @@ def stability(nt, hf, mode, pressure, L=0.2, t=0.02, E=2e6, nu=0.3975, rho=1000)
     growth = np.abs(s.real).max()  # the roots come in pairs +-s: the larger real part grows
     c = np.sqrt((E / (3 * (1 - 2 * nu)) + 4 * E / (2 * (1 + nu)) / 3) / rho)
     wEB = (4.730040745 / L) ** 2 * np.sqrt(E * t**2 / (12 * rho * (1 - nu**2)))
-    wmax = np.abs(s).max()
-    nzero = int((np.abs(s) < 1e-4 * wmax).sum()) // 2 - 3  # zero-energy modes beyond the three rigid ones (roots in pairs)
-    return wmax * h / c, growth / wEB, growth * h / c, nzero
+    return np.abs(s).max() * h / c, growth / wEB, growth * h / c
 
 
 def timoshenko(L, t, E, nu, rho, bc, q=None, ne=400, kappa=5 / 6):
@@ -278,9 +278,9 @@ def main(argv):
             for pressure in ('raw', 'var'):
                 for nt in nts:
                     for hf in (1.0, 1.3):
-                        wmax, g, gh, nz = stability(nt, hf, mode, pressure)
+                        wmax, g, gh = stability(nt, hf, mode, pressure)
                         print('%-4s pressure %-3s t/dp %2d h/dp %.1f: omega_max h/c %.3f, fastest growth %.2e x the first bending '
-                              'frequency (%.2e c/h), zero-energy modes %d' % (mode, pressure, nt, hf, wmax, g, gh, nz), flush=True)
+                              'frequency (%.2e c/h)' % (mode, pressure, nt, hf, wmax, g, gh), flush=True)
         return 0
     if what in ('static', 'modal'):
         for mode in ('lin', 'quad'):
@@ -303,6 +303,9 @@ def main(argv):
     wc, _, _ = continuum_midspan()
     e_el, eb_el, er_el = split(3, 1.3, 'quad', 'elastic')
     e_mi, _, _ = split(3, 1.3, 'quad', 'mirror')
+    _, _, g_raw = stability(3, 1.0, 'lin', 'raw')
+    _, _, g_var = stability(3, 1.0, 'lin', 'var')
+    _, _, g_qvar = stability(3, 1.0, 'quad', 'var')
     for name, val, lo, hi in [('the continuum / Timoshenko, clamped plate', wc / wsT, 0.98, 1.0),
                               ('quadratic weights, fixed-particle clamp: error vs the continuum', e_el, 0.30, 0.60),
                               ('  of which the root rotation', er_el, 0.25, 0.60),
@@ -311,7 +314,10 @@ def main(argv):
 ('linear correction, free-free period error vs Timoshenko', e_lin, 0.40, 0.80),
                               ('quadratic weights, free-free period error vs Timoshenko', e_quad, 0.0, 0.10),
                               ('linear correction, clamped deflection error vs Timoshenko', ws / wsT - 1, 0.8, 3.0),
-                              ('Timoshenko / Euler-Bernoulli, clamped plate', wsT / wsEB, 1.130, 1.145)]:
+                              ('Timoshenko / Euler-Bernoulli, clamped plate', wsT / wsEB, 1.130, 1.145),
+                              ('kernel-sum continuity (Rift\'s): fastest growth (c/h), free-free, h/dp 1.0', g_raw, 5e-3, 5e-2),
+                              ('corrected continuity: fastest growth (c/h)', g_var, 0.0, 1e-6),
+                              ('quadratic weights, corrected continuity: fastest growth (c/h)', g_qvar, 0.0, 1e-6)]:
         good = lo <= val <= hi
         ok = ok and good
         print('check: %s at t/dp 3: %+.4f in [%g, %g]: %s' % (name, val, lo, hi, 'PASS' if good else 'FAIL'))
