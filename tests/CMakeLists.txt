@@ -13,6 +13,14 @@ if(Python3_Interpreter_FOUND)
     --include ${CMAKE_CURRENT_SOURCE_DIR}/docblocks_fixture/include --src ${CMAKE_CURRENT_SOURCE_DIR}/docblocks_fixture/src)
   set_tests_properties(docs_check_blocks_fixture_fails PROPERTIES WILL_FAIL TRUE)
   set_tests_properties(docs_check_blocks docs_check_blocks_selftest docs_check_blocks_fixture_fails PROPERTIES LABELS docs)
+  # the Markdown pages' math and heading ids, rewritten for Doxygen (share/rift/doxygen_md_filter.py): its rules on a sample
+  add_test(NAME docs_markdown_filter COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/share/rift/doxygen_md_filter.py --selftest)
+  set_tests_properties(docs_markdown_filter PROPERTIES LABELS docs PASS_REGULAR_EXPRESSION "doxygen_md_filter selftest: PASS")
+endif()
+# where doxygen is installed (share/rift/deps.sh --docs): the reference documentation builds without a warning
+if(DOXYGEN_EXECUTABLE)
+  add_test(NAME docs_doxygen_no_warnings COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target docs)
+  set_tests_properties(docs_doxygen_no_warnings PROPERTIES LABELS docs PASS_REGULAR_EXPRESSION "Doxygen: 0 warning\\(s\\)")
 endif()
 
 # ---- unit tests

@@ -103,7 +103,7 @@ def generate(outdir):
     for n in one:
         head, rows = data[n]
         w("")
-        w("#### %s" % n)
+        w("### %s" % n)
         w("")
         w(cell(head))
         w("")
@@ -113,7 +113,7 @@ def generate(outdir):
             w("| %s | %s |" % (cell(text), "**FAIL**" if what == "FAIL" else what))
     if two:
         w("")
-        w("#### Two-rank outputs")
+        w("### Two-rank outputs")
         w("")
         w("| reference output | run | checks | the 1-rank output's lines but for the rank count |")
         w("|---|---|---|---|")
