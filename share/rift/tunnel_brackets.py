@@ -174,7 +174,7 @@ def main():
     p.add_argument("--jobs", type=int, default=1)
     p.add_argument("--tmax", type=float, default=2.0)
     p.add_argument("--cases", default="", help="only these of the four cases (0-3, in the order D2 K1.4, D2.5 K1.4, D1 K0.8, D1 K0.6)")
-    p.add_argument("--extra", default="", help="more ex13_tunnel options for the relaxation and the runs (a separate OUTDIR per set)")
+    p.add_argument("--extra", default="", help="more ex13_tunnel options for the relaxation and the runs (a separate OUTDIR per set; one option without a value needs the =: --extra=-rift_rock_artificial_stress_central)")
     p.add_argument("--D", type=float, default=1.0, help="bisect: the wall thickness (m)")
     p.add_argument("--K", type=float, default=0.8, help="bisect: the strength reduction")
     p.add_argument("--lo", type=float, default=0.02, help="bisect: an S that fails")

@@ -217,7 +217,7 @@ def main():
     p.add_argument("--only", default="I,II,III", help="scenarios to run, e.g. III")
     p.add_argument("--jobs", type=int, default=1, help="cases run at once")
     p.add_argument("--strength-scale", type=float, default=1.0, help="factor S on Table 2's c and R_t (-rift_tunnel_strength_scale)")
-    p.add_argument("--extra", default="", help="more ex13_tunnel options")
+    p.add_argument("--extra", default="", help="more ex13_tunnel options, e.g. --extra \"-rift_relax_time 3\"; one option without a value needs the =: --extra=-rift_view")
     p.add_argument("--force", action="store_true", help="rerun cases that are complete (by default a case whose last run had the same command and ended well is skipped)")
     p.add_argument("--checkpoint-steps", type=int, default=2000, help="steps between a case's checkpoints (0: none); a case interrupted after one continues from it when the study runs again with the same command")
     a = p.parse_args()
