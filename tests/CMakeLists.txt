@@ -86,9 +86,14 @@ if(RIFT_HAVE_AVX2_LOOPS)
   rift_ranks_test(loops_rock_avx2_vs_scalar_artificial_stress 1 -test variant -variant rift_rock_scalar_loop -sizes 1 -rift_scene plate -rift_rock_artificial_stress 0.3 -ts_max_steps 200 -tol 1e-9)
   rift_ranks_test(loops_rock_avx2_vs_scalar_central_stress 1 -test variant -variant rift_rock_scalar_loop -sizes 1 -rift_scene plate -rift_rock_artificial_stress 0.3 -rift_rock_artificial_stress_central -ts_max_steps 200 -tol 1e-9)
   rift_ranks_test(loops_rock_avx2_vs_generic_central_stress 1 -test variant -variant rift_rock_generic_simd -sizes 1 -rift_scene plate -rift_rock_artificial_stress 0.3 -rift_rock_artificial_stress_central -ts_max_steps 200 -tol 1e-9)
+  rift_ranks_test(loops_rock_avx2_vs_generic_artificial_stress 1 -test variant -variant rift_rock_generic_simd -sizes 1 -rift_scene plate -rift_rock_artificial_stress 0.3 -ts_max_steps 200 -tol 1e-9)
+  # the trial density rate -rho tr L (-rift_rock_continuity corrected, docs/bending.md) in every loop
+  rift_ranks_test(loops_rock_avx2_vs_scalar_corrected_continuity 1 -test variant -variant rift_rock_scalar_loop -sizes 1 -rift_scene plate -rift_rock_continuity corrected -ts_max_steps 200 -tol 1e-9)
+  rift_ranks_test(loops_rock_avx2_vs_generic_corrected_continuity 1 -test variant -variant rift_rock_generic_simd -sizes 1 -rift_scene plate -rift_rock_continuity corrected -ts_max_steps 200 -tol 1e-9)
 endif()
 # the mixed-precision trial (float pair arithmetic, any instruction set): float round-off, 3e-7 of the stress
 rift_ranks_test(loops_rock_mixed_vs_double 1 -test variant -variant rift_rock_mixed_precision -sizes 1 -rift_scene compression -ts_max_steps 50 -tol 1e-2)
+rift_ranks_test(loops_rock_mixed_vs_double_corrected_continuity 1 -test variant -variant rift_rock_mixed_precision -sizes 1 -rift_scene plate -rift_rock_continuity corrected -ts_max_steps 200 -tol 1e-2)
 rift_ranks_test(loops_rock_mixed_vs_double_central_stress 1 -test variant -variant rift_rock_mixed_precision -sizes 1 -rift_scene plate -rift_rock_artificial_stress 0.3 -rift_rock_artificial_stress_central -ts_max_steps 200 -tol 1e-2)
 # the relaxed state of the pre-stage, written on 1 rank and read on 2 instead of relaxing: the same run, bit for bit
 rift_ranks_test(relax_file_1_to_2_ranks 2 -test relaxfile -sizes 1,2 -checkpoint relax_file_1_to_2.h5 -rift_scene tunnel -rift_dp 0.5 -rift_relax_time 3 -ts_max_time 0.02)

@@ -118,6 +118,15 @@ def stability(nt, hf, mode, pressure, L=0.2, t=0.02, E=2e6, nu=0.3975, rho=1000)
     return np.abs(s).max() * h / c, growth / wEB, growth * h / c
 
 
+def kdk_growth(z):
+    """e-folds per step of an undamped mode of frequency omega under TSRIFTKDK when its two entries (velocity and
+    stress) are both kicked (docs/physics.md §6), z = omega dt: the step is linear in (w, p), p the predicted state at
+    which the kept rate F = A p was evaluated: p' = w + dt A p, w' = w + dt/2 A p + dt/2 A p'.  About z^4/4 for small z"""
+    A, I = np.array([[0.0, z], [-z, 0.0]]), np.eye(2)
+    M = np.block([[I + A / 2, A / 2 + A @ A / 2], [I, A]])  # w' = (I + A/2) w + (A/2 + A^2/2) p, p' = w + A p
+    return float(np.log(np.abs(np.linalg.eigvals(M)).max()))
+
+
 def timoshenko(L, t, E, nu, rho, bc, q=None, ne=400, kappa=5 / 6):
     """Timoshenko beam (plane strain), linear elements with one-point shear: the midspan deflection under the load q
     ('cc') or the first bending frequency ('cf' cantilever, 'ff' free-free)"""
@@ -281,6 +290,12 @@ def main(argv):
                         wmax, g, gh = stability(nt, hf, mode, pressure)
                         print('%-4s pressure %-3s t/dp %2d h/dp %.1f: omega_max h/c %.3f, fastest growth %.2e x the first bending '
                               'frequency (%.2e c/h)' % (mode, pressure, nt, hf, wmax, g, gh), flush=True)
+        for pressure in ('raw', 'var'):  # ex9's material (E 1e8, nu 0.3, rho 2000), t/dp 5, h/dp 1.3
+            wmax, _, gh = stability(5, 1.3, 'lin', pressure, L=1.0, t=0.1, E=1e8, nu=0.3, rho=2000)
+            print('ex9 material, lin pressure %s t/dp 5 h/dp 1.3: omega_max h/c %.3f, fastest growth %.3g c/h' % (pressure, wmax, gh))
+            if pressure == 'var':
+                for cfl in (0.35, 0.3, 0.25, 0.2, 0.15, 0.1):
+                    print('  kick-drift-kick at rock CFL %.2f: omega_max dt %.3f, %.3g e-folds per step' % (cfl, wmax * cfl, kdk_growth(wmax * cfl)))
         return 0
     if what in ('static', 'modal'):
         for mode in ('lin', 'quad'):
@@ -317,10 +332,11 @@ def main(argv):
                               ('Timoshenko / Euler-Bernoulli, clamped plate', wsT / wsEB, 1.130, 1.145),
                               ('kernel-sum continuity (Rift\'s): fastest growth (c/h), free-free, h/dp 1.0', g_raw, 5e-3, 5e-2),
                               ('corrected continuity: fastest growth (c/h)', g_var, 0.0, 1e-6),
-                              ('quadratic weights, corrected continuity: fastest growth (c/h)', g_qvar, 0.0, 1e-6)]:
+                              ('quadratic weights, corrected continuity: fastest growth (c/h)', g_qvar, 0.0, 1e-6),
+                              ('kick-drift-kick, e-folds per step at omega dt 0.1 (about (omega dt)^4/4)', kdk_growth(0.1), 2.4e-5, 2.7e-5)]:
         good = lo <= val <= hi
         ok = ok and good
-        print('check: %s at t/dp 3: %+.4f in [%g, %g]: %s' % (name, val, lo, hi, 'PASS' if good else 'FAIL'))
+        print('check: %s at t/dp 3: %.4g in [%g, %g]: %s' % (name, val, lo, hi, 'PASS' if good else 'FAIL'))
     return 0 if ok else 1
 
 

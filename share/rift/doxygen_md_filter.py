@@ -52,14 +52,14 @@ def main(path, out=print):
             continue
         m = re.match(r'^(#{1,6}) +(.*?) *$', line)
         if m and '{#' not in line and slug(m.group(2)) in targets:
-            print('%s %s {#%s}' % (m.group(1), m.group(2), slug(m.group(2))))
+            print('%s %s {#%s}' % (m.group(1), inline_math(m.group(2)), slug(m.group(2))))
             continue
         print(inline_math(line))
 
 
 SAMPLE = ('# Page\n## The table of $x$\nSee [it](#the-table-of-x) and [that](#other).\n$a + b$ and `$HOME` and $5 and $6.\n'
           '$$\nE = m c^2\n$$\n```\n$x$\n```\n### Other\nInline $$y$$ here.')
-EXPECT = ('# Page\n## The table of $x$ {#the-table-of-x}\nSee [it](#the-table-of-x) and [that](#other).\n'
+EXPECT = ('# Page\n## The table of \\f$x\\f$ {#the-table-of-x}\nSee [it](#the-table-of-x) and [that](#other).\n'
           '\\f$a + b\\f$ and `$HOME` and $5 and $6.\n\\f[\nE = m c^2\n\\f]\n```\n$x$\n```\n### Other {#other}\n'
           'Inline \\f[y\\f] here.')
 

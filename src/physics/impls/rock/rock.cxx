@@ -482,7 +482,7 @@ static PetscErrorCode SetFromOptions_Rock(RiftPhysics p, PetscOptionItems *Petsc
   PetscCall(PetscOptionsReal("-rift_rock_artificial_stress_exponent", "Artificial stress exponent n", "RIFTPHYSICSROCK", r->as_n, &r->as_n, NULL));
   PetscCall(PetscOptionsBool("-rift_rock_artificial_stress_central", "Trial: the artificial stress's pair force projected on the pair direction, a central force with no torque (docs/rock.md, Angular momentum)", "RIFTPHYSICSROCK", r->as_central, &r->as_central, NULL));
   PetscCall(PetscOptionsEnum("-rift_rock_correction", "Kernel gradient correction: none, of the velocity gradient, or also of the stress divergence (full)", "RIFTPHYSICSROCK", RiftRockCorrections, (PetscEnum)r->corr, (PetscEnum *)&r->corr, NULL));
-  PetscCall(PetscOptionsEnum("-rift_rock_continuity", "Trial: the density rate from the kernel sum (kernel) or as -rho tr L with the corrected velocity gradient (corrected: a symmetric operator, docs/bending.md, Stability)", "RIFTPHYSICSROCK", RiftRockContinuities, (PetscEnum)r->cont_corr, (PetscEnum *)&r->cont_corr, NULL));
+  PetscCall(PetscOptionsEnum("-rift_rock_continuity", "Trial: the density rate from the kernel sum (kernel) or as -rho tr L with L as -rift_rock_correction corrects it (corrected: with full, a symmetric operator; docs/bending.md, Stability)", "RIFTPHYSICSROCK", RiftRockContinuities, (PetscEnum)r->continuity, (PetscEnum *)&r->continuity, NULL));
   PetscCall(PetscOptionsReal("-rift_rock_damping", "Mass-proportional damping c of free rock, a -= c v (1/s; dynamic relaxation)", "RiftRockSetDamping", r->damping, &r->damping, NULL));
   PetscCall(PetscOptionsBool("-rift_rock_failure", "Mohr-Coulomb failure with tension cut-off (kernel-broken cracking)", "RIFTPHYSICSROCK", r->failure, &r->failure, NULL));
   PetscCall(PetscOptionsBool("-rift_rock_visibility", "No kernel bond between intact particles with broken rock between them (a crack one particle wide; 2D)", "RIFTPHYSICSROCK", r->visibility, &r->visibility, &visset));
@@ -813,9 +813,9 @@ static inline void RockSleeper(Rift rift, const Rock *r, PetscInt i, PetscReal c
   *sigmax = PetscMax(*sigmax, c);
 }
 
-/* -rift_rock_continuity corrected: drho/dt = -rho tr L with the corrected L, so that the pressure and the deviatoric
-   stress come from one strain and the stress divergence (with the same correction) is its transpose: the
-   linearised operator is then symmetric.  With the kernel sum of the continuity equation it is not, and it has
+/* -rift_rock_continuity corrected: drho/dt = -rho tr L with L as corrected, so that the pressure and the deviatoric
+   stress come from one strain; with the full correction the stress divergence is its transpose and the
+   linearised operator is symmetric.  With the kernel sum of the continuity equation it is not, and it has
    growing modes that the artificial viscosity holds down (docs/bending.md, Stability) */
 template <int D>
 static inline PetscReal RockCorrectedContinuity(PetscReal rho, const PetscReal L[D][D])
@@ -878,6 +878,7 @@ static PetscErrorCode RHS_Rock_Impl(Rift rift, Rock *r)
   const PetscReal  c = std::sqrt((r->K + 4.0 * r->G / 3.0) / r->mat.rho0), alpha = r->alpha, beta = r->beta;
   const PetscReal  iWdp = 1.0 / (K::W(rift->dp * ih) * f0), asn = r->as_n;
   const PetscBool  n4 = (PetscBool)(asn == 4.0);
+  const bool       cc = r->continuity == RIFT_ROCK_CONTINUITY_CORRECTED;
   PetscReal        sigmax = 0, *Bnew = NULL;
   PetscLogDouble   npair = 0;
 
@@ -970,7 +971,7 @@ static PetscErrorCode RHS_Rock_Impl(Rift rift, Rock *r)
     }
     PetscReal *fa = F + (size_t)perm[a] * bs;
     for (PetscInt d = 0; d < D; d++) fa[vo + d] += acc[d];
-    if (!r->cont_corr) fa[ro] += drho; /* else below, from the corrected L */
+    if (!cc) fa[ro] += drho; /* else below, from the corrected L */
     /* kernel gradient correction of the velocity gradient (Randles & Libersky 1996):
        L = L_raw M^-1 with M = sum_b V_b (x_b - x_a) (x) grad W_ab, exact for linear velocity
        fields also where the support is cut (free surfaces, cracks) */
@@ -993,7 +994,7 @@ static PetscErrorCode RHS_Rock_Impl(Rift rift, Rock *r)
           for (PetscInt e = 0; e < D; e++) L[d][e] = Lc[d][e];
       }
     }
-    fa[ro] += r->cont_corr ? RockCorrectedContinuity<D>(ra, L) : 0.0;
+    if (cc) fa[ro] += RockCorrectedContinuity<D>(ra, L);
     PetscCall(JaumannRate<D>(Y + (size_t)perm[a] * bs + r->off_tau, L, G2, fa + r->off_tau));
     sigmax = PetscMax(sigmax, c + std::sqrt(v2));
   }
@@ -1092,6 +1093,7 @@ static PetscErrorCode RHS_Rock_SIMD(Rift rift, Rock *r)
   const PetscReal    f0 = 1.0 / std::pow(h, (PetscReal)D), f1 = f0 / h, G2 = 2.0 * r->G;
   const PetscReal    c = std::sqrt((r->K + 4.0 * r->G / 3.0) / r->mat.rho0), alpha = r->alpha, beta = r->beta, ac = alpha * c;
   const PetscReal    fs = AS ? f0 / (K::W(rift->dp * ih) * f0) : 0.0; /* f = W(q) f0 / W(dp) */
+  const bool         cc = r->continuity == RIFT_ROCK_CONTINUITY_CORRECTED;
   PetscReal          sigmax = 0, *Bnew = NULL;
   const std::vector<PetscInt> &own = rift->st->nb.owned[RIFT_PHASE_ROCK];
 
@@ -1208,7 +1210,7 @@ static PetscErrorCode RHS_Rock_SIMD(Rift rift, Rock *r)
     }
     PetscReal *fa = F + (size_t)i * bs;
     for (PetscInt d = 0; d < D; d++) fa[vo + d] += acc[d];
-    if (!r->cont_corr) fa[ro] += drho;
+    if (!cc) fa[ro] += drho;
     if (VCORR) { /* kernel gradient correction of the velocity gradient, as in RHS_Rock_Impl */
       PetscReal  Mi[D][D];
       const bool ok = InvertSmall<D>(M, Mi);
@@ -1226,7 +1228,7 @@ static PetscErrorCode RHS_Rock_SIMD(Rift rift, Rock *r)
           for (PetscInt e = 0; e < D; e++) L[d][e] = Lc[d][e];
       }
     }
-    fa[ro] += r->cont_corr ? RockCorrectedContinuity<D>(ra, L) : 0.0;
+    if (cc) fa[ro] += RockCorrectedContinuity<D>(ra, L);
     PetscCall(JaumannRate<D>(Y + (size_t)i * bs + r->off_tau, L, G2, fa + r->off_tau));
     sigmax = PetscMax(sigmax, c + std::sqrt(v2));
   }
@@ -1253,6 +1255,7 @@ static PetscErrorCode RHS_Rock_AVX2(Rift rift, Rock *r)
   const PetscReal  f0 = 1.0 / (h * h), f1 = f0 / h, G2 = 2.0 * r->G;
   const PetscReal  c = std::sqrt((r->K + 4.0 * r->G / 3.0) / r->mat.rho0), alpha = r->alpha, beta = r->beta;
   const PetscReal  fs = AS ? f0 / (K::W(rift->dp * ih) * f0) : 0.0;
+  const bool       cc = r->continuity == RIFT_ROCK_CONTINUITY_CORRECTED;
   PetscReal        sigmax = 0, *Bnew = NULL;
   const std::vector<PetscInt> &own = rift->st->nb.owned[RIFT_PHASE_ROCK];
   const __m256d    vh = _mm256_set1_pd(h), vih = _mm256_set1_pd(ih), veta2 = _mm256_set1_pd(eta2), vf1 = _mm256_set1_pd(f1), vbeta = _mm256_set1_pd(beta), vac = _mm256_set1_pd(alpha * c), vfs = _mm256_set1_pd(fs), two = _mm256_set1_pd(2.0), one = _mm256_set1_pd(1.0), zero = _mm256_setzero_pd();
@@ -1327,7 +1330,8 @@ static PetscErrorCode RHS_Rock_AVX2(Rift rift, Rock *r)
       sum[q] = ((t[q][0] + t[q][1]) + t[q][2]) + t[q][3];
     }
     PetscReal *fa = F + (size_t)i * bs;
-    fa[vo] += sum[0], fa[vo + 1] += sum[1], fa[ro] += r->cont_corr ? 0.0 : sum[2];
+    fa[vo] += sum[0], fa[vo + 1] += sum[1];
+    if (!cc) fa[ro] += sum[2];
     PetscReal L[2][2] = {{sum[3], sum[4]}, {sum[5], sum[6]}}, M[2][2] = {{sum[7], sum[8]}, {sum[8], sum[9]}};
     if (VCORR) {
       PetscReal  Mi[2][2];
@@ -1341,7 +1345,7 @@ static PetscErrorCode RHS_Rock_AVX2(Rift rift, Rock *r)
         L[0][0] = L00, L[0][1] = L01, L[1][0] = L10, L[1][1] = L11;
       }
     }
-    fa[ro] += r->cont_corr ? RockCorrectedContinuity<2>(ya[4], L) : 0.0;
+    if (cc) fa[ro] += RockCorrectedContinuity<2>(ya[RIFT_HOT_RHO(2)], L);
     PetscCall(JaumannRate<2>(Y + (size_t)i * bs + r->off_tau, L, G2, fa + r->off_tau));
     sigmax = PetscMax(sigmax, c + std::sqrt(v2));
   }
@@ -1709,7 +1713,7 @@ static PetscErrorCode View_Rock(RiftPhysics p, PetscViewer viewer)
 
   PetscFunctionBegin;
   PetscCall(PetscViewerASCIIPrintf(viewer, "rock: rho0 %g, E %g, nu %g (K %g, G %g, c %g m/s); viscosity alpha %g beta %g; artificial stress %g (n %g%s)\n", (double)r->mat.rho0, (double)r->mat.E, (double)r->mat.nu, (double)r->K, (double)r->G, (double)std::sqrt((r->K + 4 * r->G / 3) / r->mat.rho0), (double)r->alpha, (double)r->beta, (double)r->as_eps, (double)r->as_n, r->as_central && r->as_eps > 0 ? ", along the pair" : ""));
-  if (r->cont_corr) PetscCall(PetscViewerASCIIPrintf(viewer, "rock density rate: -rho tr L with the corrected velocity gradient\n"));
+  if (r->continuity == RIFT_ROCK_CONTINUITY_CORRECTED) PetscCall(PetscViewerASCIIPrintf(viewer, "rock density rate: -rho tr L with the corrected velocity gradient\n"));
   if (r->failure) PetscCall(PetscViewerASCIIPrintf(viewer, "rock failure: tension cut-off R_t %g, Mohr-Coulomb c %g, phi %g deg (strength reduction K %g), kernel-broken bonds\n", (double)r->Rt, (double)r->c, (double)r->mat.friction, (double)r->mat.strength_reduction));
   else PetscCall(PetscViewerASCIIPrintf(viewer, "rock failure: off (elastic)\n"));
   {
@@ -2119,7 +2123,7 @@ static PetscErrorCode PreStage_Rock(RiftPhysics p, PetscBool on, PetscReal c)
  * - `-rift_rock_visibility_keep <true>` - a bond hidden by broken rock stays broken when the broken particles move away
  * - `-rift_rock_sleep <the scene's, else false>` and `-rift_rock_sleep_*` - sleeping far-field rock (RiftRockSetSleep())
  * - `-rift_rock_artificial_stress_central <false>` - trial: the artificial stress's pair force along the pair only, torque-free
- * - `-rift_rock_continuity <kernel>` - trial: the density rate from the kernel sum, or as -rho tr L with the corrected velocity gradient (corrected)
+ * - `-rift_rock_continuity <kernel>` - trial: the density rate from the kernel sum, or as -rho tr L with L as -rift_rock_correction corrects it (corrected; symmetric with full)
  * - `-rift_rock_scalar_loop <false>`, `-rift_rock_generic_simd <false>` - the scalar, or the compiler-vectorised, pair loop instead of the hand-written AVX2 one (for comparison)
  * - `-rift_rock_mixed_precision <false>` - trial: float pair arithmetic in the vectorised loop (docs/performance.md: not adopted)
  *
@@ -2143,7 +2147,7 @@ PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Rock(RiftPhysics p)
   r->vis_keep            = PETSC_TRUE;
   r->damping             = 0;
   r->corr                = RIFT_ROCK_CORRECTION_FULL;
-  r->cont_corr           = RIFT_ROCK_CONTINUITY_KERNEL;
+  r->continuity          = RIFT_ROCK_CONTINUITY_KERNEL;
   r->sleep               = PETSC_FALSE;
   r->sleep_eps           = 0.01;
   r->sleep_dist          = 12;

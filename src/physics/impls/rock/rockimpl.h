@@ -47,7 +47,7 @@ typedef struct {
   PetscInt         ncut;                        /* pre-cuts (RiftRockAddCut), in rift->st->cuts */
   PetscBool        cutload;                     /* some cut carries a pressure */
   RiftRockCorrection corr;                      /* kernel gradient correction */
-  RiftRockContinuity cont_corr;                 /* the density rate (-rift_rock_continuity) */
+  RiftRockContinuity continuity;                /* the density rate (-rift_rock_continuity) */
   PetscInt         off_tau;                     /* state offset of the deviatoric stress (integrated) */
   PetscInt         fid_dmg, fid_body;           /* fields [mode, t_fail], [body, motion group] (migrated, ghosted, checkpointed, written) */
   PetscInt         fid_fi;                      /* field failure_index (written only, filled before each output; -1: no output) */
