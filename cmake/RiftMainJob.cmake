@@ -1,6 +1,6 @@
 # The main job (README's first command): water inrush into the Jigongling karst tunnel (tutorial ex13_tunnel,
 # docs/physics.md §8.2) with the paper's reference case R = 6 m, D = 1 m, K = 1 (the scene defaults, strength scale S = 1/15) to t = 2 s at
-# the paper's dp = 0.2 m (124,748 particles, about 28,400 steps) on 2 ranks (docs/performance.md: about 10 minutes here); its monitors (CSV), hazard summary, plots and
+# the paper's dp = 0.2 m (123,454 particles, 28,444 steps) on 2 ranks (docs/performance.md: about 6.5 minutes on a quiet machine here); its monitors (CSV), hazard summary, plots and
 # HDF5/XDMF snapshots go to ${CMAKE_BINARY_DIR}/mainjob; the log goes to run.log, and the terminal shows a progress
 # line every 10 s of wall time (-rift_monitor_progress, on standard error) and then the summary.  RIFT_PYTHON comes from RiftStudies.cmake (included first).
 set(RIFT_MAINJOB_DIR ${CMAKE_BINARY_DIR}/mainjob)
