@@ -28,3 +28,12 @@ add_test(NAME hydrofrac_P6_central_artificial_stress_rests COMMAND ${CMAKE_COMMA
   $<TARGET_FILE:ex10_hydrofrac> -rift_dp 1.6e-3 -rift_hydrofrac_pressure 6e6 -rift_rock_artificial_stress_central -ts_max_time 1e-6 -hf_csv none -hf_cracks_csv none)
 set_tests_properties(hydrofrac_P6_central_artificial_stress_rests PROPERTIES LABELS tutorial
   PASS_REGULAR_EXPRESSION "pressurised start [^\n]*relaxed with damping[^\n]*largest rock speed at its end [0-9.e+-]+ m/s")
+# the same in 3D (a 16 x 8 x 8 block, xz = yz = 0): the rock loops' 3D paths (the vectorised loop; AVX2 is 2D), which
+# no scene runs.  Measured (docs/rock.md): central 8.8e-15, full 5.8e-4, none 5.2e-2, Monaghan's artificial stress
+# 1.7e-3, the central one 5.9e-4
+rift_angular_test(rock_angular_central_3d -dim 3 -l 8 -stress -1e6,-1e6,0 -rift_rock_correction none -rift_rock_artificial_stress 0 -steps 200 -tol 1e-12)
+rift_angular_test(rock_angular_full_3d -dim 3 -l 8 -rift_rock_artificial_stress 0 -steps 200 -tol 2e-3)
+rift_angular_test(rock_angular_uncorrected_torque_3d -dim 3 -l 8 -rift_rock_correction none -rift_rock_artificial_stress 0 -steps 200 -expect torque -tol 1e-2)
+rift_angular_test(rock_angular_artificial_stress_torque_3d -dim 3 -l 8 -rift_rock_artificial_stress 0.3 -steps 200 -expect torque -tol 1e-3)
+rift_angular_test(rock_angular_artificial_stress_central_3d -dim 3 -l 8 -rift_rock_artificial_stress 0.3 -rift_rock_artificial_stress_central -steps 200 -tol 1e-3)
+rift_angular_test(rock_angular_artificial_stress_central_3d_scalar -dim 3 -l 8 -rift_rock_artificial_stress 0.3 -rift_rock_artificial_stress_central -rift_rock_scalar_loop -steps 200 -tol 1e-3)
