@@ -200,6 +200,9 @@ add_test(NAME brackets_bisect COMMAND bash ${PROJECT_SOURCE_DIR}/tests/check_bra
 set_tests_properties(brackets_bisect PROPERTIES PASS_REGULAR_EXPRESSION "brackets bisect: PASS")
 add_test(NAME hydrofrac_study_resume COMMAND bash ${PROJECT_SOURCE_DIR}/tests/check_hydrofrac_resume.sh /usr/bin/python3 ${PROJECT_SOURCE_DIR}/share/rift/hydrofrac_study.py ${CMAKE_CURRENT_BINARY_DIR}/hydrofrac_resume)
 set_tests_properties(hydrofrac_study_resume PROPERTIES PASS_REGULAR_EXPRESSION "hydrofrac resume: PASS")
+# the UCS ensembles (docs/flaws.md) resume from their per-run records, on a stand-in solver
+add_test(NAME hydrofrac_ensemble_resume COMMAND bash ${PROJECT_SOURCE_DIR}/tests/check_ensemble_resume.sh /usr/bin/python3 ${PROJECT_SOURCE_DIR}/share/rift/hydrofrac_ensemble.py ${CMAKE_CURRENT_BINARY_DIR}/ensemble_resume)
+set_tests_properties(hydrofrac_ensemble_resume PROPERTIES PASS_REGULAR_EXPRESSION "ensemble resume: PASS")
 
 # "What resolution do I need?" on the stored accuracy-cost table (share/rift/resolution.py; issue 16 item 6)
 set(_res /usr/bin/python3 ${PROJECT_SOURCE_DIR}/share/rift/resolution.py)
