@@ -26,8 +26,10 @@ run --force; c3=$(calls)
 rm -f "$work/out/runs/P0_v0.5_s1.json"; run; c4=$(calls)
 n1=$c1 n2=$((c2 - c1)) n3=$((c3 - c2)) n4=$((c4 - c3))
 echo "solver calls: first ensemble $n1 (4 runs, one crashed), again $n2 (the crashed one), --force $n3, one record removed $n4"
-same=no; cmp -s "$work/resumed.csv" "$work/out/ensemble.csv" && same=yes
-echo "the table from read-back records equals the one from runs: $same"
+# every column but wall_s (a measured time) must be the same
+figures() { cut -d, -f1-10,12- "$1"; }
+same=no; head -n 1 "$work/out/ensemble.csv" | grep -q ",steps,wall_s,checks," && cmp -s <(figures "$work/resumed.csv") <(figures "$work/out/ensemble.csv") && same=yes
+echo "the table from read-back records equals the one from runs (but the wall times): $same"
 grep -q "| 0.5 | 0 | 1 |" <<< "$t1" && f1=yes || f1=no
 echo "the first table has one run at 0 MPa (the other crashed): $f1"
 [[ $n1 == 4 && $n2 == 1 && $n3 == 4 && $n4 == 1 && $same == yes && $f1 == yes ]] && grep -q "| 0.5 | 0 | 2 |" <<< "$t2" && { echo "ensemble resume: PASS"; exit 0; }
