@@ -53,25 +53,34 @@ def weights(P, dp, h, mode):
     return np.einsum('aji,abj->abi', Ai, q)[..., :2]
 
 
-def stiffness(P, dp, om, E, nu, cols, image=None):
-    """the columns `cols` (dof indices) of dF/du, F the particles' internal forces (plane strain).  image: for the
-    fixed particles (the others -1), the particle whose displacement they take with the sign reversed (a mirror
-    clamp); without it a fixed particle stays at u = 0 and its stress comes from its neighbours, as in Rift"""
-    V = dp * dp
-    lam, mu = E * nu / ((1 + nu) * (1 - 2 * nu)), E / (2 * (1 + nu))
+def stiffness(P, dp, h, mode, E, nu, cols, image=None):
+    """the columns `cols` (dof indices 2a + d) of dF/du, F the particles' internal forces (plane strain): the
+    symmetric operator of dynamic_operator.  image: for the fixed particles (the others -1), the particle whose
+    displacement they take with the sign reversed (a mirror clamp); without it a fixed particle stays at u = 0 and
+    its stress comes from its neighbours, as in Rift"""
     N = len(P)
-    K = np.zeros((2 * N, len(cols)))
-    img = np.where(image >= 0)[0] if image is not None else []
-    for k, c in enumerate(cols):
-        u = np.zeros((N, 2))
-        u[c // 2, c % 2] = 1.0
-        if len(img):
-            u[img] = -u[image[img]]
-        G = np.einsum('abi,abj->aij', (u[None, :, :] - u[:, None, :]) * V, om)
-        eps = 0.5 * (G + G.transpose(0, 2, 1))
-        sig = 2 * mu * eps + lam * (eps[:, 0, 0] + eps[:, 1, 1])[:, None, None] * np.eye(2)
-        K[:, k] = (V * V * (np.einsum('aij,abj->ai', sig, om) - np.einsum('bij,baj->ai', sig, om))).ravel()
-    return K
+    perm = np.ravel([[a, N + a] for a in range(N)])  # dof 2a + d of the columns here is d N + a there
+    K = dynamic_operator(P, dp, h, mode, 'var', E, nu)[np.ix_(perm, perm)]
+    if image is not None:  # u = T u', the images' entries overwritten: K T
+        img = np.where(image >= 0)[0]
+        T = np.eye(2 * N)
+        for d in range(2):
+            T[2 * img + d, :] = 0
+            T[2 * img + d, 2 * image[img] + d] = -1
+        K = K @ T
+    return K[:, list(cols)]
+
+
+def plate_lattice(L, t, nt):
+    """the free-free plate's particles (ex5 -rift_plate_free): a lattice of spacing t/nt on [0, L] x [0, t]"""
+    dp = t / nt
+    X, Y = np.meshgrid(np.arange(dp / 2, L, dp), dp * (np.arange(nt) + 0.5))
+    return np.c_[X.ravel(), Y.ravel()]
+
+
+def wEB_freefree(L, t, E, nu, rho):
+    """Euler-Bernoulli frequency of the free-free plate's first bending mode (kL = 4.730, plane strain)"""
+    return (4.730040745 / L) ** 2 * np.sqrt(E * t**2 / (12 * rho * (1 - nu**2)))
 
 
 def dynamic_operator(P, dp, h, mode, pressure, E, nu):
@@ -108,13 +117,12 @@ def stability(nt, hf, mode, pressure, L=0.2, t=0.02, E=2e6, nu=0.3975, rho=1000)
     omega_max h / c) and the fastest growing mode (growth rate over the first bending frequency); stable iff every
     eigenvalue of K / (rho V) is real and not positive"""
     dp, h = t / nt, hf * t / nt
-    X, Y = np.meshgrid(np.arange(dp / 2, L, dp), dp * (np.arange(nt) + 0.5))
-    P = np.c_[X.ravel(), Y.ravel()]
+    P = plate_lattice(L, t, nt)
     lam = np.linalg.eigvals(dynamic_operator(P, dp, h, mode, pressure, E, nu) / (rho * dp * dp))
     s = np.sqrt(lam.astype(complex))
     growth = np.abs(s.real).max()  # the roots come in pairs +-s: the larger real part grows
     c = np.sqrt((E / (3 * (1 - 2 * nu)) + 4 * E / (2 * (1 + nu)) / 3) / rho)
-    wEB = (4.730040745 / L) ** 2 * np.sqrt(E * t**2 / (12 * rho * (1 - nu**2)))
+    wEB = wEB_freefree(L, t, E, nu, rho)
     return np.abs(s).max() * h / c, growth / wEB, growth * h / c
 
 
@@ -172,7 +180,7 @@ def static(nt, hf, mode, L=1.0, t=0.1, Lc=0.2, E=1e8, nu=0.3, rho=2000, g=9.81, 
         image = np.array([-1 if (0 < P[a, 0] < L) else cell.get((int(round(2 * xm[a] / dp)), int(round(2 * P[a, 1] / dp))), -1)
                           for a in range(len(P))])
     dofs = np.ravel([[2 * a, 2 * a + 1] for a in free])
-    K = stiffness(P, dp, weights(P, dp, hf * dp, mode), E, nu, dofs, image)[dofs]
+    K = stiffness(P, dp, hf * dp, mode, E, nu, dofs, image)[dofs]
     f = np.zeros((len(free), 2))
     f[:, 1] = -rho * g * dp * dp
     u = np.linalg.lstsq(K, -f.ravel(), rcond=1e-12)[0].reshape(-1, 2)
@@ -240,12 +248,11 @@ def split(nt, hf, mode, clamp='elastic', L=1.0):
 def modal(nt, hf, mode, L=0.4, t=0.02, E=2e6, nu=0.3975, rho=1000):
     """first bending frequency of the free-free plate (ex5 -rift_plate_free -rift_plate_length 0.4), and the theories"""
     dp = t / nt
-    X, Y = np.meshgrid(np.arange(dp / 2, L, dp), dp * (np.arange(nt) + 0.5))
-    P = np.c_[X.ravel(), Y.ravel()]
-    K = stiffness(P, dp, weights(P, dp, hf * dp, mode), E, nu, range(2 * len(P)))
+    P = plate_lattice(L, t, nt)
+    K = stiffness(P, dp, hf * dp, mode, E, nu, range(2 * len(P)))
     ev, vec = np.linalg.eigh(-0.5 * (K + K.T) / (rho * dp * dp))
     k = [i for i in range(3, 12) if np.abs(vec[1::2, i]).sum() > np.abs(vec[0::2, i]).sum()][0]  # after the rigid modes
-    wEB = (4.730040745 / L) ** 2 * np.sqrt(E * t**2 / (12 * rho * (1 - nu**2)))
+    wEB = wEB_freefree(L, t, E, nu, rho)
     return np.sqrt(ev[k]), wEB, timoshenko(L, t, E, nu, rho, 'ff')
 
 

@@ -29,32 +29,32 @@ def inline_math(text):
 
 
 def main(path, out=print):
-    print = out  # noqa: A001 (the filter writes line by line; the self-test collects)
+    """the filtered page, line by line, to out (print: the filter; the self-test collects)"""
     lines = open(path, encoding='utf-8').read().split('\n')
     targets = set(re.findall(r'\]\(#([\w\-]+)\)', '\n'.join(lines)))
     fence, display = False, False
     for line in lines:
         if line.lstrip().startswith('```'):
             fence = not fence
-            print(line)
+            out(line)
             continue
         if fence:
-            print(line)
+            out(line)
             continue
         if display or '$$' in line:  # display math: toggled by each $$
             pieces = line.split('$$')
-            out = pieces[0] if display else inline_math(pieces[0])
+            buf = pieces[0] if display else inline_math(pieces[0])
             for p in pieces[1:]:
-                out += '\\f]' if display else '\\f['
+                buf += '\\f]' if display else '\\f['
                 display = not display
-                out += p if display else inline_math(p)
-            print(out)
+                buf += p if display else inline_math(p)
+            out(buf)
             continue
         m = re.match(r'^(#{1,6}) +(.*?) *$', line)
         if m and '{#' not in line and slug(m.group(2)) in targets:
-            print('%s %s {#%s}' % (m.group(1), inline_math(m.group(2)), slug(m.group(2))))
+            out('%s %s {#%s}' % (m.group(1), inline_math(m.group(2)), slug(m.group(2))))
             continue
-        print(inline_math(line))
+        out(inline_math(line))
 
 
 SAMPLE = ('# Page\n## The table of $x$\nSee [it](#the-table-of-x) and [that](#other).\n$a + b$ and `$HOME` and $5 and $6.\n'

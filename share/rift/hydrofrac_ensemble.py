@@ -11,7 +11,7 @@ figures), and a run whose record holds the same command is read back instead of 
 run that failed is run again.  So an ensemble stopped with Ctrl-C (or by a crash) loses only the runs under way, and
 the tables are written to a temporary name and renamed: never half-written.
 """
-import argparse, csv, json, os, subprocess, sys, time
+import argparse, csv, io, json, os, subprocess, sys, time
 from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 
@@ -73,7 +73,6 @@ def main():
                          "ensemble is run again\n" % os.path.join(o.out, "runs"))
         return 130
     keys = ["P_Pa", "speed_m_s", "seed", "ucs", "E", "tensile", "shear", "pstart", "tpre", "steps", "wall_s", "checks", "rc"]
-    import io
     buf = io.StringIO()
     w = csv.writer(buf)
     w.writerow(keys)

@@ -634,12 +634,8 @@ enum { RIFT_ROCK_AS_OFF, RIFT_ROCK_AS_TENSOR, RIFT_ROCK_AS_CENTRAL };
 template <int D>
 static inline void SymToMat(const PetscReal *s, PetscReal M[D][D])
 {
-  if (D == 2) {
-    M[0][0] = s[0], M[1][1] = s[1], M[0][1] = M[1][0] = s[2];
-  } else {
-    M[0][0] = s[0], M[1][1] = s[1], M[2][2] = s[2];
-    M[0][1] = M[1][0] = s[3], M[0][2] = M[2][0] = s[4], M[1][2] = M[2][1] = s[5];
-  }
+  for (PetscInt d = 0; d < D; d++)
+    for (PetscInt e = 0; e < D; e++) M[d][e] = s[RockSymIndex<D>(d, e)];
 }
 
 /* Artificial stress of one particle from its (in-plane) stress sig (packed): in the principal frame
