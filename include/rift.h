@@ -213,6 +213,12 @@ PETSC_EXTERN PetscErrorCode RiftRockSetInitialStress(Rift rift, PetscErrorCode (
    pressure, as of a fluid at p filling it: each rock particle within dp of the cut line (the first
    row on each side) is pushed away from it by p dp.  Call in the scene, any number of times. */
 PETSC_EXTERN PetscErrorCode RiftRockAddCut(Rift rift, const PetscReal x0[], const PetscReal x1[], PetscReal pressure);
+/* A clamp face: the plane x[axis] = x0 through the column of fixed rock of motion group g next to the free rock; with
+   -rift_rock_clamp_mirror the clamp particles near it take the reversed velocity of their mirror images in the
+   pair loop (docs/bending.md).  Call in the scene, once per face. */
+PETSC_EXTERN PetscErrorCode RiftRockAddClampFace(Rift rift, PetscInt group, PetscInt axis, PetscReal x0);
+/* Whether the mirror clamp acts (then a clamped span ends on the held column, dp/2 beyond where the lattices meet). */
+PETSC_EXTERN PetscErrorCode RiftRockGetClampMirror(Rift rift, PetscBool *on);
 /* The pre-cuts: *n of them, cuts[5 k ...] = x0, y0, x1, y1, p (owned by the Rift). */
 PETSC_EXTERN PetscErrorCode RiftRockGetCuts(Rift rift, PetscInt *n, const PetscReal **cuts);
 /* The scene's mass-proportional damping of free rock, a -= c v (1/s; default 0): dynamic relaxation

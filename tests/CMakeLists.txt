@@ -174,6 +174,14 @@ add_test(NAME bending_operator_check COMMAND /usr/bin/python3 ${PROJECT_SOURCE_D
 # t/dp 10 plate is linear in its load (docs/bending.md, "The water-loaded plate")
 add_test(NAME plate_water_acts_as_weight COMMAND bash ${PROJECT_SOURCE_DIR}/tests/check_plate_load.sh $<TARGET_FILE:ex9_waterplate>)
 set_tests_properties(plate_water_acts_as_weight PROPERTIES PASS_REGULAR_EXPRESSION "plate load: PASS")
+# the mirror clamp does what the linearised operator says (ex9's dry plate at t/dp 5: Rift and the operator within
+# 0.5 %, with the mirror and the fixed clamp; docs/bending.md, "The mirror clamp"), on 1, 2, 3 and 6 ranks and across a
+# restart the same bits (its partners' velocities are gathered on every rank), and the same in the scalar loop
+add_test(NAME plate_mirror_clamp_vs_operator COMMAND bash ${PROJECT_SOURCE_DIR}/tests/check_mirror_clamp.sh $<TARGET_FILE:ex9_waterplate> ${PROJECT_SOURCE_DIR}/share/rift)
+set_tests_properties(plate_mirror_clamp_vs_operator PROPERTIES ENVIRONMENT "${RIFT_TEST_ENV}" PASS_REGULAR_EXPRESSION "mirror clamp: PASS")
+rift_ranks_test(ranks_waterplate_mirror_clamp_1to6 6 -rift_scene waterplate -rift_waterplate_nt 5 -rift_rock_clamp_mirror -ts_max_time 0.05 -sizes 1,2,3,6)
+rift_ranks_test(restart_waterplate_mirror_clamp_1_to_2 2 -test restart -rift_scene waterplate -rift_waterplate_nt 5 -rift_rock_clamp_mirror -steps 400 -restart_sizes 1,2 -checkpoint restart_mirror_clamp.h5)
+rift_ranks_test(loops_rock_avx2_vs_scalar_mirror_clamp 1 -test variant -variant rift_rock_scalar_loop -sizes 1 -rift_scene plate -rift_rock_clamp_mirror -ts_max_steps 200 -tol 1e-9)
 add_test(NAME plate_stability_without_viscosity COMMAND bash ${PROJECT_SOURCE_DIR}/tests/check_plate_stability.sh $<TARGET_FILE:ex9_waterplate> ${PROJECT_SOURCE_DIR}/share/rift)
 set_tests_properties(plate_stability_without_viscosity PROPERTIES ENVIRONMENT "${RIFT_TEST_ENV}" PASS_REGULAR_EXPRESSION "plate stability: PASS")
 # the tables of the tutorials' reference outputs in docs/validation.md are what share/rift/validation_tables.py makes of

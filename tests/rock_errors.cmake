@@ -19,3 +19,6 @@ rift_error_test(bad_tunnel_speed_bound "-tunnel_speed_bound -2. must be positive
 rift_error_test(bad_tunnel_rock_h "-rift_tunnel_rock_h_over_dp 0. must be positive" ex13_tunnel -rift_dp 1.0 -rift_tunnel_thickness 2 -rift_tunnel_rock_h_over_dp 0)
 rift_error_test(bad_rock_sleep_stress "-rift_rock_sleep_stress 2. must lie in" ex13_tunnel -rift_dp 1.0 -rift_tunnel_thickness 2 -rift_rock_sleep -rift_rock_sleep_stress 2)
 rift_error_test(bad_rock_sleep_distance "-rift_rock_sleep_distance 2. must be at least 4" ex13_tunnel -rift_dp 1.0 -rift_tunnel_thickness 2 -rift_rock_sleep -rift_rock_sleep_distance 2)
+# the mirror clamp (docs/bending.md): a scene without clamp faces, and a clamp whose length leaves no column on the face
+rift_error_test(rock_clamp_mirror_without_faces "-rift_rock_clamp_mirror needs clamp faces, and scene 'plate' declares none" ex5_plate -rift_plate_free -rift_rock_clamp_mirror)
+rift_error_test(rock_clamp_mirror_face_off_column "no declared clamp face passes through a column of clamp particles" ex5_plate -rift_plate_clamp 0.061 -rift_rock_clamp_mirror)

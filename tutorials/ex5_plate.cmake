@@ -7,3 +7,5 @@ rift_tutorial(ex5_plate_sphinxsys ex5_plate 1 "-rift_plate_nh 10 -rift_plate_vf 
 rift_tutorial(ex5_plate_np2 ex5_plate 2 "-rift_plate_nh 6 -plate_tol 0.2")
 # the free-free plate (no clamp): the bending stiffness alone, docs/bending.md (+7.1 % at H/dp 10, L/H 20)
 rift_tutorial(ex5_plate_free ex5_plate 1 "-rift_plate_free -rift_plate_nh 10 -rift_plate_length 0.4 -rift_plate_tmax 0.4")
+# the mirror clamp (docs/bending.md, "The mirror clamp"): the cantilever's root no longer turns (+5.9 % instead of +8.2 %)
+rift_tutorial(ex5_plate_mirror_clamp ex5_plate 1 "-rift_plate_nh 10 -rift_rock_clamp_mirror")

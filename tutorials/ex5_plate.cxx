@@ -79,7 +79,7 @@ int main(int argc, char **argv)
   Tip            tp;
   PetscReal      tol = 0.10, aim = 0.03, vf = 0.01, L = 0.2, H = 0.02, E = 2e6, nu = 0.3975, rho = 1000, dp, h, t;
   PetscInt       nh = 10, steps, N;
-  PetscBool      freefree = PETSC_FALSE;
+  PetscBool      freefree = PETSC_FALSE, mirrored = PETSC_FALSE;
   PetscLogDouble w0, w1;
   PetscMPIInt    size;
 
@@ -101,6 +101,11 @@ int main(int argc, char **argv)
     E = m.E, nu = m.nu, rho = m.rho0;
   }
   PetscCall(RiftGetSpacing(rift, &dp, &h));
+  if (!freefree) { /* with -rift_rock_clamp_mirror the cantilever is clamped at the held column, dp/2 inside the clamp */
+    PetscBool mirror;
+    PetscCall(RiftRockGetClampMirror(rift, &mirror));
+    if (mirror) L += 0.5 * dp, mirrored = PETSC_TRUE;
+  }
   { /* the tip particle: largest x, then the one nearest the mid-plane */
     const PetscReal  *x;
     const PetscInt64 *gid;
@@ -141,6 +146,7 @@ int main(int argc, char **argv)
     PetscCall(ReadSPHinXsys(&Tref, &aref));
     const PetscReal err = T > 0 ? (T - Tth) / Tth : 1.0;
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s plate: H/dp = %" PetscInt_FMT ", %" PetscInt_FMT " particles, initial tip speed %.3g c0, t = %.3g, %d rank%s\n", freefree ? "Free-free" : "Cantilever", nh, N, (double)vf, (double)t, size, size > 1 ? "s" : ""));
+    if (mirrored) PetscCall(PetscPrintf(PETSC_COMM_WORLD, "mirror clamp: the beam theory's length is from the held column, %g m\n", (double)L));
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "largest tip deflection %.4f m\n", (double)amp));
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s plate, period %.4f s vs beam theory %.4f s: error %+.1f %% (tolerance %.0f %%): %s\n", freefree ? "free-free" : "cantilever", (double)T, (double)Tth, (double)(100 * err), (double)(100 * tol), T > 0 && PetscAbsReal(err) <= tol ? "PASS" : "FAIL"));
     { /* shear and rotary inertia (Timoshenko) lengthen the period by about (k r)^2 (1 + E'/(kappa G))/2, r^2 = H^2/12,

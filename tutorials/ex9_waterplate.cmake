@@ -10,3 +10,5 @@ add_test(NAME tutorial_ex9_waterplate_phase_h
           "-DARGS=-rift_waterplate_nt 5 -rift_h_over_dp_rock 1.2 -rift_h_over_dp_water 1.5 -rift_view"
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/ex9_waterplate_phase_h.log -P ${PROJECT_SOURCE_DIR}/cmake/RunTutorial.cmake)
 set_tests_properties(tutorial_ex9_waterplate_phase_h PROPERTIES LABELS tutorial ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+# the mirror clamp under water (docs/bending.md, "The mirror clamp"): the span between the held columns
+rift_tutorial(ex9_waterplate_mirror_clamp ex9_waterplate 1 "-rift_waterplate_nt 5 -rift_rock_clamp_mirror")

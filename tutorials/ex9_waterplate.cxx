@@ -94,6 +94,7 @@ int main(int argc, char **argv)
   PetscReal        avg = 0.15, L = 1.0, t = 0.1, H = 1.0, tend, dp, h, rhow, g = 9.81;
   PetscInt         nt = 5, steps, N;
   PetscLogDouble   w0, w1;
+  PetscBool        mirrored = PETSC_FALSE;
   PetscMPIInt      size;
   RiftRockMaterial m;
 
@@ -114,6 +115,11 @@ int main(int argc, char **argv)
   if (H == 0) rhow = 0;
   PetscCall(RiftGetSpacing(rift, &dp, &h));
   c.dp = dp;
+  { /* with -rift_rock_clamp_mirror the span ends on the held columns, dp/2 inside each clamp (docs/bending.md) */
+    PetscBool mirror;
+    PetscCall(RiftRockGetClampMirror(rift, &mirror));
+    if (mirror) L += dp, mirrored = PETSC_TRUE;
+  }
   PetscCall(RiftMonitorSet(rift, WPMonitor, &c, NULL));
   PetscCall(PetscTime(&w0));
   PetscCall(RiftSolve(rift));
@@ -145,7 +151,8 @@ int main(int argc, char **argv)
     const PetscReal fm = n > 0 ? -sf / n : 0, ferr = (fm - W) / W;
     const PetscReal wm = n > 0 ? s / n : 0, err = (wm - wth) / wth, pm = n > 0 ? sp / n : 0, ym = n > 0 ? sy / n : 0;
     const PetscReal pth = rhow * g * (H - ym), perr = (pm - pth) / (rhow * g * H); /* the layer moved down with the plate */
-    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "Plate under water: span %g m, t/dp = %" PetscInt_FMT ", water depth %g m, %" PetscInt_FMT " particles, t = %.3g s, %d rank%s\n", (double)L, nt, (double)H, N, (double)tend, size, size > 1 ? "s" : ""));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "Plate under water: span %g m, t/dp = %" PetscInt_FMT ", water depth %g m, %" PetscInt_FMT " particles, t = %.3g s, %d rank%s\n", (double)(mirrored ? L - dp : L), nt, (double)H, N, (double)tend, size, size > 1 ? "s" : ""));
+    if (mirrored) PetscCall(PetscPrintf(PETSC_COMM_WORLD, "mirror clamp: the beam theories' span is between the held columns, %g m\n", (double)L));
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "midspan deflection (mean over the last %.3g s) %.4e m, oscillating within [%.4e, %.4e]\n", (double)avg, (double)wm, (double)wmin, (double)wmax));
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "equilibrium: the clamps carry %.5g N/m vs the weight of the plate and the water %.5g N/m: error %+.2f %% (tolerance 1 %%): %s\n", (double)fm, (double)W, (double)(100 * ferr), PetscAbsReal(ferr) <= 0.01 ? "PASS" : "FAIL"));
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "clamped-beam theory q L^4/(384 D) = %.4e m (q = %.4g N/m: water %.4g + plate %.4g): error %+.1f %% (information)\n", (double)wth, (double)q, (double)(rhow * g * H), (double)(m.rho0 * g * t), (double)(100 * err)));

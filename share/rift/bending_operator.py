@@ -53,14 +53,14 @@ def weights(P, dp, h, mode):
     return np.einsum('aji,abj->abi', Ai, q)[..., :2]
 
 
-def stiffness(P, dp, h, mode, E, nu, cols, image=None):
+def stiffness(P, dp, h, mode, E, nu, cols, image=None, pressure='var'):
     """the columns `cols` (dof indices 2a + d) of dF/du, F the particles' internal forces (plane strain): the
-    symmetric operator of dynamic_operator.  image: for the fixed particles (the others -1), the particle whose
+    operator of dynamic_operator (symmetric with the default pressure).  image: for the fixed particles (the others -1), the particle whose
     displacement they take with the sign reversed (a mirror clamp); without it a fixed particle stays at u = 0 and
-    its stress comes from its neighbours, as in Rift"""
+    its stress comes from its neighbours, as in Rift.  pressure: as in dynamic_operator ('raw': Rift's continuity)"""
     N = len(P)
     perm = np.ravel([[a, N + a] for a in range(N)])  # dof 2a + d of the columns here is d N + a there
-    K = dynamic_operator(P, dp, h, mode, 'var', E, nu)[np.ix_(perm, perm)]
+    K = dynamic_operator(P, dp, h, mode, pressure, E, nu)[np.ix_(perm, perm)]
     if image is not None:  # u = T u', the images' entries overwritten: K T
         img = np.where(image >= 0)[0]
         T = np.eye(2 * N)
@@ -164,32 +164,59 @@ def timoshenko(L, t, E, nu, rho, bc, q=None, ne=400, kappa=5 / 6):
     return np.sqrt(ev[2] if bc == 'ff' else ev[0])
 
 
-def static(nt, hf, mode, L=1.0, t=0.1, Lc=0.2, E=1e8, nu=0.3, rho=2000, g=9.81, clamp='elastic', profile=False):
-    """midspan deflection of the dry clamped plate (ex9's defaults), and the beam theories.  clamp 'elastic': the
-    clamps are fixed particles (Rift's); 'mirror': each clamp particle takes the reversed displacement of its
-    mirror image across the clamp face, an odd extension of the span's field.  profile: also the midline
-    deflection (mean over each column) against x"""
+def clamp_span(clamp, L, dp):
+    """the span the beam theories and the continuum take for a clamp: L between the faces where the lattices meet,
+    L + dp between the held columns of the mirror clamp (Rift's -rift_rock_clamp_mirror), and the offset of the
+    span's first particle column from its end"""
+    return (L + dp, dp) if clamp == 'mirror' else (L, dp / 2)
+
+
+def clamped_operator(nt, hf, mode, L=1.0, t=0.1, Lc=0.2, E=1e8, nu=0.3, clamp='elastic', pressure='var'):
+    """the dry clamped plate's lattice (ex9's), its free particles and the operator on their dofs (2a + d order).
+    clamp 'elastic': the clamps are fixed particles (Rift's default); 'mirror': each clamp particle takes the
+    reversed displacement of its mirror image across a face through the clamp's column next to the span, which
+    stays fixed (Rift's -rift_rock_clamp_mirror); 'mirror_gap': the same across the faces where the two lattices
+    meet (x = 0 and L), which frees the alternating zero-energy mode (docs/bending.md, The mirror clamp)"""
     dp = t / nt
     X, Y = np.meshgrid(np.arange(-Lc + dp / 2, L + Lc, dp), -t + dp * (np.arange(nt) + 0.5))
     P = np.c_[X.ravel(), Y.ravel()]
     free = np.where((P[:, 0] > 0) & (P[:, 0] < L))[0]
     image = None
-    if clamp == 'mirror':
+    if clamp in ('mirror', 'mirror_gap'):
+        x0 = -dp / 2 if clamp == 'mirror' else 0.0
         cell = {(int(round(2 * x / dp)), int(round(2 * y / dp))): a for a, (x, y) in enumerate(P)}
-        xm = np.where(P[:, 0] < 0, -P[:, 0], 2 * L - P[:, 0])
-        image = np.array([-1 if (0 < P[a, 0] < L) else cell.get((int(round(2 * xm[a] / dp)), int(round(2 * P[a, 1] / dp))), -1)
+        isfree = (P[:, 0] > 0) & (P[:, 0] < L)
+        xm = np.where(P[:, 0] < 0, 2 * x0 - P[:, 0], 2 * (L - x0) - P[:, 0])
+        image = np.array([-1 if isfree[a] else cell.get((int(round(2 * xm[a] / dp)), int(round(2 * P[a, 1] / dp))), -1)
                           for a in range(len(P))])
+        image = np.where((image >= 0) & isfree[np.maximum(image, 0)], image, -1)  # a held column is its own image: fixed
     dofs = np.ravel([[2 * a, 2 * a + 1] for a in free])
-    K = stiffness(P, dp, hf * dp, mode, E, nu, dofs, image)[dofs]
+    return P, free, stiffness(P, dp, hf * dp, mode, E, nu, dofs, image, pressure)[dofs]
+
+
+def static(nt, hf, mode, L=1.0, t=0.1, Lc=0.2, E=1e8, nu=0.3, rho=2000, g=9.81, clamp='elastic', profile=False, pressure='var'):
+    """midspan deflection of the dry clamped plate (ex9's defaults), and the beam theories for the clamp's span
+    (clamp_span); clamp and pressure as in clamped_operator ('raw': as Rift steps it).  profile: also the midline deflection (mean over each column)
+    against x"""
+    dp = t / nt
+    P, free, K = clamped_operator(nt, hf, mode, L, t, Lc, E, nu, clamp, pressure)
     f = np.zeros((len(free), 2))
     f[:, 1] = -rho * g * dp * dp
-    u = np.linalg.lstsq(K, -f.ravel(), rcond=1e-12)[0].reshape(-1, 2)
+    u = np.linalg.lstsq(K, -f.ravel(), rcond=1e-12)[0].reshape(-1, 2)  # lstsq: mirror_gap's operator is singular
     w = -u[np.abs(P[free, 0] - L / 2) < 0.6 * dp, 1].mean()
-    wEB, wT = wEB0(L, t, E, nu, rho, g), wT0(L, t, E, nu, rho, g)
+    Ls = clamp_span(clamp, L, dp)[0]
+    wEB, wT = wEB0(Ls, t, E, nu, rho, g), wT0(Ls, t, E, nu, rho, g)
     if profile:
         xs = np.unique(np.round(P[free, 0], 12))
         return w, wEB, wT, xs, np.array([-u[np.isclose(P[free, 0], x), 1].mean() for x in xs])
     return w, wEB, wT
+
+
+def softest(nt, hf, mode, clamp):
+    """the smallest |eigenvalue| of the clamped plate's operator over that with Rift's fixed clamp: 0 where the clamp
+    leaves a zero-energy mode"""
+    lam = [np.abs(np.linalg.eigvals(clamped_operator(nt, hf, mode, clamp=c)[2])).min() for c in (clamp, 'elastic')]
+    return lam[0] / lam[1]
 
 
 def continuum(nx, ny, L=1.0, t=0.1, E=1e8, nu=0.3, rho=2000, g=9.81):
@@ -224,25 +251,28 @@ def continuum(nx, ny, L=1.0, t=0.1, E=1e8, nu=0.3, rho=2000, g=9.81):
 
 
 @functools.lru_cache(maxsize=None)
-def continuum_midspan(n=(100, 200, 400)):
+def continuum_midspan(n=(100, 200, 400), L=1.0):
     """the continuum's midspan deflection, extrapolated from grids of n x n/10 elements (Richardson, order 2), with
     the last grid's profile"""
     ws = []
     for nx in n:
-        xs, w = continuum(nx, nx // 10)
+        xs, w = continuum(nx, nx // 10, L=L)
         ws.append(w[nx // 2])
     return ws[-1] + (ws[-1] - ws[-2]) / 3, xs, w
 
 
 def split(nt, hf, mode, clamp='elastic', L=1.0):
-    """the clamped plate's midspan error against the continuum, split: the SPH midline profile fitted as
-    a (the continuum's profile) + b x (L - x), the second term being the mode that an end rotation adds.
-    Returns (error, bending share a - 1, root-rotation share b L^2/4 / w_continuum)"""
-    wc, xc, pc = continuum_midspan()
+    """the clamped plate's midspan error against the continuum of the clamp's span (clamp_span), split: the SPH
+    midline profile fitted as a (the continuum's profile) + b s (Ls - s), s from the span's end, the second term
+    being the mode that an end rotation adds.  Returns (error, bending share a - 1, root-rotation share
+    b Ls^2/4 / w_continuum)"""
+    Ls, s0 = clamp_span(clamp, L, 0.1 / nt)
+    wc, xc, pc = continuum_midspan(L=Ls)
     w, _, _, xs, px = static(nt, hf, mode, clamp=clamp, profile=True)
-    A = np.c_[np.interp(xs, xc, pc), xs * (L - xs)]
+    s = xs - 0.1 / nt / 2 + s0
+    A = np.c_[np.interp(s, xc, pc), s * (Ls - s)]
     (a, b), *_ = np.linalg.lstsq(A, px, rcond=None)
-    return w / wc - 1, a - 1, b * L * L / 4 / wc
+    return w / wc - 1, a - 1, b * Ls * Ls / 4 / wc
 
 
 def modal(nt, hf, mode, L=0.4, t=0.02, E=2e6, nu=0.3975, rho=1000):
@@ -284,10 +314,11 @@ def main(argv):
               '%+.2f %% vs Euler-Bernoulli, %+.2f %% vs Timoshenko' % (wc, 100 * (wc / wEB0() - 1), 100 * (wc / wT0() - 1)))
         for mode in ('lin', 'quad'):
             for nt in nts:
-                for clamp in ('elastic', 'mirror'):
+                for clamp in ('elastic', 'mirror', 'mirror_gap'):
                     e, eb, er = split(nt, 1.3, mode, clamp)
-                    print('%-4s t/dp %2d h/dp 1.3, %-7s clamp: %+6.1f %% vs the continuum = bending %+6.1f %% + root rotation %+6.1f %%'
-                          % (mode, nt, clamp, 100 * e, 100 * eb, 100 * er), flush=True)
+                    print('%-4s t/dp %2d h/dp 1.3, %-10s clamp: %+6.1f %% vs the continuum = bending %+6.1f %% + root rotation %+6.1f %%'
+                          '%s' % (mode, nt, clamp, 100 * e, 100 * eb, 100 * er, ', softest mode %.1e of the fixed clamp\'s' % softest(nt, 1.3, mode, clamp)
+                                  if clamp != 'elastic' and mode == 'lin' and nt <= 6 else ''), flush=True)
         return 0
     if what == 'stability':
         for mode in ('lin', 'quad'):
@@ -325,6 +356,9 @@ def main(argv):
     wc, _, _ = continuum_midspan()
     e_el, eb_el, er_el = split(3, 1.3, 'quad', 'elastic')
     e_mi, _, _ = split(3, 1.3, 'quad', 'mirror')
+    e_ml, eb_ml, er_ml = split(3, 1.3, 'lin', 'mirror')
+    e_lf, _, _ = split(3, 1.3, 'lin', 'elastic')
+    z_gap, z_col = softest(3, 1.3, 'lin', 'mirror_gap'), softest(3, 1.3, 'lin', 'mirror')
     _, _, g_raw = stability(3, 1.0, 'lin', 'raw')
     _, _, g_var = stability(3, 1.0, 'lin', 'var')
     _, _, g_qvar = stability(3, 1.0, 'quad', 'var')
@@ -332,7 +366,11 @@ def main(argv):
                               ('quadratic weights, fixed-particle clamp: error vs the continuum', e_el, 0.30, 0.60),
                               ('  of which the root rotation', er_el, 0.25, 0.60),
                               ('  of which the bending', eb_el, -0.05, 0.10),
-                              ('quadratic weights, mirror clamp: error vs the continuum', e_mi, -0.05, 0.08),
+                              ('quadratic weights, mirror clamp: error vs the continuum of its span', e_mi, 0.0, 0.15),
+                              ('linear weights, mirror clamp: root rotation share (the root no longer turns; over-stiff at t/dp 3)', er_ml, -0.40, 0.0),
+                              ('linear weights, mirror clamp: error vs the continuum of its span / the fixed clamp\'s', e_ml / e_lf, 0.5, 0.75),
+                              ('mirror clamp with the faces between the lattices: softest mode / the fixed clamp\'s (zero-energy mode)', z_gap, 0.0, 1e-6),
+                              ('mirror clamp with the faces on the held columns: softest mode / the fixed clamp\'s', z_col, 0.3, 10.0),
 ('linear correction, free-free period error vs Timoshenko', e_lin, 0.40, 0.80),
                               ('quadratic weights, free-free period error vs Timoshenko', e_quad, 0.0, 0.10),
                               ('linear correction, clamped deflection error vs Timoshenko', ws / wsT - 1, 0.8, 3.0),

@@ -490,6 +490,7 @@ static PetscErrorCode SetFromOptions_Rock(RiftPhysics p, PetscOptionItems *Petsc
   PetscCall(PetscOptionsBool("-rift_rock_scalar_loop", "The scalar pair loop instead of the vectorised one (the same sums in another order; for comparison)", "RIFTPHYSICSROCK", r->scalar, &r->scalar, NULL));
   PetscCall(PetscOptionsBool("-rift_rock_mixed_precision", "Trial: float pair arithmetic on relative positions in the vectorised loop, double state (docs/performance.md: not adopted)", "RIFTPHYSICSROCK", r->mixed, &r->mixed, NULL));
   PetscCall(PetscOptionsBool("-rift_rock_generic_simd", "The compiler-vectorised pair loop instead of the hand-written AVX2 one (for comparison)", "RIFTPHYSICSROCK", r->generic, &r->generic, NULL));
+  PetscCall(PetscOptionsBool("-rift_rock_clamp_mirror", "Mirror clamps: clamp particles near a face the scene declared enter the pair loop with the reversed velocity of their mirror image in the free rock (docs/bending.md, The clamp's share)", "RiftRockAddClampFace", r->mirror, &r->mirror, NULL));
   PetscCall(PetscOptionsBool("-rift_rock_sleep", "Sleeping far-field rock: intact rock far from water, cracks, free surfaces and moving rock, quiet for a while, is not integrated", "RiftRockSetSleep", r->sleep, &r->sleep, NULL));
   PetscCall(PetscOptionsReal("-rift_rock_sleep_stress", "Quiet below the speed of an elastic wave carrying this fraction of the tensile strength, v < f R_t/(rho0 c)", "RiftRockSetSleep", r->sleep_eps, &r->sleep_eps, NULL));
   PetscCall(PetscOptionsReal("-rift_rock_sleep_distance", "Asleep only beyond this distance from activity (in dp)", "RiftRockSetSleep", r->sleep_dist, &r->sleep_dist, NULL));
@@ -573,6 +574,7 @@ static PetscErrorCode SetUp_Rock(RiftPhysics p)
   }
   if (r->corr == RIFT_ROCK_CORRECTION_FULL) /* correction matrix of the stress divergence, from the last step */
     PetscCall(RiftFieldRegister(rift, "kernelcorrection", rift->dim * rift->dim, RIFT_FIELD_KEPT | RIFT_FIELD_GHOSTED, &r->fid_B));
+  PetscCall(RockMirrorSetUp_Private(rift, r));
   rift->mobile[RIFT_PHASE_ROCK]                 = PETSC_TRUE;
   rift->phase_rho0[RIFT_PHASE_ROCK]             = r->mat.rho0;
   rift->pairs[RIFT_PHASE_ROCK][RIFT_PHASE_ROCK] = PETSC_TRUE;
@@ -618,6 +620,7 @@ static PetscErrorCode Initialize_Rock(RiftPhysics p)
       for (PetscInt d = 0; d < D; d++) acc[(size_t)i * D + d] = 0;
   }
   PetscCall(VecRestoreArray(rift->X, &x));
+  PetscCall(RockMirrorInitialize_Private(rift, r));
   PetscFunctionReturn(0);
 }
 
@@ -1452,7 +1455,9 @@ static PetscErrorCode RHS_Rock(RiftPhysics p)
   PetscFunctionBegin;
   r->nhidden = 0;
   r->hidnew.clear(), r->hid_stamp = p->rift->nbuildcalls;
+  PetscCall(RockMirrorApply_Private(p->rift, r));
   RIFT_DISPATCH(p->rift, RHS_Rock_Loop, p->rift, r);
+  PetscCall(RockMirrorRestore_Private(p->rift, r));
   PetscCall(RockLoads(p->rift, r));
   PetscCall(RockPrescribed(p->rift, r));
   if (r->fid_acc >= 0) { /* every module has added its force: the acceleration of this rhs, for PostStep */
@@ -1720,6 +1725,7 @@ static PetscErrorCode View_Rock(RiftPhysics p, PetscViewer viewer)
   }
   if (r->damping > 0) PetscCall(PetscViewerASCIIPrintf(viewer, "rock damping: a -= %g v (free rock)\n", (double)r->damping));
   if (r->sleep) PetscCall(PetscViewerASCIIPrintf(viewer, "sleeping rock: beyond %g dp of activity (water, cracks, free surfaces, rock faster than %g m/s), after %" PetscInt_FMT " quiet decisions every %" PetscInt_FMT " steps; %" PetscInt64_FMT " asleep\n", (double)r->sleep_dist, (double)r->sleep_vtol, r->sleep_nquiet, r->sleep_every, r->nasleep));
+  PetscCall(RockMirrorView_Private(p->rift, r, viewer));
   for (PetscInt k = 0; k < r->ncut; k++) {
     const PetscReal *c = p->rift->st->cuts.data() + 5 * k;
     PetscCall(PetscViewerASCIIPrintf(viewer, "rock pre-cut %" PetscInt_FMT ": (%g, %g) to (%g, %g), face pressure %g Pa\n", k, (double)c[0], (double)c[1], (double)c[2], (double)c[3], (double)c[4]));
@@ -1727,7 +1733,7 @@ static PetscErrorCode View_Rock(RiftPhysics p, PetscViewer viewer)
   PetscFunctionReturn(0);
 }
 
-static const char *const RockMethods[] = {"RiftRockSetMaterial_C", "RiftRockGetMaterial_C", "RiftRockSetFailure_C", "RiftRockSetSleep_C", "RiftRockSetViscosity_C", "RiftRockSetArtificialStress_C", "RiftRockSetDamping_C", "RiftRockSetInitialStress_C"};
+static const char *const RockMethods[] = {"RiftRockSetMaterial_C", "RiftRockGetMaterial_C", "RiftRockSetFailure_C", "RiftRockSetSleep_C", "RiftRockSetViscosity_C", "RiftRockSetArtificialStress_C", "RiftRockSetDamping_C", "RiftRockSetInitialStress_C", "RiftRockAddClampFace_C"};
 
 static PetscErrorCode Destroy_Rock(RiftPhysics p)
 {
@@ -2117,6 +2123,7 @@ static PetscErrorCode PreStage_Rock(RiftPhysics p, PetscBool on, PetscReal c)
  * - `-rift_rock_failure <the scene's, else true>` - failure (RiftRockSetFailure())
  * - `-rift_rock_visibility <true>` - no kernel bond between intact particles with broken rock between them (2D)
  * - `-rift_rock_visibility_keep <true>` - a bond hidden by broken rock stays broken when the broken particles move away
+ * - `-rift_rock_clamp_mirror <false>` - mirror clamps on the faces the scene declared (RiftRockAddClampFace())
  * - `-rift_rock_sleep <the scene's, else false>` and `-rift_rock_sleep_*` - sleeping far-field rock (RiftRockSetSleep())
  * - `-rift_rock_artificial_stress_central <false>` - trial: the artificial stress's pair force along the pair only, torque-free
  * - `-rift_rock_continuity <kernel>` - trial: the density rate from the kernel sum, or as -rho tr L with L as -rift_rock_correction corrects it (corrected; symmetric with full)
@@ -2161,6 +2168,7 @@ PETSC_INTERN PetscErrorCode RiftPhysicsCreate_Rock(RiftPhysics p)
   PetscCall(PetscObjectComposeFunction((PetscObject)p, "RiftRockSetArtificialStress_C", RiftRockSetArtificialStress_Rock));
   PetscCall(PetscObjectComposeFunction((PetscObject)p, "RiftRockSetDamping_C", RiftRockSetDamping_Rock));
   PetscCall(PetscObjectComposeFunction((PetscObject)p, "RiftRockSetInitialStress_C", RiftRockSetInitialStress_Rock));
+  PetscCall(RockMirrorCompose_Private(p));
   p->ops->setfromoptions = SetFromOptions_Rock;
   p->ops->setup          = SetUp_Rock;
   p->ops->initialize     = Initialize_Rock;

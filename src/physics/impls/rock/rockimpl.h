@@ -22,6 +22,12 @@ typedef enum { RIFT_ROCK_CONTINUITY_KERNEL, RIFT_ROCK_CONTINUITY_CORRECTED } Rif
 #define RIFT_ROCK_SR(D) ((D) * (D) + (D) * ((D) + 1) / 2)
 #define RIFT_ROCK_SRW(D) ((D) == 2 ? 8 : 16) /* the row's stride: one or two cache lines */
 
+/* a clamp face (RiftRockAddClampFace): the plane x[axis] = x0 where fixed rock of a motion group meets free rock */
+typedef struct {
+  PetscInt  group, axis;
+  PetscReal x0;
+} RiftRockClampFace;
+
 typedef struct {
   RiftRockMaterial mat;
   PetscInt         userset;                     /* settings a program made before the scene (RiftSettingFromScene_Private) */
@@ -94,7 +100,22 @@ typedef struct {
   PetscInt64             nkept;        /* entries of the store after the last step (this rank) */
   PetscBool              Bfresh, Afresh; /* Bnew, Anew hold the last rhs's values */
   PetscReal              react[RIFT_MAX_GROUPS][RIFT_MAX_DIM]; /* local reaction of the last rhs */
+  /* mirror clamps (clamp.cxx; docs/bending.md, The clamp's share) */
+  std::vector<RiftRockClampFace> faces;    /* declared by the scene */
+  PetscBool              mirror;           /* -rift_rock_clamp_mirror */
+  PetscInt               fid_mirror;       /* field "mirror": a clamp particle's partner gid, -2 a source, -1 neither (-1: off) */
+  PetscInt64             nmirror[3];       /* clamp particles near a face with an image, without one, held on a face (all ranks) */
+  std::vector<PetscReal> msrc;             /* the sources' (gid, v) of the last rhs, from every rank */
+  std::vector<PetscInt>  msave_k;          /* packed indices whose hot velocity the rhs mirrored, and the velocities */
+  std::vector<PetscReal> msave_v;
 } Rock;
+
+PETSC_INTERN PetscErrorCode RockMirrorCompose_Private(RiftPhysics);
+PETSC_INTERN PetscErrorCode RockMirrorSetUp_Private(Rift, Rock *);
+PETSC_INTERN PetscErrorCode RockMirrorInitialize_Private(Rift, Rock *);
+PETSC_INTERN PetscErrorCode RockMirrorApply_Private(Rift, Rock *);
+PETSC_INTERN PetscErrorCode RockMirrorRestore_Private(Rift, Rock *);
+PETSC_INTERN PetscErrorCode RockMirrorView_Private(Rift, Rock *, PetscViewer);
 
 /* Does the pair (x_a, x_b) cross a pre-cut (2D segments x0 y0 x1 y1 p)?  No kernel bond crosses one.
    The pair is put in a fixed order first, so both owners of a pair get the same answer bitwise. */

@@ -144,6 +144,7 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Gate(Rift rift)
     PetscCall(RiftAddParticles(rift, RIFT_PHASE_ROCK, (PetscInt)(xf.size() / 2), xf.data(), NULL, NULL));
     PetscCall(RiftSetBody(rift, 0, 1));
     PetscCall(RiftAddParticles(rift, RIFT_PHASE_ROCK, (PetscInt)(xc.size() / 2), xc.data(), NULL, NULL));
+    PetscCall(RiftRockAddClampFace(rift, 1, 1, gap + (nfree + 0.5) * dp)); /* -rift_rock_clamp_mirror: through the held row */
   }
   PetscFunctionReturn(0);
 }

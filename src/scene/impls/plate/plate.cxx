@@ -73,6 +73,7 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_Plate(Rift rift)
     PetscReal clo[2] = {-Lc, -0.5 * H}, chi[2] = {0, 0.5 * H};
     PetscCall(RiftSetBody(rift, 0, 1));
     PetscCall(RiftAddLatticeBox(rift, RIFT_PHASE_ROCK, clo, chi, NULL));
+    PetscCall(RiftRockAddClampFace(rift, 1, 0, -0.5 * dp)); /* -rift_rock_clamp_mirror: through the held column */
   }
   {
     const PetscInt         nx = (PetscInt)std::floor(L / dp + 1e-9);

@@ -117,6 +117,8 @@ PETSC_INTERN PetscErrorCode RiftSceneCreate_WaterPlate(Rift rift)
     PetscCall(RiftSetBody(rift, 0, 1));
     PetscCall(RiftAddLatticeBox(rift, RIFT_PHASE_ROCK, c1lo, c1hi, NULL));
     PetscCall(RiftAddLatticeBox(rift, RIFT_PHASE_ROCK, c2lo, c2hi, NULL));
+    PetscCall(RiftRockAddClampFace(rift, 1, 0, -0.5 * dp)); /* -rift_rock_clamp_mirror: through the held columns */
+    PetscCall(RiftRockAddClampFace(rift, 1, 0, L + 0.5 * dp));
   }
   PetscFunctionReturn(0);
 }

@@ -1,0 +1,271 @@
+/* Mirror clamps of the rock (docs/bending.md, "The mirror clamp").  A clamp is fixed rock, a motion group g > 0
+   bonded to the free rock; its particles sit at u = 0 and take their stress from their neighbours, so the plate
+   turns at the clamp face (the root rotation).  With -rift_rock_clamp_mirror a clamp particle within two supports of
+   a face the scene declared (RiftRockAddClampFace()) enters the pair loop with the reversed velocity of the free
+   particle at its mirror image across the face: the odd extension of the free rock's field, u = 0 on the face, as
+   bending_operator.py's "mirror" clamp.  The face passes through the clamp's column next to the free rock (held at
+   its prescribed velocity): a face between the two lattices would free the alternating zero-energy mode of the SPH
+   gradient, whose odd extension about a point between two columns alternates as well (docs/bending.md).  Its position and its own velocity stay as prescribed; only the gradients
+   (and the viscosity) of the pair loop see the mirrored velocity.  The partners are found once, from the initial
+   lattice, and kept in the field "mirror" (checkpointed); at every right-hand side the sources' velocities are
+   gathered on every rank (a few particles per face), so a partner beyond the ghost layer is no matter and the
+   copied values are the same on any number of ranks. */
+#include "rockimpl.h"
+#include <algorithm>
+#include <cmath>
+
+static PetscErrorCode RiftRockAddClampFace_Rock(RiftPhysics p, PetscInt group, PetscInt axis, PetscReal x0)
+{
+  Rock *r = (Rock *)p->data;
+
+  PetscFunctionBegin;
+  r->faces.push_back({group, axis, x0});
+  PetscFunctionReturn(0);
+}
+
+/**
+ * @brief RiftRockAddClampFace - declares a face of a clamp: the plane x[axis] = x0 where the fixed rock of motion
+ * group g meets the free rock of its body.
+ *
+ * The declaration costs nothing by itself.  With `-rift_rock_clamp_mirror` each particle of group g within two
+ * kernel supports of its nearest face of that group enters the rock's pair loop with the reversed velocity of the
+ * free particle at its mirror image (an odd extension of the free rock's field, zero on the face), so the free rock
+ * meets a clamp that does not let it turn at the face (docs/bending.md, "The mirror clamp").  The face must pass
+ * through the clamp's column (row, layer) of particles next to the free rock, which is held at its prescribed
+ * velocity: a face between the two lattices would free the alternating zero-energy mode of the SPH gradient, and
+ * RiftSetUp() stops with an error if no face holds a clamp particle.  The clamped span then ends on that column,
+ * dp/2 beyond where the lattices meet.  Call it in the scene, once per face.
+ *
+ * @par Logically collective
+ * every rank declares the same faces.
+ *
+ * @param[in] rift  the Rift, in the scene (with the rock module)
+ * @param[in] group the clamp's motion group, in [1, 8)
+ * @param[in] axis  the face's normal direction, in [0, dim)
+ * @param[in] x0    the face's position along it (m)
+ *
+ * @par Options Database Keys
+ * - `-rift_rock_clamp_mirror <false>` - the mirror clamp on the declared faces
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftRockGetClampMirror(), RiftSetBody(), RiftRockGetReaction(), RIFTSCENEPLATE, RIFTSCENEWATERPLATE, RIFTSCENEGATE
+ */
+PetscErrorCode RiftRockAddClampFace(Rift rift, PetscInt group, PetscInt axis, PetscReal x0)
+{
+  RiftPhysics p;
+  MPI_Comm    comm = PetscObjectComm((PetscObject)rift);
+
+  PetscFunctionBegin;
+  PetscCheck(!rift->setupcalled, comm, PETSC_ERR_ORDER, "Declare clamp faces before RiftSetUp() completes (in the scene)");
+  PetscCheck(group > 0 && group < RIFT_MAX_GROUPS, comm, PETSC_ERR_ARG_OUTOFRANGE, "A clamp is a motion group in [1, %d), not %" PetscInt_FMT, RIFT_MAX_GROUPS, group);
+  PetscCheck(axis >= 0 && axis < rift->dim, comm, PETSC_ERR_ARG_OUTOFRANGE, "The clamp face's normal direction %" PetscInt_FMT " must lie in [0, %" PetscInt_FMT ")", axis, rift->dim);
+  PetscCheck(std::isfinite(x0), comm, PETSC_ERR_ARG_OUTOFRANGE, "The clamp face's position must be finite");
+  PetscCall(RiftGetPhysicsOf_Private(rift, RIFTPHYSICSROCK, "RiftRockAddClampFace", PETSC_TRUE, &p));
+  PetscUseMethod(p, "RiftRockAddClampFace_C", (RiftPhysics, PetscInt, PetscInt, PetscReal), (p, group, axis, x0));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RockMirrorCompose_Private(RiftPhysics p)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscObjectComposeFunction((PetscObject)p, "RiftRockAddClampFace_C", RiftRockAddClampFace_Rock));
+  PetscFunctionReturn(0);
+}
+
+/* the field of the partners, only when the mirror clamp is on */
+PetscErrorCode RockMirrorSetUp_Private(Rift rift, Rock *r)
+{
+  PetscFunctionBegin;
+  r->fid_mirror = -1;
+  r->nmirror[0] = r->nmirror[1] = r->nmirror[2] = 0;
+  if (!r->mirror) PetscFunctionReturn(0);
+  PetscCheck(!r->faces.empty(), PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_WRONG, "-rift_rock_clamp_mirror needs clamp faces, and scene '%s' declares none (RiftRockAddClampFace()): its rock has no clamp, or the scene does not support the mirror clamp", rift->scenetype);
+  PetscCall(RiftFieldRegister(rift, "mirror", 1, RIFT_FIELD_KEPT | RIFT_FIELD_GHOSTED, &r->fid_mirror)); /* partner's gid; -2 source; -1 neither */
+  PetscFunctionReturn(0);
+}
+
+/* the nearest declared face of group g to x, and the distance; -1 if the group has none */
+static PetscInt NearestFace(const Rock *r, PetscInt g, const PetscReal *x, PetscReal *dist)
+{
+  PetscInt f = -1;
+  *dist      = PETSC_MAX_REAL;
+  for (size_t k = 0; k < r->faces.size(); k++) {
+    const RiftRockClampFace &c = r->faces[k];
+    if (c.group != g) continue;
+    const PetscReal d = PetscAbsReal(x[c.axis] - c.x0);
+    if (d < *dist) *dist = d, f = (PetscInt)k;
+  }
+  return f;
+}
+
+/* gathers n records of w reals from every rank (the same array, in rank order, on all) */
+static PetscErrorCode AllGatherRecords(MPI_Comm comm, const std::vector<PetscReal> &mine, std::vector<PetscReal> &all)
+{
+  PetscMPIInt size, n;
+
+  PetscFunctionBegin;
+  PetscCallMPI(MPI_Comm_size(comm, &size));
+  PetscCall(PetscMPIIntCast((PetscInt)mine.size(), &n));
+  std::vector<PetscMPIInt> cnt(size), off(size + 1, 0);
+  PetscCallMPI(MPI_Allgather(&n, 1, MPI_INT, cnt.data(), 1, MPI_INT, comm));
+  for (PetscMPIInt k = 0; k < size; k++) off[k + 1] = off[k] + cnt[k];
+  all.resize((size_t)off[size]);
+  PetscCallMPI(MPI_Allgatherv(mine.data(), n, MPIU_REAL, all.data(), cnt.data(), off.data(), MPIU_REAL, comm));
+  PetscFunctionReturn(0);
+}
+
+/* From the staged particles (RiftSetUp, before a checkpoint replaces the field): each clamp particle within reach of
+   its nearest face gets the global id of the free particle of its body at its mirror image; the free particles within
+   reach of a face are the sources.  Positions are the lattice's, so the match is to a thousandth of dp. */
+PetscErrorCode RockMirrorInitialize_Private(Rift rift, Rock *r)
+{
+  MPI_Comm        comm = PetscObjectComm((PetscObject)rift);
+  const PetscInt  D = rift->dim, nl = rift->nlocal, W = D + 2; /* source record: gid, body, x */
+  const PetscReal reach = 2 * r->vis_rc + 0.5 * rift->dp, tol = 1e-3 * rift->dp;
+
+  PetscFunctionBegin;
+  if (r->fid_mirror < 0) PetscFunctionReturn(0);
+  PetscReal             *mir = RiftFieldArray(rift, r->fid_mirror);
+  std::vector<PetscReal> mine, all;
+  for (PetscInt i = 0; i < nl; i++) {
+    mir[i] = -1;
+    const RiftStagedParticle *s = &rift->st->staged[i];
+    if (s->phase != RIFT_PHASE_ROCK || s->group != 0) continue;
+    bool near = false;
+    for (const RiftRockClampFace &c : r->faces) near = near || PetscAbsReal(s->x[c.axis] - c.x0) < reach;
+    if (!near) continue;
+    mir[i] = -2;
+    mine.push_back((PetscReal)s->gid), mine.push_back((PetscReal)s->body);
+    for (PetscInt d = 0; d < D; d++) mine.push_back(s->x[d]);
+  }
+  PetscCall(AllGatherRecords(comm, mine, all));
+  const size_t        ns = all.size() / W;
+  std::vector<size_t> byx(ns);
+  for (size_t k = 0; k < ns; k++) byx[k] = k;
+  std::sort(byx.begin(), byx.end(), [&](size_t a, size_t b) { return all[a * W + 2] < all[b * W + 2] || (all[a * W + 2] == all[b * W + 2] && all[a * W] < all[b * W]); });
+  PetscInt64 cnt[3] = {0, 0, 0}, gcnt[3];
+  for (PetscInt i = 0; i < nl; i++) {
+    const RiftStagedParticle *s = &rift->st->staged[i];
+    if (s->phase != RIFT_PHASE_ROCK || s->group == 0) continue;
+    PetscReal      dist;
+    const PetscInt f = NearestFace(r, s->group, s->x, &dist);
+    if (f < 0 || !(dist < reach)) continue;
+    if (dist <= tol) { /* the held column, its own image: keeps its prescribed velocity */
+      cnt[2]++;
+      continue;
+    }
+    PetscReal im[3] = {0, 0, 0};
+    for (PetscInt d = 0; d < D; d++) im[d] = s->x[d];
+    im[r->faces[f].axis] = 2 * r->faces[f].x0 - s->x[r->faces[f].axis];
+    auto lo = std::lower_bound(byx.begin(), byx.end(), im[0] - tol, [&](size_t a, PetscReal v) { return all[a * W + 2] < v; });
+    PetscInt64 gid = -1;
+    for (auto it = lo; it != byx.end() && all[*it * W + 2] <= im[0] + tol && gid < 0; ++it) {
+      const PetscReal *q  = all.data() + *it * W;
+      bool             ok = q[1] == (PetscReal)s->body;
+      for (PetscInt d = 1; d < D; d++) ok = ok && PetscAbsReal(q[2 + d] - im[d]) <= tol;
+      if (ok) gid = (PetscInt64)q[0];
+    }
+    if (gid >= 0) mir[i] = (PetscReal)gid, cnt[0]++;
+    else cnt[1]++;
+  }
+  PetscCallMPI(MPI_Allreduce(cnt, gcnt, 3, MPIU_INT64, MPI_SUM, comm));
+  r->nmirror[0] = gcnt[0], r->nmirror[1] = gcnt[1], r->nmirror[2] = gcnt[2];
+  PetscCheck(gcnt[2] > 0, comm, PETSC_ERR_ARG_WRONG, "-rift_rock_clamp_mirror: no declared clamp face passes through a column of clamp particles: put each face on the clamp's column next to the free rock (a face between the two lattices frees the alternating zero-energy mode of the SPH gradient, docs/bending.md); for a scene's clamp, make its length a whole number of particle spacings");
+  PetscCheck(gcnt[0] > 0, comm, PETSC_ERR_ARG_WRONG, "-rift_rock_clamp_mirror: no clamp particle near a declared face has a free particle of its body at its mirror image (%" PetscInt64_FMT " without one): a clamp face must lie where the clamp's lattice and the free rock's meet", gcnt[1]);
+  PetscFunctionReturn(0);
+}
+
+/* before the pair loop: every clamp particle with a partner (owned or ghost, packed order) takes the reversed
+   velocity of its partner in the hot array; RockMirrorRestore_Private puts the prescribed one back */
+PetscErrorCode RockMirrorApply_Private(Rift rift, Rock *r)
+{
+  MPI_Comm         comm = PetscObjectComm((PetscObject)rift);
+  const PetscInt   D = rift->dim, nl = rift->nlocal, nall = nl + rift->nghost, HS = RIFT_HOT(D), HV = RIFT_HOT_V(D), bs = rift->bs, vo = rift->voff, W = D + 1;
+  PetscReal       *hot = rift->st->hot.data();
+  const PetscInt  *perm = rift->st->perm.data(), *hph = rift->st->hph.data();
+  const PetscReal *Y    = rift->Y;
+
+  PetscFunctionBegin;
+  r->msave_k.clear(), r->msave_v.clear();
+  if (r->fid_mirror < 0) PetscFunctionReturn(0);
+  const PetscReal       *mir = RiftFieldArray(rift, r->fid_mirror);
+  std::vector<PetscReal> mine;
+  for (PetscInt i = 0; i < nl; i++) {
+    if (rift->st->phase[i] != RIFT_PHASE_ROCK || mir[i] != -2) continue;
+    mine.push_back((PetscReal)rift->st->gid[i]);
+    for (PetscInt d = 0; d < D; d++) mine.push_back(Y[(size_t)i * bs + vo + d]);
+  }
+  PetscCall(AllGatherRecords(comm, mine, r->msrc));
+  const size_t        ns = r->msrc.size() / W;
+  std::vector<size_t> byid(ns);
+  for (size_t k = 0; k < ns; k++) byid[k] = k;
+  const PetscReal *src = r->msrc.data();
+  std::sort(byid.begin(), byid.end(), [&](size_t a, size_t b) { return src[a * W] < src[b * W]; });
+  for (PetscInt k = 0; k < nall; k++) {
+    if (hph[k] != RIFT_PHASE_ROCK) continue;
+    const PetscReal g = mir[perm[k]];
+    if (g < 0) continue;
+    auto it = std::lower_bound(byid.begin(), byid.end(), g, [&](size_t a, PetscReal v) { return src[a * W] < v; });
+    PetscCheck(it != byid.end() && src[*it * W] == g, PETSC_COMM_SELF, PETSC_ERR_PLIB, "The mirror partner %" PetscInt64_FMT " of a clamp particle is gone from the free rock", (PetscInt64)g);
+    r->msave_k.push_back(k);
+    for (PetscInt d = 0; d < D; d++) {
+      r->msave_v.push_back(hot[(size_t)k * HS + HV + d]);
+      hot[(size_t)k * HS + HV + d] = -src[*it * W + 1 + d];
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RockMirrorRestore_Private(Rift rift, Rock *r)
+{
+  const PetscInt D = rift->dim, HS = RIFT_HOT(D), HV = RIFT_HOT_V(D);
+  PetscReal     *hot = rift->st->hot.data();
+
+  PetscFunctionBegin;
+  for (size_t j = 0; j < r->msave_k.size(); j++)
+    for (PetscInt d = 0; d < D; d++) hot[(size_t)r->msave_k[j] * HS + HV + d] = r->msave_v[j * D + d];
+  r->msave_k.clear(), r->msave_v.clear();
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RockMirrorView_Private(Rift rift, Rock *r, PetscViewer viewer)
+{
+  PetscFunctionBegin;
+  if (r->fid_mirror < 0) PetscFunctionReturn(0);
+  PetscCall(PetscViewerASCIIPrintf(viewer, "rock mirror clamp: %" PetscInt_FMT " faces through %" PetscInt64_FMT " held clamp particles; %" PetscInt64_FMT " clamp particles within two supports take the reversed velocity of their image in the free rock, %" PetscInt64_FMT " have none\n", (PetscInt)r->faces.size(), r->nmirror[2], r->nmirror[0], r->nmirror[1]));
+  PetscFunctionReturn(0);
+}
+
+/**
+ * @brief RiftRockGetClampMirror - whether the mirror clamp acts (`-rift_rock_clamp_mirror` with faces declared by the
+ * scene, RiftRockAddClampFace()).
+ *
+ * With it a clamped span ends on the clamp's held column, dp/2 beyond where the lattices meet: a program that compares
+ * with beam theory lengthens the span accordingly.
+ *
+ * @par Not collective
+ *
+ * @param[in]  rift the Rift, set up
+ * @param[out] on   PETSC_TRUE if the mirror clamp acts
+ *
+ * @par Options Database Keys
+ * - `-rift_rock_clamp_mirror <false>` - the mirror clamp
+ *
+ * @par Level
+ * intermediate
+ *
+ * @see RiftRockAddClampFace()
+ */
+PetscErrorCode RiftRockGetClampMirror(Rift rift, PetscBool *on)
+{
+  Rock *r;
+
+  PetscFunctionBegin;
+  PetscValidBoolPointer(on, 2);
+  PetscCheck(rift->setupcalled, PetscObjectComm((PetscObject)rift), PETSC_ERR_ORDER, "Call RiftRockGetClampMirror() after RiftSetUp()");
+  PetscCall(RiftRockGetData_Private(rift, &r));
+  *on = (PetscBool)(r->fid_mirror >= 0);
+  PetscFunctionReturn(0);
+}
