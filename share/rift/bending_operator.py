@@ -14,11 +14,13 @@ holds for both.  With `quad` the weights are exact for quadratic fields (moving 
   clamp   the clamped plate against the plane-strain continuum (bilinear finite elements, scipy's sparse solver:
           python3-scipy): the midspan error split
           into the bending share and the root rotation, with Rift's clamp (fixed particles) and a mirror clamp
+  tensile the clamped plate's tensile instability without artificial stress: the load factor at which its weight's
+          stress, through the kernel's Hessian, makes the stiffness indefinite, and under a uniform tension
   stability  the free-free plate's linearised dynamics as Rift steps them (the pressure from the kernel-sum continuity
           equation, or from the corrected strain): the highest frequency and the fastest growing mode
   check   asserts the findings of docs/bending.md at t/dp = 3 (seconds): exits 1 if one fails
 
-Usage: bending_operator.py static|modal|beam|clamp|stability|check [t/dp ...]
+Usage: bending_operator.py static|modal|beam|clamp|tensile|stability|check [t/dp ...]
 """
 import functools
 import sys
@@ -286,6 +288,92 @@ def modal(nt, hf, mode, L=0.4, t=0.02, E=2e6, nu=0.3975, rho=1000):
     return np.sqrt(ev[k]), wEB, timoshenko(L, t, E, nu, rho, 'ff')
 
 
+def geometric_stiffness(P, dp, h, S):
+    """G (2N x 2N, dof d N + a) with the force of a fixed stress field on moved particles, df = -G u: the linearised
+    sum_b V_a V_b (S_a + S_b) grad_a W_ab (Rift's stress divergence without the correction), whose kernel Hessian
+    turns tension unstable where W'' > 0 (Swegle et al. 1995).  S: the particles' stresses, N x 2 x 2"""
+    V, N = dp * dp, len(P)
+    e = P[:, None, :] - P[None, :, :]
+    r = np.linalg.norm(e, axis=2)
+    q = r / h
+    _, dw = cubic(q)
+    d2w = np.where(q < 1, -3 + 4.5 * q, np.where(q < 2, 1.5 * (2 - q), 0)) * 10 / (7 * np.pi)
+    nb = (r < 2 * h) & (r > 0)
+    rr = np.where(nb, r, 1)
+    W1, W2, n = np.where(nb, dw / h**3, 0), np.where(nb, d2w / h**4, 0), e / rr[..., None]
+    nn = n[..., :, None] * n[..., None, :]
+    H = W2[..., None, None] * nn + (W1 / rr)[..., None, None] * (np.eye(2) - nn)  # the Hessian of W_ab in x_a
+    M = V * V * np.einsum('abij,abjk->abik', S[:, None] + S[None, :], H)
+    G = np.zeros((2 * N, 2 * N))
+    for i in range(2):
+        for j in range(2):
+            B = M[:, :, i, j] * nb
+            B[np.diag_indices(N)] = -B.sum(axis=1)
+            G[i * N:(i + 1) * N, j * N:(j + 1) * N] = B
+    return G
+
+
+def geometric_fd_error(nt=4, dp=0.01, hf=1.3, sxx=1e4):
+    """geometric_stiffness against central differences of the stress-divergence sum it linearises (a 10 x nt lattice
+    under a uniform sigma_xx, a random displacement of 1e-6 dp): the relative difference"""
+    h, V = hf * dp, dp * dp
+    X, Y = np.meshgrid(np.arange(dp / 2, 10 * dp, dp), dp * (np.arange(nt) + 0.5))
+    P = np.c_[X.ravel(), Y.ravel()]
+    S = np.zeros((len(P), 2, 2))
+    S[:, 0, 0] = sxx
+
+    def force(Q):
+        e = Q[:, None, :] - Q[None, :, :]
+        r = np.linalg.norm(e, axis=2)
+        nb = (r < 2 * h) & (r > 0)
+        gW = np.where(nb[..., None], e * (cubic(r / h)[1] / h**3 / np.where(nb, r, 1))[..., None], 0)
+        return V * V * np.einsum('abij,abj->ai', S[:, None] + S[None, :], gW)
+    u = 1e-6 * dp * np.random.default_rng(1).standard_normal(P.shape)
+    df = (force(P + u) - force(P - u)) / 2
+    pred = -geometric_stiffness(P, dp, h, S) @ np.r_[u[:, 0], u[:, 1]]
+    return np.linalg.norm(pred - np.r_[df[:, 0], df[:, 1]]) / np.linalg.norm(df)
+
+
+def tensile(nt, hf=1.3, L=1.0, t=0.1, Lc=0.2, E=1e8, nu=0.3, rho=2000, g=9.81, uniform=None):
+    """the tensile instability of the unstabilised clamped plate (ex9's, dry, fixed clamp, no artificial stress): the
+    static stress of its own weight (or a uniform sigma_xx = uniform), and the smallest load factor lambda at which
+    the stiffness with lambda times that stress's geometric stiffness loses its definiteness (symmetric operator,
+    corrected continuity).  Returns (lambda, the stress sigma_xx averaged over the mode, the mode's column-to-column
+    ratio |u_a + u_b|^2 / |u_a - u_b|^2 (0: alternating), the u_x share of the mode)"""
+    import scipy.linalg as sl
+    dp, h = t / nt, hf * t / nt
+    V = dp * dp
+    X, Y = np.meshgrid(np.arange(-Lc + dp / 2, L + Lc, dp), -t + dp * (np.arange(nt) + 0.5))
+    P = np.c_[X.ravel(), Y.ravel()]
+    N = len(P)
+    free = np.where((P[:, 0] > 0) & (P[:, 0] < L))[0]
+    dofs = np.r_[free, N + free]
+    K = dynamic_operator(P, dp, h, 'lin', 'var', E, nu)
+    u = np.zeros(2 * N)
+    u[dofs] = np.linalg.solve(K[np.ix_(dofs, dofs)], np.r_[np.zeros(len(free)), np.full(len(free), rho * g * V)])
+    om = weights(P, dp, h, 'lin')
+    gx, gy = [(V * (uc[None, :] - uc[:, None])[..., None] * om).sum(1) for uc in (u[:N], u[N:])]
+    Kb, Gs = E / (3 * (1 - 2 * nu)), E / (2 * (1 + nu))
+    exx, eyy, exy = gx[:, 0], gy[:, 1], 0.5 * (gx[:, 1] + gy[:, 0])
+    S = np.zeros((N, 2, 2))
+    S[:, 0, 0], S[:, 1, 1] = Kb * (exx + eyy) + 2 * Gs * (exx - (exx + eyy) / 3), Kb * (exx + eyy) + 2 * Gs * (eyy - (exx + eyy) / 3)
+    S[:, 0, 1] = S[:, 1, 0] = 2 * Gs * exy
+    if uniform is not None:
+        S[:] = 0
+        S[:, 0, 0] = uniform
+    A = -K[np.ix_(dofs, dofs)]
+    B = geometric_stiffness(P, dp, h, S)[np.ix_(dofs, dofs)]
+    mu, vec = sl.eigh(0.5 * (B + B.T), 0.5 * (A + A.T))  # the stiffness A + lambda B is singular at lambda = -1/mu
+    k = np.argmin(mu)
+    v, nf = vec[:, k], len(free)
+    amp = v[:nf] ** 2 + v[nf:] ** 2
+    cell = {(int(round(2 * x / dp)), int(round(2 * y / dp))): i for i, (x, y) in enumerate(P[free])}
+    pairs = [(i, cell[(ix + 2, iy)]) for (ix, iy), i in cell.items() if (ix + 2, iy) in cell]
+    same = sum((v[c * nf + i] + v[c * nf + j]) ** 2 for i, j in pairs for c in (0, 1))
+    diff = sum((v[c * nf + i] - v[c * nf + j]) ** 2 for i, j in pairs for c in (0, 1))
+    return -1 / mu[k], (amp * S[free, 0, 0]).sum() / amp.sum(), same / diff, (v[:nf] ** 2).sum() / (v ** 2).sum()
+
+
 def wEB0(L=1.0, t=0.1, E=1e8, nu=0.3, rho=2000, g=9.81):
     """Euler-Bernoulli midspan deflection of the dry clamped plate (ex9's defaults)"""
     return rho * g * t * L**4 / (384 * E * t**3 / (12 * (1 - nu**2)))
@@ -335,6 +423,14 @@ def main(argv):
                 for cfl in (0.35, 0.3, 0.25, 0.2, 0.15, 0.1):
                     print('  kick-drift-kick at rock CFL %.2f: omega_max dt %.3f, %.3g e-folds per step' % (cfl, wmax * cfl, kdk_growth(wmax * cfl)))
         return 0
+    if what == 'tensile':
+        for nt in nts:
+            lam, sm, alt, ux = tensile(nt)
+            lu, _, altu, _ = tensile(nt, uniform=1e4)
+            print('t/dp %2d h/dp 1.3: the clamped plate under its weight turns unstable at %.2f times it (the mode: sigma_xx %+.3g Pa '
+                  'where it lives, column to column %.4f, u_x %.0f %%); under a uniform tension the critical sigma_xx is %.3g Pa '
+                  '(%.2e E, column to column %.4f)' % (nt, lam, sm, alt, 100 * ux, 1e4 * lu, 1e4 * lu / 1e8, altu), flush=True)
+        return 0
     if what in ('static', 'modal'):
         for mode in ('lin', 'quad'):
             for nt in nts:
@@ -359,6 +455,8 @@ def main(argv):
     e_ml, eb_ml, er_ml = split(3, 1.3, 'lin', 'mirror')
     e_lf, _, _ = split(3, 1.3, 'lin', 'elastic')
     z_gap, z_col = softest(3, 1.3, 'lin', 'mirror_gap'), softest(3, 1.3, 'lin', 'mirror')
+    l3, s3, a3, _ = tensile(3)
+    l5, s5, a5, u5 = tensile(5)
     _, _, g_raw = stability(3, 1.0, 'lin', 'raw')
     _, _, g_var = stability(3, 1.0, 'lin', 'var')
     _, _, g_qvar = stability(3, 1.0, 'quad', 'var')
@@ -371,7 +469,13 @@ def main(argv):
                               ('linear weights, mirror clamp: error vs the continuum of its span / the fixed clamp\'s', e_ml / e_lf, 0.5, 0.75),
                               ('mirror clamp with the faces between the lattices: softest mode / the fixed clamp\'s (zero-energy mode)', z_gap, 0.0, 1e-6),
                               ('mirror clamp with the faces on the held columns: softest mode / the fixed clamp\'s', z_col, 0.3, 10.0),
-('linear correction, free-free period error vs Timoshenko', e_lin, 0.40, 0.80),
+                              ('geometric stiffness against finite differences of the sum it linearises (relative)', geometric_fd_error(), 0.0, 1e-6),
+                              ('tensile instability: critical load factor of the plate under its weight', l3, 30, 80),
+                              ('  the same at t/dp 5', l5, 8, 16),
+                              ('  its mode at t/dp 5 lives in tension (sigma_xx averaged over it, Pa)', s5, 5e3, 1e6),
+                              ('  alternates column to column (|u_a + u_b|^2 / |u_a - u_b|^2, at t/dp 5)', a5, 0.0, 0.01),
+                              ('  along the span (u_x share, at t/dp 5)', u5, 0.8, 1.0),
+                              ('linear correction, free-free period error vs Timoshenko', e_lin, 0.40, 0.80),
                               ('quadratic weights, free-free period error vs Timoshenko', e_quad, 0.0, 0.10),
                               ('linear correction, clamped deflection error vs Timoshenko', ws / wsT - 1, 0.8, 3.0),
                               ('Timoshenko / Euler-Bernoulli, clamped plate', wsT / wsEB, 1.130, 1.145),
@@ -381,7 +485,7 @@ def main(argv):
                               ('kick-drift-kick, e-folds per step at omega dt 0.1 (about (omega dt)^4/4)', kdk_growth(0.1), 2.4e-5, 2.7e-5)]:
         good = lo <= val <= hi
         ok = ok and good
-        print('check: %s at t/dp 3: %.4g in [%g, %g]: %s' % (name, val, lo, hi, 'PASS' if good else 'FAIL'))
+        print('check: %s%s: %.4g in [%g, %g]: %s' % (name, '' if 't/dp' in name else ' at t/dp 3', val, lo, hi, 'PASS' if good else 'FAIL'))
     return 0 if ok else 1
 
 
