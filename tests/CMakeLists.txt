@@ -90,6 +90,7 @@ if(RIFT_HAVE_AVX2_LOOPS)
   # the trial density rate -rho tr L (-rift_rock_continuity corrected, docs/bending.md) in every loop
   rift_ranks_test(loops_rock_avx2_vs_scalar_corrected_continuity 1 -test variant -variant rift_rock_scalar_loop -sizes 1 -rift_scene plate -rift_rock_continuity corrected -ts_max_steps 200 -tol 1e-9)
   rift_ranks_test(loops_rock_avx2_vs_generic_corrected_continuity 1 -test variant -variant rift_rock_generic_simd -sizes 1 -rift_scene plate -rift_rock_continuity corrected -ts_max_steps 200 -tol 1e-9)
+  rift_ranks_test(loops_rock_avx2_vs_scalar_mirror_clamp 1 -test variant -variant rift_rock_scalar_loop -sizes 1 -rift_scene plate -rift_rock_clamp_mirror -ts_max_steps 200 -tol 1e-9)
 endif()
 # the mixed-precision trial (float pair arithmetic, any instruction set): float round-off, 3e-7 of the stress
 rift_ranks_test(loops_rock_mixed_vs_double 1 -test variant -variant rift_rock_mixed_precision -sizes 1 -rift_scene compression -ts_max_steps 50 -tol 1e-2)
@@ -176,12 +177,12 @@ add_test(NAME plate_water_acts_as_weight COMMAND bash ${PROJECT_SOURCE_DIR}/test
 set_tests_properties(plate_water_acts_as_weight PROPERTIES PASS_REGULAR_EXPRESSION "plate load: PASS")
 # the mirror clamp does what the linearised operator says (ex9's dry plate at t/dp 5: Rift and the operator within
 # 0.5 %, with the mirror and the fixed clamp; docs/bending.md, "The mirror clamp"), on 1, 2, 3 and 6 ranks and across a
-# restart the same bits (its partners' velocities are gathered on every rank), and the same in the scalar loop
+# restart the same bits (its partners' velocities are gathered on every rank; the scalar loop: with the loop tests)
 add_test(NAME plate_mirror_clamp_vs_operator COMMAND bash ${PROJECT_SOURCE_DIR}/tests/check_mirror_clamp.sh $<TARGET_FILE:ex9_waterplate> ${PROJECT_SOURCE_DIR}/share/rift)
 set_tests_properties(plate_mirror_clamp_vs_operator PROPERTIES ENVIRONMENT "${RIFT_TEST_ENV}" PASS_REGULAR_EXPRESSION "mirror clamp: PASS")
 rift_ranks_test(ranks_waterplate_mirror_clamp_1to6 6 -rift_scene waterplate -rift_waterplate_nt 5 -rift_rock_clamp_mirror -ts_max_time 0.05 -sizes 1,2,3,6)
+rift_ranks_test(ranks_dry_plate_mirror_clamp_1to6 6 -rift_scene waterplate -rift_waterplate_nt 5 -rift_waterplate_depth 0 -rift_rock_clamp_mirror -ts_max_time 0.1 -sizes 1,2,3,6)
 rift_ranks_test(restart_waterplate_mirror_clamp_1_to_2 2 -test restart -rift_scene waterplate -rift_waterplate_nt 5 -rift_rock_clamp_mirror -steps 400 -restart_sizes 1,2 -checkpoint restart_mirror_clamp.h5)
-rift_ranks_test(loops_rock_avx2_vs_scalar_mirror_clamp 1 -test variant -variant rift_rock_scalar_loop -sizes 1 -rift_scene plate -rift_rock_clamp_mirror -ts_max_steps 200 -tol 1e-9)
 add_test(NAME plate_stability_without_viscosity COMMAND bash ${PROJECT_SOURCE_DIR}/tests/check_plate_stability.sh $<TARGET_FILE:ex9_waterplate> ${PROJECT_SOURCE_DIR}/share/rift)
 set_tests_properties(plate_stability_without_viscosity PROPERTIES ENVIRONMENT "${RIFT_TEST_ENV}" PASS_REGULAR_EXPRESSION "plate stability: PASS")
 # the tables of the tutorials' reference outputs in docs/validation.md are what share/rift/validation_tables.py makes of

@@ -21,4 +21,6 @@ rift_error_test(bad_rock_sleep_stress "-rift_rock_sleep_stress 2. must lie in" e
 rift_error_test(bad_rock_sleep_distance "-rift_rock_sleep_distance 2. must be at least 4" ex13_tunnel -rift_dp 1.0 -rift_tunnel_thickness 2 -rift_rock_sleep -rift_rock_sleep_distance 2)
 # the mirror clamp (docs/bending.md): a scene without clamp faces, and a clamp whose length leaves no column on the face
 rift_error_test(rock_clamp_mirror_without_faces "-rift_rock_clamp_mirror needs clamp faces, and scene 'plate' declares none" ex5_plate -rift_plate_free -rift_rock_clamp_mirror)
-rift_error_test(rock_clamp_mirror_face_off_column "no declared clamp face passes through a column of clamp particles" ex5_plate -rift_plate_clamp 0.061 -rift_rock_clamp_mirror)
+rift_error_test(rock_clamp_mirror_face_off_column "clamp face 0 .group 1, x.0. = -0.001. passes through no column of clamp particles" ex5_plate -rift_plate_clamp 0.061 -rift_rock_clamp_mirror)
+# each face on its own: the water plate's left clamp 0.21 m long leaves no column at -dp/2, the right one is fine
+rift_error_test(rock_clamp_mirror_one_face_off_column "clamp face 0 .group 1, x.0. = -0.01. passes through no column of clamp particles" ex9_waterplate -rift_waterplate_nt 5 -rift_waterplate_depth 0 -rift_waterplate_clamp 0.21 -rift_rock_clamp_mirror)

@@ -469,7 +469,7 @@ def main(argv):
                               ('linear weights, mirror clamp: error vs the continuum of its span / the fixed clamp\'s', e_ml / e_lf, 0.5, 0.75),
                               ('mirror clamp with the faces between the lattices: softest mode / the fixed clamp\'s (zero-energy mode)', z_gap, 0.0, 1e-6),
                               ('mirror clamp with the faces on the held columns: softest mode / the fixed clamp\'s', z_col, 0.3, 10.0),
-                              ('geometric stiffness against finite differences of the sum it linearises (relative)', geometric_fd_error(), 0.0, 1e-6),
+                              ('geometric stiffness against central differences of the sum it linearises (relative; a 10 x 4 lattice, t/dp 4)', geometric_fd_error(), 0.0, 1e-6),
                               ('tensile instability: critical load factor of the plate under its weight', l3, 30, 80),
                               ('  the same at t/dp 5', l5, 8, 16),
                               ('  its mode at t/dp 5 lives in tension (sigma_xx averaged over it, Pa)', s5, 5e3, 1e6),

@@ -5,11 +5,12 @@
    particle at its mirror image across the face: the odd extension of the free rock's field, u = 0 on the face, as
    bending_operator.py's "mirror" clamp.  The face passes through the clamp's column next to the free rock (held at
    its prescribed velocity): a face between the two lattices would free the alternating zero-energy mode of the SPH
-   gradient, whose odd extension about a point between two columns alternates as well (docs/bending.md).  Its position and its own velocity stay as prescribed; only the gradients
-   (and the viscosity) of the pair loop see the mirrored velocity.  The partners are found once, from the initial
-   lattice, and kept in the field "mirror" (checkpointed); at every right-hand side the sources' velocities are
-   gathered on every rank (a few particles per face), so a partner beyond the ghost layer is no matter and the
-   copied values are the same on any number of ranks. */
+   gradient, whose odd extension about a point between two columns alternates as well (docs/bending.md).  Positions
+   and the clamp's own velocity stay as prescribed; the pair loop's velocity gradients, density rate and viscosity
+   (and through them the group's reaction and the step's signal speed) see the mirrored velocity.  The partners are
+   found once, from the initial lattice, and kept in the field "mirror" (checkpointed); at every right-hand side the
+   partners' velocities are gathered on every rank (a few dozen per face), so a partner beyond the ghost layer is no
+   matter and the copied values are the same on any number of ranks. */
 #include "rockimpl.h"
 #include <algorithm>
 #include <cmath>
@@ -117,26 +118,27 @@ static PetscErrorCode AllGatherRecords(MPI_Comm comm, const std::vector<PetscRea
 }
 
 /* From the staged particles (RiftSetUp, before a checkpoint replaces the field): each clamp particle within reach of
-   its nearest face gets the global id of the free particle of its body at its mirror image; the free particles within
-   reach of a face are the sources.  Positions are the lattice's, so the match is to a thousandth of dp. */
+   its nearest face gets the global id of the free particle of its body at its mirror image, and those free particles
+   become the sources (field -2), whose velocities every right-hand side gathers.  Positions are the lattice's, so the
+   match is to a thousandth of dp.  Each face must hold a column of clamp particles and find images, and its clamp
+   must be at rest (the odd extension -v is that of a fixed clamp). */
 PetscErrorCode RockMirrorInitialize_Private(Rift rift, Rock *r)
 {
   MPI_Comm        comm = PetscObjectComm((PetscObject)rift);
-  const PetscInt  D = rift->dim, nl = rift->nlocal, W = D + 2; /* source record: gid, body, x */
+  const PetscInt  D = rift->dim, nl = rift->nlocal, W = D + 2, nf = (PetscInt)r->faces.size(); /* candidate record: gid, body, x */
   const PetscReal reach = 2 * r->vis_rc + 0.5 * rift->dp, tol = 1e-3 * rift->dp;
 
   PetscFunctionBegin;
   if (r->fid_mirror < 0) PetscFunctionReturn(0);
   PetscReal             *mir = RiftFieldArray(rift, r->fid_mirror);
   std::vector<PetscReal> mine, all;
-  for (PetscInt i = 0; i < nl; i++) {
+  for (PetscInt i = 0; i < nl; i++) { /* the candidates: free rock within reach of a face (once, at set-up) */
     mir[i] = -1;
     const RiftStagedParticle *s = &rift->st->staged[i];
     if (s->phase != RIFT_PHASE_ROCK || s->group != 0) continue;
     bool near = false;
     for (const RiftRockClampFace &c : r->faces) near = near || PetscAbsReal(s->x[c.axis] - c.x0) < reach;
     if (!near) continue;
-    mir[i] = -2;
     mine.push_back((PetscReal)s->gid), mine.push_back((PetscReal)s->body);
     for (PetscInt d = 0; d < D; d++) mine.push_back(s->x[d]);
   }
@@ -145,15 +147,18 @@ PetscErrorCode RockMirrorInitialize_Private(Rift rift, Rock *r)
   std::vector<size_t> byx(ns);
   for (size_t k = 0; k < ns; k++) byx[k] = k;
   std::sort(byx.begin(), byx.end(), [&](size_t a, size_t b) { return all[a * W + 2] < all[b * W + 2] || (all[a * W + 2] == all[b * W + 2] && all[a * W] < all[b * W]); });
-  PetscInt64 cnt[3] = {0, 0, 0}, gcnt[3];
+  std::vector<PetscInt64> cnt(4 * nf, 0), gcnt(4 * nf); /* per face: mirrored, without an image, held, moving */
+  std::vector<PetscReal>  need;                         /* the partners of this rank's clamp particles */
   for (PetscInt i = 0; i < nl; i++) {
     const RiftStagedParticle *s = &rift->st->staged[i];
     if (s->phase != RIFT_PHASE_ROCK || s->group == 0) continue;
     PetscReal      dist;
     const PetscInt f = NearestFace(r, s->group, s->x, &dist);
     if (f < 0 || !(dist < reach)) continue;
+    for (PetscInt d = 0; d < D; d++)
+      if (s->v[d] != 0) cnt[4 * f + 3]++;
     if (dist <= tol) { /* the held column, its own image: keeps its prescribed velocity */
-      cnt[2]++;
+      cnt[4 * f + 2]++;
       continue;
     }
     PetscReal im[3] = {0, 0, 0};
@@ -167,18 +172,31 @@ PetscErrorCode RockMirrorInitialize_Private(Rift rift, Rock *r)
       for (PetscInt d = 1; d < D; d++) ok = ok && PetscAbsReal(q[2 + d] - im[d]) <= tol;
       if (ok) gid = (PetscInt64)q[0];
     }
-    if (gid >= 0) mir[i] = (PetscReal)gid, cnt[0]++;
-    else cnt[1]++;
+    if (gid >= 0) mir[i] = (PetscReal)gid, need.push_back((PetscReal)gid), cnt[4 * f]++;
+    else cnt[4 * f + 1]++;
   }
-  PetscCallMPI(MPI_Allreduce(cnt, gcnt, 3, MPIU_INT64, MPI_SUM, comm));
-  r->nmirror[0] = gcnt[0], r->nmirror[1] = gcnt[1], r->nmirror[2] = gcnt[2];
-  PetscCheck(gcnt[2] > 0, comm, PETSC_ERR_ARG_WRONG, "-rift_rock_clamp_mirror: no declared clamp face passes through a column of clamp particles: put each face on the clamp's column next to the free rock (a face between the two lattices frees the alternating zero-energy mode of the SPH gradient, docs/bending.md); for a scene's clamp, make its length a whole number of particle spacings");
-  PetscCheck(gcnt[0] > 0, comm, PETSC_ERR_ARG_WRONG, "-rift_rock_clamp_mirror: no clamp particle near a declared face has a free particle of its body at its mirror image (%" PetscInt64_FMT " without one): a clamp face must lie where the clamp's lattice and the free rock's meet", gcnt[1]);
+  PetscCallMPI(MPI_Allreduce(cnt.data(), gcnt.data(), (PetscMPIInt)(4 * nf), MPIU_INT64, MPI_SUM, comm));
+  r->fcount = gcnt;
+  r->nmirror[0] = r->nmirror[1] = r->nmirror[2] = 0;
+  for (PetscInt f = 0; f < nf; f++) {
+    const RiftRockClampFace &c = r->faces[f];
+    for (PetscInt k = 0; k < 3; k++) r->nmirror[k] += gcnt[4 * f + k];
+    PetscCheck(gcnt[4 * f + 3] == 0, comm, PETSC_ERR_ARG_WRONG, "-rift_rock_clamp_mirror: clamp face %" PetscInt_FMT " (group %" PetscInt_FMT ") moves: the mirror clamp (the reversed velocity of the image) is that of a fixed clamp", f, c.group);
+    PetscCheck(gcnt[4 * f + 2] > 0, comm, PETSC_ERR_ARG_WRONG, "-rift_rock_clamp_mirror: clamp face %" PetscInt_FMT " (group %" PetscInt_FMT ", x[%" PetscInt_FMT "] = %g) passes through no column of clamp particles: put it on the clamp's column next to the free rock (a face between the two lattices frees the alternating zero-energy mode of the SPH gradient, docs/bending.md); for a scene's clamp, make its length a whole number of particle spacings", f, c.group, c.axis, (double)c.x0);
+    PetscCheck(gcnt[4 * f] > 0, comm, PETSC_ERR_ARG_WRONG, "-rift_rock_clamp_mirror: no clamp particle near face %" PetscInt_FMT " (group %" PetscInt_FMT ", x[%" PetscInt_FMT "] = %g) has a free particle of its body at its mirror image (%" PetscInt64_FMT " without one): the free rock's lattice must continue the clamp's across the face", f, c.group, c.axis, (double)c.x0, gcnt[4 * f + 1]);
+  }
+  /* the sources: the partners, listed on every rank (sorted, each once) and marked on their owners */
+  PetscCall(AllGatherRecords(comm, need, r->mneed));
+  std::sort(r->mneed.begin(), r->mneed.end());
+  r->mneed.erase(std::unique(r->mneed.begin(), r->mneed.end()), r->mneed.end());
+  for (PetscInt i = 0; i < nl; i++)
+    if (mir[i] == -1 && std::binary_search(r->mneed.begin(), r->mneed.end(), (PetscReal)rift->st->staged[i].gid)) mir[i] = -2;
   PetscFunctionReturn(0);
 }
 
 /* before the pair loop: every clamp particle with a partner (owned or ghost, packed order) takes the reversed
-   velocity of its partner in the hot array; RockMirrorRestore_Private puts the prescribed one back */
+   velocity of its partner in the hot array; RockMirrorRestore_Private puts the prescribed one back.  Every rank
+   gathers the same sources, so the check that none is gone is the same on all */
 PetscErrorCode RockMirrorApply_Private(Rift rift, Rock *r)
 {
   MPI_Comm         comm = PetscObjectComm((PetscObject)rift);
@@ -188,7 +206,7 @@ PetscErrorCode RockMirrorApply_Private(Rift rift, Rock *r)
   const PetscReal *Y    = rift->Y;
 
   PetscFunctionBegin;
-  r->msave_k.clear(), r->msave_v.clear();
+  r->msave_k.clear(), r->msave_v.clear(), r->nmirror_ghost = 0;
   if (r->fid_mirror < 0) PetscFunctionReturn(0);
   const PetscReal       *mir = RiftFieldArray(rift, r->fid_mirror);
   std::vector<PetscReal> mine;
@@ -203,13 +221,17 @@ PetscErrorCode RockMirrorApply_Private(Rift rift, Rock *r)
   for (size_t k = 0; k < ns; k++) byid[k] = k;
   const PetscReal *src = r->msrc.data();
   std::sort(byid.begin(), byid.end(), [&](size_t a, size_t b) { return src[a * W] < src[b * W]; });
+  bool same = ns == r->mneed.size();
+  for (size_t k = 0; k < ns && same; k++) same = src[byid[k] * W] == r->mneed[k];
+  PetscCheck(same, comm, PETSC_ERR_ARG_WRONGSTATE, "-rift_rock_clamp_mirror: %zu of the %zu free particles that mirror a clamp are left (one left the domain, through an open face?): the mirror clamp needs them all", ns, r->mneed.size());
   for (PetscInt k = 0; k < nall; k++) {
     if (hph[k] != RIFT_PHASE_ROCK) continue;
     const PetscReal g = mir[perm[k]];
     if (g < 0) continue;
     auto it = std::lower_bound(byid.begin(), byid.end(), g, [&](size_t a, PetscReal v) { return src[a * W] < v; });
-    PetscCheck(it != byid.end() && src[*it * W] == g, PETSC_COMM_SELF, PETSC_ERR_PLIB, "The mirror partner %" PetscInt64_FMT " of a clamp particle is gone from the free rock", (PetscInt64)g);
+    PetscCheck(it != byid.end() && src[*it * W] == g, PETSC_COMM_SELF, PETSC_ERR_PLIB, "The mirror partner %" PetscInt64_FMT " of a clamp particle is not among the sources", (PetscInt64)g); /* by construction: the sources are all partners */
     r->msave_k.push_back(k);
+    r->nmirror_ghost += perm[k] >= nl;
     for (PetscInt d = 0; d < D; d++) {
       r->msave_v.push_back(hot[(size_t)k * HS + HV + d]);
       hot[(size_t)k * HS + HV + d] = -src[*it * W + 1 + d];
@@ -234,7 +256,11 @@ PetscErrorCode RockMirrorView_Private(Rift rift, Rock *r, PetscViewer viewer)
 {
   PetscFunctionBegin;
   if (r->fid_mirror < 0) PetscFunctionReturn(0);
-  PetscCall(PetscViewerASCIIPrintf(viewer, "rock mirror clamp: %" PetscInt_FMT " faces through %" PetscInt64_FMT " held clamp particles; %" PetscInt64_FMT " clamp particles within two supports take the reversed velocity of their image in the free rock, %" PetscInt64_FMT " have none\n", (PetscInt)r->faces.size(), r->nmirror[2], r->nmirror[0], r->nmirror[1]));
+  PetscInt64 lg = r->nmirror_ghost, gg;
+  PetscCallMPI(MPI_Allreduce(&lg, &gg, 1, MPIU_INT64, MPI_SUM, PetscObjectComm((PetscObject)rift)));
+  PetscCall(PetscViewerASCIIPrintf(viewer, "rock mirror clamp: %" PetscInt_FMT " faces through %" PetscInt64_FMT " held clamp particles; %" PetscInt64_FMT " clamp particles within two supports take the reversed velocity of their image in the free rock (%zu sources; %" PetscInt64_FMT " ghost copies mirrored at the last right-hand side), %" PetscInt64_FMT " have none\n", (PetscInt)r->faces.size(), r->nmirror[2], r->nmirror[0], r->mneed.size(), gg, r->nmirror[1]));
+  for (size_t f = 0; f < r->faces.size() && r->fcount.size() == 4 * r->faces.size(); f++)
+    PetscCall(PetscViewerASCIIPrintf(viewer, "  face %zu: group %" PetscInt_FMT ", x[%" PetscInt_FMT "] = %g: %" PetscInt64_FMT " held, %" PetscInt64_FMT " mirrored, %" PetscInt64_FMT " without an image\n", f, r->faces[f].group, r->faces[f].axis, (double)r->faces[f].x0, r->fcount[4 * f + 2], r->fcount[4 * f], r->fcount[4 * f + 1]));
   PetscFunctionReturn(0);
 }
 

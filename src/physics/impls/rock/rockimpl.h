@@ -100,11 +100,14 @@ typedef struct {
   PetscInt64             nkept;        /* entries of the store after the last step (this rank) */
   PetscBool              Bfresh, Afresh; /* Bnew, Anew hold the last rhs's values */
   PetscReal              react[RIFT_MAX_GROUPS][RIFT_MAX_DIM]; /* local reaction of the last rhs */
-  /* mirror clamps (clamp.cxx; docs/bending.md, The clamp's share) */
+  /* mirror clamps (clamp.cxx; docs/bending.md, The mirror clamp) */
   std::vector<RiftRockClampFace> faces;    /* declared by the scene */
   PetscBool              mirror;           /* -rift_rock_clamp_mirror */
   PetscInt               fid_mirror;       /* field "mirror": a clamp particle's partner gid, -2 a source, -1 neither (-1: off) */
   PetscInt64             nmirror[3];       /* clamp particles near a face with an image, without one, held on a face (all ranks) */
+  std::vector<PetscInt64> fcount;          /* the same per face, and the moving ones: 4 per face */
+  std::vector<PetscReal> mneed;            /* the sources' gids, sorted, the same on every rank */
+  PetscInt64             nmirror_ghost;    /* ghost copies mirrored at the last rhs (this rank) */
   std::vector<PetscReal> msrc;             /* the sources' (gid, v) of the last rhs, from every rank */
   std::vector<PetscInt>  msave_k;          /* packed indices whose hot velocity the rhs mirrored, and the velocities */
   std::vector<PetscReal> msave_v;
