@@ -318,12 +318,15 @@ int main(int argc, char **argv)
     PetscCallMPI(MPI_Allreduce(&lm, &mg, 1, MPIU_REAL, MPI_SUM, PETSC_COMM_WORLD));
     wtop = gmax[0] + 0.5 * dp, gtop = gmax[1] + 0.5 * dp, gbot = gmin[0] - 0.5 * dp, gxl = gmin[1] - 0.5 * dp, gxr = gmax[2] + 0.5 * dp;
   }
-  const PetscReal lfree = gtop - gbot, th = gxr - gxl, gg = PetscAbsReal(g[1]);
+  PetscBool mirror; /* with -rift_rock_clamp_mirror the gate is clamped at the held row, dp/2 inside the clamp (docs/bending.md) */
+  PetscCall(RiftRockGetClampMirror(rift, &mirror));
+  const PetscReal lfree = gtop - gbot + (mirror ? 0.5 * dp : 0.0), th = gxr - gxl, gg = PetscAbsReal(g[1]);
 
   PetscCall(PetscStrcmp(csv, "none", &none));
   if (!none) PetscCall(RiftCSVOpen(PETSC_COMM_WORLD, csv, "t,tip_dx,tip_dy,clamp_fx", &c.csv));
   PetscCall(RiftMonitorSet(rift, GateMonitor, &c, NULL));
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "Elastic gate (Antoci et al. 2007): water %.4g x %.4g m, gate %.4g m free (from %.3g m) x %.4g m, dp %.4g mm (t/dp = %.0f), h/dp %.3g, %d rank%s\n", (double)gxl, (double)wtop, (double)lfree, (double)gbot, (double)th, (double)(1e3 * dp), (double)(th / dp), (double)(h / dp), size, size > 1 ? "s" : ""));
+  if (mirror) PetscCall(PetscPrintf(PETSC_COMM_WORLD, "mirror clamp: the free length is from the held row, %.4g m\n", (double)lfree));
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "particles: %" PetscInt_FMT " water, %" PetscInt_FMT " gate (free), %" PetscInt_FMT " clamp; rubber rho %.4g kg/m^3, E %.4g MPa, nu %.3g; water c0 %.4g m/s\n", cnt[0], cnt[1], cnt[2], (double)m.rho0, (double)(m.E / 1e6), (double)m.nu, (double)c0));
   PetscCall(PetscTime(&w0));
   PetscCall(RiftSolve(rift));
