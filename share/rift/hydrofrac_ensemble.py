@@ -98,8 +98,15 @@ def main():
                 lines.append("| %g | %g | 0 | no run ended | | | | | | 0/%d pass |" % (v, P / 1e6, sum(1 for r in rows if r["P_Pa"] == P and r["speed_m_s"] == v)))
                 continue
             lines.append("| %g | %g | %d | %.2f | %.2f | %.2f-%.2f | %.2f | %.3f | %.1f | %d/%d pass |" % (v, P / 1e6, len(u), u.mean(), sd, u.min(), u.max(), E.mean(), ps.mean(), wt.mean(), ok, len(rs)))
-        mono = all(means[k + 1] < means[k] for k in range(len(means) - 1))
-        summary.append("speed %g m/s: UCS drop from P = %g to %g MPa %.2f MPa (paper, 0 to 8 MPa: 6.5 MPa); %s" % (v, Ps[0] / 1e6, Ps[-1] / 1e6, means[0] - means[-1], "falls monotonically with P" if mono else "not monotonic in P"))
+        have = [k for k in range(len(Ps)) if np.isfinite(means[k])]  # the pressures where some run ended
+        none = ", ".join("%g" % (Ps[k] / 1e6) for k in range(len(Ps)) if k not in have)
+        if len(have) < 2:
+            summary.append("speed %g m/s: runs ended at %s pressure%s only: no drop" % (v, len(have) or "no", "" if len(have) == 1 else "s"))
+            continue
+        mono = all(means[have[k + 1]] < means[have[k]] for k in range(len(have) - 1))
+        summary.append("speed %g m/s: UCS drop from P = %g to %g MPa %.2f MPa (paper, 0 to 8 MPa: 6.5 MPa); %s%s" % (
+            v, Ps[have[0]] / 1e6, Ps[have[-1]] / 1e6, means[have[0]] - means[have[-1]], "falls monotonically with P" if mono else "not monotonic in P",
+            "; no run ended at P = %s MPa" % none if none else ""))
     lines += [""] + ["- " + s for s in summary]
     atomic_write(os.path.join(o.out, "ensemble.md"), "\n".join(lines) + "\n")
     print("\n".join(lines))
