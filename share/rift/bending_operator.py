@@ -35,6 +35,11 @@ def cubic(q):
     return w, dw
 
 
+def cubic_d2(q):
+    """its second derivative d2W/dq2 for h = 1"""
+    return np.where(q < 1, -3 + 4.5 * q, np.where(q < 2, 1.5 * (2 - q), 0)) * 10 / (7 * np.pi)
+
+
 def weights(P, dp, h, mode):
     """omega[a, b] (2-vectors) of every pair: 'lin' (B grad W) or 'quad' (second-order MLS)"""
     V = dp * dp
@@ -173,6 +178,15 @@ def clamp_span(clamp, L, dp):
     return (L + dp, dp) if clamp == 'mirror' else (L, dp / 2)
 
 
+def clamped_lattice(nt, L=1.0, t=0.1, Lc=0.2):
+    """ex9's dry plate: a lattice of spacing t/nt over the span [0, L] and the clamps of length Lc beyond each end, and
+    the free (span) particles"""
+    dp = t / nt
+    X, Y = np.meshgrid(np.arange(-Lc + dp / 2, L + Lc, dp), -t + dp * (np.arange(nt) + 0.5))
+    P = np.c_[X.ravel(), Y.ravel()]
+    return P, np.where((P[:, 0] > 0) & (P[:, 0] < L))[0]
+
+
 def clamped_operator(nt, hf, mode, L=1.0, t=0.1, Lc=0.2, E=1e8, nu=0.3, clamp='elastic', pressure='var'):
     """the dry clamped plate's lattice (ex9's), its free particles and the operator on their dofs (2a + d order).
     clamp 'elastic': the clamps are fixed particles (Rift's default); 'mirror': each clamp particle takes the
@@ -180,9 +194,7 @@ def clamped_operator(nt, hf, mode, L=1.0, t=0.1, Lc=0.2, E=1e8, nu=0.3, clamp='e
     stays fixed (Rift's -rift_rock_clamp_mirror); 'mirror_gap': the same across the faces where the two lattices
     meet (x = 0 and L), which frees the alternating zero-energy mode (docs/bending.md, The mirror clamp)"""
     dp = t / nt
-    X, Y = np.meshgrid(np.arange(-Lc + dp / 2, L + Lc, dp), -t + dp * (np.arange(nt) + 0.5))
-    P = np.c_[X.ravel(), Y.ravel()]
-    free = np.where((P[:, 0] > 0) & (P[:, 0] < L))[0]
+    P, free = clamped_lattice(nt, L, t, Lc)
     image = None
     if clamp in ('mirror', 'mirror_gap'):
         x0 = -dp / 2 if clamp == 'mirror' else 0.0
@@ -297,7 +309,7 @@ def geometric_stiffness(P, dp, h, S):
     r = np.linalg.norm(e, axis=2)
     q = r / h
     _, dw = cubic(q)
-    d2w = np.where(q < 1, -3 + 4.5 * q, np.where(q < 2, 1.5 * (2 - q), 0)) * 10 / (7 * np.pi)
+    d2w = cubic_d2(q)
     nb = (r < 2 * h) & (r > 0)
     rr = np.where(nb, r, 1)
     W1, W2, n = np.where(nb, dw / h**3, 0), np.where(nb, d2w / h**4, 0), e / rr[..., None]
@@ -343,10 +355,8 @@ def tensile(nt, hf=1.3, L=1.0, t=0.1, Lc=0.2, E=1e8, nu=0.3, rho=2000, g=9.81, u
     import scipy.linalg as sl
     dp, h = t / nt, hf * t / nt
     V = dp * dp
-    X, Y = np.meshgrid(np.arange(-Lc + dp / 2, L + Lc, dp), -t + dp * (np.arange(nt) + 0.5))
-    P = np.c_[X.ravel(), Y.ravel()]
+    P, free = clamped_lattice(nt, L, t, Lc)
     N = len(P)
-    free = np.where((P[:, 0] > 0) & (P[:, 0] < L))[0]
     dofs = np.r_[free, N + free]
     K = dynamic_operator(P, dp, h, 'lin', 'var', E, nu)
     u = np.zeros(2 * N)

@@ -413,6 +413,8 @@ PETSC_INTERN PetscErrorCode RiftPairStoreRegister(Rift, const char[], PetscInt n
 PETSC_INTERN PetscErrorCode RiftPairStoreUpdate(Rift, PetscInt id, const char keep[], const std::vector<std::pair<PetscInt, PetscInt64>> &fresh);
 PETSC_INTERN PetscErrorCode RiftStoreResize(Rift, PetscInt nl, PetscInt nall);
 PETSC_INTERN PetscErrorCode RiftStorePermute(Rift, const PetscInt order[]);
+/* every rank's records (reals) gathered on every rank, in rank order: the same array on all (decomp.cxx) */
+PETSC_INTERN PetscErrorCode RiftAllGatherReals_Private(MPI_Comm, const std::vector<PetscReal> &mine, std::vector<PetscReal> &all);
 PETSC_INTERN PetscErrorCode RiftStoreMigratePairs(Rift, const std::vector<PetscMPIInt> &owner, const std::vector<PetscInt64> &oldgid);
 PETSC_INTERN PetscErrorCode RiftGhostsUpdateFields(Rift);
 PETSC_INTERN size_t         RiftStoreBytes(Rift, size_t *integrated);

@@ -255,16 +255,10 @@ PetscErrorCode RiftOutflowBook_Private(Rift rift, std::vector<char> &gone, Petsc
   std::vector<PetscReal> mine;
   for (PetscInt i = 0; i < nl; i++)
     if (gone[i]) mine.push_back((PetscReal)st->gid[i]), mine.push_back((PetscReal)st->phase[i]), mine.push_back(st->mass[i]); /* ids are exact in a double below 2^53 */
-  PetscMPIInt size, cnt;
-  PetscCall(PetscMPIIntCast((PetscInt64)mine.size(), &cnt));
-  PetscCallMPI(MPI_Comm_size(comm, &size));
-  std::vector<PetscMPIInt> cnts(size), offs(size + 1, 0);
-  PetscCallMPI(MPI_Allgather(&cnt, 1, MPI_INT, cnts.data(), 1, MPI_INT, comm));
-  for (PetscMPIInt r = 0; r < size; r++) PetscCall(PetscMPIIntCast((PetscInt64)offs[r] + cnts[r], &offs[r + 1]));
-  std::vector<PetscReal> all(offs[size]);
-  PetscCallMPI(MPI_Allgatherv(mine.data(), cnt, MPIU_REAL, all.data(), cnts.data(), offs.data(), MPIU_REAL, comm));
+  std::vector<PetscReal> all;
+  PetscCall(RiftAllGatherReals_Private(comm, mine, all));
   std::vector<std::pair<PetscInt64, PetscInt>> rows;
-  for (PetscMPIInt k = 0; k < offs[size] / 3; k++) rows.push_back({(PetscInt64)all[3 * k], k});
+  for (PetscInt k = 0; k < (PetscInt)(all.size() / 3); k++) rows.push_back({(PetscInt64)all[3 * k], k});
   std::sort(rows.begin(), rows.end());
   std::vector<PetscInt64> gids;
   for (const auto &r : rows) {

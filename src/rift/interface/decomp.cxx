@@ -904,3 +904,18 @@ PetscErrorCode RiftParallelDestroy(Rift rift)
     if (rift->unittype[k] != MPI_DATATYPE_NULL) PetscCallMPI(MPI_Type_free(&rift->unittype[k]));
   PetscFunctionReturn(0);
 }
+
+PetscErrorCode RiftAllGatherReals_Private(MPI_Comm comm, const std::vector<PetscReal> &mine, std::vector<PetscReal> &all)
+{
+  PetscMPIInt size, n;
+
+  PetscFunctionBegin;
+  PetscCallMPI(MPI_Comm_size(comm, &size));
+  PetscCall(PetscMPIIntCast((PetscInt64)mine.size(), &n));
+  std::vector<PetscMPIInt> cnt(size), off(size + 1, 0);
+  PetscCallMPI(MPI_Allgather(&n, 1, MPI_INT, cnt.data(), 1, MPI_INT, comm));
+  for (PetscMPIInt k = 0; k < size; k++) PetscCall(PetscMPIIntCast((PetscInt64)off[k] + cnt[k], &off[k + 1]));
+  all.resize((size_t)off[size]);
+  PetscCallMPI(MPI_Allgatherv(mine.data(), n, MPIU_REAL, all.data(), cnt.data(), off.data(), MPIU_REAL, comm));
+  PetscFunctionReturn(0);
+}

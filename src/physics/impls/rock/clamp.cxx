@@ -79,8 +79,8 @@ PetscErrorCode RockMirrorCompose_Private(RiftPhysics p)
 PetscErrorCode RockMirrorSetUp_Private(Rift rift, Rock *r)
 {
   PetscFunctionBegin;
-  r->fid_mirror = -1;
-  r->nmirror[0] = r->nmirror[1] = r->nmirror[2] = 0;
+  r->fid_mirror = -1, r->m_builds = -1;
+  r->fcount.clear(), r->mneed.clear();
   if (!r->mirror) PetscFunctionReturn(0);
   PetscCheck(!r->faces.empty(), PetscObjectComm((PetscObject)rift), PETSC_ERR_ARG_WRONG, "-rift_rock_clamp_mirror needs clamp faces, and scene '%s' declares none (RiftRockAddClampFace()): its rock has no clamp, or the scene does not support the mirror clamp", rift->scenetype);
   PetscCall(RiftFieldRegister(rift, "mirror", 1, RIFT_FIELD_KEPT | RIFT_FIELD_GHOSTED, &r->fid_mirror)); /* partner's gid; -2 source; -1 neither */
@@ -99,22 +99,6 @@ static PetscInt NearestFace(const Rock *r, PetscInt g, const PetscReal *x, Petsc
     if (d < *dist) *dist = d, f = (PetscInt)k;
   }
   return f;
-}
-
-/* gathers n records of w reals from every rank (the same array, in rank order, on all) */
-static PetscErrorCode AllGatherRecords(MPI_Comm comm, const std::vector<PetscReal> &mine, std::vector<PetscReal> &all)
-{
-  PetscMPIInt size, n;
-
-  PetscFunctionBegin;
-  PetscCallMPI(MPI_Comm_size(comm, &size));
-  PetscCall(PetscMPIIntCast((PetscInt)mine.size(), &n));
-  std::vector<PetscMPIInt> cnt(size), off(size + 1, 0);
-  PetscCallMPI(MPI_Allgather(&n, 1, MPI_INT, cnt.data(), 1, MPI_INT, comm));
-  for (PetscMPIInt k = 0; k < size; k++) off[k + 1] = off[k] + cnt[k];
-  all.resize((size_t)off[size]);
-  PetscCallMPI(MPI_Allgatherv(mine.data(), n, MPIU_REAL, all.data(), cnt.data(), off.data(), MPIU_REAL, comm));
-  PetscFunctionReturn(0);
 }
 
 /* From the staged particles (RiftSetUp, before a checkpoint replaces the field): each clamp particle within reach of
@@ -142,7 +126,7 @@ PetscErrorCode RockMirrorInitialize_Private(Rift rift, Rock *r)
     mine.push_back((PetscReal)s->gid), mine.push_back((PetscReal)s->body);
     for (PetscInt d = 0; d < D; d++) mine.push_back(s->x[d]);
   }
-  PetscCall(AllGatherRecords(comm, mine, all));
+  PetscCall(RiftAllGatherReals_Private(comm, mine, all));
   const size_t        ns = all.size() / W;
   std::vector<size_t> byx(ns);
   for (size_t k = 0; k < ns; k++) byx[k] = k;
@@ -177,16 +161,14 @@ PetscErrorCode RockMirrorInitialize_Private(Rift rift, Rock *r)
   }
   PetscCallMPI(MPI_Allreduce(cnt.data(), gcnt.data(), (PetscMPIInt)(4 * nf), MPIU_INT64, MPI_SUM, comm));
   r->fcount = gcnt;
-  r->nmirror[0] = r->nmirror[1] = r->nmirror[2] = 0;
   for (PetscInt f = 0; f < nf; f++) {
     const RiftRockClampFace &c = r->faces[f];
-    for (PetscInt k = 0; k < 3; k++) r->nmirror[k] += gcnt[4 * f + k];
     PetscCheck(gcnt[4 * f + 3] == 0, comm, PETSC_ERR_ARG_WRONG, "-rift_rock_clamp_mirror: clamp face %" PetscInt_FMT " (group %" PetscInt_FMT ") moves: the mirror clamp (the reversed velocity of the image) is that of a fixed clamp", f, c.group);
     PetscCheck(gcnt[4 * f + 2] > 0, comm, PETSC_ERR_ARG_WRONG, "-rift_rock_clamp_mirror: clamp face %" PetscInt_FMT " (group %" PetscInt_FMT ", x[%" PetscInt_FMT "] = %g) passes through no column of clamp particles: put it on the clamp's column next to the free rock (a face between the two lattices frees the alternating zero-energy mode of the SPH gradient, docs/bending.md); for a scene's clamp, make its length a whole number of particle spacings", f, c.group, c.axis, (double)c.x0);
     PetscCheck(gcnt[4 * f] > 0, comm, PETSC_ERR_ARG_WRONG, "-rift_rock_clamp_mirror: no clamp particle near face %" PetscInt_FMT " (group %" PetscInt_FMT ", x[%" PetscInt_FMT "] = %g) has a free particle of its body at its mirror image (%" PetscInt64_FMT " without one): the free rock's lattice must continue the clamp's across the face", f, c.group, c.axis, (double)c.x0, gcnt[4 * f + 1]);
   }
   /* the sources: the partners, listed on every rank (sorted, each once) and marked on their owners */
-  PetscCall(AllGatherRecords(comm, need, r->mneed));
+  PetscCall(RiftAllGatherReals_Private(comm, need, r->mneed));
   std::sort(r->mneed.begin(), r->mneed.end());
   r->mneed.erase(std::unique(r->mneed.begin(), r->mneed.end()), r->mneed.end());
   for (PetscInt i = 0; i < nl; i++)
@@ -195,27 +177,39 @@ PetscErrorCode RockMirrorInitialize_Private(Rift rift, Rock *r)
 }
 
 /* before the pair loop: every clamp particle with a partner (owned or ghost, packed order) takes the reversed
-   velocity of its partner in the hot array; RockMirrorRestore_Private puts the prescribed one back.  Every rank
-   gathers the same sources, so the check that none is gone is the same on all */
+   velocity of its partner in the hot array; RockMirrorRestore_Private puts the prescribed one back.  Which packed
+   particles those are, and which of the sorted sources each takes, changes only with the lists (cached per build).
+   Every rank gathers the same sources, so the check that none is gone is the same on all */
 PetscErrorCode RockMirrorApply_Private(Rift rift, Rock *r)
 {
   MPI_Comm         comm = PetscObjectComm((PetscObject)rift);
-  const PetscInt   D = rift->dim, nl = rift->nlocal, nall = nl + rift->nghost, HS = RIFT_HOT(D), HV = RIFT_HOT_V(D), bs = rift->bs, vo = rift->voff, W = D + 1;
+  const PetscInt   D = rift->dim, nl = rift->nlocal, HS = RIFT_HOT(D), HV = RIFT_HOT_V(D), bs = rift->bs, vo = rift->voff, W = D + 1;
   PetscReal       *hot = rift->st->hot.data();
-  const PetscInt  *perm = rift->st->perm.data(), *hph = rift->st->hph.data();
-  const PetscReal *Y    = rift->Y;
+  const PetscReal *Y   = rift->Y;
 
   PetscFunctionBegin;
-  r->msave_k.clear(), r->msave_v.clear(), r->nmirror_ghost = 0;
+  r->msave_v.clear();
   if (r->fid_mirror < 0) PetscFunctionReturn(0);
-  const PetscReal       *mir = RiftFieldArray(rift, r->fid_mirror);
+  const PetscReal *mir = RiftFieldArray(rift, r->fid_mirror);
+  if (r->m_builds != rift->st->nb.nbuilds) { /* the mirrored packed particles and their partners' rank in mneed */
+    const PetscInt  nall = nl + rift->nghost, *perm = rift->st->perm.data(), *hph = rift->st->hph.data();
+    r->mk.clear(), r->mj.clear(), r->nmirror_ghost = 0;
+    for (PetscInt k = 0; k < nall; k++) {
+      if (hph[k] != RIFT_PHASE_ROCK || mir[perm[k]] < 0) continue;
+      const auto it = std::lower_bound(r->mneed.begin(), r->mneed.end(), mir[perm[k]]);
+      PetscCheck(it != r->mneed.end() && *it == mir[perm[k]], PETSC_COMM_SELF, PETSC_ERR_PLIB, "The mirror partner %" PetscInt64_FMT " of a clamp particle is not among the sources", (PetscInt64)mir[perm[k]]); /* by construction */
+      r->mk.push_back(k), r->mj.push_back((PetscInt)(it - r->mneed.begin()));
+      r->nmirror_ghost += perm[k] >= nl;
+    }
+    r->m_builds = rift->st->nb.nbuilds;
+  }
   std::vector<PetscReal> mine;
   for (PetscInt i = 0; i < nl; i++) {
     if (rift->st->phase[i] != RIFT_PHASE_ROCK || mir[i] != -2) continue;
     mine.push_back((PetscReal)rift->st->gid[i]);
     for (PetscInt d = 0; d < D; d++) mine.push_back(Y[(size_t)i * bs + vo + d]);
   }
-  PetscCall(AllGatherRecords(comm, mine, r->msrc));
+  PetscCall(RiftAllGatherReals_Private(comm, mine, r->msrc));
   const size_t        ns = r->msrc.size() / W;
   std::vector<size_t> byid(ns);
   for (size_t k = 0; k < ns; k++) byid[k] = k;
@@ -224,17 +218,12 @@ PetscErrorCode RockMirrorApply_Private(Rift rift, Rock *r)
   bool same = ns == r->mneed.size();
   for (size_t k = 0; k < ns && same; k++) same = src[byid[k] * W] == r->mneed[k];
   PetscCheck(same, comm, PETSC_ERR_ARG_WRONGSTATE, "-rift_rock_clamp_mirror: %zu of the %zu free particles that mirror a clamp are left (one left the domain, through an open face?): the mirror clamp needs them all", ns, r->mneed.size());
-  for (PetscInt k = 0; k < nall; k++) {
-    if (hph[k] != RIFT_PHASE_ROCK) continue;
-    const PetscReal g = mir[perm[k]];
-    if (g < 0) continue;
-    auto it = std::lower_bound(byid.begin(), byid.end(), g, [&](size_t a, PetscReal v) { return src[a * W] < v; });
-    PetscCheck(it != byid.end() && src[*it * W] == g, PETSC_COMM_SELF, PETSC_ERR_PLIB, "The mirror partner %" PetscInt64_FMT " of a clamp particle is not among the sources", (PetscInt64)g); /* by construction: the sources are all partners */
-    r->msave_k.push_back(k);
-    r->nmirror_ghost += perm[k] >= nl;
+  r->msave_v.resize(r->mk.size() * D);
+  for (size_t j = 0; j < r->mk.size(); j++) { /* byid[mj] is the partner's record, as the sorted gids equal mneed */
+    const PetscReal *v = src + byid[r->mj[j]] * W + 1;
     for (PetscInt d = 0; d < D; d++) {
-      r->msave_v.push_back(hot[(size_t)k * HS + HV + d]);
-      hot[(size_t)k * HS + HV + d] = -src[*it * W + 1 + d];
+      r->msave_v[j * D + d] = hot[(size_t)r->mk[j] * HS + HV + d];
+      hot[(size_t)r->mk[j] * HS + HV + d] = -v[d];
     }
   }
   PetscFunctionReturn(0);
@@ -246,9 +235,9 @@ PetscErrorCode RockMirrorRestore_Private(Rift rift, Rock *r)
   PetscReal     *hot = rift->st->hot.data();
 
   PetscFunctionBegin;
-  for (size_t j = 0; j < r->msave_k.size(); j++)
-    for (PetscInt d = 0; d < D; d++) hot[(size_t)r->msave_k[j] * HS + HV + d] = r->msave_v[j * D + d];
-  r->msave_k.clear(), r->msave_v.clear();
+  for (size_t j = 0; j < r->msave_v.size() / D; j++)
+    for (PetscInt d = 0; d < D; d++) hot[(size_t)r->mk[j] * HS + HV + d] = r->msave_v[j * D + d];
+  r->msave_v.clear();
   PetscFunctionReturn(0);
 }
 
@@ -256,9 +245,11 @@ PetscErrorCode RockMirrorView_Private(Rift rift, Rock *r, PetscViewer viewer)
 {
   PetscFunctionBegin;
   if (r->fid_mirror < 0) PetscFunctionReturn(0);
-  PetscInt64 lg = r->nmirror_ghost, gg;
+  PetscInt64 lg = r->nmirror_ghost, gg, n[3] = {0, 0, 0}; /* mirrored, without an image, held: the faces' sums */
   PetscCallMPI(MPI_Allreduce(&lg, &gg, 1, MPIU_INT64, MPI_SUM, PetscObjectComm((PetscObject)rift)));
-  PetscCall(PetscViewerASCIIPrintf(viewer, "rock mirror clamp: %" PetscInt_FMT " faces through %" PetscInt64_FMT " held clamp particles; %" PetscInt64_FMT " clamp particles within two supports take the reversed velocity of their image in the free rock (%zu sources; %" PetscInt64_FMT " ghost copies mirrored at the last right-hand side), %" PetscInt64_FMT " have none\n", (PetscInt)r->faces.size(), r->nmirror[2], r->nmirror[0], r->mneed.size(), gg, r->nmirror[1]));
+  for (size_t f = 0; f < r->fcount.size() / 4; f++)
+    for (PetscInt k = 0; k < 3; k++) n[k] += r->fcount[4 * f + k];
+  PetscCall(PetscViewerASCIIPrintf(viewer, "rock mirror clamp: %" PetscInt_FMT " faces through %" PetscInt64_FMT " held clamp particles; %" PetscInt64_FMT " clamp particles within two supports take the reversed velocity of their image in the free rock (%zu sources; %" PetscInt64_FMT " ghost copies mirrored in the last lists), %" PetscInt64_FMT " have none\n", (PetscInt)r->faces.size(), n[2], n[0], r->mneed.size(), gg, n[1]));
   for (size_t f = 0; f < r->faces.size() && r->fcount.size() == 4 * r->faces.size(); f++)
     PetscCall(PetscViewerASCIIPrintf(viewer, "  face %zu: group %" PetscInt_FMT ", x[%" PetscInt_FMT "] = %g: %" PetscInt64_FMT " held, %" PetscInt64_FMT " mirrored, %" PetscInt64_FMT " without an image\n", f, r->faces[f].group, r->faces[f].axis, (double)r->faces[f].x0, r->fcount[4 * f + 2], r->fcount[4 * f], r->fcount[4 * f + 1]));
   PetscFunctionReturn(0);

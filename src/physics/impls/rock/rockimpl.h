@@ -104,13 +104,13 @@ typedef struct {
   std::vector<RiftRockClampFace> faces;    /* declared by the scene */
   PetscBool              mirror;           /* -rift_rock_clamp_mirror */
   PetscInt               fid_mirror;       /* field "mirror": a clamp particle's partner gid, -2 a source, -1 neither (-1: off) */
-  PetscInt64             nmirror[3];       /* clamp particles near a face with an image, without one, held on a face (all ranks) */
-  std::vector<PetscInt64> fcount;          /* the same per face, and the moving ones: 4 per face */
+  std::vector<PetscInt64> fcount;          /* per face (all ranks): clamp particles with an image, without one, held, moving */
   std::vector<PetscReal> mneed;            /* the sources' gids, sorted, the same on every rank */
-  PetscInt64             nmirror_ghost;    /* ghost copies mirrored at the last rhs (this rank) */
+  std::vector<PetscInt>  mk, mj;           /* the mirrored packed particles of the lists of build m_builds, and their partners' index in mneed */
+  PetscInt               m_builds;
+  PetscInt64             nmirror_ghost;    /* ghosts among mk (this rank) */
   std::vector<PetscReal> msrc;             /* the sources' (gid, v) of the last rhs, from every rank */
-  std::vector<PetscInt>  msave_k;          /* packed indices whose hot velocity the rhs mirrored, and the velocities */
-  std::vector<PetscReal> msave_v;
+  std::vector<PetscReal> msave_v;          /* the prescribed velocities of mk, while the rhs has them mirrored */
 } Rock;
 
 PETSC_INTERN PetscErrorCode RockMirrorCompose_Private(RiftPhysics);
